@@ -1,0 +1,9 @@
+//! gyrorotor: the nonlinear dynamics of a heavy gyrorotor, made visible.
+//!
+//! Layers, lowest first: [`physics`] (pure maths) → front ends (`cli` natively).
+//! See `README.md` and `../shared/ARCHITECTURE.md`.
+
+pub mod physics;
+
+#[cfg(not(target_arch = "wasm32"))]
+pub mod cli;

@@ -1,0 +1,418 @@
+//! Adaptive explicit Runge–Kutta integration with error control: DOP853 (Dormand–Prince
+//! 8(5,3), Hairer, Nørsett & Wanner, *Solving Ordinary Differential Equations I*, §II.10),
+//! with its seventh-order dense output for output at arbitrary times.
+//!
+//! Step-size control and error norm follow Hairer's code (as SciPy's `DOP853` does): the
+//! local error estimate combines the 5th- and 3rd-order embedded estimates, the mixed
+//! tolerance per component is `atol + rtol · max(|y|, |y_new|)`, the step grows at most ×10
+//! and shrinks at least ×0.2 with a safety factor 0.9. All state is on the stack: a step
+//! allocates nothing.
+
+use std::fmt;
+
+use crate::physics::{Coefficients, State};
+
+use super::dop853_tableau::{A, D, E3, E5};
+use super::symplectic::sample_time;
+
+const N_STAGES: usize = 12;
+const SAFETY: f64 = 0.9;
+const MIN_FACTOR: f64 = 0.2;
+const MAX_FACTOR: f64 = 10.0;
+/// −1 / (error-estimator order + 1), the error estimator being of order 7.
+const ERROR_EXPONENT: f64 = -1.0 / 8.0;
+
+/// Tolerances and limits of the adaptive integrator.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AdaptiveOptions {
+    /// Relative tolerance (dimensionless), in [1e-14, 1e-2].
+    pub rtol: f64,
+    /// Absolute tolerance, in rad for φ and rad/s for φ' (> 0).
+    pub atol: f64,
+    /// Largest step [s] (> 0; `f64::INFINITY` for no limit).
+    pub max_step_s: f64,
+    /// Largest number of accepted + rejected steps before giving up.
+    pub max_steps: u64,
+}
+
+impl Default for AdaptiveOptions {
+    /// rtol = atol = 1e-10, no step limit, at most 10⁸ steps.
+    fn default() -> Self {
+        Self::with_tolerance(1e-10)
+    }
+}
+
+impl AdaptiveOptions {
+    /// rtol = atol = `tol`.
+    pub fn with_tolerance(tol: f64) -> Self {
+        Self {
+            rtol: tol,
+            atol: tol,
+            max_step_s: f64::INFINITY,
+            max_steps: 100_000_000,
+        }
+    }
+}
+
+/// Why an adaptive integration stopped early.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum AdaptiveError {
+    /// The step size fell below the resolution of t (the problem became too stiff).
+    StepTooSmall {
+        /// Time reached [s].
+        t_s: f64,
+    },
+    /// `max_steps` was exhausted.
+    TooManySteps {
+        /// Time reached [s].
+        t_s: f64,
+    },
+    /// The options are out of range.
+    InvalidOptions(&'static str),
+}
+
+impl fmt::Display for AdaptiveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::StepTooSmall { t_s } => write!(f, "step size too small at t = {t_s} s"),
+            Self::TooManySteps { t_s } => write!(f, "step limit reached at t = {t_s} s"),
+            Self::InvalidOptions(why) => write!(f, "invalid integrator options: {why}"),
+        }
+    }
+}
+
+impl std::error::Error for AdaptiveError {}
+
+/// One output sample of a trajectory.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct Sample {
+    /// Time t [s].
+    pub t_s: f64,
+    /// State (φ, φ') at t; φ is continuous (not wrapped).
+    pub state: State,
+    /// Energy E at t [1/s²].
+    pub energy: f64,
+}
+
+type Vec2 = [f64; 2];
+
+/// A DOP853 integration in progress: the current point, the last step and its stages.
+#[derive(Clone, Debug)]
+pub struct Dop853 {
+    coefficients: Coefficients,
+    options: AdaptiveOptions,
+    t: f64,
+    y: Vec2,
+    f: Vec2,
+    /// Proposed size of the next step.
+    h_abs: f64,
+    t_old: f64,
+    y_old: Vec2,
+    h_previous: f64,
+    /// Stages of the last accepted step (0..=12) and the dense-output stages (13..16).
+    k: [Vec2; 16],
+    /// Dense-output polynomial of the last step, computed on first use.
+    dense: Option<[Vec2; 7]>,
+    steps: u64,
+    evaluations: u64,
+}
+
+impl Dop853 {
+    /// Starts an integration at time `t0_s` from `y0`.
+    pub fn new(
+        coefficients: Coefficients,
+        t0_s: f64,
+        y0: State,
+        options: AdaptiveOptions,
+    ) -> Result<Self, AdaptiveError> {
+        if !(options.rtol >= 1e-14 && options.rtol <= 1e-2) {
+            return Err(AdaptiveError::InvalidOptions(
+                "rtol must be in [1e-14, 1e-2]",
+            ));
+        }
+        if !(options.atol > 0.0 && options.atol.is_finite()) {
+            return Err(AdaptiveError::InvalidOptions("atol must be finite and > 0"));
+        }
+        if options.max_step_s.is_nan() || options.max_step_s <= 0.0 {
+            return Err(AdaptiveError::InvalidOptions("max_step_s must be > 0"));
+        }
+        let y = [y0.phi_rad, y0.dphi_rad_per_s];
+        let mut solver = Self {
+            coefficients,
+            options,
+            t: t0_s,
+            y,
+            f: [0.0; 2],
+            h_abs: 0.0,
+            t_old: t0_s,
+            y_old: y,
+            h_previous: 0.0,
+            k: [[0.0; 2]; 16],
+            dense: None,
+            steps: 0,
+            evaluations: 0,
+        };
+        solver.f = solver.rhs(y);
+        solver.h_abs = solver.initial_step();
+        Ok(solver)
+    }
+
+    #[inline]
+    fn rhs(&mut self, y: Vec2) -> Vec2 {
+        self.evaluations += 1;
+        [y[1], self.coefficients.acceleration(y[0])]
+    }
+
+    /// Hairer's starting-step heuristic (as in SciPy's `select_initial_step`).
+    fn initial_step(&mut self) -> f64 {
+        let opts = self.options;
+        let scale = |v: f64| opts.atol + v.abs() * opts.rtol;
+        let rms =
+            |a: Vec2, s: Vec2| ((a[0] / s[0]).powi(2) * 0.5 + (a[1] / s[1]).powi(2) * 0.5).sqrt();
+        let sc = [scale(self.y[0]), scale(self.y[1])];
+        let d0 = rms(self.y, sc);
+        let d1 = rms(self.f, sc);
+        let h0 = if d0 < 1e-5 || d1 < 1e-5 {
+            1e-6
+        } else {
+            0.01 * d0 / d1
+        };
+        let y1 = [self.y[0] + h0 * self.f[0], self.y[1] + h0 * self.f[1]];
+        let f1 = self.rhs(y1);
+        let d2 = rms([f1[0] - self.f[0], f1[1] - self.f[1]], sc) / h0;
+        let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
+            (h0 * 1e-3).max(1e-6)
+        } else {
+            (0.01 / d1.max(d2)).powf(1.0 / 8.0)
+        };
+        (100.0 * h0).min(h1).min(opts.max_step_s)
+    }
+
+    /// Current time [s].
+    pub fn t_s(&self) -> f64 {
+        self.t
+    }
+    /// Current state.
+    pub fn state(&self) -> State {
+        State::new(self.y[0], self.y[1])
+    }
+    /// Start time of the last accepted step [s].
+    pub fn previous_t_s(&self) -> f64 {
+        self.t_old
+    }
+    /// Accepted steps so far.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+    /// Right-hand-side evaluations so far.
+    pub fn evaluations(&self) -> u64 {
+        self.evaluations
+    }
+
+    /// One Runge–Kutta step of size h from (t, y); fills k[0..=12] and returns y_new.
+    #[inline]
+    fn rk_step(&mut self, h: f64) -> Vec2 {
+        self.k[0] = self.f;
+        for s in 1..N_STAGES {
+            let dy = self.combination(s, s, h);
+            self.k[s] = self.rhs([self.y[0] + dy[0], self.y[1] + dy[1]]);
+        }
+        let dy = self.combination(N_STAGES, N_STAGES, h);
+        let y_new = [self.y[0] + dy[0], self.y[1] + dy[1]];
+        self.k[N_STAGES] = self.rhs(y_new);
+        y_new
+    }
+
+    /// h Σ_{j<n} A[row][j] k[j].
+    #[inline]
+    fn combination(&self, row: usize, n: usize, h: f64) -> Vec2 {
+        let mut acc = [0.0; 2];
+        for j in 0..n {
+            let a = A[row][j];
+            acc[0] += a * self.k[j][0];
+            acc[1] += a * self.k[j][1];
+        }
+        [h * acc[0], h * acc[1]]
+    }
+
+    fn error_norm(&self, h: f64, y_new: Vec2) -> f64 {
+        let opts = self.options;
+        let mut err5_sq = 0.0;
+        let mut err3_sq = 0.0;
+        for i in 0..2 {
+            let scale = opts.atol + self.y[i].abs().max(y_new[i].abs()) * opts.rtol;
+            let mut e5 = 0.0;
+            let mut e3 = 0.0;
+            for j in 0..=N_STAGES {
+                e5 += E5[j] * self.k[j][i];
+                e3 += E3[j] * self.k[j][i];
+            }
+            err5_sq += (e5 / scale).powi(2);
+            err3_sq += (e3 / scale).powi(2);
+        }
+        if err5_sq == 0.0 && err3_sq == 0.0 {
+            return 0.0;
+        }
+        let denom = err5_sq + 0.01 * err3_sq;
+        h.abs() * err5_sq / (denom * 2.0).sqrt()
+    }
+
+    /// Takes one accepted step forward, never past `t_limit_s` (> t).
+    pub fn step(&mut self, t_limit_s: f64) -> Result<(), AdaptiveError> {
+        let t = self.t;
+        let min_step = 10.0 * (t.next_up() - t).abs();
+        let mut h_abs = self.h_abs.min(self.options.max_step_s).max(min_step);
+        let mut rejected = false;
+        loop {
+            if self.steps >= self.options.max_steps {
+                return Err(AdaptiveError::TooManySteps { t_s: t });
+            }
+            if h_abs < min_step || !h_abs.is_finite() {
+                return Err(AdaptiveError::StepTooSmall { t_s: t });
+            }
+            let mut t_new = t + h_abs;
+            if t_new > t_limit_s {
+                t_new = t_limit_s;
+            }
+            let h = t_new - t;
+            let y_new = self.rk_step(h);
+            let err = self.error_norm(h, y_new);
+            self.steps += 1;
+            if err < 1.0 {
+                let mut factor = if err == 0.0 {
+                    MAX_FACTOR
+                } else {
+                    MAX_FACTOR.min(SAFETY * err.powf(ERROR_EXPONENT))
+                };
+                if rejected {
+                    factor = factor.min(1.0);
+                }
+                self.h_abs = h.abs() * factor;
+                self.t_old = t;
+                self.y_old = self.y;
+                self.h_previous = h;
+                self.t = t_new;
+                self.y = y_new;
+                self.f = self.k[N_STAGES];
+                self.dense = None;
+                return Ok(());
+            }
+            h_abs = h.abs() * MIN_FACTOR.max(SAFETY * err.powf(ERROR_EXPONENT));
+            rejected = true;
+        }
+    }
+
+    /// The state at a time within the last step, [previous_t_s, t_s], from the seventh-order
+    /// dense output (three extra stages, computed once per step on first use).
+    pub fn dense_state(&mut self, t_s: f64) -> State {
+        if t_s == self.t {
+            return self.state();
+        }
+        let h = self.h_previous;
+        if h == 0.0 {
+            return self.state();
+        }
+        let poly = match self.dense {
+            Some(p) => p,
+            None => {
+                let p = self.dense_polynomial();
+                self.dense = Some(p);
+                p
+            }
+        };
+        let x = (t_s - self.t_old) / h;
+        let mut acc = [0.0; 2];
+        for (i, f) in poly.iter().rev().enumerate() {
+            let w = if i % 2 == 0 { x } else { 1.0 - x };
+            acc[0] = (acc[0] + f[0]) * w;
+            acc[1] = (acc[1] + f[1]) * w;
+        }
+        State::new(self.y_old[0] + acc[0], self.y_old[1] + acc[1])
+    }
+
+    fn dense_polynomial(&mut self) -> [Vec2; 7] {
+        let h = self.h_previous;
+        for s in (N_STAGES + 1)..16 {
+            let mut acc = [0.0; 2];
+            for j in 0..s {
+                acc[0] += A[s][j] * self.k[j][0];
+                acc[1] += A[s][j] * self.k[j][1];
+            }
+            let y = [self.y_old[0] + h * acc[0], self.y_old[1] + h * acc[1]];
+            self.k[s] = self.rhs(y);
+        }
+        let f_old = self.k[0];
+        let f_new = self.f;
+        let mut out = [[0.0; 2]; 7];
+        for i in 0..2 {
+            let delta = self.y[i] - self.y_old[i];
+            out[0][i] = delta;
+            out[1][i] = h * f_old[i] - delta;
+            out[2][i] = 2.0 * delta - h * (f_new[i] + f_old[i]);
+            for (row, d) in D.iter().enumerate() {
+                let mut acc = 0.0;
+                for j in 0..16 {
+                    acc += d[j] * self.k[j][i];
+                }
+                out[3 + row][i] = h * acc;
+            }
+        }
+        out
+    }
+
+    /// Integrates up to exactly `t_s`, returning the state there.
+    pub fn advance_to(&mut self, t_s: f64) -> Result<State, AdaptiveError> {
+        while self.t < t_s {
+            self.step(t_s)?;
+        }
+        Ok(self.state())
+    }
+}
+
+/// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),
+/// from dense output (the integration itself is not disturbed by the sampling). `out` is
+/// cleared first. Returns the solver, e.g. for its step count.
+pub fn integrate_samples(
+    coefficients: Coefficients,
+    y0: State,
+    t_end_s: f64,
+    n_samples: usize,
+    options: AdaptiveOptions,
+    out: &mut Vec<Sample>,
+) -> Result<Dop853, AdaptiveError> {
+    out.clear();
+    out.reserve(n_samples);
+    let mut solver = Dop853::new(coefficients, 0.0, y0, options)?;
+    for k in 0..n_samples {
+        let t = sample_time(t_end_s, n_samples, k);
+        while solver.t_s() < t {
+            solver.step(t_end_s)?;
+        }
+        let state = if k == 0 { y0 } else { solver.dense_state(t) };
+        out.push(Sample {
+            t_s: t,
+            state,
+            energy: coefficients.energy(state),
+        });
+    }
+    Ok(solver)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::dop853_tableau::{A, C};
+
+    /// The tableau is consistent: every row of A sums to its node c_i (to rounding), the
+    /// weights b (row 12) sum to 1.
+    #[test]
+    fn tableau_rows_sum_to_nodes() {
+        for (i, row) in A.iter().enumerate() {
+            let sum: f64 = row.iter().sum();
+            assert!(
+                (sum - C[i]).abs() < 1e-13,
+                "row {i}: Σa = {sum}, c = {}",
+                C[i]
+            );
+        }
+    }
+}

@@ -1,0 +1,9 @@
+//! Time integrators for φ'' = −V'(φ): a fixed-step symplectic one for the live animation and an
+//! adaptive high-order one with error control and dense output for accurate trajectories.
+
+pub mod adaptive;
+mod dop853_tableau;
+pub mod symplectic;
+
+pub use adaptive::{AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_samples};
+pub use symplectic::{Yoshida4, integrate_symplectic_samples};

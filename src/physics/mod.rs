@@ -1,0 +1,23 @@
+//! The physics of the heavy gyrorotor: parameters, the equation of motion, integrators,
+//! analysis (equilibria, separatrices, orbits, periods, the astroid), geometry and the
+//! bearing reactions. Pure maths: no UI, no GPU, no I/O (a test checks that this folder
+//! names none of egui, eframe or wgpu). Follows `../shared/physics.md` exactly.
+
+pub mod coefficients;
+pub mod equilibria;
+pub mod geometry;
+pub mod integrators;
+pub mod orbits;
+pub mod params;
+pub mod quadrature;
+pub mod reactions;
+pub mod roots;
+
+pub use coefficients::{Coefficients, State, wrap_angle};
+pub use equilibria::{
+    Equilibria, Equilibrium, EquilibriumKind, SeparatrixEnergies, astroid_measure, astroid_point,
+    lambda_fold,
+};
+pub use orbits::{Orbit, PhasePortrait, SeparatrixBranch};
+pub use params::{ParamError, ParamField, Params, Preset, Range};
+pub use reactions::{Reactions, bearing_reactions};

@@ -1,0 +1,424 @@
+//! Orbits through an initial condition: classification, period by quadrature of the energy
+//! integral, and the separatrix curves (physics.md §5).
+
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+use super::coefficients::wrap_angle;
+use super::equilibria::{Equilibria, EquilibriumKind, SeparatrixEnergies};
+use super::quadrature;
+use super::{Coefficients, State};
+
+/// Energies within `SEPARATRIX_BAND_REL · scale` of a saddle's count as on its separatrix.
+pub const SEPARATRIX_BAND_REL: f64 = 1e-10;
+/// A state within `EQUILIBRIUM_BAND` (rad, and rad/s per √(1/s²) of scale) of an equilibrium
+/// counts as at rest there.
+pub const EQUILIBRIUM_BAND: f64 = 1e-9;
+/// Relative tolerance of the period quadrature.
+pub const PERIOD_REL_TOL: f64 = 1e-13;
+
+/// The type of the orbit through an initial condition.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Orbit {
+    /// At rest at an equilibrium.
+    Equilibrium {
+        /// The equilibrium's φ [rad].
+        phi_rad: f64,
+        /// Its kind.
+        kind: EquilibriumKind,
+    },
+    /// A closed oscillation between two turning points.
+    Libration {
+        /// Lower turning point [rad] (continuous: may be below −π when the well wraps).
+        phi_min_rad: f64,
+        /// Upper turning point [rad] (> `phi_min_rad`).
+        phi_max_rad: f64,
+        /// The centre it librates about, when it encloses exactly one; `None` for an orbit
+        /// around a whole figure eight (two centres and a saddle inside).
+        center_phi_rad: Option<f64>,
+        /// Number of centres enclosed (1 or 2).
+        centers_enclosed: u8,
+    },
+    /// Energy above every maximum of V: φ keeps turning in one direction.
+    Rotation {
+        /// +1 for increasing φ, −1 for decreasing.
+        direction: i8,
+    },
+    /// On a separatrix (energy of a saddle, in the region that saddle bounds): infinite period.
+    Separatrix {
+        /// The saddle's φ [rad].
+        saddle_phi_rad: f64,
+    },
+}
+
+impl Orbit {
+    /// Short name: "equilibrium", "libration", "rotation" or "separatrix".
+    pub fn name(&self) -> &'static str {
+        match self {
+            Self::Equilibrium { .. } => "equilibrium",
+            Self::Libration { .. } => "libration",
+            Self::Rotation { .. } => "rotation",
+            Self::Separatrix { .. } => "separatrix",
+        }
+    }
+}
+
+/// Everything that depends on the parameters only: coefficients, equilibria and separatrix
+/// energies. Compute once per parameter change; classify and time as many orbits as needed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PhasePortrait {
+    /// Coefficients of the equation of motion.
+    pub coefficients: Coefficients,
+    /// Equilibria, sorted by φ.
+    pub equilibria: Equilibria,
+    /// Separatrix energies, ascending.
+    pub separatrix_energies: SeparatrixEnergies,
+}
+
+impl PhasePortrait {
+    /// Analyses the coefficients.
+    pub fn new(coefficients: Coefficients) -> Self {
+        let equilibria = coefficients.equilibria();
+        let separatrix_energies = coefficients.separatrix_energies(&equilibria);
+        Self {
+            coefficients,
+            equilibria,
+            separatrix_energies,
+        }
+    }
+
+    /// The largest value of V on the circle (the highest saddle or degenerate point) [1/s²];
+    /// `None` where V is constant.
+    pub fn max_potential(&self) -> Option<f64> {
+        self.equilibria
+            .iter()
+            .filter(|e| e.kind != EquilibriumKind::Center)
+            .map(|e| e.energy)
+            .max_by(f64::total_cmp)
+    }
+
+    /// Classifies the orbit through `y`.
+    pub fn classify(&self, y: State) -> Orbit {
+        let c = &self.coefficients;
+        let scale = c.scale();
+        let phi = wrap_angle(y.phi_rad);
+        let energy = c.energy(y);
+        let sqrt_scale = scale.sqrt();
+
+        for eq in self.equilibria.iter() {
+            if wrap_angle(phi - eq.phi_rad).abs() <= EQUILIBRIUM_BAND
+                && y.dphi_rad_per_s.abs() <= EQUILIBRIUM_BAND * sqrt_scale.max(1.0)
+            {
+                return Orbit::Equilibrium {
+                    phi_rad: eq.phi_rad,
+                    kind: eq.kind,
+                };
+            }
+        }
+        let direction = if y.dphi_rad_per_s >= 0.0 { 1 } else { -1 };
+        let Some(v_max) = self.max_potential() else {
+            // V constant: free rotation (or rest, handled above only with equilibria, so
+            // rest here is rotation with zero rate: call it an equilibrium at φ).
+            if y.dphi_rad_per_s == 0.0 {
+                return Orbit::Equilibrium {
+                    phi_rad: phi,
+                    kind: EquilibriumKind::Degenerate,
+                };
+            }
+            return Orbit::Rotation { direction };
+        };
+        let band = SEPARATRIX_BAND_REL * scale;
+
+        // On a separatrix: the energy of a saddle whose region holds the state.
+        for saddle in self.equilibria.saddles() {
+            if (energy - saddle.energy).abs() <= band
+                && self.connected(phi, saddle.phi_rad, saddle.energy + band)
+            {
+                return Orbit::Separatrix {
+                    saddle_phi_rad: saddle.phi_rad,
+                };
+            }
+        }
+        if energy > v_max {
+            return Orbit::Rotation { direction };
+        }
+        match self.well(phi, energy) {
+            Some((lo, hi)) => {
+                let mut count = 0u8;
+                let mut centre = None;
+                for cen in self.equilibria.centers() {
+                    if contains_cyclic(lo, hi, cen.phi_rad) {
+                        count += 1;
+                        centre = Some(cen.phi_rad);
+                    }
+                }
+                Orbit::Libration {
+                    phi_min_rad: lo,
+                    phi_max_rad: hi,
+                    center_phi_rad: if count == 1 { centre } else { None },
+                    centers_enclosed: count,
+                }
+            }
+            // No turning points found although E ≤ max V: only at rounding level, where the
+            // state is in fact at the top; report it as a separatrix of the highest saddle.
+            None => match self
+                .equilibria
+                .saddles()
+                .max_by(|a, b| a.energy.total_cmp(&b.energy))
+            {
+                Some(s) => Orbit::Separatrix {
+                    saddle_phi_rad: s.phi_rad,
+                },
+                None => Orbit::Rotation { direction },
+            },
+        }
+    }
+
+    /// Whether φ and the saddle at `saddle_phi` are joined by an arc on which V ≤ `level`.
+    fn connected(&self, phi: f64, saddle_phi: f64, level: f64) -> bool {
+        let c = &self.coefficients;
+        // Walk from the saddle to φ both ways round; V must stay ≤ level on one of the arcs.
+        let forward = (phi - saddle_phi).rem_euclid(TAU);
+        let arcs = [forward, forward - TAU];
+        arcs.iter().any(|&arc| {
+            let n = 256;
+            (1..=n).all(|k| c.potential(saddle_phi + arc * k as f64 / n as f64) <= level)
+        })
+    }
+
+    /// The turning points (lo, hi), lo ≤ φ ≤ hi (continuous angles), of the well holding φ
+    /// at energy E: the nearest roots of E − V on either side of φ. A state released from
+    /// rest sits on a turning point itself; its well lies on the side it accelerates to.
+    pub fn well(&self, phi_rad: f64, energy: f64) -> Option<(f64, f64)> {
+        const AT: f64 = 1e-9;
+        let roots = self.coefficients.kinetic_poly(energy).roots();
+        let phi = wrap_angle(phi_rad);
+        let mut up = f64::INFINITY; // distance to the nearest root above φ
+        let mut down = f64::INFINITY; // distance to the nearest root below φ
+        let mut at_phi = false;
+        for r in roots.as_slice() {
+            let d_up = (r.phi_rad - phi).rem_euclid(TAU);
+            if d_up < AT || d_up > TAU - AT {
+                at_phi = true;
+                continue;
+            }
+            up = up.min(d_up);
+            down = down.min(TAU - d_up);
+        }
+        if at_phi {
+            if self.coefficients.acceleration(phi) >= 0.0 {
+                down = 0.0;
+                if !up.is_finite() {
+                    up = TAU;
+                }
+            } else {
+                up = 0.0;
+                if !down.is_finite() {
+                    down = TAU;
+                }
+            }
+        }
+        (up.is_finite() && down.is_finite()).then_some((phi - down, phi + up))
+    }
+
+    /// The period of the orbit through `y` [s], by quadrature of the energy integral
+    /// (physics.md §5): for a libration T = 2 ∫ dφ / √(2(E − V)) between the turning points,
+    /// with φ = mid + half·sin θ removing the endpoint singularities; for a rotation the time
+    /// to advance 2π. `None` for an equilibrium or a separatrix (infinite period).
+    pub fn period_s(&self, y: State) -> Option<f64> {
+        match self.classify(y) {
+            Orbit::Libration {
+                phi_min_rad,
+                phi_max_rad,
+                ..
+            } => self.libration_period(phi_min_rad, phi_max_rad),
+            Orbit::Rotation { .. } => self.rotation_period(self.coefficients.energy(y)),
+            Orbit::Equilibrium { .. } | Orbit::Separatrix { .. } => None,
+        }
+    }
+
+    /// T = 2 ∫_{lo}^{hi} dφ / √(2(E − V)), E = V(lo) = V(hi). With φ = mid + half·sin θ,
+    /// dφ = half cos θ dθ and E − V is computed as V(end) − V(φ) from angle differences
+    /// (`potential_difference`), so the integrand cos θ / √(2(E − V)) is smooth and finite up
+    /// to θ = ±π/2.
+    fn libration_period(&self, lo: f64, hi: f64) -> Option<f64> {
+        let c = &self.coefficients;
+        let half = 0.5 * (hi - lo);
+        let integrand = |theta: f64| -> f64 {
+            // Distance to the nearer end, without cancellation:
+            // 1 − sin θ = 2 sin²(π/4 − θ/2), 1 + sin θ = 2 sin²(π/4 + θ/2).
+            let (end, offset, cos_theta) = if theta >= 0.0 {
+                let w = (0.25 * PI - 0.5 * theta).sin();
+                (hi, -2.0 * half * w * w, theta.cos())
+            } else {
+                let w = (0.25 * PI + 0.5 * theta).sin();
+                (lo, 2.0 * half * w * w, theta.cos())
+            };
+            let phi = end + offset;
+            let kinetic = c.potential_difference(end, phi); // E − V(φ), E = V(end)
+            if kinetic <= 0.0 || cos_theta <= 0.0 {
+                // Only at θ = ±π/2 exactly, which GK15 never samples; the limit is finite.
+                return 0.0;
+            }
+            half * cos_theta / (2.0 * kinetic).sqrt()
+        };
+        let q = quadrature::integrate(integrand, -FRAC_PI_2, FRAC_PI_2, PERIOD_REL_TOL);
+        (q.value.is_finite() && q.value > 0.0).then_some(2.0 * q.value)
+    }
+
+    /// T = ∫ over one turn of dφ / √(2(E − V)), E above every maximum of V.
+    fn rotation_period(&self, energy: f64) -> Option<f64> {
+        let c = &self.coefficients;
+        // Measure E − V from the top of V, without cancellation near the top.
+        let top = self
+            .equilibria
+            .iter()
+            .filter(|e| e.kind != EquilibriumKind::Center)
+            .max_by(|a, b| a.energy.total_cmp(&b.energy));
+        let (phi_top, excess) = match top {
+            Some(t) => (t.phi_rad, energy - t.energy),
+            None => (0.0, energy - c.potential(0.0)),
+        };
+        if excess <= 0.0 {
+            return None;
+        }
+        let integrand = |phi: f64| -> f64 {
+            let kinetic = excess + c.potential_difference(phi_top, phi);
+            if kinetic <= 0.0 {
+                return f64::INFINITY;
+            }
+            1.0 / (2.0 * kinetic).sqrt()
+        };
+        // Start the turn at the top, so the near-singularity sits at both ends.
+        let q = quadrature::integrate(integrand, phi_top, phi_top + TAU, PERIOD_REL_TOL);
+        (q.value.is_finite() && q.value > 0.0).then_some(q.value)
+    }
+
+    /// The small-oscillation period 2π/√V'' at a centre [s].
+    pub fn small_oscillation_period_s(v2: f64) -> Option<f64> {
+        (v2 > 0.0).then(|| TAU / v2.sqrt())
+    }
+
+    /// The separatrix curves: for each separatrix energy E_s, the branches
+    /// φ' = ±√(2(E_s − V(φ))) over the arcs of the circle where V ≤ E_s, each sampled at
+    /// `n_per_turn` points per 2π (at least 8), and ending exactly at the arc's ends
+    /// (saddles or turning points). Points are (φ [rad], φ' [rad/s]) with φ in [−π, π]
+    /// (continuous along a branch; a branch crossing ±π is split there).
+    pub fn separatrix_curves(&self, n_per_turn: usize) -> Vec<SeparatrixBranch> {
+        let mut out = Vec::new();
+        for &energy in self.separatrix_energies.as_slice() {
+            self.level_curve(energy, n_per_turn, &mut out);
+        }
+        out
+    }
+
+    /// Branches of the level set E = const (as for [`Self::separatrix_curves`]).
+    pub fn level_curve(&self, energy: f64, n_per_turn: usize, out: &mut Vec<SeparatrixBranch>) {
+        let c = &self.coefficients;
+        let n_per_turn = n_per_turn.max(8);
+        // Arc ends: the turning points and the saddles at this energy.
+        let mut ends: Vec<f64> = self
+            .coefficients
+            .kinetic_poly(energy)
+            .roots()
+            .as_slice()
+            .iter()
+            .map(|r| r.phi_rad)
+            .collect();
+        let band = SEPARATRIX_BAND_REL * c.scale();
+        for eq in self.equilibria.iter() {
+            if (eq.energy - energy).abs() <= band
+                && !ends
+                    .iter()
+                    .any(|&e| wrap_angle(e - eq.phi_rad).abs() < 1e-9)
+            {
+                ends.push(eq.phi_rad);
+            }
+        }
+        ends.sort_by(f64::total_cmp);
+        let kinetic = |phi: f64| (2.0 * (energy - c.potential(phi))).max(0.0).sqrt();
+        let arcs: Vec<(f64, f64)> = if ends.is_empty() {
+            // Above every maximum: the whole turn.
+            if energy > self.max_potential().unwrap_or(f64::NEG_INFINITY) {
+                vec![(-PI, PI)]
+            } else {
+                Vec::new()
+            }
+        } else {
+            (0..ends.len())
+                .map(|i| {
+                    let a = ends[i];
+                    let b = if i + 1 < ends.len() {
+                        ends[i + 1]
+                    } else {
+                        ends[0] + TAU
+                    };
+                    (a, b)
+                })
+                .filter(|&(a, b)| b > a && energy - c.potential(0.5 * (a + b)) > 0.0)
+                .collect()
+        };
+        for (a, b) in arcs {
+            let n = ((n_per_turn as f64 * (b - a) / TAU).ceil() as usize).max(4);
+            for sign in [1.0, -1.0] {
+                let points = (0..=n).map(|k| {
+                    let phi = a + (b - a) * k as f64 / n as f64;
+                    [phi, sign * kinetic(phi)]
+                });
+                split_at_seam(energy, points, &kinetic, sign, out);
+            }
+        }
+    }
+}
+
+/// Wraps a continuous branch into [−π, π], splitting it where it crosses the seam ±π (with
+/// the exact point on the seam ending one piece and starting the next).
+fn split_at_seam(
+    energy: f64,
+    points: impl Iterator<Item = [f64; 2]>,
+    kinetic: &impl Fn(f64) -> f64,
+    sign: f64,
+    out: &mut Vec<SeparatrixBranch>,
+) {
+    let mut current: Vec<[f64; 2]> = Vec::new();
+    let mut last_turn: Option<f64> = None;
+    for [phi, dphi] in points {
+        // Which copy of [−π, π) this point lies in.
+        let turn = ((phi + PI) / TAU).floor();
+        if let Some(prev) = last_turn {
+            if turn != prev {
+                let seam = PI * (2.0 * turn.max(prev) - 1.0);
+                let v = sign * kinetic(seam);
+                let (end_x, start_x) = if turn > prev { (PI, -PI) } else { (-PI, PI) };
+                current.push([end_x, v]);
+                out.push(SeparatrixBranch {
+                    energy,
+                    points: std::mem::take(&mut current),
+                });
+                current.push([start_x, v]);
+            }
+        }
+        last_turn = Some(turn);
+        current.push([phi - TAU * turn, dphi]);
+    }
+    if current.len() > 1 {
+        out.push(SeparatrixBranch {
+            energy,
+            points: current,
+        });
+    }
+}
+
+/// One branch of a separatrix (or any level curve) in the phase plane.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeparatrixBranch {
+    /// The energy of the level set [1/s²].
+    pub energy: f64,
+    /// Points (φ [rad], φ' [rad/s]), φ in [−π, π].
+    pub points: Vec<[f64; 2]>,
+}
+
+/// Whether `x` lies in the cyclic interval (lo, hi) (continuous angles, hi − lo ≤ 2π).
+fn contains_cyclic(lo: f64, hi: f64, x: f64) -> bool {
+    let shifted = lo + (x - lo).rem_euclid(TAU);
+    shifted > lo && shifted < hi
+}

@@ -1,0 +1,425 @@
+//! Physical parameters of the heavy gyrorotor (SI units) and the presets of the reference.
+//!
+//! See `../shared/physics.md` §1 (geometry) and §8 (presets).
+
+use std::fmt;
+
+/// The physical parameters, in SI units, validated on construction.
+///
+/// The fields are private so that every `Params` in the program has been checked:
+/// build one with [`Params::new`] (or [`ParamsBuilder`]), read it with the accessors.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(try_from = "RawParams", into = "RawParams")]
+pub struct Params {
+    e_m: f64,
+    r_m: f64,
+    beta_rad: f64,
+    a_m: f64,
+    omega2_rad_per_s: f64,
+    g_m_per_s2: f64,
+    m_kg: f64,
+    x0_m: f64,
+}
+
+/// One field of [`Params`], for error messages and UI labels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum ParamField {
+    /// Eccentricity e: distance from the shaft's piercing point P to the disc centre C [m].
+    E,
+    /// Disc radius r [m].
+    R,
+    /// Skew angle β between the disc plane and the shaft [rad].
+    Beta,
+    /// Signed offset a between the support axis and the rotor shaft [m].
+    A,
+    /// Rate ω2 of the support about the vertical axis [rad/s].
+    Omega2,
+    /// Gravitational acceleration g [m/s²].
+    G,
+    /// Disc mass m [kg] (enters the reactions only).
+    M,
+    /// Axial position x0 of P on the shaft [m] (enters the reactions and the picture only).
+    X0,
+}
+
+/// The allowed closed interval of one field.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Range {
+    /// Smallest allowed value.
+    pub min: f64,
+    /// Largest allowed value.
+    pub max: f64,
+}
+
+impl ParamField {
+    /// Every field, in display order.
+    pub const ALL: [Self; 8] = [
+        Self::E,
+        Self::R,
+        Self::Beta,
+        Self::A,
+        Self::Omega2,
+        Self::G,
+        Self::M,
+        Self::X0,
+    ];
+
+    /// Short machine name, as used in JSON and URLs (`e`, `r`, `beta_rad`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::E => "e",
+            Self::R => "r",
+            Self::Beta => "beta_rad",
+            Self::A => "a",
+            Self::Omega2 => "omega2",
+            Self::G => "g",
+            Self::M => "m",
+            Self::X0 => "x0",
+        }
+    }
+
+    /// SI unit of the field.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Self::E | Self::R | Self::A | Self::X0 => "m",
+            Self::Beta => "rad",
+            Self::Omega2 => "rad/s",
+            Self::G => "m/s²",
+            Self::M => "kg",
+        }
+    }
+
+    /// The allowed range. Bounds are generous but finite, so that every coefficient derived
+    /// from a valid `Params` is finite (no overflow of ω2², no underflow of r²).
+    pub fn range(self) -> Range {
+        let (min, max) = match self {
+            Self::E => (0.0, 1.0e3),
+            Self::R => (1.0e-6, 1.0e3),
+            Self::Beta => (0.0, std::f64::consts::FRAC_PI_2),
+            Self::A | Self::X0 => (-1.0e3, 1.0e3),
+            Self::Omega2 => (-1.0e4, 1.0e4),
+            Self::G => (0.0, 1.0e3),
+            Self::M => (1.0e-9, 1.0e9),
+        };
+        Range { min, max }
+    }
+}
+
+impl fmt::Display for ParamField {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// A parameter value that is not finite or out of its range.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamError {
+    /// The offending field.
+    pub field: ParamField,
+    /// The value that was given.
+    pub value: f64,
+}
+
+impl ParamError {
+    /// The allowed range of the offending field.
+    pub fn range(&self) -> Range {
+        self.field.range()
+    }
+}
+
+impl fmt::Display for ParamError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let Range { min, max } = self.range();
+        write!(
+            f,
+            "{} = {} is invalid: allowed range is [{min}, {max}] {}",
+            self.field,
+            self.value,
+            self.field.unit()
+        )
+    }
+}
+
+impl std::error::Error for ParamError {}
+
+impl Params {
+    /// Validates and builds the parameters. Every field must be finite and in
+    /// [`ParamField::range`]; the first offending field is reported.
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(
+        e_m: f64,
+        r_m: f64,
+        beta_rad: f64,
+        a_m: f64,
+        omega2_rad_per_s: f64,
+        g_m_per_s2: f64,
+        m_kg: f64,
+        x0_m: f64,
+    ) -> Result<Self, ParamError> {
+        let values = [
+            e_m,
+            r_m,
+            beta_rad,
+            a_m,
+            omega2_rad_per_s,
+            g_m_per_s2,
+            m_kg,
+            x0_m,
+        ];
+        for (field, value) in ParamField::ALL.into_iter().zip(values) {
+            check(field, value)?;
+        }
+        Ok(Self {
+            e_m,
+            r_m,
+            beta_rad,
+            a_m,
+            omega2_rad_per_s,
+            g_m_per_s2,
+            m_kg,
+            x0_m,
+        })
+    }
+
+    /// Eccentricity e [m]: distance from P (where the shaft pierces the disc) to the centre C.
+    pub fn e_m(&self) -> f64 {
+        self.e_m
+    }
+    /// Disc radius r [m].
+    pub fn r_m(&self) -> f64 {
+        self.r_m
+    }
+    /// Skew angle β of the disc plane to the shaft [rad], in [0, π/2].
+    pub fn beta_rad(&self) -> f64 {
+        self.beta_rad
+    }
+    /// Skew angle β in degrees.
+    pub fn beta_deg(&self) -> f64 {
+        self.beta_rad.to_degrees()
+    }
+    /// Signed offset a of the rotor shaft from the support axis [m] (a > 0: shaft on +y).
+    pub fn a_m(&self) -> f64 {
+        self.a_m
+    }
+    /// Constant rate ω2 of the support about the vertical axis [rad/s].
+    pub fn omega2_rad_per_s(&self) -> f64 {
+        self.omega2_rad_per_s
+    }
+    /// Gravitational acceleration g [m/s²].
+    pub fn g_m_per_s2(&self) -> f64 {
+        self.g_m_per_s2
+    }
+    /// Disc mass m [kg].
+    pub fn m_kg(&self) -> f64 {
+        self.m_kg
+    }
+    /// Axial position x0 of P on the shaft [m].
+    pub fn x0_m(&self) -> f64 {
+        self.x0_m
+    }
+
+    /// Value of one field (β in radians).
+    pub fn get(&self, field: ParamField) -> f64 {
+        match field {
+            ParamField::E => self.e_m,
+            ParamField::R => self.r_m,
+            ParamField::Beta => self.beta_rad,
+            ParamField::A => self.a_m,
+            ParamField::Omega2 => self.omega2_rad_per_s,
+            ParamField::G => self.g_m_per_s2,
+            ParamField::M => self.m_kg,
+            ParamField::X0 => self.x0_m,
+        }
+    }
+
+    /// A copy with one field changed, validated.
+    pub fn with(&self, field: ParamField, value: f64) -> Result<Self, ParamError> {
+        check(field, value)?;
+        let mut out = *self;
+        match field {
+            ParamField::E => out.e_m = value,
+            ParamField::R => out.r_m = value,
+            ParamField::Beta => out.beta_rad = value,
+            ParamField::A => out.a_m = value,
+            ParamField::Omega2 => out.omega2_rad_per_s = value,
+            ParamField::G => out.g_m_per_s2 = value,
+            ParamField::M => out.m_kg = value,
+            ParamField::X0 => out.x0_m = value,
+        }
+        Ok(out)
+    }
+}
+
+impl Default for Params {
+    /// The figure-eight preset.
+    fn default() -> Self {
+        Preset::FigureEight.params()
+    }
+}
+
+fn check(field: ParamField, value: f64) -> Result<(), ParamError> {
+    let Range { min, max } = field.range();
+    if value.is_finite() && (min..=max).contains(&value) {
+        Ok(())
+    } else {
+        Err(ParamError { field, value })
+    }
+}
+
+/// Serialised form of [`Params`] (field names as in the CLI and URLs, β in degrees).
+#[derive(Clone, Copy, Debug, serde::Serialize, serde::Deserialize)]
+struct RawParams {
+    e: f64,
+    r: f64,
+    beta_deg: f64,
+    a: f64,
+    omega2: f64,
+    g: f64,
+    m: f64,
+    x0: f64,
+}
+
+impl TryFrom<RawParams> for Params {
+    type Error = ParamError;
+    fn try_from(raw: RawParams) -> Result<Self, ParamError> {
+        Self::new(
+            raw.e,
+            raw.r,
+            raw.beta_deg.to_radians(),
+            raw.a,
+            raw.omega2,
+            raw.g,
+            raw.m,
+            raw.x0,
+        )
+    }
+}
+
+impl From<Params> for RawParams {
+    fn from(p: Params) -> Self {
+        Self {
+            e: p.e_m,
+            r: p.r_m,
+            beta_deg: p.beta_deg(),
+            a: p.a_m,
+            omega2: p.omega2_rad_per_s,
+            g: p.g_m_per_s2,
+            m: p.m_kg,
+            x0: p.x0_m,
+        }
+    }
+}
+
+/// The presets of the reference (physics.md §8). Each shows one kind of phase portrait.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preset {
+    /// a = 0, ω2 = 4 rad/s: one centre (0), one saddle (π).
+    HeavyPendulum,
+    /// a = 0, ω2 = 40 rad/s: past the pitchfork λ = 1; centres ±0.784, saddles 0 and π.
+    FigureEight,
+    /// a = 0.5 mm, ω2 = 40 rad/s: imperfect pitchfork, 4 equilibria, unequal saddles.
+    TiltedEight,
+    /// a = 10 mm, ω2 = 40 rad/s: outside the astroid; centre 1.246, saddle −2.486.
+    OneSidedSeparatrix,
+    /// e = 10 mm, a = 0, ω2 = 12 rad/s: Ω² < 0; centres 0 and π, saddles ±2.368 at one energy.
+    DoubleFigureEight,
+    /// β = atan(r/2e), a = 20 mm, ω2 = 10 rad/s: k_c = 0, a tilted pendulum.
+    TiltedPendulum,
+}
+
+impl Preset {
+    /// Every preset, in the reference's order.
+    pub const ALL: [Self; 6] = [
+        Self::HeavyPendulum,
+        Self::FigureEight,
+        Self::TiltedEight,
+        Self::OneSidedSeparatrix,
+        Self::DoubleFigureEight,
+        Self::TiltedPendulum,
+    ];
+
+    /// Kebab-case name, as on the command line and in URLs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::HeavyPendulum => "heavy-pendulum",
+            Self::FigureEight => "figure-eight",
+            Self::TiltedEight => "tilted-eight",
+            Self::OneSidedSeparatrix => "one-sided-separatrix",
+            Self::DoubleFigureEight => "double-figure-eight",
+            Self::TiltedPendulum => "tilted-pendulum",
+        }
+    }
+
+    /// Looks a preset up by its kebab-case name.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// One line on what the preset shows.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::HeavyPendulum => "slow support: one centre (0), one saddle (π)",
+            Self::FigureEight => "past the pitchfork λ = 1: centres ±0.784, saddles 0 and π",
+            Self::TiltedEight => "imperfect pitchfork: 4 equilibria, unequal saddles",
+            Self::OneSidedSeparatrix => {
+                "outside the astroid: one tilted well, one-sided separatrix"
+            }
+            Self::DoubleFigureEight => "Ω² < 0: centres 0 and π, two saddles at one energy",
+            Self::TiltedPendulum => "k_c = 0 (tan β = r/2e): Ω², λ, ψ undefined, a tilted pendulum",
+        }
+    }
+
+    /// The preset's parameters (e = 0.04 m, r = 0.12 m, β = 60°, g = 9.81 m/s², m = 1 kg,
+    /// x0 = 0 unless the preset changes them).
+    pub fn params(self) -> Params {
+        let base = RawParams {
+            e: 0.04,
+            r: 0.12,
+            beta_deg: 60.0,
+            a: 0.0,
+            omega2: 40.0,
+            g: 9.81,
+            m: 1.0,
+            x0: 0.0,
+        };
+        let raw = match self {
+            Self::HeavyPendulum => RawParams {
+                omega2: 4.0,
+                ..base
+            },
+            Self::FigureEight => base,
+            Self::TiltedEight => RawParams { a: 0.0005, ..base },
+            Self::OneSidedSeparatrix => RawParams { a: 0.01, ..base },
+            Self::DoubleFigureEight => RawParams {
+                e: 0.01,
+                omega2: 12.0,
+                ..base
+            },
+            Self::TiltedPendulum => RawParams {
+                beta_deg: (base.r / (2.0 * base.e)).atan().to_degrees(),
+                a: 0.02,
+                omega2: 10.0,
+                ..base
+            },
+        };
+        // The preset values are constants well inside every range (a test checks them
+        // against `Params::new`), so they are taken as they are.
+        Params {
+            e_m: raw.e,
+            r_m: raw.r,
+            beta_rad: raw.beta_deg.to_radians(),
+            a_m: raw.a,
+            omega2_rad_per_s: raw.omega2,
+            g_m_per_s2: raw.g,
+            m_kg: raw.m,
+            x0_m: raw.x0,
+        }
+    }
+}
+
+impl fmt::Display for Preset {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
