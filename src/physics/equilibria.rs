@@ -45,9 +45,10 @@ pub struct Equilibrium {
 /// |V''| below `DEGENERATE_REL · scale` counts as zero: the equilibrium is degenerate.
 ///
 /// At parameter distance δ (relative) from a fold the two nearby roots have |V''| ~ √δ · scale,
-/// so this counts as degenerate only what lies within ~1e-12 of the fold, where the two roots
-/// are within rounding of each other anyway.
-pub const DEGENERATE_REL: f64 = 1e-6;
+/// and at distance δ from the pitchfork the middle root has |V''| ~ δ · scale; so this calls
+/// degenerate only what lies within ~1e-9 of the pitchfork or ~1e-18 of a fold, where the
+/// roots are within rounding of each other anyway.
+pub const DEGENERATE_REL: f64 = 1e-9;
 
 /// Saddle energies closer than `SEPARATRIX_MERGE_REL · scale` are one separatrix energy.
 pub const SEPARATRIX_MERGE_REL: f64 = 1e-9;

@@ -12,7 +12,7 @@
 //!    rise above its rounding level are one (multiple) root, reported once with its multiplicity.
 //!
 //! Two distinct real roots whose separation is s are told apart as long as f at their midpoint,
-//! ~ f'' s²/8, is above the rounding level ~1e-12 of f's scale, i.e. for s ≳ 1e-6 rad: that is a
+//! ~ f'' s²/8, is above the rounding level ~1e-13 of f's scale, i.e. for s ≳ 1e-6 rad: that is a
 //! parameter distance of ~1e-12 from a fold. Closer than that the pair is one degenerate root.
 
 use std::f64::consts::{PI, TAU};
@@ -72,7 +72,7 @@ impl TrigRoots {
 }
 
 /// Relative rounding level of f: |f| below `ROUNDING_REL · scale` is indistinguishable from 0.
-pub const ROUNDING_REL: f64 = 1e-12;
+pub const ROUNDING_REL: f64 = 1e-13;
 
 impl TrigPoly2 {
     /// f(φ).

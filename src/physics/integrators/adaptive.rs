@@ -4,10 +4,12 @@
 //!
 //! Step-size control and error norm follow Hairer's code (as SciPy's `DOP853` does): the
 //! local error estimate combines the 5th- and 3rd-order embedded estimates, the mixed
-//! tolerance per component is `atol + rtol · max(|y|, |y_new|)`, the step grows at most ×10
+//! tolerance per component is `atol + rtol · max(|y|, |y_new|)` (for the angle φ the size is
+//! capped at π: φ is not wrapped, and many turns must not loosen the control), the step grows at most ×10
 //! and shrinks at least ×0.2 with a safety factor 0.9. All state is on the stack: a step
 //! allocates nothing.
 
+use std::f64::consts::{PI, TAU};
 use std::fmt;
 
 use crate::physics::{Coefficients, State};
@@ -102,7 +104,12 @@ pub struct Dop853 {
     coefficients: Coefficients,
     options: AdaptiveOptions,
     t: f64,
+    /// Current state; φ is kept within about one turn of 0 (see `turns`).
     y: Vec2,
+    /// Whole turns taken out of φ: the continuous angle is y[0] + 2π · turns. Keeping the
+    /// integrated angle small keeps its rounding error (and so the energy error) at the level
+    /// of a fresh trajectory however many turns a rotation has made.
+    turns: f64,
     f: Vec2,
     /// Proposed size of the next step.
     h_abs: f64,
@@ -142,6 +149,7 @@ impl Dop853 {
             options,
             t: t0_s,
             y,
+            turns: 0.0,
             f: [0.0; 2],
             h_abs: 0.0,
             t_old: t0_s,
@@ -192,9 +200,19 @@ impl Dop853 {
     pub fn t_s(&self) -> f64 {
         self.t
     }
-    /// Current state.
+    /// Current state (φ continuous).
     pub fn state(&self) -> State {
-        State::new(self.y[0], self.y[1])
+        State::new(self.y[0] + TAU * self.turns, self.y[1])
+    }
+
+    /// Takes whole turns out of φ (between steps only: the last step's dense output refers
+    /// to y_old and y in the same turn frame).
+    fn normalise_angle(&mut self) {
+        if self.y[0].abs() > PI {
+            let k = (self.y[0] / TAU).round();
+            self.y[0] -= k * TAU;
+            self.turns += k;
+        }
     }
     /// Start time of the last accepted step [s].
     pub fn previous_t_s(&self) -> f64 {
@@ -240,7 +258,14 @@ impl Dop853 {
         let mut err5_sq = 0.0;
         let mut err3_sq = 0.0;
         for i in 0..2 {
-            let scale = opts.atol + self.y[i].abs().max(y_new[i].abs()) * opts.rtol;
+            let mut magnitude = self.y[i].abs().max(y_new[i].abs());
+            if i == 0 {
+                // φ is an angle: its size for relative control is that of one turn at most,
+                // so that a trajectory that has rotated many times is not integrated less
+                // accurately than a new one.
+                magnitude = magnitude.min(std::f64::consts::PI);
+            }
+            let scale = opts.atol + magnitude * opts.rtol;
             let mut e5 = 0.0;
             let mut e3 = 0.0;
             for j in 0..=N_STAGES {
@@ -259,6 +284,7 @@ impl Dop853 {
 
     /// Takes one accepted step forward, never past `t_limit_s` (> t).
     pub fn step(&mut self, t_limit_s: f64) -> Result<(), AdaptiveError> {
+        self.normalise_angle();
         let t = self.t;
         let min_step = 10.0 * (t.next_up() - t).abs();
         let mut h_abs = self.h_abs.min(self.options.max_step_s).max(min_step);
@@ -327,7 +353,10 @@ impl Dop853 {
             acc[0] = (acc[0] + f[0]) * w;
             acc[1] = (acc[1] + f[1]) * w;
         }
-        State::new(self.y_old[0] + acc[0], self.y_old[1] + acc[1])
+        State::new(
+            self.y_old[0] + acc[0] + TAU * self.turns,
+            self.y_old[1] + acc[1],
+        )
     }
 
     fn dense_polynomial(&mut self) -> [Vec2; 7] {
@@ -358,6 +387,21 @@ impl Dop853 {
             }
         }
         out
+    }
+
+    /// Takes one step of exactly `h_s` [s] with no error control (for measuring the order of
+    /// the underlying eighth-order formula; ordinary use goes through [`Self::step`]).
+    pub fn step_fixed(&mut self, h_s: f64) {
+        self.normalise_angle();
+        let y_new = self.rk_step(h_s);
+        self.steps += 1;
+        self.t_old = self.t;
+        self.y_old = self.y;
+        self.h_previous = h_s;
+        self.t += h_s;
+        self.y = y_new;
+        self.f = self.k[N_STAGES];
+        self.dense = None;
     }
 
     /// Integrates up to exactly `t_s`, returning the state there.
