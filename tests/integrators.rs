@@ -44,7 +44,7 @@ fn symplectic_energy_bounded_over_ten_thousand_periods() {
     let (c, portrait) = figure_eight();
     // A libration in the right lobe, a libration around the whole eight, and a rotation.
     for y0 in [
-        State::new(1.2, 0.0),
+        State::new(1.0, 0.0),
         State::new(0.1, 9.0),
         State::new(0.0, 20.0),
     ] {

@@ -43,6 +43,9 @@ pub const K_C_ZERO_REL: f64 = 1e-12;
 
 /// Wraps an angle into [−π, π).
 pub fn wrap_angle(phi_rad: f64) -> f64 {
+    if (-std::f64::consts::PI..std::f64::consts::PI).contains(&phi_rad) {
+        return phi_rad; // exactly as given: no rounding from the shift
+    }
     let tau = std::f64::consts::TAU;
     let w = (phi_rad + std::f64::consts::PI).rem_euclid(tau) - std::f64::consts::PI;
     // rem_euclid can round up to exactly τ for tiny negative inputs.
@@ -148,8 +151,14 @@ impl Coefficients {
     /// V(x) − V(y), computed from differences of angles without cancellation:
     /// exact to rounding even when x and y nearly coincide.
     pub fn potential_difference(&self, x_rad: f64, y_rad: f64) -> f64 {
-        let half_sum = 0.5 * (x_rad + y_rad);
-        let half_diff = 0.5 * (x_rad - y_rad);
+        -self.potential_step(y_rad, x_rad - y_rad)
+    }
+
+    /// V(y) − V(y + dy), from y and the (possibly tiny) step dy itself, without forming
+    /// y + dy: this keeps full relative accuracy even where y + dy would round.
+    pub fn potential_step(&self, y_rad: f64, dy_rad: f64) -> f64 {
+        let half_sum = y_rad + 0.5 * dy_rad;
+        let half_diff = 0.5 * dy_rad; // ((y + dy) − y) / 2
         let (s_hd, c_hd) = half_diff.sin_cos();
         let (s_hs, c_hs) = half_sum.sin_cos();
         // cos x − cos y = −2 sin((x+y)/2) sin((x−y)/2)
@@ -158,7 +167,8 @@ impl Coefficients {
         let d_sin = 2.0 * c_hs * s_hd;
         // sin²x − sin²y = sin(x+y) sin(x−y)
         let d_sin2 = (2.0 * s_hs * c_hs) * (2.0 * s_hd * c_hd);
-        -self.k_g * d_cos - self.k_a * d_sin - 0.5 * self.k_c * d_sin2
+        // V(y + dy) − V(y), negated.
+        self.k_g * d_cos + self.k_a * d_sin + 0.5 * self.k_c * d_sin2
     }
 
     /// Energy E = φ'²/2 + V(φ) [1/s²] (conserved; physics.md §3).

@@ -253,8 +253,8 @@ impl PhasePortrait {
                 let w = (0.25 * PI + 0.5 * theta).sin();
                 (lo, 2.0 * half * w * w, theta.cos())
             };
-            let phi = end + offset;
-            let kinetic = c.potential_difference(end, phi); // E − V(φ), E = V(end)
+            // E − V(φ) with E = V(end), from the offset itself (end + offset would round).
+            let kinetic = c.potential_step(end, offset);
             if kinetic <= 0.0 || cos_theta <= 0.0 {
                 // Only at θ = ±π/2 exactly, which GK15 never samples; the limit is finite.
                 return 0.0;
