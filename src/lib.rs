@@ -1,8 +1,10 @@
 //! gyrorotor: the nonlinear dynamics of a heavy gyrorotor, made visible.
 //!
-//! Layers, lowest first: [`physics`] (pure maths) → front ends (`cli` natively).
+//! Layers, lowest first: [`physics`] (pure maths) → [`app`] (eframe) → front ends
+//! (`cli` natively).
 //! See `README.md` and `../shared/ARCHITECTURE.md`.
 
+pub mod app;
 pub mod physics;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,6 +1,8 @@
 //! Equilibria: exact where the analytic conditions put them, counted as the astroid predicts,
 //! also right next to the fold, with kinds that agree with V''.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use std::f64::consts::PI;
 
 use gyrorotor::physics::{
@@ -197,7 +199,7 @@ fn tilted_pendulum_when_k_c_vanishes() {
 fn zero_eccentricity() {
     // e = 0: k_g = k_a = 0, k_c = −ω2² cos²β / (1 + sin²β).
     let p = Preset::FigureEight.params();
-    let p = Params::new(0.0, p.r_m(), p.beta_rad(), 0.01, 40.0, 9.81, 1.0, 0.0).unwrap();
+    let p = Params::new(0.0, p.r_m(), p.beta_deg(), 0.01, 40.0, 9.81, 1.0, 0.0).unwrap();
     let c = Coefficients::from_params(&p);
     assert_eq!(c.k_g, 0.0);
     assert_eq!(c.k_a, 0.0);
@@ -213,7 +215,7 @@ fn zero_eccentricity() {
 
 #[test]
 fn constant_potential_has_no_isolated_equilibria() {
-    let p = Params::new(0.04, 0.12, 60f64.to_radians(), 0.0, 0.0, 0.0, 1.0, 0.0).unwrap();
+    let p = Params::new(0.04, 0.12, 60.0, 0.0, 0.0, 0.0, 1.0, 0.0).unwrap();
     let c = Coefficients::from_params(&p);
     assert_eq!(c.scale(), 0.0);
     assert!(c.equilibria().is_empty());
@@ -248,7 +250,7 @@ fn coefficients_are_finite_at_the_edges() {
         check_roots(&c);
     }
     // ε sin²β = 1 exactly: tan β = r/(2e).
-    let beta = (0.12f64 / 0.08).atan();
+    let beta = (0.12f64 / 0.08).atan().to_degrees();
     let p = Params::new(0.04, 0.12, beta, 0.02, 10.0, 9.81, 1.0, 0.0).unwrap();
     let c = Coefficients::from_params(&p);
     assert!(c.k_c_vanishes() && c.omega_sq().is_none());

@@ -1,5 +1,7 @@
 //! The integrators: energy behaviour over long runs and measured orders of convergence.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853, Yoshida4, integrate_samples};
 use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
 

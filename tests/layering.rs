@@ -1,6 +1,8 @@
 //! The physics layer knows nothing of the UI or the GPU: no file under src/physics names
 //! egui, eframe or wgpu (ARCHITECTURE.md: each layer knows only the layers below it).
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use std::fs;
 use std::path::Path;
 

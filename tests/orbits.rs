@@ -1,6 +1,8 @@
 //! Orbits: classification, periods by quadrature against periods by integration and the
 //! analytic anchors, and separatrices on the energy integral.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use std::f64::consts::{PI, TAU};
 
 use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853};
@@ -185,11 +187,11 @@ fn pendulum_period_is_the_elliptic_integral() {
         k_c: 0.0,
         k_a: 0.0,
     });
-    for amplitude in [0.01, 0.5, 1.5, 2.5, 3.0, 3.14] {
+    for amplitude in [0.01, 0.5, 1.5, 2.5, 3.0, PI - 1.6e-3] {
         let t = p.period_s(State::new(amplitude, 0.0)).unwrap();
         // m = sin²(A/2), k' = cos(A/2).
         let exact = 4.0 * elliptic_k((amplitude / 2.0_f64).cos()) / k_g.sqrt();
-        // 1e-11: at A = 3.14 (1.6e-3 from the separatrix) the far turning point, found as a
+        // 1e-11: at A = π − 1.6e-3 (near the separatrix) the far turning point, found as a
         // root of E − V where |V'| = 0.011, is only known to ~1e-13 rad.
         assert!(
             (t - exact).abs() / exact < 1e-11,

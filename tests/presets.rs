@@ -1,5 +1,7 @@
 //! The presets of physics.md §8 show what the reference table says they show.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use gyrorotor::physics::{Coefficients, EquilibriumKind, Params, PhasePortrait, Preset};
 
 fn portrait(p: Preset) -> PhasePortrait {
@@ -23,7 +25,7 @@ fn preset_parameters_are_valid() {
         let again = Params::new(
             p.e_m(),
             p.r_m(),
-            p.beta_rad(),
+            p.beta_deg(),
             p.a_m(),
             p.omega2_rad_per_s(),
             p.g_m_per_s2(),

@@ -1,6 +1,8 @@
 //! Property tests over random valid parameters and states: nothing panics, every output is
 //! finite, and the basic invariants hold.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use gyrorotor::physics::integrators::{AdaptiveOptions, Yoshida4, integrate_samples};
 use gyrorotor::physics::{
     Coefficients, Orbit, ParamField, Params, PhasePortrait, State, bearing_reactions,

@@ -1,6 +1,8 @@
 //! Bearing reactions and geometry: the closed form of physics.md §6 against Newton–Euler from
 //! first principles, the equation of motion as M_x = 0, and the static limit.
 
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
 use glam::DVec3;
 use gyrorotor::physics::geometry::{
     centre_in_support, centre_in_world, inertia_about_shaft, world_from_disc,
@@ -24,9 +26,7 @@ fn params_strategy() -> impl Strategy<Value = Params> {
         0.1f64..10.0,
         -0.2f64..0.2,
     )
-        .prop_map(|(e, r, b, a, w, g, m, x0)| {
-            Params::new(e, r, b.to_radians(), a, w, g, m, x0).unwrap()
-        })
+        .prop_map(|(e, r, b, a, w, g, m, x0)| Params::new(e, r, b, a, w, g, m, x0).unwrap())
 }
 
 proptest! {

@@ -1,1 +1,86 @@
+//! The command-line front end: parses, calls the physics, formats JSON or CSV. Thin by design.
+//!
+//! Every error is one line on stderr naming the flag and the allowed range, with exit status
+//! 2 and nothing on stdout (all computation happens before the first byte is written).
 
+mod args;
+mod output;
+
+use std::ffi::OsString;
+use std::fmt;
+use std::io::Write;
+
+use clap::Parser;
+use clap::error::ErrorKind;
+
+pub use args::{Cli, Command, Format, Method, ParamArgs};
+
+use crate::physics::Params;
+
+/// What the command line asks for, once parsed and computed.
+#[derive(Debug)]
+pub enum Outcome {
+    /// Text for stdout (JSON, CSV, help, version).
+    Print(String),
+    /// Open the interactive app at these parameters.
+    OpenApp(Params),
+}
+
+/// A usage error: one line, exit status 2.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct UsageError(pub String);
+
+impl fmt::Display for UsageError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}
+
+/// Parses the command line and computes the answer.
+pub fn run<I, T>(argv: I) -> Result<Outcome, UsageError>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<OsString> + Clone,
+{
+    let cli = match Cli::try_parse_from(argv) {
+        Ok(cli) => cli,
+        Err(e) => {
+            return match e.kind() {
+                ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
+                    Ok(Outcome::Print(e.render().to_string()))
+                }
+                _ => Err(UsageError(one_line(&e.render().to_string()))),
+            };
+        }
+    };
+    let params = cli.params.resolve().map_err(|err| {
+        let flag = args::flag_of(err.field, cli.params.beta_rad.is_none());
+        UsageError(format!("error: invalid value for '{flag}': {err}"))
+    })?;
+    match cli.command {
+        None => Ok(Outcome::OpenApp(params)),
+        Some(command) => output::execute(&command, &params).map(Outcome::Print),
+    }
+}
+
+/// Clap's message folded into one line: the lines up to the first blank one, without the
+/// usage and help hints.
+fn one_line(rendered: &str) -> String {
+    rendered
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// Writes the outcome's text to stdout; a closed pipe (`| head`) is not an error.
+pub fn print(text: &str) -> std::io::Result<()> {
+    let mut out = std::io::stdout().lock();
+    match out.write_all(text.as_bytes()).and_then(|()| out.flush()) {
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
+        other => other,
+    }
+}

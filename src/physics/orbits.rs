@@ -197,7 +197,7 @@ impl PhasePortrait {
         let mut at_phi = false;
         for r in roots.as_slice() {
             let d_up = (r.phi_rad - phi).rem_euclid(TAU);
-            if d_up < AT || d_up > TAU - AT {
+            if !(AT..=TAU - AT).contains(&d_up) {
                 at_phi = true;
                 continue;
             }
@@ -384,18 +384,18 @@ fn split_at_seam(
     for [phi, dphi] in points {
         // Which copy of [−π, π) this point lies in.
         let turn = ((phi + PI) / TAU).floor();
-        if let Some(prev) = last_turn {
-            if turn != prev {
-                let seam = PI * (2.0 * turn.max(prev) - 1.0);
-                let v = sign * kinetic(seam);
-                let (end_x, start_x) = if turn > prev { (PI, -PI) } else { (-PI, PI) };
-                current.push([end_x, v]);
-                out.push(SeparatrixBranch {
-                    energy,
-                    points: std::mem::take(&mut current),
-                });
-                current.push([start_x, v]);
-            }
+        if let Some(prev) = last_turn
+            && turn != prev
+        {
+            let seam = PI * (2.0 * turn.max(prev) - 1.0);
+            let v = sign * kinetic(seam);
+            let (end_x, start_x) = if turn > prev { (PI, -PI) } else { (-PI, PI) };
+            current.push([end_x, v]);
+            out.push(SeparatrixBranch {
+                energy,
+                points: std::mem::take(&mut current),
+            });
+            current.push([start_x, v]);
         }
         last_turn = Some(turn);
         current.push([phi - TAU * turn, dphi]);

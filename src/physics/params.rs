@@ -13,7 +13,7 @@ use std::fmt;
 pub struct Params {
     e_m: f64,
     r_m: f64,
-    beta_rad: f64,
+    beta_deg: f64,
     a_m: f64,
     omega2_rad_per_s: f64,
     g_m_per_s2: f64,
@@ -28,7 +28,7 @@ pub enum ParamField {
     E,
     /// Disc radius r [m].
     R,
-    /// Skew angle β between the disc plane and the shaft [rad].
+    /// Skew angle β between the disc plane and the shaft [deg].
     Beta,
     /// Signed offset a between the support axis and the rotor shaft [m].
     A,
@@ -64,12 +64,12 @@ impl ParamField {
         Self::X0,
     ];
 
-    /// Short machine name, as used in JSON and URLs (`e`, `r`, `beta_rad`, …).
+    /// Short machine name, as used in JSON and URLs (`e`, `r`, `beta_deg`, …).
     pub fn name(self) -> &'static str {
         match self {
             Self::E => "e",
             Self::R => "r",
-            Self::Beta => "beta_rad",
+            Self::Beta => "beta_deg",
             Self::A => "a",
             Self::Omega2 => "omega2",
             Self::G => "g",
@@ -82,7 +82,7 @@ impl ParamField {
     pub fn unit(self) -> &'static str {
         match self {
             Self::E | Self::R | Self::A | Self::X0 => "m",
-            Self::Beta => "rad",
+            Self::Beta => "deg",
             Self::Omega2 => "rad/s",
             Self::G => "m/s²",
             Self::M => "kg",
@@ -95,7 +95,7 @@ impl ParamField {
         let (min, max) = match self {
             Self::E => (0.0, 1.0e3),
             Self::R => (1.0e-6, 1.0e3),
-            Self::Beta => (0.0, std::f64::consts::FRAC_PI_2),
+            Self::Beta => (0.0, 90.0),
             Self::A | Self::X0 => (-1.0e3, 1.0e3),
             Self::Omega2 => (-1.0e4, 1.0e4),
             Self::G => (0.0, 1.0e3),
@@ -144,12 +144,13 @@ impl std::error::Error for ParamError {}
 
 impl Params {
     /// Validates and builds the parameters. Every field must be finite and in
-    /// [`ParamField::range`]; the first offending field is reported.
+    /// [`ParamField::range`]; the first offending field is reported. β is given in degrees
+    /// (the unit of every front end; radians are derived, so 60° prints as 60).
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         e_m: f64,
         r_m: f64,
-        beta_rad: f64,
+        beta_deg: f64,
         a_m: f64,
         omega2_rad_per_s: f64,
         g_m_per_s2: f64,
@@ -159,7 +160,7 @@ impl Params {
         let values = [
             e_m,
             r_m,
-            beta_rad,
+            beta_deg,
             a_m,
             omega2_rad_per_s,
             g_m_per_s2,
@@ -172,7 +173,7 @@ impl Params {
         Ok(Self {
             e_m,
             r_m,
-            beta_rad,
+            beta_deg,
             a_m,
             omega2_rad_per_s,
             g_m_per_s2,
@@ -191,11 +192,11 @@ impl Params {
     }
     /// Skew angle β of the disc plane to the shaft [rad], in [0, π/2].
     pub fn beta_rad(&self) -> f64 {
-        self.beta_rad
+        self.beta_deg.to_radians()
     }
-    /// Skew angle β in degrees.
+    /// Skew angle β [deg], in [0, 90].
     pub fn beta_deg(&self) -> f64 {
-        self.beta_rad.to_degrees()
+        self.beta_deg
     }
     /// Signed offset a of the rotor shaft from the support axis [m] (a > 0: shaft on +y).
     pub fn a_m(&self) -> f64 {
@@ -218,12 +219,12 @@ impl Params {
         self.x0_m
     }
 
-    /// Value of one field (β in radians).
+    /// Value of one field (β in degrees).
     pub fn get(&self, field: ParamField) -> f64 {
         match field {
             ParamField::E => self.e_m,
             ParamField::R => self.r_m,
-            ParamField::Beta => self.beta_rad,
+            ParamField::Beta => self.beta_deg,
             ParamField::A => self.a_m,
             ParamField::Omega2 => self.omega2_rad_per_s,
             ParamField::G => self.g_m_per_s2,
@@ -239,7 +240,7 @@ impl Params {
         match field {
             ParamField::E => out.e_m = value,
             ParamField::R => out.r_m = value,
-            ParamField::Beta => out.beta_rad = value,
+            ParamField::Beta => out.beta_deg = value,
             ParamField::A => out.a_m = value,
             ParamField::Omega2 => out.omega2_rad_per_s = value,
             ParamField::G => out.g_m_per_s2 = value,
@@ -285,7 +286,7 @@ impl TryFrom<RawParams> for Params {
         Self::new(
             raw.e,
             raw.r,
-            raw.beta_deg.to_radians(),
+            raw.beta_deg,
             raw.a,
             raw.omega2,
             raw.g,
@@ -300,7 +301,7 @@ impl From<Params> for RawParams {
         Self {
             e: p.e_m,
             r: p.r_m,
-            beta_deg: p.beta_deg(),
+            beta_deg: p.beta_deg,
             a: p.a_m,
             omega2: p.omega2_rad_per_s,
             g: p.g_m_per_s2,
@@ -408,7 +409,7 @@ impl Preset {
         Params {
             e_m: raw.e,
             r_m: raw.r,
-            beta_rad: raw.beta_deg.to_radians(),
+            beta_deg: raw.beta_deg,
             a_m: raw.a,
             omega2_rad_per_s: raw.omega2,
             g_m_per_s2: raw.g,

@@ -9,6 +9,9 @@
 //! and shrinks at least ×0.2 with a safety factor 0.9. All state is on the stack: a step
 //! allocates nothing.
 
+// The stage loops index the Butcher tableau as a_ij k_j, as the method is written.
+#![allow(clippy::needless_range_loop)]
+
 use std::f64::consts::{PI, TAU};
 use std::fmt;
 

@@ -1,0 +1,272 @@
+//! Command-line arguments (clap), with value parsers that name the allowed range.
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+
+use crate::physics::{ParamError, ParamField, Params, Preset};
+
+/// gyrorotor: the nonlinear dynamics of a heavy gyrorotor.
+///
+/// With no subcommand, opens the interactive app (at the given preset and parameters).
+/// Subcommands print JSON on stdout; on bad input they print one line on stderr and exit 2.
+#[derive(Debug, Parser)]
+#[command(name = "gyrorotor", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do; none opens the app.
+    #[command(subcommand)]
+    pub command: Option<Command>,
+    /// Physical parameters (valid for every subcommand and for the app).
+    #[command(flatten)]
+    pub params: ParamArgs,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the presets, one line each.
+    Presets,
+    /// Coefficients, equilibria and separatrix energies.
+    Equilibria,
+    /// Integrate a trajectory and print samples evenly spaced over [0, t-end].
+    Simulate(SimulateArgs),
+    /// Orbit type and period of the orbit through an initial condition.
+    Period(InitialCondition),
+    /// Bearing reactions (kinetic pressures) at a state, in the support frame.
+    Reactions(StateArgs),
+}
+
+/// Parameter flags; a preset first, explicit flags override it.
+#[derive(Debug, Default, Args)]
+pub struct ParamArgs {
+    /// Start from this preset (default: figure-eight).
+    #[arg(long, global = true, value_name = "NAME", value_parser = parse_preset)]
+    pub preset: Option<Preset>,
+    /// Eccentricity e [m].
+    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_e)]
+    pub e: Option<f64>,
+    /// Disc radius r [m].
+    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_r)]
+    pub r: Option<f64>,
+    /// Skew angle β of the disc to its shaft [degrees].
+    #[arg(long, global = true, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_beta_deg, conflicts_with = "beta_rad")]
+    pub beta_deg: Option<f64>,
+    /// Skew angle β of the disc to its shaft [rad].
+    #[arg(long, global = true, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_beta_rad)]
+    pub beta_rad: Option<f64>,
+    /// Signed offset a of the shaft from the support axis [m].
+    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_a)]
+    pub a: Option<f64>,
+    /// Rate ω2 of the support about the vertical axis [rad/s].
+    #[arg(long, global = true, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_omega2)]
+    pub omega2: Option<f64>,
+    /// Gravitational acceleration g [m/s²].
+    #[arg(long, global = true, value_name = "M_PER_S2", allow_negative_numbers = true, value_parser = parse_g)]
+    pub g: Option<f64>,
+    /// Disc mass m [kg] (reactions only).
+    #[arg(long, global = true, value_name = "KG", allow_negative_numbers = true, value_parser = parse_m)]
+    pub m: Option<f64>,
+    /// Axial position x0 of the disc on the shaft [m] (reactions only).
+    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_x0)]
+    pub x0: Option<f64>,
+}
+
+impl ParamArgs {
+    /// The preset (default figure-eight) with the explicit flags applied.
+    pub fn resolve(&self) -> Result<Params, ParamError> {
+        let mut p = self.preset.unwrap_or(Preset::FigureEight).params();
+        let beta = self.beta_deg.or(self.beta_rad.map(f64::to_degrees));
+        let overrides = [
+            (ParamField::E, self.e),
+            (ParamField::R, self.r),
+            (ParamField::Beta, beta),
+            (ParamField::A, self.a),
+            (ParamField::Omega2, self.omega2),
+            (ParamField::G, self.g),
+            (ParamField::M, self.m),
+            (ParamField::X0, self.x0),
+        ];
+        for (field, value) in overrides {
+            if let Some(v) = value {
+                p = p.with(field, v)?;
+            }
+        }
+        Ok(p)
+    }
+}
+
+/// An initial condition (φ0, φ'0).
+#[derive(Debug, Args)]
+pub struct InitialCondition {
+    /// Initial angle φ0 [rad].
+    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    pub phi0: f64,
+    /// Initial rate φ'0 [rad/s].
+    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    pub dphi0: f64,
+}
+
+/// A state (φ, φ').
+#[derive(Debug, Args)]
+pub struct StateArgs {
+    /// Angle φ [rad].
+    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    pub phi: f64,
+    /// Rate φ' [rad/s].
+    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    pub dphi: f64,
+}
+
+/// Integration method.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Method {
+    /// DOP853 with error control and dense output.
+    Adaptive,
+    /// Fourth-order symplectic (Yoshida), fixed step --dt.
+    Symplectic,
+}
+
+/// Output format of `simulate`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum Format {
+    /// `{"samples": [{"t", "phi", "dphi", "energy"}]}`.
+    Json,
+    /// A header `t,phi,dphi,energy`, then one line per sample.
+    Csv,
+}
+
+/// Most samples `simulate` prints.
+pub const MAX_SAMPLES: u64 = 1_000_000;
+/// Longest simulated time [s].
+pub const MAX_T_END_S: f64 = 1.0e5;
+/// Most fixed steps a symplectic run may take.
+pub const MAX_SYMPLECTIC_STEPS: f64 = 1.0e9;
+
+/// `simulate`'s arguments.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    #[command(flatten)]
+    pub initial: InitialCondition,
+    /// End time [s], in (0, 1e5].
+    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = parse_t_end)]
+    pub t_end: f64,
+    /// Number of samples, evenly spaced from 0 to t-end inclusive, in [2, 1000000].
+    #[arg(long, value_name = "N", default_value = "101", allow_negative_numbers = true, value_parser = parse_samples)]
+    pub samples: u64,
+    /// Integration method.
+    #[arg(long, value_enum, default_value_t = Method::Adaptive)]
+    pub method: Method,
+    /// Step of the symplectic method [s], in [1e-7, 0.1].
+    #[arg(long, value_name = "S", default_value = "0.001", allow_negative_numbers = true, value_parser = parse_dt)]
+    pub dt: f64,
+    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2].
+    #[arg(long, value_name = "REL", default_value = "1e-10", allow_negative_numbers = true, value_parser = parse_tol)]
+    pub tol: f64,
+    /// Output format.
+    #[arg(long, value_enum, default_value_t = Format::Json)]
+    pub format: Format,
+}
+
+fn parse_number(s: &str, what: &str) -> Result<f64, String> {
+    let v: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("not a number; {what}"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("not finite; {what}"))
+    }
+}
+
+fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
+    let what = format!("allowed range is [{min}, {max}] {unit}");
+    let v = parse_number(s, &what)?;
+    if (min..=max).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("out of range; {what}"))
+    }
+}
+
+fn parse_field(s: &str, field: ParamField) -> Result<f64, String> {
+    let r = field.range();
+    parse_in(s, r.min, r.max, field.unit())
+}
+
+fn parse_e(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::E)
+}
+fn parse_r(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::R)
+}
+fn parse_beta_deg(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::Beta)
+}
+fn parse_beta_rad(s: &str) -> Result<f64, String> {
+    let r = ParamField::Beta.range();
+    parse_in(s, r.min.to_radians(), r.max.to_radians(), "rad")
+}
+fn parse_a(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::A)
+}
+fn parse_omega2(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::Omega2)
+}
+fn parse_g(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::G)
+}
+fn parse_m(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::M)
+}
+fn parse_x0(s: &str) -> Result<f64, String> {
+    parse_field(s, ParamField::X0)
+}
+fn parse_angle(s: &str) -> Result<f64, String> {
+    parse_in(s, -1e6, 1e6, "rad")
+}
+fn parse_rate(s: &str) -> Result<f64, String> {
+    parse_in(s, -1e6, 1e6, "rad/s")
+}
+fn parse_t_end(s: &str) -> Result<f64, String> {
+    let what = format!("allowed range is (0, {MAX_T_END_S}] s");
+    let v = parse_number(s, &what)?;
+    if v > 0.0 && v <= MAX_T_END_S {
+        Ok(v)
+    } else {
+        Err(format!("out of range; {what}"))
+    }
+}
+fn parse_dt(s: &str) -> Result<f64, String> {
+    parse_in(s, 1e-7, 0.1, "s")
+}
+fn parse_tol(s: &str) -> Result<f64, String> {
+    parse_in(s, 1e-14, 1e-2, "(relative)")
+}
+fn parse_samples(s: &str) -> Result<u64, String> {
+    let what = format!("allowed range is integers in [2, {MAX_SAMPLES}]");
+    match s.trim().parse::<u64>() {
+        Ok(n) if (2..=MAX_SAMPLES).contains(&n) => Ok(n),
+        Ok(_) => Err(format!("out of range; {what}")),
+        Err(_) => Err(format!("not a whole number in range; {what}")),
+    }
+}
+fn parse_preset(s: &str) -> Result<Preset, String> {
+    Preset::from_name(s.trim()).ok_or_else(|| {
+        let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
+        format!("unknown preset; allowed: {}", names.join(", "))
+    })
+}
+
+/// The command-line flag that sets a parameter field.
+pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
+    match field {
+        ParamField::E => "--e",
+        ParamField::R => "--r",
+        ParamField::Beta if beta_in_degrees => "--beta-deg",
+        ParamField::Beta => "--beta-rad",
+        ParamField::A => "--a",
+        ParamField::Omega2 => "--omega2",
+        ParamField::G => "--g",
+        ParamField::M => "--m",
+        ParamField::X0 => "--x0",
+    }
+}

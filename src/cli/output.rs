@@ -1,0 +1,216 @@
+//! The subcommands' computations and their JSON / CSV shapes (keys as documented in README).
+
+use std::fmt::Write as _;
+
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::{Command, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use crate::physics::integrators::{
+    AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples,
+};
+use crate::physics::{
+    Coefficients, EquilibriumKind, Orbit, Params, PhasePortrait, Preset, State, bearing_reactions,
+};
+
+#[derive(Serialize)]
+struct CoefficientsOut {
+    k_g: f64,
+    k_c: f64,
+    k_a: f64,
+    omega_sq: Option<f64>,
+    lambda: Option<f64>,
+    psi: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct EquilibriumOut {
+    phi: f64,
+    kind: EquilibriumKind,
+    v2: f64,
+    energy: f64,
+}
+
+#[derive(Serialize)]
+struct EquilibriaOut {
+    params: Params,
+    coefficients: CoefficientsOut,
+    equilibria: Vec<EquilibriumOut>,
+    separatrix_energies: Vec<f64>,
+}
+
+#[derive(Serialize)]
+struct SampleOut {
+    t: f64,
+    phi: f64,
+    dphi: f64,
+    energy: f64,
+}
+
+#[derive(Serialize)]
+struct SamplesOut {
+    samples: Vec<SampleOut>,
+}
+
+#[derive(Serialize)]
+struct PeriodOut {
+    kind: &'static str,
+    period_s: Option<f64>,
+    center_phi: Option<f64>,
+}
+
+#[derive(Serialize)]
+struct ReactionsOut {
+    #[serde(rename = "F")]
+    force: [f64; 3],
+    #[serde(rename = "M")]
+    moment: [f64; 3],
+    #[serde(rename = "F_kin")]
+    force_kinetic: [f64; 3],
+    #[serde(rename = "M_kin")]
+    moment_kinetic: [f64; 3],
+    tau_drive: f64,
+}
+
+pub(super) fn execute(command: &Command, params: &Params) -> Result<String, UsageError> {
+    let coefficients = Coefficients::from_params(params);
+    match command {
+        Command::Presets => Ok(presets()),
+        Command::Equilibria => json(&equilibria(params, coefficients)),
+        Command::Simulate(args) => simulate(coefficients, args),
+        Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
+        Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
+    }
+}
+
+fn json(value: &impl Serialize) -> Result<String, UsageError> {
+    let mut text = serde_json::to_string_pretty(value)
+        .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn presets() -> String {
+    let mut out = String::new();
+    for p in Preset::ALL {
+        let _ = writeln!(out, "{:<22} {}", p.name(), p.description());
+    }
+    out
+}
+
+fn equilibria(params: &Params, c: Coefficients) -> EquilibriaOut {
+    let portrait = PhasePortrait::new(c);
+    EquilibriaOut {
+        params: *params,
+        coefficients: CoefficientsOut {
+            k_g: c.k_g,
+            k_c: c.k_c,
+            k_a: c.k_a,
+            omega_sq: c.omega_sq(),
+            lambda: c.lambda(),
+            psi: c.psi(),
+        },
+        equilibria: portrait
+            .equilibria
+            .iter()
+            .map(|e| EquilibriumOut {
+                phi: e.phi_rad,
+                kind: e.kind,
+                v2: e.v2,
+                energy: e.energy,
+            })
+            .collect(),
+        separatrix_energies: portrait.separatrix_energies.as_slice().to_vec(),
+    }
+}
+
+fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> {
+    let y0 = State::new(args.initial.phi0, args.initial.dphi0);
+    let n = usize::try_from(args.samples)
+        .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
+    let mut samples: Vec<Sample> = Vec::new();
+    match args.method {
+        Method::Adaptive => {
+            integrate_samples(
+                c,
+                y0,
+                args.t_end,
+                n,
+                AdaptiveOptions::with_tolerance(args.tol),
+                &mut samples,
+            )
+            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+        }
+        Method::Symplectic => {
+            if args.t_end / args.dt > MAX_SYMPLECTIC_STEPS {
+                return Err(UsageError(format!(
+                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
+                    args.t_end / args.dt
+                )));
+            }
+            integrate_symplectic_samples(c, y0, args.t_end, n, args.dt, &mut samples);
+        }
+    }
+    if let Some(bad) = samples.iter().find(|s| {
+        !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
+    }) {
+        return Err(UsageError(format!(
+            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
+            bad.t_s
+        )));
+    }
+    match args.format {
+        Format::Json => json(&SamplesOut {
+            samples: samples
+                .iter()
+                .map(|s| SampleOut {
+                    t: s.t_s,
+                    phi: s.state.phi_rad,
+                    dphi: s.state.dphi_rad_per_s,
+                    energy: s.energy,
+                })
+                .collect(),
+        }),
+        Format::Csv => {
+            let mut out = String::with_capacity(64 * samples.len() + 32);
+            out.push_str("t,phi,dphi,energy\n");
+            for s in &samples {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{}",
+                    s.t_s, s.state.phi_rad, s.state.dphi_rad_per_s, s.energy
+                );
+            }
+            Ok(out)
+        }
+    }
+}
+
+fn period(c: Coefficients, y0: State) -> PeriodOut {
+    let portrait = PhasePortrait::new(c);
+    let orbit = portrait.classify(y0);
+    let center_phi = match orbit {
+        Orbit::Libration { center_phi_rad, .. } => center_phi_rad,
+        Orbit::Equilibrium {
+            phi_rad,
+            kind: EquilibriumKind::Center,
+        } => Some(phi_rad),
+        _ => None,
+    };
+    PeriodOut {
+        kind: orbit.name(),
+        period_s: portrait.period_s(y0),
+        center_phi,
+    }
+}
+
+fn reactions(params: &Params, y: State) -> ReactionsOut {
+    let r = bearing_reactions(params, y);
+    ReactionsOut {
+        force: r.force_n.to_array(),
+        moment: r.moment_n_m.to_array(),
+        force_kinetic: r.force_kinetic_n.to_array(),
+        moment_kinetic: r.moment_kinetic_n_m.to_array(),
+        tau_drive: r.tau_drive_n_m,
+    }
+}
