@@ -8,7 +8,7 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853, Yoshida4};
+use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853, ForceGradient4, Yoshida4};
 use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
 
 fn coefficients() -> Coefficients {
@@ -18,14 +18,24 @@ fn coefficients() -> Coefficients {
 /// Plain fixed-step RK4 on the same equation: the baseline (4 force evaluations a step).
 fn rk4_step(c: &Coefficients, y: State, h: f64) -> State {
     let f = |y: State| c.vector_field(y);
-    let add = |y: State, k: State, s: f64| State::new(y.phi_rad + s * k.phi_rad, y.dphi_rad_per_s + s * k.dphi_rad_per_s);
+    let add = |y: State, k: State, s: f64| {
+        State::new(
+            y.phi_rad + s * k.phi_rad,
+            y.dphi_rad_per_s + s * k.dphi_rad_per_s,
+        )
+    };
     let k1 = f(y);
     let k2 = f(add(y, k1, 0.5 * h));
     let k3 = f(add(y, k2, 0.5 * h));
     let k4 = f(add(y, k3, h));
     State::new(
         y.phi_rad + h / 6.0 * (k1.phi_rad + 2.0 * k2.phi_rad + 2.0 * k3.phi_rad + k4.phi_rad),
-        y.dphi_rad_per_s + h / 6.0 * (k1.dphi_rad_per_s + 2.0 * k2.dphi_rad_per_s + 2.0 * k3.dphi_rad_per_s + k4.dphi_rad_per_s),
+        y.dphi_rad_per_s
+            + h / 6.0
+                * (k1.dphi_rad_per_s
+                    + 2.0 * k2.dphi_rad_per_s
+                    + 2.0 * k3.dphi_rad_per_s
+                    + k4.dphi_rad_per_s),
     )
 }
 
@@ -52,6 +62,26 @@ fn small(c: &mut Criterion) {
             f
         })
     });
+    let fg = ForceGradient4::new(k, 1e-3);
+    c.bench_function("symplectic_step (force-gradient 4A, 2 evaluations)", |b| {
+        let mut y = fg.prepare(State::new(0.3, 1.0));
+        b.iter(|| {
+            y = fg.step(black_box(y));
+            y
+        })
+    });
+    c.bench_function(
+        "symplectic_step ×8 trajectories in lockstep (force-gradient 4A)",
+        |b| {
+            let mut ys: Vec<_> = (0..8)
+                .map(|i| fg.prepare(State::new(0.1 * i as f64, 1.0)))
+                .collect();
+            b.iter(|| {
+                fg.steps_batch(black_box(&mut ys), 1);
+                ys[0]
+            })
+        },
+    );
     let integrator = Yoshida4::new(k, 1e-3);
     c.bench_function("symplectic_step (Yoshida-4, 3 force evaluations)", |b| {
         let mut y = State::new(0.3, 1.0);
@@ -80,18 +110,21 @@ fn small(c: &mut Criterion) {
     // One frame of the app: recompute the portrait and the separatrix curves (a slider moved)
     // and advance 50 trajectories by 1/60 s at dt = 1 ms (17 steps each).
     let ics: Vec<State> = grid_initial_conditions().into_iter().take(50).collect();
-    c.bench_function("app frame: portrait + separatrices + 50 trajectories × 1/60 s", |b| {
-        let mut states = ics.clone();
-        b.iter(|| {
-            let portrait = PhasePortrait::new(black_box(k));
-            let curves = portrait.separatrix_curves(512);
-            let integrator = Yoshida4::new(portrait.coefficients, 1e-3);
-            for y in &mut states {
-                *y = integrator.steps(*y, 17);
-            }
-            (curves.len(), states[0])
-        })
-    });
+    c.bench_function(
+        "app frame: portrait + separatrices + 50 trajectories × 1/60 s",
+        |b| {
+            let mut states = ics.clone();
+            b.iter(|| {
+                let portrait = PhasePortrait::new(black_box(k));
+                let curves = portrait.separatrix_curves(512);
+                let integrator = ForceGradient4::new(portrait.coefficients, 1e-3);
+                for y in &mut states {
+                    *y = integrator.steps(*y, 17);
+                }
+                (curves.len(), states[0])
+            })
+        },
+    );
 }
 
 fn large(c: &mut Criterion) {
@@ -99,27 +132,34 @@ fn large(c: &mut Criterion) {
     let mut group = c.benchmark_group("long runs");
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(20));
-    let integrator = Yoshida4::new(k, 1e-3);
-    group.bench_function("1e7 symplectic steps", |b| {
+    let integrator = ForceGradient4::new(k, 1e-3);
+    group.bench_function("1e7 symplectic steps (force-gradient 4A)", |b| {
         b.iter(|| integrator.steps(black_box(State::new(0.3, 1.0)), 10_000_000))
     });
     let ics = grid_initial_conditions();
     let scale = k.scale();
     let mut worst_energy_error: f64 = 0.0;
-    group.bench_function("100 trajectories × 100 s adaptive (DOP853, tol 1e-10)", |b| {
-        b.iter(|| {
-            let mut steps = 0;
-            for &y0 in &ics {
-                let mut s = Dop853::new(k, 0.0, y0, AdaptiveOptions::with_tolerance(1e-10)).unwrap();
-                let y = s.advance_to(100.0).unwrap();
-                steps += s.steps();
-                worst_energy_error = worst_energy_error.max((k.energy(y) - k.energy(y0)).abs() / scale);
-            }
-            steps
-        })
-    });
+    group.bench_function(
+        "100 trajectories × 100 s adaptive (DOP853, tol 1e-10)",
+        |b| {
+            b.iter(|| {
+                let mut steps = 0;
+                for &y0 in &ics {
+                    let mut s =
+                        Dop853::new(k, 0.0, y0, AdaptiveOptions::with_tolerance(1e-10)).unwrap();
+                    let y = s.advance_to(100.0).unwrap();
+                    steps += s.steps();
+                    worst_energy_error =
+                        worst_energy_error.max((k.energy(y) - k.energy(y0)).abs() / scale);
+                }
+                steps
+            })
+        },
+    );
     group.finish();
-    println!("100 × 100 s adaptive: worst |ΔE| / (|k_g|+|k_c|+|k_a|) at t = 100 s: {worst_energy_error:.3e}");
+    println!(
+        "100 × 100 s adaptive: worst |ΔE| / (|k_g|+|k_c|+|k_a|) at t = 100 s: {worst_energy_error:.3e}"
+    );
 }
 
 criterion_group!(benches, small, large);

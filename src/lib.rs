@@ -6,6 +6,7 @@
 
 pub mod app;
 pub mod physics;
+pub mod sim;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

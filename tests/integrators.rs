@@ -2,7 +2,9 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
-use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853, Yoshida4, integrate_samples};
+use gyrorotor::physics::integrators::{
+    AdaptiveOptions, Dop853, ForceGradient4, Yoshida4, integrate_samples,
+};
 use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
 
 fn figure_eight() -> (Coefficients, PhasePortrait) {
@@ -53,25 +55,63 @@ fn symplectic_energy_bounded_over_ten_thousand_periods() {
         let period = portrait.period_s(y0).unwrap();
         let dt = period / 100.0;
         let blocks = 10;
-        let errors = symplectic_energy_errors(c, y0, dt, 100 * 10_000, blocks);
-        let first = errors[0];
-        let last = errors[blocks as usize - 1];
-        let worst = errors.iter().cloned().fold(0.0, f64::max);
-        println!(
-            "y0 = {y0:?}: T = {period:.6} s, max rel. energy error {worst:.3e}, first block {first:.3e}, last {last:.3e}"
-        );
-        assert!(
-            worst < SYMPLECTIC_ENERGY_BOUND,
-            "energy error {worst:e} for {y0:?}"
-        );
-        // No secular growth: the last thousand periods are no worse than the first (the
-        // error oscillates; 2× allows for where in its oscillation each block ends).
-        assert!(
-            last <= 2.0 * first + 1e-15,
-            "drift: first {first:e}, last {last:e}"
-        );
+        for (name, errors, bound) in [
+            (
+                "force gradient",
+                force_gradient_energy_errors(c, y0, dt, 100 * 10_000, blocks),
+                FORCE_GRADIENT_ENERGY_BOUND,
+            ),
+            (
+                "Yoshida",
+                symplectic_energy_errors(c, y0, dt, 100 * 10_000, blocks),
+                SYMPLECTIC_ENERGY_BOUND,
+            ),
+        ] {
+            let first = errors[0];
+            let last = errors[blocks as usize - 1];
+            let worst = errors.iter().cloned().fold(0.0, f64::max);
+            println!(
+                "{name}, y0 = {y0:?}: T = {period:.6} s, max rel. energy error {worst:.3e}, first block {first:.3e}, last {last:.3e}"
+            );
+            assert!(worst < bound, "{name}: energy error {worst:e} for {y0:?}");
+            // No secular growth: the last thousand periods are no worse than the first (the
+            // error oscillates; 2× allows for where in its oscillation each block ends).
+            assert!(
+                last <= 2.0 * first + 1e-15,
+                "{name}: drift: first {first:e}, last {last:e}"
+            );
+        }
     }
 }
+
+/// The same for the force-gradient integrator (the live one).
+fn force_gradient_energy_errors(
+    c: Coefficients,
+    y0: State,
+    dt: f64,
+    steps: u64,
+    blocks: u64,
+) -> Vec<f64> {
+    let integrator = ForceGradient4::new(c, dt);
+    let e0 = c.energy(y0);
+    let scale = c.scale();
+    let per_block = steps / blocks;
+    let mut y = integrator.prepare(y0);
+    (0..blocks)
+        .map(|_| {
+            let mut worst: f64 = 0.0;
+            for _ in 0..per_block {
+                y = integrator.step(y);
+                worst = worst.max((c.energy(y.state) - e0).abs() / scale);
+            }
+            worst
+        })
+        .collect()
+}
+
+/// Bound for the force-gradient integrator at dt = T/100 (measured: 2.3e-7 at most, for the
+/// orbit round the whole eight; 8e-10 in a lobe).
+const FORCE_GRADIENT_ENERGY_BOUND: f64 = 5e-7;
 
 /// DOP853 is not symplectic: its energy error drifts linearly in time (measured here:
 /// 1.6e-12 of the scale per second for the fast rotation at tol 1e-12). Over 50 s — 145 turns
@@ -133,6 +173,41 @@ fn symplectic_order_is_four() {
         let order = observed_order(err(n), err(2 * n));
         println!("n = {n}: observed order {order:.3}");
         assert!((order - 4.0).abs() < 0.2, "order {order} at n = {n}");
+    }
+}
+
+#[test]
+fn force_gradient_order_is_four() {
+    let (c, _) = figure_eight();
+    let y0 = State::new(1.2, 3.0);
+    let t_end = 2.0;
+    let exact = reference(c, y0, t_end);
+    let err = |n: u64| distance(ForceGradient4::new(c, t_end / n as f64).steps(y0, n), exact);
+    for n in [100_u64, 200, 400] {
+        let (e1, e2) = (err(n), err(2 * n));
+        let order = observed_order(e1, e2);
+        println!("force gradient n = {n}: errors {e1:.3e} {e2:.3e}, observed order {order:.3}");
+        assert!((order - 4.0).abs() < 0.2, "order {order} at n = {n}");
+    }
+    // Against Yoshida at the same step: a far smaller error constant.
+    let yoshida = distance(Yoshida4::new(c, t_end / 200.0).steps(y0, 200), exact);
+    println!(
+        "at n = 200: Yoshida {yoshida:.3e}, force gradient {:.3e}",
+        err(200)
+    );
+}
+
+#[test]
+fn batched_steps_equal_single_steps() {
+    let (c, _) = figure_eight();
+    let fg = ForceGradient4::new(c, 1e-3);
+    let starts: Vec<State> = (0..7)
+        .map(|i| State::new(-3.0 + i as f64, 0.5 * i as f64))
+        .collect();
+    let mut batch: Vec<_> = starts.iter().map(|&y| fg.prepare(y)).collect();
+    fg.steps_batch(&mut batch, 1234);
+    for (y0, b) in starts.iter().zip(&batch) {
+        assert_eq!(b.state, fg.steps(*y0, 1234), "bit-identical");
     }
 }
 

@@ -115,8 +115,19 @@ impl Coefficients {
     /// Angular acceleration φ'' = −V'(φ) [rad/s²]: the equation of motion.
     #[inline]
     pub fn acceleration(&self, phi_rad: f64) -> f64 {
-        let (s, c) = phi_rad.sin_cos();
+        let (s, c) = super::trig::sin_cos(phi_rad);
         s * (self.k_c * c - self.k_g) + self.k_a * c
+    }
+
+    /// φ'' = −V'(φ) and V''(φ) together, from one sine–cosine pair [rad/s², 1/s²]
+    /// (the force and its gradient, for the force-gradient integrator).
+    #[inline]
+    pub fn acceleration_and_stiffness(&self, phi_rad: f64) -> (f64, f64) {
+        let (s, c) = super::trig::sin_cos(phi_rad);
+        (
+            s * (self.k_c * c - self.k_g) + self.k_a * c,
+            self.k_g * c + self.k_a * s - self.k_c * (c - s) * (c + s),
+        )
     }
 
     /// The vector field (φ', φ'') at a state.

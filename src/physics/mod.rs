@@ -12,6 +12,8 @@ pub mod params;
 pub mod quadrature;
 pub mod reactions;
 pub mod roots;
+pub mod trig;
+mod trig_table;
 
 pub use coefficients::{Coefficients, State, wrap_angle};
 pub use equilibria::{

@@ -6,4 +6,4 @@ mod dop853_tableau;
 pub mod symplectic;
 
 pub use adaptive::{AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_samples};
-pub use symplectic::{Yoshida4, integrate_symplectic_samples};
+pub use symplectic::{ForceGradient4, StateWithForce, Yoshida4, integrate_symplectic_samples};

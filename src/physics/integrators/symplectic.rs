@@ -61,11 +61,110 @@ impl Yoshida4 {
     }
 }
 
-/// Samples of a symplectic run at `n_samples` times evenly spaced over [0, t_end] (inclusive).
+/// Chin's fourth-order force-gradient symplectic integrator "4A" (S. A. Chin, Phys. Lett. A
+/// 226 (1997) 344): kick ε/6 · f, drift ε/2, kick 2ε/3 · f̃, drift ε/2, kick ε/6 · f, with the
+/// gradient-corrected middle force f̃ = f (1 − ε² V''/24) = −∇(V − ε²/48 · |∇V|²) for f = −V'
+/// (the sign is the one that gives fourth order: the test measures 4.00; with + it is 2).
+///
+/// The last kick's force is the next step's first (first same as last), so a step costs two
+/// force evaluations, each one `sin_cos` giving both f and V''. Its error constant is far
+/// smaller than Yoshida's (about 1/40 in the energy here) at fewer evaluations.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ForceGradient4 {
+    /// Coefficients of the equation of motion.
+    pub coefficients: Coefficients,
+    /// Fixed step dt [s] (> 0).
+    pub dt_s: f64,
+}
+
+/// A state together with the force at it (carried from step to step).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StateWithForce {
+    /// The state.
+    pub state: State,
+    /// φ'' = −V'(φ) at the state's φ [rad/s²].
+    pub acceleration: f64,
+}
+
+impl ForceGradient4 {
+    /// An integrator with step `dt_s` [s].
+    pub fn new(coefficients: Coefficients, dt_s: f64) -> Self {
+        Self { coefficients, dt_s }
+    }
+
+    /// Attaches the force to a state (once, at the start of a run).
+    #[inline]
+    pub fn prepare(&self, y: State) -> StateWithForce {
+        StateWithForce {
+            state: y,
+            acceleration: self.coefficients.acceleration(y.phi_rad),
+        }
+    }
+
+    /// Advances by one step dt.
+    #[inline]
+    pub fn step(&self, y: StateWithForce) -> StateWithForce {
+        let h = self.dt_s;
+        let c = &self.coefficients;
+        let mut phi = y.state.phi_rad;
+        let mut p = y.state.dphi_rad_per_s;
+        p += (h / 6.0) * y.acceleration;
+        phi += 0.5 * h * p;
+        let (f, v2) = c.acceleration_and_stiffness(phi);
+        // (2h/3) f (1 − h² V''/24), as two products in parallel.
+        let (a, b) = (2.0 * h / 3.0, h * h * h / 36.0);
+        p += a * f - (b * f) * v2;
+        phi += 0.5 * h * p;
+        let f_end = c.acceleration(phi);
+        p += (h / 6.0) * f_end;
+        StateWithForce {
+            state: State::new(phi, p),
+            acceleration: f_end,
+        }
+    }
+
+    /// Advances several independent trajectories by `n` steps each, four at a time in
+    /// lockstep so that their (sequential) force evaluations overlap in the CPU. Each result
+    /// is bit-identical to stepping that trajectory alone.
+    pub fn steps_batch(&self, ys: &mut [StateWithForce], n: u64) {
+        let mut chunks = ys.chunks_exact_mut(4);
+        for chunk in &mut chunks {
+            let mut group = [chunk[0], chunk[1], chunk[2], chunk[3]];
+            for _ in 0..n {
+                group = [
+                    self.step(group[0]),
+                    self.step(group[1]),
+                    self.step(group[2]),
+                    self.step(group[3]),
+                ];
+            }
+            chunk.copy_from_slice(&group);
+        }
+        for y in chunks.into_remainder() {
+            for _ in 0..n {
+                *y = self.step(*y);
+            }
+        }
+    }
+
+    /// Advances by `n` steps.
+    #[inline]
+    pub fn steps(&self, y: State, n: u64) -> State {
+        let mut s = self.prepare(y);
+        for _ in 0..n {
+            s = self.step(s);
+        }
+        s.state
+    }
+}
+
+/// Samples of a symplectic run (the force-gradient integrator) at `n_samples` times evenly
+/// spaced over [0, t_end] (inclusive).
 ///
 /// Steps are of size dt; a sample time that falls between steps is reached by one final
-/// shortened step from the last full step before it (so samples are exact step results of the
-/// same scheme and the main run is never perturbed). `out` is cleared first.
+/// shortened step from the last full step before it (so the main run is never perturbed).
+/// Whole turns are taken out of φ as it goes (φ is reported continuous), so that a long
+/// rotation is integrated as accurately as a fresh one. `out` is cleared first.
 pub fn integrate_symplectic_samples(
     coefficients: Coefficients,
     y0: State,
@@ -74,28 +173,44 @@ pub fn integrate_symplectic_samples(
     dt_s: f64,
     out: &mut Vec<Sample>,
 ) {
+    use std::f64::consts::{PI, TAU};
     out.clear();
     out.reserve(n_samples);
-    let integrator = Yoshida4::new(coefficients, dt_s);
-    let mut y = y0;
+    let integrator = ForceGradient4::new(coefficients, dt_s);
+    let turns0 = (y0.phi_rad / TAU).round();
+    let mut turns = turns0;
+    let mut y = integrator.prepare(State::new(y0.phi_rad - turns0 * TAU, y0.dphi_rad_per_s));
     let mut steps_done: u64 = 0;
     for k in 0..n_samples {
         let t = sample_time(t_end_s, n_samples, k);
         // Whole steps up to t, then a partial step to land on t exactly.
         let whole = (t / dt_s).floor() as u64;
-        if whole > steps_done {
-            y = integrator.steps(y, whole - steps_done);
-            steps_done = whole;
+        while steps_done < whole {
+            let chunk = (whole - steps_done).min(1024);
+            for _ in 0..chunk {
+                y = integrator.step(y);
+            }
+            steps_done += chunk;
+            if y.state.phi_rad.abs() > PI {
+                let shift = (y.state.phi_rad / TAU).round();
+                y.state.phi_rad -= shift * TAU;
+                turns += shift;
+            }
         }
         let rest = t - steps_done as f64 * dt_s;
         let at = if rest > 0.0 {
-            Yoshida4::new(coefficients, rest).step(y)
+            ForceGradient4::new(coefficients, rest).step(y).state
         } else {
-            y
+            y.state
+        };
+        let continuous = if k == 0 {
+            y0
+        } else {
+            State::new(at.phi_rad + turns * TAU, at.dphi_rad_per_s)
         };
         out.push(Sample {
             t_s: t,
-            state: at,
+            state: continuous,
             energy: coefficients.energy(at),
         });
     }

@@ -1,0 +1,159 @@
+//! One live trajectory: its initial condition, its current state and a bounded history.
+
+use std::collections::VecDeque;
+
+use crate::physics::integrators::{ForceGradient4, StateWithForce};
+use crate::physics::{Coefficients, State};
+
+use super::clock::DT_S;
+
+/// History is recorded every this many steps of the sim's clock (10 ms at 1 ms steps).
+pub const HISTORY_EVERY_STEPS: u64 = 10;
+/// Longest history kept [s].
+pub const HISTORY_SPAN_S: f64 = 60.0;
+const HISTORY_CAPACITY: usize = (HISTORY_SPAN_S / (DT_S * HISTORY_EVERY_STEPS as f64)) as usize;
+
+/// A recorded point of a trajectory.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HistoryPoint {
+    /// Time since the trajectory started [s].
+    pub t_s: f64,
+    /// φ, continuous [rad].
+    pub phi_rad: f64,
+    /// φ' [rad/s].
+    pub dphi_rad_per_s: f64,
+}
+
+/// A trajectory started by the user.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Trajectory {
+    /// Initial condition (φ0 as given, φ'0).
+    pub initial: State,
+    /// Colour slot (stable while the trajectory lives).
+    pub color_index: usize,
+    /// Steps taken since the start.
+    steps: u64,
+    /// Current state with φ kept within a turn of 0 (and the force there); `turns` holds
+    /// the whole turns.
+    state: StateWithForce,
+    turns: f64,
+    /// Energy at the start [1/s²].
+    energy0: f64,
+    /// Recent points, oldest first.
+    history: VecDeque<HistoryPoint>,
+}
+
+impl Trajectory {
+    /// A trajectory at its initial condition.
+    pub fn new(initial: State, color_index: usize, coefficients: &Coefficients) -> Self {
+        let mut t = Self {
+            initial,
+            color_index,
+            steps: 0,
+            state: StateWithForce {
+                state: initial,
+                acceleration: 0.0,
+            },
+            turns: 0.0,
+            energy0: 0.0,
+            history: VecDeque::with_capacity(HISTORY_CAPACITY),
+        };
+        t.restart(coefficients);
+        t
+    }
+
+    /// Back to the initial condition (under possibly new coefficients).
+    pub fn restart(&mut self, coefficients: &Coefficients) {
+        self.steps = 0;
+        let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
+        self.turns = k;
+        let start = State::new(
+            self.initial.phi_rad - k * std::f64::consts::TAU,
+            self.initial.dphi_rad_per_s,
+        );
+        self.state = ForceGradient4::new(*coefficients, DT_S).prepare(start);
+        self.energy0 = coefficients.energy(self.initial);
+        self.history.clear();
+        self.record();
+    }
+
+    /// The integrator's state, for stepping many trajectories in lockstep.
+    pub(super) fn integrator_state(&self) -> StateWithForce {
+        self.state
+    }
+
+    /// Takes the integrator's state back after `n` steps.
+    pub(super) fn set_integrator_state(&mut self, state: StateWithForce, n: u64) {
+        self.state = state;
+        self.steps += n;
+    }
+
+    /// At a history point (every [`HISTORY_EVERY_STEPS`] steps of the sim's clock): takes
+    /// whole turns out of φ and records the point. Doing both only at these global instants
+    /// keeps the numbers independent of how frames split the steps.
+    pub(super) fn checkpoint(&mut self) {
+        let phi = self.state.state.phi_rad;
+        if phi.abs() > std::f64::consts::PI {
+            let k = (phi / std::f64::consts::TAU).round();
+            // The force is 2π-periodic: the cached value stays valid.
+            self.state.state.phi_rad -= k * std::f64::consts::TAU;
+            self.turns += k;
+        }
+        self.record();
+    }
+
+    fn record(&mut self) {
+        if self.history.len() == HISTORY_CAPACITY {
+            self.history.pop_front();
+        }
+        let s = self.state();
+        self.history.push_back(HistoryPoint {
+            t_s: self.t_s(),
+            phi_rad: s.phi_rad,
+            dphi_rad_per_s: s.dphi_rad_per_s,
+        });
+    }
+
+    /// Current state, φ continuous.
+    pub fn state(&self) -> State {
+        State::new(
+            self.state.state.phi_rad + std::f64::consts::TAU * self.turns,
+            self.state.state.dphi_rad_per_s,
+        )
+    }
+
+    /// Current state with φ wrapped into [−π, π).
+    pub fn wrapped_state(&self) -> State {
+        let s = self.state.state;
+        State::new(crate::physics::wrap_angle(s.phi_rad), s.dphi_rad_per_s)
+    }
+
+    /// Time since the start [s].
+    pub fn t_s(&self) -> f64 {
+        self.steps as f64 * DT_S
+    }
+
+    /// Steps since the start.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Energy at the start [1/s²].
+    pub fn energy0(&self) -> f64 {
+        self.energy0
+    }
+
+    /// Relative energy drift |E − E0| / (|k_g| + |k_c| + |k_a|) since the start.
+    pub fn energy_drift(&self, coefficients: &Coefficients) -> f64 {
+        let scale = coefficients.scale();
+        if scale == 0.0 {
+            return 0.0;
+        }
+        (coefficients.energy(self.state.state) - self.energy0).abs() / scale
+    }
+
+    /// Recorded points, oldest first.
+    pub fn history(&self) -> &VecDeque<HistoryPoint> {
+        &self.history
+    }
+}
