@@ -200,7 +200,7 @@ impl Sim {
             }
             self.clock_steps += k;
             n -= k;
-            if self.clock_steps % HISTORY_EVERY_STEPS == 0 {
+            if self.clock_steps.is_multiple_of(HISTORY_EVERY_STEPS) {
                 for t in &mut self.trajectories {
                     t.checkpoint();
                 }
