@@ -1,79 +1,331 @@
-//! The eframe application. (A read-out of the physics for now; the interactive views come
-//! with the next issue.)
+//! The eframe application: owns the persisted settings, the live simulation and the panels'
+//! interaction state. `logic` applies intents and advances time; `ui` lays out the panels.
 
 use eframe::egui;
 
-use crate::physics::{Coefficients, Params, PhasePortrait};
+use crate::physics::{Coefficients, Params, PhasePortrait, Preset, State};
+use crate::sim::{Intent, Sim, showcase_initial_conditions};
+use crate::ui::theme::{self, Palette};
+use crate::ui::{
+    UiState, ViewOptions, controls, help, params, phase_plane, potential, time_series,
+};
 
-/// The app's state.
-pub struct GyrorotorApp {
-    params: Params,
-    portrait: PhasePortrait,
+/// Storage key of the persisted settings (JSON).
+pub const SETTINGS_KEY: &str = "gyrorotor.settings";
+
+/// What is saved across restarts: parameters, initial conditions, view options, playback
+/// rate. (Panel sizes are saved by egui itself.) Live state and GPU objects are not.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Settings {
+    /// The parameters.
+    pub params: Params,
+    /// The trajectories' initial conditions.
+    pub initial_conditions: Vec<State>,
+    /// View options.
+    #[serde(default)]
+    pub view: ViewOptions,
+    /// Playback rate.
+    #[serde(default = "one")]
+    pub rate: f64,
 }
 
-impl GyrorotorApp {
-    /// An app showing `params`.
-    pub fn new(params: Params) -> Self {
+fn one() -> f64 {
+    1.0
+}
+
+impl Settings {
+    /// The parameters with the initial conditions that show what they are about.
+    pub fn showcase(params: Params) -> Self {
+        let portrait = PhasePortrait::new(Coefficients::from_params(&params));
         Self {
             params,
-            portrait: PhasePortrait::new(Coefficients::from_params(&params)),
+            initial_conditions: showcase_initial_conditions(&portrait),
+            view: ViewOptions::default(),
+            rate: 1.0,
         }
     }
 }
 
-fn optional(v: Option<f64>) -> String {
-    v.map_or_else(|| "—".to_owned(), |x| format!("{x:.6}"))
+impl Default for Settings {
+    /// The figure-eight preset with its showcase trajectories.
+    fn default() -> Self {
+        Self::showcase(Preset::FigureEight.params())
+    }
+}
+
+/// Restores settings from their stored JSON: `(settings, notice)`, with defaults and a
+/// one-line notice when the stored text cannot be read.
+pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>) {
+    match stored {
+        None => (Settings::default(), None),
+        Some(text) => match serde_json::from_str::<Settings>(text) {
+            Ok(s) => (s, None),
+            Err(e) => (
+                Settings::default(),
+                Some(format!(
+                    "Saved settings could not be read ({e}); defaults loaded."
+                )),
+            ),
+        },
+    }
+}
+
+/// How the app starts.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Start {
+    /// From the saved settings (or the defaults).
+    Restore,
+    /// At these parameters (from the command line or a URL), with showcase trajectories.
+    At(Params),
+}
+
+/// The app.
+pub struct GyrorotorApp {
+    sim: Sim,
+    view: ViewOptions,
+    ui_state: UiState,
+    pending: Vec<Intent>,
+    notice: Option<String>,
+    applied_presentation: Option<bool>,
+}
+
+impl GyrorotorApp {
+    /// The app from settings (and a notice to show, e.g. why saved settings were dropped).
+    pub fn from_settings(settings: Settings, notice: Option<String>) -> Self {
+        let mut sim = Sim::new(settings.params, &settings.initial_conditions);
+        sim.apply(Intent::SetRate(settings.rate));
+        Self {
+            sim,
+            view: settings.view,
+            ui_state: UiState::default(),
+            pending: Vec::new(),
+            notice,
+            applied_presentation: None,
+        }
+    }
+
+    /// The app as eframe creates it.
+    pub fn new(cc: &eframe::CreationContext<'_>, start: Start) -> Self {
+        let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
+        let (settings, notice) = match start {
+            Start::Restore => settings_from_storage(stored.as_deref()),
+            Start::At(params) => {
+                let (saved, notice) = settings_from_storage(stored.as_deref());
+                (
+                    Settings {
+                        view: saved.view,
+                        ..Settings::showcase(params)
+                    },
+                    notice,
+                )
+            }
+        };
+        Self::from_settings(settings, notice)
+    }
+
+    /// The current settings (what `save` stores).
+    pub fn settings(&self) -> Settings {
+        Settings {
+            params: *self.sim.params(),
+            initial_conditions: self.sim.initial_conditions(),
+            view: self.view.clone(),
+            rate: self.sim.rate(),
+        }
+    }
+
+    /// The live simulation (for tests and the web API).
+    pub fn sim(&self) -> &Sim {
+        &self.sim
+    }
+
+    /// Queues an intent (applied in the next `logic`).
+    pub fn push_intent(&mut self, intent: Intent) {
+        self.pending.push(intent);
+    }
+
+    /// The phase plane's last transform between screen and plot coordinates.
+    pub fn phase_plane_transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.ui_state.phase_transform
+    }
+
+    /// The notice line, if any (load failures, limits).
+    pub fn notice(&self) -> Option<&str> {
+        self.notice.as_deref().or(self.sim.notice())
+    }
+
+    /// The view options.
+    pub fn view(&self) -> &ViewOptions {
+        &self.view
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        if ctx.egui_wants_keyboard_input() {
+            return;
+        }
+        use egui::Key;
+        let pressed = |k: Key| ctx.input(|i| i.key_pressed(k));
+        if pressed(Key::Space) {
+            self.pending
+                .push(Intent::SetRunning(!self.sim.is_running()));
+        }
+        if pressed(Key::Period) && !self.sim.is_running() {
+            self.pending.push(Intent::Step);
+        }
+        if pressed(Key::R) {
+            self.pending.push(Intent::Reset);
+        }
+        if pressed(Key::C) {
+            self.pending.push(Intent::Clear);
+        }
+        if pressed(Key::Delete)
+            && let Some(i) = self.sim.selected()
+        {
+            self.pending.push(Intent::Remove(i));
+        }
+        if pressed(Key::OpenBracket) || pressed(Key::CloseBracket) {
+            let rate = crate::sim::next_rate(self.sim.rate(), pressed(Key::CloseBracket));
+            self.pending.push(Intent::SetRate(rate));
+        }
+        if pressed(Key::U) {
+            self.view.unwrapped = !self.view.unwrapped;
+        }
+        if pressed(Key::D) {
+            self.view.direction_field = !self.view.direction_field;
+        }
+        if pressed(Key::P) {
+            self.view.presentation = !self.view.presentation;
+        }
+        if pressed(Key::F1) || pressed(Key::Questionmark) {
+            self.ui_state.help_open = !self.ui_state.help_open;
+        }
+        if pressed(Key::Escape) {
+            self.ui_state.help_open = false;
+        }
+        let digits = [
+            Key::Num1,
+            Key::Num2,
+            Key::Num3,
+            Key::Num4,
+            Key::Num5,
+            Key::Num6,
+        ];
+        for (key, preset) in digits.into_iter().zip(Preset::ALL) {
+            if pressed(key) {
+                params::apply_preset(preset, &mut self.pending);
+            }
+        }
+    }
 }
 
 impl eframe::App for GyrorotorApp {
+    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.shortcuts(ctx);
+        for intent in self.pending.drain(..) {
+            self.sim.apply(intent);
+        }
+        // Wall time of the frame; a long stall counts as at most 0.1 s.
+        let dt = f64::from(ctx.input(|i| i.stable_dt)).clamp(0.0, 0.1);
+        self.sim.advance(dt);
+        if self.sim.is_running() {
+            ctx.request_repaint();
+        }
+    }
+
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
-        egui::CentralPanel::default().show(ui, |ui| {
-            ui.heading("gyrorotor");
-            let p = &self.params;
-            let c = &self.portrait.coefficients;
-            ui.label(format!(
-                "e = {} m, r = {} m, β = {:.3}°, a = {} m, ω2 = {} rad/s, g = {} m/s²",
-                p.e_m(),
-                p.r_m(),
-                p.beta_deg(),
-                p.a_m(),
-                p.omega2_rad_per_s(),
-                p.g_m_per_s2()
-            ));
-            ui.label(format!(
-                "k_g = {:.6} 1/s², k_c = {:.6} 1/s², k_a = {:.6} 1/s²; Ω² = {}, λ = {}, ψ = {}",
-                c.k_g,
-                c.k_c,
-                c.k_a,
-                optional(c.omega_sq()),
-                optional(c.lambda()),
-                optional(c.psi())
-            ));
-            for e in self.portrait.equilibria.iter() {
-                ui.label(format!(
-                    "φ* = {:+.6} rad: {} (V'' = {:.6} 1/s², E = {:.6} 1/s²)",
-                    e.phi_rad,
-                    e.kind.name(),
-                    e.v2,
-                    e.energy
+        let ctx = ui.ctx().clone();
+        if self.applied_presentation != Some(self.view.presentation) {
+            theme::apply(&ctx, self.view.presentation);
+            self.applied_presentation = Some(self.view.presentation);
+        }
+        let palette = Palette::new(self.view.presentation);
+        let sim = &self.sim;
+        let view = &mut self.view;
+        let state = &mut self.ui_state;
+        let intents = &mut self.pending;
+
+        let notice = self
+            .notice
+            .clone()
+            .or_else(|| sim.notice().map(str::to_owned));
+        if let Some(text) = notice {
+            egui::Panel::top("notice").show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    ui.colored_label(ui.visuals().warn_fg_color, text);
+                    if ui.small_button("dismiss").clicked() {
+                        self.notice = None;
+                        intents.push(Intent::DismissNotice);
+                    }
+                });
+            });
+        }
+        let width = ui.available_width();
+        egui::Panel::left("parameters")
+            .resizable(true)
+            .default_size((0.21 * width).clamp(250.0, 340.0))
+            .min_size(250.0)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    params::params_ui(ui, sim, &mut state.param_text, intents);
+                });
+            });
+        egui::Panel::right("plots")
+            .resizable(true)
+            .default_size((0.4 * width).clamp(340.0, 680.0))
+            .min_size(320.0)
+            .show(ui, |ui| {
+                let phase_height = (ui.available_height() * 0.6).max(200.0);
+                let width = ui.available_width();
+                ui.allocate_ui(egui::vec2(width, phase_height), |ui| {
+                    ui.label("Phase plane (φ, φ')");
+                    let t = phase_plane::phase_plane_ui(ui, sim, view, state, &palette, intents);
+                    state.phase_transform = Some(t);
+                });
+                ui.separator();
+                state.potential_rect = Some(potential::potential_ui(
+                    ui, sim, view, state, &palette, intents,
                 ));
-            }
+            });
+        egui::Panel::bottom("time")
+            .resizable(true)
+            .default_size(250.0)
+            .min_size(150.0)
+            .show(ui, |ui| {
+                controls::controls_ui(ui, sim, view, intents);
+                ui.separator();
+                state.time_series_rect =
+                    Some(time_series::time_series_ui(ui, sim, view, state, &palette));
+            });
+        egui::CentralPanel::default().show(ui, |ui| {
+            let rect = ui.available_rect_before_wrap();
+            state.scene_rect = Some(rect);
+            ui.centered_and_justified(|ui| {
+                ui.weak("3D view of the disc on its rotating support: comes with the 3D scene.");
+            });
         });
+        help::help_ui(&ctx, &mut state.help_open);
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        match serde_json::to_string(&self.settings()) {
+            Ok(json) => storage.set_string(SETTINGS_KEY, json),
+            Err(e) => self.notice = Some(format!("Could not save the settings: {e}")),
+        }
     }
 }
 
 /// Opens the app in a native window.
 #[cfg(not(target_arch = "wasm32"))]
-pub fn run_native(params: Params) -> eframe::Result {
+pub fn run_native(start: Start) -> eframe::Result {
     let options = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
             .with_title("gyrorotor")
-            .with_inner_size([1280.0, 800.0]),
+            .with_inner_size([1600.0, 1000.0])
+            .with_min_inner_size([960.0, 600.0]),
         ..Default::default()
     };
     eframe::run_native(
         "gyrorotor",
         options,
-        Box::new(move |_cc| Ok(Box::new(GyrorotorApp::new(params)))),
+        Box::new(move |cc| Ok(Box::new(GyrorotorApp::new(cc, start)))),
     )
 }

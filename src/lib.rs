@@ -7,6 +7,10 @@
 pub mod app;
 pub mod physics;
 pub mod sim;
+pub mod ui;
+
+#[cfg(target_arch = "wasm32")]
+pub mod web;
 
 #[cfg(not(target_arch = "wasm32"))]
 pub mod cli;

@@ -11,7 +11,7 @@ fn main() -> ExitCode {
                 ExitCode::FAILURE
             }
         },
-        Ok(gyrorotor::cli::Outcome::OpenApp(params)) => match gyrorotor::app::run_native(params) {
+        Ok(gyrorotor::cli::Outcome::OpenApp(start)) => match gyrorotor::app::run_native(start) {
             Ok(()) => ExitCode::SUCCESS,
             Err(e) => {
                 eprintln!("error: could not open the app window: {e}");

@@ -70,6 +70,24 @@ pub struct ParamArgs {
 }
 
 impl ParamArgs {
+    /// Whether no parameter flag (and no preset) was given.
+    pub fn is_empty(&self) -> bool {
+        self.preset.is_none()
+            && [
+                self.e,
+                self.r,
+                self.beta_deg,
+                self.beta_rad,
+                self.a,
+                self.omega2,
+                self.g,
+                self.m,
+                self.x0,
+            ]
+            .iter()
+            .all(Option::is_none)
+    }
+
     /// The preset (default figure-eight) with the explicit flags applied.
     pub fn resolve(&self) -> Result<Params, ParamError> {
         let mut p = self.preset.unwrap_or(Preset::FigureEight).params();

@@ -15,15 +15,13 @@ use clap::error::ErrorKind;
 
 pub use args::{Cli, Command, Format, Method, ParamArgs};
 
-use crate::physics::Params;
-
 /// What the command line asks for, once parsed and computed.
 #[derive(Debug)]
 pub enum Outcome {
     /// Text for stdout (JSON, CSV, help, version).
     Print(String),
-    /// Open the interactive app at these parameters.
-    OpenApp(Params),
+    /// Open the interactive app: at the given parameters, or restoring the saved ones.
+    OpenApp(crate::app::Start),
 }
 
 /// A usage error: one line, exit status 2.
@@ -60,7 +58,8 @@ where
         UsageError(format!("error: invalid value for '{flag}': {err}"))
     })?;
     match cli.command {
-        None => Ok(Outcome::OpenApp(params)),
+        None if cli.params.is_empty() => Ok(Outcome::OpenApp(crate::app::Start::Restore)),
+        None => Ok(Outcome::OpenApp(crate::app::Start::At(params))),
         Some(command) => output::execute(&command, &params).map(Outcome::Print),
     }
 }

@@ -22,7 +22,7 @@ pub struct Params {
 }
 
 /// One field of [`Params`], for error messages and UI labels.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
 pub enum ParamField {
     /// Eccentricity e: distance from the shaft's piercing point P to the disc centre C [m].
     E,

@@ -55,18 +55,18 @@ impl Clock {
     pub fn reset(&mut self) {
         self.owed_s = 0.0;
     }
+}
 
-    /// The next faster (`faster = true`) or slower playback rate.
-    pub fn shift_rate(&mut self, faster: bool) {
-        let i = RATES
-            .iter()
-            .position(|&r| r >= self.rate)
-            .unwrap_or(RATES.len() - 1);
-        let j = if faster {
-            (i + 1).min(RATES.len() - 1)
-        } else {
-            i.saturating_sub(1)
-        };
-        self.rate = RATES[j];
-    }
+/// The playback rate one notch faster (`faster = true`) or slower than `rate`.
+pub fn next_rate(rate: f64, faster: bool) -> f64 {
+    let i = RATES
+        .iter()
+        .position(|&r| r >= rate)
+        .unwrap_or(RATES.len() - 1);
+    let j = if faster {
+        (i + 1).min(RATES.len() - 1)
+    } else {
+        i.saturating_sub(1)
+    };
+    RATES[j]
 }

@@ -8,8 +8,8 @@ pub mod trajectory;
 use crate::physics::integrators::{ForceGradient4, StateWithForce};
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
-pub use clock::{Clock, DT_S, RATES};
-pub use portrait::PortraitCurves;
+pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
 
 /// Most trajectories at once.
@@ -45,6 +45,8 @@ pub enum Intent {
     Reset,
     /// Playback rate (physics seconds per wall second).
     SetRate(f64),
+    /// Dismiss the current notice.
+    DismissNotice,
 }
 
 /// The live simulation.
@@ -166,6 +168,7 @@ impl Sim {
                 }
                 self.clock.reset();
             }
+            Intent::DismissNotice => self.notice = None,
             Intent::SetRate(rate) => {
                 if rate.is_finite() && rate > 0.0 {
                     self.clock.rate = rate.clamp(RATES[0], RATES[RATES.len() - 1]);

@@ -70,3 +70,39 @@ fn potential_range(p: &PhasePortrait) -> (f64, f64) {
     }
     (lo, hi)
 }
+
+/// Initial conditions that show what a phase portrait is about: a libration inside each
+/// well (halfway up to its separatrix), an orbit between two separatrices where there are
+/// two, and a rotation above the highest saddle.
+pub fn showcase_initial_conditions(p: &PhasePortrait) -> Vec<crate::physics::State> {
+    use crate::physics::State;
+    let c = &p.coefficients;
+    let seps = p.separatrix_energies.as_slice();
+    let mut out = Vec::new();
+    let Some(&top) = seps.last() else {
+        // V constant: a free rotation.
+        return vec![State::new(0.0, 1.0)];
+    };
+    for centre in p.equilibria.centers() {
+        let v = centre.energy;
+        // The lowest separatrix above this centre bounds its well.
+        let bound = seps.iter().copied().find(|&e| e > v).unwrap_or(top);
+        let e = v + 0.5 * (bound - v);
+        out.push(State::new(centre.phi_rad, (2.0 * (e - v)).sqrt()));
+    }
+    if let [low, high] = seps
+        && let Some(s) = p
+            .equilibria
+            .saddles()
+            .find(|s| (s.energy - low).abs() <= 1e-9 * c.scale())
+    {
+        let e = 0.5 * (low + high);
+        out.push(State::new(s.phi_rad, (2.0 * (e - s.energy)).sqrt()));
+    }
+    if let Some(s) = p.equilibria.saddles().find(|s| s.energy == top) {
+        let (v_min, _) = potential_range(p);
+        let e = top + 0.35 * (top - v_min).max(1e-9);
+        out.push(State::new(s.phi_rad, (2.0 * (e - s.energy)).sqrt()));
+    }
+    out
+}

@@ -1,0 +1,86 @@
+//! Simulation controls: play/pause, step, reset, clear, playback rate, and a small
+//! numerical-honesty read-out.
+
+use eframe::egui;
+
+use super::ViewOptions;
+use crate::sim::{DT_S, Intent, RATES, Sim};
+
+fn rate_label(rate: f64) -> String {
+    if rate >= 1.0 {
+        format!("×{rate}")
+    } else {
+        format!("×1/{}", (1.0 / rate).round())
+    }
+}
+
+/// The controls row.
+pub fn controls_ui(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    view: &mut ViewOptions,
+    intents: &mut Vec<Intent>,
+) {
+    ui.horizontal_wrapped(|ui| {
+        let running = sim.is_running();
+        if ui
+            .button(if running { "Pause" } else { "Play" })
+            .on_hover_text("Space")
+            .clicked()
+        {
+            intents.push(Intent::SetRunning(!running));
+        }
+        if ui
+            .add_enabled(!running, egui::Button::new("Step"))
+            .on_hover_text("Advance 10 ms (.)")
+            .clicked()
+        {
+            intents.push(Intent::Step);
+        }
+        if ui
+            .button("Reset")
+            .on_hover_text("R: every trajectory back to its start")
+            .clicked()
+        {
+            intents.push(Intent::Reset);
+        }
+        if ui
+            .button("Clear")
+            .on_hover_text("C: remove every trajectory")
+            .clicked()
+        {
+            intents.push(Intent::Clear);
+        }
+        ui.separator();
+        ui.label("rate");
+        let mut rate = sim.rate();
+        egui::ComboBox::from_id_salt("rate")
+            .selected_text(rate_label(rate))
+            .show_ui(ui, |ui| {
+                for r in RATES {
+                    ui.selectable_value(&mut rate, r, rate_label(r));
+                }
+            });
+        if rate != sim.rate() {
+            intents.push(Intent::SetRate(rate));
+        }
+        ui.separator();
+        ui.checkbox(&mut view.unwrapped, "unwrapped φ");
+        ui.checkbox(&mut view.contours, "contours");
+        ui.checkbox(&mut view.direction_field, "direction field");
+        ui.checkbox(&mut view.presentation, "presentation (P)");
+    });
+    let drift = sim
+        .selected_trajectory()
+        .map(|t| t.energy_drift(&sim.portrait().coefficients));
+    ui.label(
+        egui::RichText::new(format!(
+            "Integrator: force-gradient symplectic, 4th order, dt = {} ms · |ΔE|/scale of the selected trajectory: {} · t = {:.2} s · {} trajectories",
+            DT_S * 1e3,
+            drift.map_or("—".to_owned(), |d| format!("{d:.1e}")),
+            sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
+            sim.trajectories().len()
+        ))
+        .small(),
+    );
+}

@@ -1,0 +1,266 @@
+//! The parameter panel: sliders with units (each also typeable), presets, and the live
+//! read-out of Ω², λ, ψ, the equilibria and the astroid.
+
+use eframe::egui;
+use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points};
+
+use super::{field_label, optional};
+use crate::physics::{
+    EquilibriumKind, ParamField, Params, PhasePortrait, Preset, astroid_point, wrap_angle,
+};
+use crate::sim::{Intent, Sim, showcase_initial_conditions};
+
+/// The slider range of a field, chosen for lectures (typing accepts the whole valid range).
+pub fn slider_range(field: ParamField) -> (f64, f64) {
+    match field {
+        ParamField::E => (0.0, 0.2),
+        ParamField::R => (0.01, 0.5),
+        ParamField::Beta => (0.0, 90.0),
+        ParamField::A => (-0.1, 0.1),
+        ParamField::Omega2 => (0.0, 80.0),
+        ParamField::G => (0.0, 20.0),
+        ParamField::M => (0.1, 10.0),
+        ParamField::X0 => (-0.2, 0.2),
+    }
+}
+
+/// Fields with a slider (the ones that change the motion).
+pub const MOTION_FIELDS: [ParamField; 6] = [
+    ParamField::E,
+    ParamField::R,
+    ParamField::Beta,
+    ParamField::A,
+    ParamField::Omega2,
+    ParamField::G,
+];
+
+/// Typed text per field and why it was refused or clamped.
+#[derive(Clone, Debug, Default)]
+pub struct ParamEditor {
+    text: [Option<String>; 8],
+    message: Option<(ParamField, String)>,
+}
+
+fn index(field: ParamField) -> usize {
+    ParamField::ALL
+        .iter()
+        .position(|&f| f == field)
+        .unwrap_or_default()
+}
+
+/// Parses typed text for a field: `Ok(value)` in range, a clamped value with a notice when
+/// out of range, or the reason it is refused.
+pub fn parse_typed(field: ParamField, text: &str) -> Result<(f64, Option<String>), String> {
+    let value: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("{}: '{}' is not a number", field_label(field), text.trim()))?;
+    if !value.is_finite() {
+        return Err(format!("{}: the value must be finite", field_label(field)));
+    }
+    let range = field.range();
+    if value < range.min || value > range.max {
+        let clamped = value.clamp(range.min, range.max);
+        return Ok((
+            clamped,
+            Some(format!(
+                "{}: {value} is outside [{}, {}], clamped to {clamped}",
+                field_label(field),
+                range.min,
+                range.max
+            )),
+        ));
+    }
+    Ok((value, None))
+}
+
+/// The parameter panel.
+pub fn params_ui(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    editor: &mut ParamEditor,
+    intents: &mut Vec<Intent>,
+) {
+    ui.heading("Parameters");
+    let params = *sim.params();
+    let mut new_params = params;
+    for field in MOTION_FIELDS {
+        field_row(ui, field, &params, &mut new_params, editor);
+    }
+    egui::CollapsingHeader::new("Reactions and picture only")
+        .default_open(false)
+        .show(ui, |ui| {
+            for field in [ParamField::M, ParamField::X0] {
+                field_row(ui, field, &params, &mut new_params, editor);
+            }
+        });
+    if let Some((_, message)) = &editor.message {
+        ui.colored_label(ui.visuals().warn_fg_color, message);
+    }
+    if new_params != params {
+        intents.push(Intent::SetParams(new_params));
+    }
+
+    ui.add_space(4.0);
+    ui.label("Presets");
+    ui.horizontal_wrapped(|ui| {
+        for preset in Preset::ALL {
+            if ui
+                .button(preset.name())
+                .on_hover_text(preset.description())
+                .clicked()
+            {
+                apply_preset(preset, intents);
+            }
+        }
+    });
+    ui.separator();
+    readout_ui(ui, sim.portrait());
+}
+
+/// The intents of choosing a preset: its parameters and its showcase trajectories.
+pub fn apply_preset(preset: Preset, intents: &mut Vec<Intent>) {
+    let params = preset.params();
+    intents.push(Intent::SetParams(params));
+    intents.push(Intent::Clear);
+    let portrait = PhasePortrait::new(crate::physics::Coefficients::from_params(&params));
+    for ic in showcase_initial_conditions(&portrait) {
+        intents.push(Intent::AddTrajectory(ic));
+    }
+    intents.push(Intent::Select(0));
+}
+
+fn field_row(
+    ui: &mut egui::Ui,
+    field: ParamField,
+    params: &Params,
+    new_params: &mut Params,
+    editor: &mut ParamEditor,
+) {
+    let current = params.get(field);
+    let (lo, hi) = slider_range(field);
+    ui.horizontal(|ui| {
+        let mut value = current;
+        let slider = egui::Slider::new(&mut value, lo..=hi)
+            .text(field_label(field))
+            .clamping(egui::SliderClamping::Never)
+            .max_decimals(5);
+        if ui.add(slider).changed()
+            && let Ok(p) = new_params.with(field, value.clamp(field.range().min, field.range().max))
+        {
+            *new_params = p;
+            editor.text[index(field)] = None;
+        }
+        let slot = &mut editor.text[index(field)];
+        let mut text = slot.clone().unwrap_or_else(|| format!("{current}"));
+        let response = ui.add(
+            egui::TextEdit::singleline(&mut text)
+                .desired_width(70.0)
+                .id_salt(("param_text", field.name())),
+        );
+        let response = response.on_hover_text(format!(
+            "Type a value: {} to {} {}",
+            field.range().min,
+            field.range().max,
+            field.unit()
+        ));
+        if response.changed() {
+            *slot = Some(text.clone());
+        }
+        let commit = response.lost_focus() && slot.is_some();
+        if commit {
+            match parse_typed(field, &text) {
+                Ok((value, note)) => {
+                    if let Ok(p) = new_params.with(field, value) {
+                        *new_params = p;
+                    }
+                    editor.message = note.map(|n| (field, n));
+                    *slot = None;
+                }
+                Err(reason) => {
+                    editor.message = Some((field, reason));
+                }
+            }
+        }
+    });
+}
+
+fn readout_ui(ui: &mut egui::Ui, p: &PhasePortrait) {
+    let c = &p.coefficients;
+    egui::Grid::new("readout").num_columns(2).show(ui, |ui| {
+        ui.label("k_g, k_c, k_a [1/s²]");
+        ui.label(format!("{:.4}, {:.4}, {:.4}", c.k_g, c.k_c, c.k_a));
+        ui.end_row();
+        ui.label("Ω² [1/s²]");
+        ui.label(optional(c.omega_sq(), 4));
+        ui.end_row();
+        ui.label("λ");
+        ui.label(optional(c.lambda(), 5));
+        ui.end_row();
+        ui.label("ψ");
+        ui.label(optional(c.psi(), 5));
+        ui.end_row();
+        ui.label("astroid");
+        ui.label(match c.inside_astroid() {
+            Some(true) => "inside: 4 equilibria",
+            Some(false) => "outside: 2 equilibria",
+            None => "— (k_c = 0)",
+        });
+        ui.end_row();
+        ui.label("equilibria");
+        ui.label(format!(
+            "{}: {} centre(s), {} saddle(s){}",
+            p.equilibria.len(),
+            p.equilibria.count(EquilibriumKind::Center),
+            p.equilibria.count(EquilibriumKind::Saddle),
+            match p.equilibria.count(EquilibriumKind::Degenerate) {
+                0 => String::new(),
+                n => format!(", {n} degenerate"),
+            }
+        ));
+        ui.end_row();
+    });
+    for e in p.equilibria.iter() {
+        ui.label(format!(
+            "φ* = {:+.4} rad ({:+.1}°), {}, E = {:.3}",
+            e.phi_rad,
+            wrap_angle(e.phi_rad).to_degrees(),
+            e.kind.name(),
+            e.energy
+        ));
+    }
+    astroid_ui(ui, p);
+}
+
+/// The (λ, ψ) plane with the astroid and the current point.
+fn astroid_ui(ui: &mut egui::Ui, p: &PhasePortrait) {
+    let curve: PlotPoints<'_> = (0..=256)
+        .map(|k| {
+            let (l, s) = astroid_point(std::f64::consts::TAU * k as f64 / 256.0);
+            [l, s]
+        })
+        .collect();
+    Plot::new("astroid")
+        .height(150.0)
+        .data_aspect(1.0)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .x_axis_label("λ")
+        .y_axis_label("ψ")
+        .default_x_bounds(-1.6, 1.6)
+        .default_y_bounds(-1.2, 1.2)
+        .show(ui, |plot_ui| {
+            plot_ui.line(Line::new("astroid", curve).color(egui::Color32::GRAY));
+            if let (Some(l), Some(s)) = (p.coefficients.lambda(), p.coefficients.psi()) {
+                let shown = [l.clamp(-1.6, 1.6), s.clamp(-1.2, 1.2)];
+                plot_ui.points(
+                    Points::new("(λ, ψ)", vec![shown])
+                        .shape(MarkerShape::Circle)
+                        .filled(true)
+                        .radius(5.0)
+                        .color(egui::Color32::from_rgb(255, 170, 0)),
+                );
+            }
+        });
+}

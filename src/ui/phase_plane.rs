@@ -1,0 +1,395 @@
+//! The phase plane (φ, φ'): exact energy contours, separatrices, equilibria, an optional
+//! direction field, and the user's trajectories. Click starts a trajectory, drag moves an
+//! initial condition, right-click removes the nearest trajectory.
+
+use std::f64::consts::{PI, TAU};
+
+use eframe::egui::{self, Color32, Pos2};
+use egui_plot::{Arrows, Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, Points};
+
+use super::theme::Palette;
+use super::{UiState, ViewOptions};
+use crate::physics::{EquilibriumKind, Orbit, State, wrap_angle};
+use crate::sim::{Intent, Sim, Trajectory};
+
+/// How close [points] the pointer must be to an initial condition to grab it.
+pub const GRAB_RADIUS: f32 = 10.0;
+
+/// Plot id, shared with the tests (they find the plot's rectangle through it).
+pub const PLOT_ID: &str = "phase_plane";
+
+/// The phase plane. Returns the plot's transform (screen ↔ plot coordinates).
+pub fn phase_plane_ui(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    view: &ViewOptions,
+    state: &mut UiState,
+    palette: &Palette,
+    intents: &mut Vec<Intent>,
+) -> egui_plot::PlotTransform {
+    let curves = sim.curves();
+    let extent = curves.dphi_extent_rad_per_s;
+    let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
+    let plot = Plot::new(PLOT_ID)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+        .allow_double_click_reset(false)
+        .x_axis_label("φ [rad]")
+        .y_axis_label("φ' [rad/s]")
+        .height((ui.available_height() - status_height).max(120.0))
+        .show_crosshair(false);
+    let manual = state.phase_manual_bounds;
+    let unwrapped = view.unwrapped;
+    let response = plot.show(ui, |plot_ui| {
+        if !manual {
+            let (x0, x1) = if unwrapped {
+                unwrapped_x_range(sim)
+            } else {
+                (-PI, PI)
+            };
+            plot_ui.set_plot_bounds(PlotBounds::from_min_max([x0, -extent], [x1, extent]));
+        }
+        let bounds = plot_ui.plot_bounds();
+        let shifts = copies(&bounds, unwrapped);
+        if view.contours {
+            for branch in &curves.contours {
+                for &shift in &shifts {
+                    plot_ui.line(
+                        Line::new("", shifted(&branch.points, shift))
+                            .color(palette.contour)
+                            .width(1.0)
+                            .allow_hover(false),
+                    );
+                }
+            }
+        }
+        for branch in &curves.separatrices {
+            for &shift in &shifts {
+                plot_ui.line(
+                    Line::new("separatrix", shifted(&branch.points, shift))
+                        .color(palette.separatrix)
+                        .width(palette.separatrix_width)
+                        .allow_hover(false),
+                );
+            }
+        }
+        if view.direction_field {
+            direction_field(plot_ui, sim, &bounds, palette);
+        }
+        equilibria_markers(plot_ui, sim, &shifts, palette);
+        for (i, t) in sim.trajectories().iter().enumerate() {
+            trajectory_items(
+                plot_ui,
+                t,
+                i == sim.selected().unwrap_or(usize::MAX),
+                view,
+                palette,
+            );
+        }
+        if let (Some(t_hover), Some(t)) = (state.hover_t_s, sim.selected_trajectory())
+            && let Some(h) = t
+                .history()
+                .iter()
+                .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
+        {
+            let x = if unwrapped {
+                h.phi_rad
+            } else {
+                wrap_angle(h.phi_rad)
+            };
+            plot_ui.points(
+                Points::new("cursor", vec![[x, h.dphi_rad_per_s]])
+                    .shape(MarkerShape::Diamond)
+                    .radius(palette.marker_radius + 2.0)
+                    .color(Color32::WHITE),
+            );
+        }
+    });
+    let transform = response.transform;
+    let r = &response.response;
+    let to_plot = |pos: Pos2| transform.value_from_position(pos);
+    let to_screen = |s: State| {
+        let x = if unwrapped {
+            s.phi_rad
+        } else {
+            wrap_angle(s.phi_rad)
+        };
+        transform.position_from_point(&PlotPoint::new(x, s.dphi_rad_per_s))
+    };
+    // Zooming or scrolling hands the bounds to the user; a double click gives them back.
+    if r.hovered() {
+        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta, i.zoom_delta()));
+        if scroll != egui::Vec2::ZERO || zoom != 1.0 {
+            state.phase_manual_bounds = true;
+        }
+    }
+    if r.double_clicked() {
+        state.phase_manual_bounds = false;
+    }
+    let nearest_initial = |pos: Pos2| -> Option<usize> {
+        sim.trajectories()
+            .iter()
+            .enumerate()
+            .map(|(i, t)| (i, to_screen(t.initial).distance(pos)))
+            .filter(|&(_, d)| d <= GRAB_RADIUS)
+            .min_by(|a, b| a.1.total_cmp(&b.1))
+            .map(|(i, _)| i)
+    };
+    // Grab by where the button went down (the drag only starts once the pointer has moved).
+    let press_origin = ui.input(|i| i.pointer.press_origin());
+    if r.drag_started_by(egui::PointerButton::Primary)
+        && let Some(pos) = press_origin.or(r.interact_pointer_pos())
+    {
+        state.dragging = nearest_initial(pos);
+        if let Some(i) = state.dragging {
+            intents.push(Intent::Select(i));
+        }
+    }
+    if let (Some(i), Some(pos)) = (state.dragging, r.interact_pointer_pos())
+        && r.dragged()
+    {
+        let p = to_plot(pos);
+        intents.push(Intent::MoveInitial {
+            index: i,
+            to: State::new(p.x, p.y),
+        });
+    }
+    if r.drag_stopped() {
+        state.dragging = None;
+    }
+    if r.clicked()
+        && let Some(pos) = r.interact_pointer_pos()
+    {
+        match nearest_initial(pos) {
+            Some(i) => intents.push(Intent::Select(i)),
+            None => {
+                let p = to_plot(pos);
+                intents.push(Intent::AddTrajectory(State::new(p.x, p.y)));
+            }
+        }
+    }
+    // Right-click, or a long press on a touch screen, removes the nearest trajectory.
+    if (r.secondary_clicked() || r.long_touched())
+        && let Some(pos) = r.interact_pointer_pos()
+    {
+        // The nearest trajectory: by its initial condition or its current state.
+        let nearest = sim
+            .trajectories()
+            .iter()
+            .enumerate()
+            .map(|(i, t)| {
+                let d = to_screen(t.initial)
+                    .distance(pos)
+                    .min(to_screen(t.state()).distance(pos));
+                (i, d)
+            })
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        if let Some((i, _)) = nearest {
+            intents.push(Intent::Remove(i));
+        }
+    }
+    // Status line: the state under the cursor.
+    state.hover_state = r.hover_pos().map(|pos| {
+        let p = to_plot(pos);
+        State::new(p.x, p.y)
+    });
+    let text = match state.hover_state {
+        Some(s) => hover_text(sim, s),
+        None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
+    };
+    ui.label(egui::RichText::new(text).small());
+    transform
+}
+
+/// φ, φ', E and the orbit type at a state.
+pub fn hover_text(sim: &Sim, s: State) -> String {
+    let p = sim.portrait();
+    let energy = p.coefficients.energy(s);
+    let orbit = match p.classify(s) {
+        Orbit::Equilibrium { kind, .. } => format!("at a {}", kind.name()),
+        Orbit::Libration {
+            center_phi_rad: Some(c),
+            ..
+        } => format!("libration about {c:+.3}"),
+        Orbit::Libration { .. } => "libration round the figure eight".to_owned(),
+        Orbit::Rotation { .. } => "rotation".to_owned(),
+        Orbit::Separatrix { .. } => "separatrix".to_owned(),
+    };
+    let period = p
+        .period_s(s)
+        .map_or(String::new(), |t| format!(", T = {t:.4} s"));
+    format!(
+        "φ = {:+.4} rad, φ' = {:+.4} rad/s, E = {energy:.4} 1/s²: {orbit}{period}",
+        s.phi_rad, s.dphi_rad_per_s
+    )
+}
+
+/// The φ range covering every trajectory (unwrapped view), at least one turn.
+fn unwrapped_x_range(sim: &Sim) -> (f64, f64) {
+    let mut lo = -PI;
+    let mut hi = PI;
+    for t in sim.trajectories() {
+        for h in t.history() {
+            lo = lo.min(h.phi_rad);
+            hi = hi.max(h.phi_rad);
+        }
+        lo = lo.min(t.initial.phi_rad);
+        hi = hi.max(t.initial.phi_rad);
+    }
+    (lo, hi)
+}
+
+/// Shifts by whole turns that bring the one-turn portrait into view (only 0 when wrapped).
+fn copies(bounds: &PlotBounds, unwrapped: bool) -> Vec<f64> {
+    if !unwrapped {
+        return vec![0.0];
+    }
+    let first = ((bounds.min()[0] - PI) / TAU).floor() as i64;
+    let last = ((bounds.max()[0] + PI) / TAU).ceil() as i64;
+    (first..=last.min(first + 40))
+        .map(|k| k as f64 * TAU)
+        .collect()
+}
+
+fn shifted(points: &[[f64; 2]], shift: f64) -> PlotPoints<'static> {
+    points.iter().map(|p| [p[0] + shift, p[1]]).collect()
+}
+
+fn equilibria_markers(
+    plot_ui: &mut egui_plot::PlotUi<'_>,
+    sim: &Sim,
+    shifts: &[f64],
+    palette: &Palette,
+) {
+    for (kind, shape, filled) in [
+        (EquilibriumKind::Center, MarkerShape::Circle, false),
+        (EquilibriumKind::Saddle, MarkerShape::Cross, true),
+        (EquilibriumKind::Degenerate, MarkerShape::Diamond, false),
+    ] {
+        let mut pts: Vec<[f64; 2]> = Vec::new();
+        for e in sim.portrait().equilibria.iter().filter(|e| e.kind == kind) {
+            for &s in shifts {
+                pts.push([e.phi_rad + s, 0.0]);
+                // A saddle at −π is also the one at +π.
+                if (e.phi_rad + PI).abs() < 1e-9 {
+                    pts.push([PI + s, 0.0]);
+                }
+            }
+        }
+        if !pts.is_empty() {
+            plot_ui.points(
+                Points::new(kind.name(), pts)
+                    .shape(shape)
+                    .filled(filled)
+                    .radius(palette.marker_radius + 1.5)
+                    .color(palette.equilibrium),
+            );
+        }
+    }
+}
+
+fn trajectory_items(
+    plot_ui: &mut egui_plot::PlotUi<'_>,
+    t: &Trajectory,
+    selected: bool,
+    view: &ViewOptions,
+    palette: &Palette,
+) {
+    let color = palette.trajectory(t.color_index);
+    let width = if selected {
+        palette.line_width * 1.8
+    } else {
+        palette.line_width
+    };
+    let now = t.t_s();
+    let recent = t.history().iter().filter(|h| h.t_s >= now - view.trail_s);
+    let mut segment: Vec<[f64; 2]> = Vec::new();
+    let mut last_x: Option<f64> = None;
+    for h in recent {
+        let x = if view.unwrapped {
+            h.phi_rad
+        } else {
+            wrap_angle(h.phi_rad)
+        };
+        if let Some(lx) = last_x
+            && (x - lx).abs() > PI
+        {
+            plot_ui.line(
+                Line::new("", std::mem::take(&mut segment))
+                    .color(color)
+                    .width(width)
+                    .allow_hover(false),
+            );
+        }
+        segment.push([x, h.dphi_rad_per_s]);
+        last_x = Some(x);
+    }
+    if segment.len() > 1 {
+        plot_ui.line(
+            Line::new("", segment)
+                .color(color)
+                .width(width)
+                .allow_hover(false),
+        );
+    }
+    let s = t.state();
+    let x = if view.unwrapped {
+        s.phi_rad
+    } else {
+        wrap_angle(s.phi_rad)
+    };
+    plot_ui.points(
+        Points::new("", vec![[x, s.dphi_rad_per_s]])
+            .shape(MarkerShape::Circle)
+            .filled(true)
+            .radius(palette.marker_radius + if selected { 1.5 } else { 0.0 })
+            .color(color),
+    );
+    let ic = t.initial;
+    let x0 = if view.unwrapped {
+        ic.phi_rad
+    } else {
+        wrap_angle(ic.phi_rad)
+    };
+    plot_ui.points(
+        Points::new("", vec![[x0, ic.dphi_rad_per_s]])
+            .shape(MarkerShape::Square)
+            .filled(false)
+            .radius(palette.marker_radius)
+            .color(color),
+    );
+}
+
+fn direction_field(
+    plot_ui: &mut egui_plot::PlotUi<'_>,
+    sim: &Sim,
+    bounds: &PlotBounds,
+    palette: &Palette,
+) {
+    let c = sim.portrait().coefficients;
+    let (nx, ny) = (25, 17);
+    let (x0, y0) = (bounds.min()[0], bounds.min()[1]);
+    let cw = bounds.width() / nx as f64;
+    let ch = bounds.height() / ny as f64;
+    let mut origins = Vec::with_capacity(nx * ny);
+    let mut tips = Vec::with_capacity(nx * ny);
+    for i in 0..nx {
+        for j in 0..ny {
+            let phi = x0 + (i as f64 + 0.5) * cw;
+            let dphi = y0 + (j as f64 + 0.5) * ch;
+            let f = c.vector_field(State::new(phi, dphi));
+            // Direction in cell units, so arrows have one length on screen.
+            let (ux, uy) = (f.phi_rad / cw, f.dphi_rad_per_s / ch);
+            let norm = ux.hypot(uy);
+            if norm > 0.0 {
+                origins.push([phi, dphi]);
+                tips.push([phi + 0.4 * cw * ux / norm, dphi + 0.4 * ch * uy / norm]);
+            }
+        }
+    }
+    plot_ui.arrows(
+        Arrows::new("direction field", origins, tips)
+            .color(palette.contour.gamma_multiply(1.5))
+            .tip_length(4.0),
+    );
+}

@@ -1,0 +1,143 @@
+//! The potential V(φ) with the equilibria, the selected trajectory's energy and a ball at
+//! its φ. Click releases a new trajectory from rest there. Overlay: V for several values of
+//! one parameter (as the paper's figure 2 does for e).
+
+use std::f64::consts::PI;
+
+use eframe::egui::{self, Color32};
+use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
+
+use super::params::slider_range;
+use super::theme::Palette;
+use super::{UiState, ViewOptions, field_label};
+use crate::physics::{Coefficients, EquilibriumKind, ParamField, State, wrap_angle};
+use crate::sim::{Intent, Sim};
+
+/// Plot id.
+pub const PLOT_ID: &str = "potential";
+
+/// Values of the overlay parameter: five, evenly over its slider range.
+pub fn overlay_values(field: ParamField) -> [f64; 5] {
+    let (lo, hi) = slider_range(field);
+    // Avoid r = its lower end exactly at 0 etc.: the slider ranges are all valid.
+    std::array::from_fn(|k| lo + (hi - lo) * (k as f64 + 0.5) / 5.0)
+}
+
+/// The potential panel.
+pub fn potential_ui(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    view: &mut ViewOptions,
+    state: &UiState,
+    palette: &Palette,
+    intents: &mut Vec<Intent>,
+) -> egui::Rect {
+    ui.horizontal(|ui| {
+        ui.label("V(φ) [1/s²]");
+        egui::ComboBox::from_id_salt("overlay")
+            .selected_text(match view.overlay {
+                None => "overlay: none".to_owned(),
+                Some(f) => format!("overlay: {}", field_label(f)),
+            })
+            .show_ui(ui, |ui| {
+                ui.selectable_value(&mut view.overlay, None, "none");
+                for f in super::params::MOTION_FIELDS {
+                    ui.selectable_value(&mut view.overlay, Some(f), field_label(f));
+                }
+            });
+    });
+    let c = sim.portrait().coefficients;
+    let overlay = view.overlay;
+    let params = *sim.params();
+    let mut plot = Plot::new(PLOT_ID)
+        .allow_drag(false)
+        .allow_boxed_zoom(false)
+        .x_axis_label("φ [rad]")
+        .default_x_bounds(-PI, PI)
+        .auto_bounds([false, true]);
+    if overlay.is_some() {
+        plot = plot.legend(Legend::default());
+    }
+    let response = plot.show(ui, |plot_ui| {
+        if let Some(field) = overlay {
+            for (k, value) in overlay_values(field).into_iter().enumerate() {
+                if let Ok(p) = params.with(field, value) {
+                    let ck = Coefficients::from_params(&p);
+                    let label = format!("{} = {value:.4}", field_label(field));
+                    plot_ui.line(
+                        Line::new(
+                            label,
+                            PlotPoints::from_explicit_callback(
+                                move |x| ck.potential(x),
+                                -PI..=PI,
+                                400,
+                            ),
+                        )
+                        .color(palette.trajectory(k + 3).gamma_multiply(0.8))
+                        .width(1.0),
+                    );
+                }
+            }
+        }
+        plot_ui.line(
+            Line::new(
+                "V (current)",
+                PlotPoints::from_explicit_callback(move |x| c.potential(x), -PI..=PI, 600),
+            )
+            .color(palette.potential)
+            .width(palette.line_width + 0.5),
+        );
+        for e in sim.portrait().equilibria.iter() {
+            let (shape, filled) = match e.kind {
+                EquilibriumKind::Center => (MarkerShape::Circle, false),
+                EquilibriumKind::Saddle => (MarkerShape::Cross, true),
+                EquilibriumKind::Degenerate => (MarkerShape::Diamond, false),
+            };
+            let mut pts = vec![[e.phi_rad, e.energy]];
+            if (e.phi_rad + PI).abs() < 1e-9 {
+                pts.push([PI, e.energy]);
+            }
+            plot_ui.points(
+                Points::new("", pts)
+                    .shape(shape)
+                    .filled(filled)
+                    .radius(palette.marker_radius + 1.5)
+                    .color(palette.equilibrium),
+            );
+        }
+        if let Some(t) = sim.selected_trajectory() {
+            let color = palette.trajectory(t.color_index);
+            plot_ui.hline(HLine::new("E", t.energy0()).color(color).width(1.0));
+            let s = t.wrapped_state();
+            plot_ui.points(
+                Points::new("", vec![[s.phi_rad, c.potential(s.phi_rad)]])
+                    .shape(MarkerShape::Circle)
+                    .filled(true)
+                    .radius(palette.marker_radius + 2.5)
+                    .color(color),
+            );
+            if let Some(t_hover) = state.hover_t_s
+                && let Some(h) = t
+                    .history()
+                    .iter()
+                    .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
+            {
+                let x = wrap_angle(h.phi_rad);
+                plot_ui.points(
+                    Points::new("cursor", vec![[x, c.potential(x)]])
+                        .shape(MarkerShape::Diamond)
+                        .radius(palette.marker_radius + 2.0)
+                        .color(Color32::WHITE),
+                );
+            }
+        }
+    });
+    let r = &response.response;
+    if r.clicked()
+        && let Some(pos) = r.interact_pointer_pos()
+    {
+        let p = response.transform.value_from_position(pos);
+        intents.push(Intent::AddTrajectory(State::new(wrap_angle(p.x), 0.0)));
+    }
+    r.rect
+}

@@ -1,0 +1,109 @@
+//! Colours, line widths and the presentation mode.
+
+use eframe::egui::{self, Color32};
+
+/// Colours and widths for the plots, normal or presentation (high contrast, thick).
+#[derive(Clone, Copy, Debug)]
+pub struct Palette {
+    /// Width of trajectory lines [points].
+    pub line_width: f32,
+    /// Width of separatrices [points].
+    pub separatrix_width: f32,
+    /// Separatrix colour.
+    pub separatrix: Color32,
+    /// Contour colour.
+    pub contour: Color32,
+    /// Equilibrium marker colour.
+    pub equilibrium: Color32,
+    /// Potential curve colour.
+    pub potential: Color32,
+    /// Marker radius [points].
+    pub marker_radius: f32,
+    presentation: bool,
+}
+
+const TRAJECTORY_COLORS: [Color32; 10] = [
+    Color32::from_rgb(31, 119, 180),
+    Color32::from_rgb(214, 39, 40),
+    Color32::from_rgb(44, 160, 44),
+    Color32::from_rgb(148, 103, 189),
+    Color32::from_rgb(255, 127, 14),
+    Color32::from_rgb(23, 190, 207),
+    Color32::from_rgb(227, 119, 194),
+    Color32::from_rgb(140, 86, 75),
+    Color32::from_rgb(188, 189, 34),
+    Color32::from_rgb(127, 127, 127),
+];
+
+const HIGH_CONTRAST_COLORS: [Color32; 6] = [
+    Color32::from_rgb(0, 200, 255),
+    Color32::from_rgb(255, 60, 60),
+    Color32::from_rgb(80, 255, 80),
+    Color32::from_rgb(255, 230, 0),
+    Color32::from_rgb(255, 120, 255),
+    Color32::from_rgb(255, 255, 255),
+];
+
+impl Palette {
+    /// The palette for the current mode.
+    pub fn new(presentation: bool) -> Self {
+        if presentation {
+            Self {
+                line_width: 3.0,
+                separatrix_width: 3.5,
+                separatrix: Color32::from_rgb(255, 170, 0),
+                contour: Color32::from_gray(110),
+                equilibrium: Color32::WHITE,
+                potential: Color32::from_rgb(0, 200, 255),
+                marker_radius: 7.0,
+                presentation,
+            }
+        } else {
+            Self {
+                line_width: 1.5,
+                separatrix_width: 2.0,
+                separatrix: Color32::from_rgb(230, 120, 0),
+                contour: Color32::from_gray(120).gamma_multiply(0.6),
+                equilibrium: Color32::from_gray(220),
+                potential: Color32::from_rgb(31, 119, 180),
+                marker_radius: 4.5,
+                presentation,
+            }
+        }
+    }
+
+    /// The colour of trajectory slot `i`.
+    pub fn trajectory(&self, i: usize) -> Color32 {
+        if self.presentation {
+            HIGH_CONTRAST_COLORS[i % HIGH_CONTRAST_COLORS.len()]
+        } else {
+            TRAJECTORY_COLORS[i % TRAJECTORY_COLORS.len()]
+        }
+    }
+}
+
+/// Applies the visuals of the mode: dark theme always (set explicitly, not left to the
+/// system), larger text and pure black background in presentation mode.
+pub fn apply(ctx: &egui::Context, presentation: bool) {
+    ctx.set_theme(egui::Theme::Dark);
+    let mut style = (*ctx.style_of(egui::Theme::Dark)).clone();
+    let base = egui::Style::default();
+    for (text_style, font) in style.text_styles.iter_mut() {
+        let size = base
+            .text_styles
+            .get(text_style)
+            .map_or(font.size, |f| f.size);
+        font.size = if presentation { size * 1.35 } else { size };
+    }
+    style.visuals = if presentation {
+        let mut v = egui::Visuals::dark();
+        v.panel_fill = Color32::BLACK;
+        v.window_fill = Color32::BLACK;
+        v.extreme_bg_color = Color32::BLACK;
+        v.override_text_color = Some(Color32::WHITE);
+        v
+    } else {
+        egui::Visuals::dark()
+    };
+    ctx.set_style_of(egui::Theme::Dark, style);
+}

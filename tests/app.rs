@@ -1,0 +1,232 @@
+//! The whole app under egui_kittest: sliders, clicks on the phase plane, presets, pause and
+//! step, persistence, and a snapshot of the UI rendered by wgpu on the software adapter.
+
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
+mod common;
+
+use eframe::egui::{self, Pos2};
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use egui_plot::PlotPoint;
+use gyrorotor::app::{GyrorotorApp, Settings, settings_from_storage};
+use gyrorotor::physics::{EquilibriumKind, Preset, State};
+use gyrorotor::sim::{DT_S, Intent, Sim};
+
+const SIZE: [f32; 2] = [1600.0, 1000.0];
+/// The snapshot is taken at the smallest size the layout must serve (and is smaller on disk).
+const SNAPSHOT_SIZE: [f32; 2] = [1280.0, 720.0];
+
+fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
+    Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None))
+}
+
+fn click_at(h: &mut Harness<'_, GyrorotorApp>, pos: Pos2, button: egui::PointerButton) {
+    h.hover_at(pos);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    h.run_steps(3);
+}
+
+#[test]
+fn dragging_a_slider_changes_the_coefficients_shown() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    let c0 = h.state().sim().portrait().coefficients;
+    let before = format!("{:.4}, {:.4}, {:.4}", c0.k_g, c0.k_c, c0.k_a);
+    h.get_by_label(&before); // the read-out shows the current coefficients
+    let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "ω2 [rad/s]");
+    let rect = slider.rect();
+    let start = rect.center();
+    h.drag_at(start);
+    h.run_steps(1);
+    for k in 1..=10 {
+        h.hover_at(start + egui::vec2(-6.0 * k as f32, 0.0));
+        h.run_steps(1);
+    }
+    h.drop_at(start + egui::vec2(-60.0, 0.0));
+    h.run_steps(3);
+    let p = *h.state().sim().params();
+    assert!(p.omega2_rad_per_s() < 40.0, "ω2 = {}", p.omega2_rad_per_s());
+    let c = h.state().sim().portrait().coefficients;
+    let after = format!("{:.4}, {:.4}, {:.4}", c.k_g, c.k_c, c.k_a);
+    assert_ne!(before, after);
+    h.get_by_label(&after);
+    assert!(h.query_by_label(&before).is_none());
+}
+
+#[test]
+fn click_adds_a_trajectory_at_the_point_and_right_click_removes_it() {
+    let mut h = harness(Settings {
+        initial_conditions: Vec::new(),
+        ..Settings::default()
+    });
+    h.run_steps(3);
+    let transform = h.state().phase_plane_transform().unwrap();
+    let target = PlotPoint::new(0.5, 3.0);
+    let pos = transform.position_from_point(&target);
+    click_at(&mut h, pos, egui::PointerButton::Primary);
+    let trajectories = h.state().sim().trajectories();
+    assert_eq!(trajectories.len(), 1, "one click, one trajectory");
+    let ic = trajectories[0].initial;
+    // Within a pixel's worth of φ and φ'.
+    let one_px = transform.value_from_position(pos + egui::vec2(1.0, 1.0));
+    let (dx, dy) = ((one_px.x - target.x).abs(), (one_px.y - target.y).abs());
+    assert!(
+        (ic.phi_rad - target.x).abs() <= dx,
+        "φ0 = {} vs {}",
+        ic.phi_rad,
+        target.x
+    );
+    assert!(
+        (ic.dphi_rad_per_s - target.y).abs() <= dy,
+        "φ'0 = {} vs {}",
+        ic.dphi_rad_per_s,
+        target.y
+    );
+    // It runs.
+    h.run_steps(10);
+    assert!(h.state().sim().trajectories()[0].steps() > 0);
+    // A right-click near it removes it.
+    click_at(
+        &mut h,
+        pos + egui::vec2(2.0, 1.0),
+        egui::PointerButton::Secondary,
+    );
+    assert!(h.state().sim().trajectories().is_empty());
+}
+
+#[test]
+fn dragging_an_initial_condition_moves_it() {
+    let mut h = harness(Settings {
+        initial_conditions: vec![State::new(1.0, 0.0)],
+        ..Settings::default()
+    });
+    h.run_steps(3);
+    let transform = h.state().phase_plane_transform().unwrap();
+    let from = transform.position_from_point(&PlotPoint::new(1.0, 0.0));
+    let to = transform.position_from_point(&PlotPoint::new(-1.5, 4.0));
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=8 {
+        h.hover_at(from + (to - from) * (k as f32 / 8.0));
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(2);
+    let t = &h.state().sim().trajectories()[0];
+    assert_eq!(h.state().sim().trajectories().len(), 1, "moved, not added");
+    assert!(
+        (t.initial.phi_rad + 1.5).abs() < 0.02 && (t.initial.dphi_rad_per_s - 4.0).abs() < 0.1,
+        "{:?}",
+        t.initial
+    );
+}
+
+#[test]
+fn pause_and_step_are_deterministic() {
+    let settings = Settings::default();
+    let mut h = harness(settings.clone());
+    h.run_steps(5);
+    h.key_press(egui::Key::Space);
+    h.run_steps(2);
+    assert!(!h.state().sim().is_running());
+    let t0 = h.state().sim().trajectories()[0].steps();
+    h.run_steps(5);
+    assert_eq!(
+        h.state().sim().trajectories()[0].steps(),
+        t0,
+        "paused: time stands still"
+    );
+    for _ in 0..3 {
+        h.key_press(egui::Key::Period);
+        h.run_steps(1);
+    }
+    let app_states: Vec<State> = h
+        .state()
+        .sim()
+        .trajectories()
+        .iter()
+        .map(|t| t.state())
+        .collect();
+    assert_eq!(h.state().sim().trajectories()[0].steps(), t0 + 30);
+    // The same number of steps in a plain simulation gives the same numbers.
+    let mut reference = Sim::new(settings.params, &settings.initial_conditions);
+    reference.advance((t0 + 30) as f64 * DT_S);
+    let ref_states: Vec<State> = reference.trajectories().iter().map(|t| t.state()).collect();
+    assert_eq!(app_states, ref_states);
+}
+
+#[test]
+fn preset_buttons_set_the_expected_equilibria() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    h.get_by_label("double-figure-eight").click();
+    h.run_steps(3);
+    let sim = h.state().sim();
+    assert_eq!(sim.params(), &Preset::DoubleFigureEight.params());
+    let eq = &sim.portrait().equilibria;
+    assert_eq!(eq.count(EquilibriumKind::Center), 2);
+    assert_eq!(eq.count(EquilibriumKind::Saddle), 2);
+    assert!(eq.saddles().all(|s| (s.phi_rad.abs() - 2.368).abs() < 1e-3));
+    assert!(
+        !sim.trajectories().is_empty(),
+        "the preset comes with trajectories"
+    );
+    h.get_by_label("inside: 4 equilibria");
+}
+
+#[test]
+fn corrupt_persisted_state_loads_defaults() {
+    let (settings, notice) = settings_from_storage(Some("{\"params\": {\"e\": \"oops\""));
+    assert_eq!(settings, Settings::default());
+    let notice = notice.unwrap();
+    assert!(notice.contains("could not be read"), "{notice}");
+    // Out-of-range values are refused too (Params validates on load).
+    let bad = serde_json::to_string(&Settings::default())
+        .unwrap()
+        .replace("\"r\":0.12", "\"r\":-1.0");
+    let (settings, notice) = settings_from_storage(Some(&bad));
+    assert_eq!(settings, Settings::default());
+    assert!(notice.is_some());
+    // A good one round-trips.
+    let mut s = Settings::showcase(Preset::TiltedEight.params());
+    s.rate = 2.0;
+    let (back, notice) = settings_from_storage(Some(&serde_json::to_string(&s).unwrap()));
+    assert_eq!(back, s);
+    assert!(notice.is_none());
+    // The app shows the notice.
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| {
+            let (settings, notice) = settings_from_storage(Some("garbage"));
+            GyrorotorApp::from_settings(settings, notice)
+        });
+    h.run_steps(2);
+    h.get_by_label_contains("could not be read");
+}
+
+#[test]
+fn ui_snapshot() {
+    let settings = Settings::default();
+    let mut h = Harness::builder()
+        .with_size(SNAPSHOT_SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
+    h.run_steps(30);
+    h.state_mut().push_intent(Intent::SetRunning(false));
+    h.run_steps(2);
+    h.snapshot_options("app_figure_eight", &common::snapshot_options(1280, 720));
+}
