@@ -8,6 +8,7 @@
 //! Run: `cargo bench --bench app_frame`.
 
 #![allow(clippy::unwrap_used)] // benchmarks, like tests, may unwrap
+#![allow(clippy::disallowed_types)] // a native-only benchmark: std::time::Instant is fine here
 
 use std::time::Instant;
 
