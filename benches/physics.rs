@@ -8,7 +8,9 @@ use std::hint::black_box;
 use std::time::Duration;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853, ForceGradient4, Yoshida4};
+use gyrorotor::physics::integrators::{
+    AdaptiveOptions, Dop853, ForceGradient4, Yoshida4, integrate_many_to,
+};
 use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
 
 fn coefficients() -> Coefficients {
@@ -153,6 +155,44 @@ fn large(c: &mut Criterion) {
                         worst_energy_error.max((k.energy(y) - k.energy(y0)).abs() / scale);
                 }
                 steps
+            })
+        },
+    );
+    group.bench_function(
+        "100 trajectories × 100 s adaptive, 4 in lockstep (DOP853, tol 1e-10)",
+        |b| {
+            let mut out = Vec::with_capacity(ics.len());
+            b.iter(|| {
+                integrate_many_to(
+                    k,
+                    &ics,
+                    100.0,
+                    AdaptiveOptions::with_tolerance(1e-10),
+                    &mut out,
+                )
+                .unwrap();
+                out[0]
+            })
+        },
+    );
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    group.bench_function(
+        format!(
+            "100 trajectories × 100 s adaptive, lockstep on {threads} threads (DOP853, tol 1e-10)"
+        ),
+        |b| {
+            let mut out = Vec::with_capacity(ics.len());
+            b.iter(|| {
+                gyrorotor::physics::integrators::integrate_many_to_parallel(
+                    k,
+                    &ics,
+                    100.0,
+                    AdaptiveOptions::with_tolerance(1e-10),
+                    threads,
+                    &mut out,
+                )
+                .unwrap();
+                out[0]
             })
         },
     );

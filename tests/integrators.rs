@@ -3,7 +3,7 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
 use gyrorotor::physics::integrators::{
-    AdaptiveOptions, Dop853, ForceGradient4, Yoshida4, integrate_samples,
+    AdaptiveOptions, Dop853, ForceGradient4, Yoshida4, integrate_many_to, integrate_samples,
 };
 use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
 
@@ -195,6 +195,33 @@ fn force_gradient_order_is_four() {
         "at n = 200: Yoshida {yoshida:.3e}, force gradient {:.3e}",
         err(200)
     );
+}
+
+#[test]
+fn lockstep_adaptive_integrations_equal_single_ones() {
+    let (c, _) = figure_eight();
+    let starts: Vec<State> = (0..7)
+        .map(|i| State::new(-3.0 + i as f64, 2.0 * i as f64 - 5.0))
+        .collect();
+    let options = AdaptiveOptions::with_tolerance(1e-10);
+    let mut out = Vec::new();
+    integrate_many_to(c, &starts, 30.0, options, &mut out).unwrap();
+    assert_eq!(out.len(), starts.len());
+    for (y0, y) in starts.iter().zip(&out) {
+        let mut s = Dop853::new(c, 0.0, *y0, options).unwrap();
+        assert_eq!(*y, s.advance_to(30.0).unwrap(), "bit-identical for {y0:?}");
+    }
+    let mut parallel = Vec::new();
+    gyrorotor::physics::integrators::integrate_many_to_parallel(
+        c,
+        &starts,
+        30.0,
+        options,
+        2,
+        &mut parallel,
+    )
+    .unwrap();
+    assert_eq!(parallel, out, "threads change nothing");
 }
 
 #[test]

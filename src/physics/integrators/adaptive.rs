@@ -125,6 +125,10 @@ pub struct Dop853 {
     dense: Option<[Vec2; 7]>,
     steps: u64,
     evaluations: u64,
+    /// Whether the current step has been rejected at least once.
+    retrying: bool,
+    /// Where the current attempt ends.
+    attempt_t_new: f64,
 }
 
 impl Dop853 {
@@ -162,6 +166,8 @@ impl Dop853 {
             dense: None,
             steps: 0,
             evaluations: 0,
+            retrying: false,
+            attempt_t_new: t0_s,
         };
         solver.f = solver.rhs(y);
         solver.h_abs = solver.initial_step();
@@ -287,47 +293,61 @@ impl Dop853 {
 
     /// Takes one accepted step forward, never past `t_limit_s` (> t).
     pub fn step(&mut self, t_limit_s: f64) -> Result<(), AdaptiveError> {
-        self.normalise_angle();
-        let t = self.t;
-        let min_step = 10.0 * (t.next_up() - t).abs();
-        let mut h_abs = self.h_abs.min(self.options.max_step_s).max(min_step);
-        let mut rejected = false;
         loop {
-            if self.steps >= self.options.max_steps {
-                return Err(AdaptiveError::TooManySteps { t_s: t });
-            }
-            if h_abs < min_step || !h_abs.is_finite() {
-                return Err(AdaptiveError::StepTooSmall { t_s: t });
-            }
-            let mut t_new = t + h_abs;
-            if t_new > t_limit_s {
-                t_new = t_limit_s;
-            }
-            let h = t_new - t;
+            let h = self.begin_attempt(t_limit_s)?;
             let y_new = self.rk_step(h);
-            let err = self.error_norm(h, y_new);
-            self.steps += 1;
-            if err < 1.0 {
-                let mut factor = if err == 0.0 {
-                    MAX_FACTOR
-                } else {
-                    MAX_FACTOR.min(SAFETY * err.powf(ERROR_EXPONENT))
-                };
-                if rejected {
-                    factor = factor.min(1.0);
-                }
-                self.h_abs = h.abs() * factor;
-                self.t_old = t;
-                self.y_old = self.y;
-                self.h_previous = h;
-                self.t = t_new;
-                self.y = y_new;
-                self.f = self.k[N_STAGES];
-                self.dense = None;
+            if self.end_attempt(h, y_new) {
                 return Ok(());
             }
-            h_abs = h.abs() * MIN_FACTOR.max(SAFETY * err.powf(ERROR_EXPONENT));
-            rejected = true;
+        }
+    }
+
+    /// The size of the next attempted step (after a rejection: the reduced one).
+    fn begin_attempt(&mut self, t_limit_s: f64) -> Result<f64, AdaptiveError> {
+        let t = self.t;
+        let min_step = 10.0 * (t.next_up() - t).abs();
+        if !self.retrying {
+            self.normalise_angle();
+            self.h_abs = self.h_abs.min(self.options.max_step_s).max(min_step);
+        }
+        if self.steps >= self.options.max_steps {
+            return Err(AdaptiveError::TooManySteps { t_s: t });
+        }
+        if self.h_abs < min_step || !self.h_abs.is_finite() {
+            return Err(AdaptiveError::StepTooSmall { t_s: t });
+        }
+        self.attempt_t_new = (t + self.h_abs).min(t_limit_s);
+        Ok(self.attempt_t_new - t)
+    }
+
+    /// Accepts (returns true) or rejects the attempt of size `h` that gave `y_new`, and
+    /// chooses the next step size.
+    fn end_attempt(&mut self, h: f64, y_new: Vec2) -> bool {
+        let err = self.error_norm(h, y_new);
+        self.steps += 1;
+        if err < 1.0 {
+            let mut factor = if err == 0.0 {
+                MAX_FACTOR
+            } else {
+                MAX_FACTOR.min(SAFETY * err.powf(ERROR_EXPONENT))
+            };
+            if self.retrying {
+                factor = factor.min(1.0);
+            }
+            self.h_abs = h.abs() * factor;
+            self.t_old = self.t;
+            self.y_old = self.y;
+            self.h_previous = h;
+            self.t = self.attempt_t_new;
+            self.y = y_new;
+            self.f = self.k[N_STAGES];
+            self.dense = None;
+            self.retrying = false;
+            true
+        } else {
+            self.h_abs = h.abs() * MIN_FACTOR.max(SAFETY * err.powf(ERROR_EXPONENT));
+            self.retrying = true;
+            false
         }
     }
 
@@ -414,6 +434,119 @@ impl Dop853 {
         }
         Ok(self.state())
     }
+}
+
+/// How many integrations [`integrate_many_to`] runs side by side.
+const LANES: usize = 4;
+
+/// Integrates many initial conditions to `t_end_s` (same coefficients and options), four at
+/// a time in lockstep: their Runge–Kutta stages are computed stage by stage across the four,
+/// so that the CPU overlaps their (sequential) force evaluations. Each integration keeps its
+/// own step size and error control, and its result is bit-identical to integrating it alone.
+/// `out` receives the final states in order.
+pub fn integrate_many_to(
+    coefficients: Coefficients,
+    starts: &[State],
+    t_end_s: f64,
+    options: AdaptiveOptions,
+    out: &mut Vec<State>,
+) -> Result<(), AdaptiveError> {
+    out.clear();
+    lockstep(coefficients, starts, t_end_s, options, out)
+}
+
+/// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
+/// the results are the same numbers in the same order. Native only (wasm has no threads).
+#[cfg(not(target_arch = "wasm32"))]
+pub fn integrate_many_to_parallel(
+    coefficients: Coefficients,
+    starts: &[State],
+    t_end_s: f64,
+    options: AdaptiveOptions,
+    threads: usize,
+    out: &mut Vec<State>,
+) -> Result<(), AdaptiveError> {
+    out.clear();
+    let threads = threads.clamp(1, starts.len().max(1));
+    // Whole groups of LANES per thread, as evenly as possible.
+    let per_thread = starts.len().div_ceil(threads).div_ceil(LANES) * LANES;
+    let parts: Vec<Result<Vec<State>, AdaptiveError>> = std::thread::scope(|scope| {
+        let handles: Vec<_> = starts
+            .chunks(per_thread.max(1))
+            .map(|part| {
+                scope.spawn(move || {
+                    let mut v = Vec::with_capacity(part.len());
+                    lockstep(coefficients, part, t_end_s, options, &mut v).map(|()| v)
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| {
+                h.join().unwrap_or(Err(AdaptiveError::InvalidOptions(
+                    "an integration thread panicked",
+                )))
+            })
+            .collect()
+    });
+    for part in parts {
+        out.extend(part?);
+    }
+    Ok(())
+}
+
+fn lockstep(
+    coefficients: Coefficients,
+    starts: &[State],
+    t_end_s: f64,
+    options: AdaptiveOptions,
+    out: &mut Vec<State>,
+) -> Result<(), AdaptiveError> {
+    for group in starts.chunks(LANES) {
+        let mut solvers = Vec::with_capacity(LANES);
+        for &y0 in group {
+            solvers.push(Dop853::new(coefficients, 0.0, y0, options)?);
+        }
+        let n = solvers.len();
+        loop {
+            let mut h = [0.0; LANES];
+            let mut active = [false; LANES];
+            for (l, s) in solvers.iter_mut().enumerate() {
+                if s.t < t_end_s {
+                    h[l] = s.begin_attempt(t_end_s)?;
+                    active[l] = true;
+                }
+            }
+            if !active.iter().any(|&a| a) {
+                break;
+            }
+            // Stage by stage across the lanes.
+            for (l, s) in solvers.iter_mut().enumerate() {
+                if active[l] {
+                    s.k[0] = s.f;
+                }
+            }
+            for stage in 1..=N_STAGES {
+                for (l, s) in solvers.iter_mut().enumerate() {
+                    if active[l] {
+                        let dy = s.combination(stage, stage, h[l]);
+                        let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                        s.k[stage] = s.rhs(y);
+                    }
+                }
+            }
+            for l in 0..n {
+                if active[l] {
+                    let s = &mut solvers[l];
+                    let dy = s.combination(N_STAGES, N_STAGES, h[l]);
+                    let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                    s.end_attempt(h[l], y_new);
+                }
+            }
+        }
+        out.extend(solvers.iter().map(Dop853::state));
+    }
+    Ok(())
 }
 
 /// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),

@@ -5,5 +5,9 @@ pub mod adaptive;
 mod dop853_tableau;
 pub mod symplectic;
 
-pub use adaptive::{AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_samples};
+#[cfg(not(target_arch = "wasm32"))]
+pub use adaptive::integrate_many_to_parallel;
+pub use adaptive::{
+    AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_many_to, integrate_samples,
+};
 pub use symplectic::{ForceGradient4, StateWithForce, Yoshida4, integrate_symplectic_samples};
