@@ -230,3 +230,55 @@ fn ui_snapshot() {
     h.run_steps(2);
     h.snapshot_options("app_figure_eight", &common::snapshot_options(1280, 720));
 }
+
+#[test]
+fn keyboard_shortcuts_toggle_modes_and_open_help() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    assert!(!h.state().view().presentation);
+    h.key_press(egui::Key::P);
+    h.run_steps(2);
+    assert!(h.state().view().presentation, "P toggles presentation mode");
+    assert!(h.query_by_label("space").is_none());
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    h.get_by_label("play / pause"); // the help overlay lists the shortcuts
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
+    assert!(h.query_by_label("play / pause").is_none());
+    h.key_press(egui::Key::Num5);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().sim().params(),
+        &Preset::DoubleFigureEight.params(),
+        "5: the fifth preset"
+    );
+    let n = h.state().sim().trajectories().len();
+    h.key_press(egui::Key::Delete);
+    h.run_steps(2);
+    assert_eq!(h.state().sim().trajectories().len(), n - 1);
+    h.key_press(egui::Key::C);
+    h.run_steps(2);
+    assert!(h.state().sim().trajectories().is_empty());
+}
+
+#[test]
+fn typed_values_are_refused_or_clamped_with_a_reason() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    // The text box next to the ω2 slider.
+    let boxes = h
+        .get_all_by_role(egui::accesskit::Role::TextInput)
+        .collect::<Vec<_>>()
+        .len();
+    assert!(boxes >= 6, "a text box per parameter");
+    let field = h.get_all_by_value("40").next().unwrap();
+    field.focus();
+    h.run_steps(1);
+    h.get_all_by_value("40").next().unwrap().type_text("x");
+    h.run_steps(1);
+    h.key_press(egui::Key::Enter);
+    h.run_steps(2);
+    h.get_by_label_contains("is not a number");
+    assert_eq!(h.state().sim().params().omega2_rad_per_s(), 40.0, "refused");
+}
