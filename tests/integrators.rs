@@ -13,7 +13,25 @@ fn figure_eight() -> (Coefficients, PhasePortrait) {
 }
 
 /// Max relative energy error |E − E0| / (|k_g| + |k_c| + |k_a|) over each of `blocks` equal
-/// blocks of a symplectic run.
+/// blocks of `steps` calls of `next` (one integrator step each, returning the new state).
+fn block_energy_errors(
+    c: Coefficients,
+    y0: State,
+    steps: u64,
+    blocks: u64,
+    mut next: impl FnMut() -> State,
+) -> Vec<f64> {
+    let e0 = c.energy(y0);
+    let scale = c.scale();
+    (0..blocks)
+        .map(|_| {
+            (0..steps / blocks)
+                .map(|_| (c.energy(next()) - e0).abs() / scale)
+                .fold(0.0, f64::max)
+        })
+        .collect()
+}
+
 fn symplectic_energy_errors(
     c: Coefficients,
     y0: State,
@@ -22,20 +40,11 @@ fn symplectic_energy_errors(
     blocks: u64,
 ) -> Vec<f64> {
     let integrator = Yoshida4::new(c, dt);
-    let e0 = c.energy(y0);
-    let scale = c.scale();
-    let per_block = steps / blocks;
     let mut y = y0;
-    (0..blocks)
-        .map(|_| {
-            let mut worst: f64 = 0.0;
-            for _ in 0..per_block {
-                y = integrator.step(y);
-                worst = worst.max((c.energy(y) - e0).abs() / scale);
-            }
-            worst
-        })
-        .collect()
+    block_energy_errors(c, y0, steps, blocks, || {
+        y = integrator.step(y);
+        y
+    })
 }
 
 /// Bound on the relative energy error |ΔE| / (|k_g| + |k_c| + |k_a|) of Yoshida-4 at
@@ -93,20 +102,11 @@ fn force_gradient_energy_errors(
     blocks: u64,
 ) -> Vec<f64> {
     let integrator = ForceGradient4::new(c, dt);
-    let e0 = c.energy(y0);
-    let scale = c.scale();
-    let per_block = steps / blocks;
     let mut y = integrator.prepare(y0);
-    (0..blocks)
-        .map(|_| {
-            let mut worst: f64 = 0.0;
-            for _ in 0..per_block {
-                y = integrator.step(y);
-                worst = worst.max((c.energy(y.state) - e0).abs() / scale);
-            }
-            worst
-        })
-        .collect()
+    block_energy_errors(c, y0, steps, blocks, || {
+        y = integrator.step(y);
+        y.state
+    })
 }
 
 /// Bound for the force-gradient integrator at dt = T/100 (measured: 2.3e-7 at most, for the

@@ -452,7 +452,10 @@ pub fn integrate_many_to(
     out: &mut Vec<State>,
 ) -> Result<(), AdaptiveError> {
     out.clear();
-    lockstep(coefficients, starts, t_end_s, options, out)
+    for group in starts.chunks(LANES) {
+        lockstep_group(coefficients, group, t_end_s, options, out)?;
+    }
+    Ok(())
 }
 
 /// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
@@ -476,7 +479,7 @@ pub fn integrate_many_to_parallel(
             .map(|part| {
                 scope.spawn(move || {
                     let mut v = Vec::with_capacity(part.len());
-                    lockstep(coefficients, part, t_end_s, options, &mut v).map(|()| v)
+                    integrate_many_to(coefficients, part, t_end_s, options, &mut v).map(|()| v)
                 })
             })
             .collect();
@@ -495,57 +498,56 @@ pub fn integrate_many_to_parallel(
     Ok(())
 }
 
-fn lockstep(
+/// Up to [`LANES`] integrations in lockstep; appends their final states to `out`.
+fn lockstep_group(
     coefficients: Coefficients,
-    starts: &[State],
+    group: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
     out: &mut Vec<State>,
 ) -> Result<(), AdaptiveError> {
-    for group in starts.chunks(LANES) {
-        let mut solvers = Vec::with_capacity(LANES);
-        for &y0 in group {
-            solvers.push(Dop853::new(coefficients, 0.0, y0, options)?);
-        }
-        let n = solvers.len();
-        loop {
-            let mut h = [0.0; LANES];
-            let mut active = [false; LANES];
-            for (l, s) in solvers.iter_mut().enumerate() {
-                if s.t < t_end_s {
-                    h[l] = s.begin_attempt(t_end_s)?;
-                    active[l] = true;
-                }
-            }
-            if !active.iter().any(|&a| a) {
-                break;
-            }
-            // Stage by stage across the lanes.
-            for (l, s) in solvers.iter_mut().enumerate() {
-                if active[l] {
-                    s.k[0] = s.f;
-                }
-            }
-            for stage in 1..=N_STAGES {
-                for (l, s) in solvers.iter_mut().enumerate() {
-                    if active[l] {
-                        let dy = s.combination(stage, stage, h[l]);
-                        let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
-                        s.k[stage] = s.rhs(y);
-                    }
-                }
-            }
-            for l in 0..n {
-                if active[l] {
-                    let s = &mut solvers[l];
-                    let dy = s.combination(N_STAGES, N_STAGES, h[l]);
-                    let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
-                    s.end_attempt(h[l], y_new);
-                }
-            }
-        }
-        out.extend(solvers.iter().map(Dop853::state));
+    let mut solvers = Vec::with_capacity(LANES);
+    for &y0 in group {
+        solvers.push(Dop853::new(coefficients, 0.0, y0, options)?);
     }
+    let n = solvers.len();
+    loop {
+        let mut h = [0.0; LANES];
+        let mut active = [false; LANES];
+        for (l, s) in solvers.iter_mut().enumerate() {
+            if s.t < t_end_s {
+                h[l] = s.begin_attempt(t_end_s)?;
+                active[l] = true;
+            }
+        }
+        if !active.iter().any(|&a| a) {
+            break;
+        }
+        // Stage by stage across the lanes.
+        for (l, s) in solvers.iter_mut().enumerate() {
+            if active[l] {
+                s.k[0] = s.f;
+            }
+        }
+        for stage in 1..=N_STAGES {
+            for (l, s) in solvers.iter_mut().enumerate() {
+                if active[l] {
+                    let dy = s.combination(stage, stage, h[l]);
+                    let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                    s.k[stage] = s.rhs(y);
+                }
+            }
+        }
+        for l in 0..n {
+            if active[l] {
+                let s = &mut solvers[l];
+                let dy = s.combination(N_STAGES, N_STAGES, h[l]);
+                let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                s.end_attempt(h[l], y_new);
+            }
+        }
+    }
+    out.extend(solvers.iter().map(Dop853::state));
     Ok(())
 }
 
