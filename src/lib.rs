@@ -6,6 +6,7 @@
 
 pub mod app;
 pub mod physics;
+pub mod scene;
 pub mod sim;
 pub mod ui;
 
