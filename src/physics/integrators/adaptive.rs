@@ -17,7 +17,7 @@ use std::fmt;
 
 use crate::physics::{Coefficients, State};
 
-use super::dop853_tableau::{A, D, E3, E5};
+use super::dop853_tableau::{A, A_NONZERO, D, E_NONZERO, E3, E5};
 use super::symplectic::sample_time;
 
 const N_STAGES: usize = 12;
@@ -241,20 +241,20 @@ impl Dop853 {
     fn rk_step(&mut self, h: f64) -> Vec2 {
         self.k[0] = self.f;
         for s in 1..N_STAGES {
-            let dy = self.combination(s, s, h);
+            let dy = self.combination(s, h);
             self.k[s] = self.rhs([self.y[0] + dy[0], self.y[1] + dy[1]]);
         }
-        let dy = self.combination(N_STAGES, N_STAGES, h);
+        let dy = self.combination(N_STAGES, h);
         let y_new = [self.y[0] + dy[0], self.y[1] + dy[1]];
         self.k[N_STAGES] = self.rhs(y_new);
         y_new
     }
 
-    /// h Σ_{j<n} A[row][j] k[j].
+    /// h Σ_{j<row} A[row][j] k[j], over the non-zero a_ij only.
     #[inline]
-    fn combination(&self, row: usize, n: usize, h: f64) -> Vec2 {
+    fn combination(&self, row: usize, h: f64) -> Vec2 {
         let mut acc = [0.0; 2];
-        for j in 0..n {
+        for &j in A_NONZERO[row] {
             let a = A[row][j];
             acc[0] += a * self.k[j][0];
             acc[1] += a * self.k[j][1];
@@ -277,7 +277,7 @@ impl Dop853 {
             let scale = opts.atol + magnitude * opts.rtol;
             let mut e5 = 0.0;
             let mut e3 = 0.0;
-            for j in 0..=N_STAGES {
+            for j in E_NONZERO {
                 e5 += E5[j] * self.k[j][i];
                 e3 += E3[j] * self.k[j][i];
             }
@@ -532,7 +532,7 @@ fn lockstep_group(
         for stage in 1..=N_STAGES {
             for (l, s) in solvers.iter_mut().enumerate() {
                 if active[l] {
-                    let dy = s.combination(stage, stage, h[l]);
+                    let dy = s.combination(stage, h[l]);
                     let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
                     s.k[stage] = s.rhs(y);
                 }
@@ -541,7 +541,7 @@ fn lockstep_group(
         for l in 0..n {
             if active[l] {
                 let s = &mut solvers[l];
-                let dy = s.combination(N_STAGES, N_STAGES, h[l]);
+                let dy = s.combination(N_STAGES, h[l]);
                 let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
                 s.end_attempt(h[l], y_new);
             }
@@ -582,7 +582,18 @@ pub fn integrate_samples(
 
 #[cfg(test)]
 mod tests {
-    use super::super::dop853_tableau::{A, C};
+    use super::super::dop853_tableau::{A, A_NONZERO, C, E_NONZERO, E3, E5};
+
+    /// The sparsity lists name exactly the non-zero coefficients.
+    #[test]
+    fn sparsity_lists_match_the_tableau() {
+        for (i, cols) in A_NONZERO.iter().enumerate() {
+            let expected: Vec<usize> = (0..i).filter(|&j| A[i][j] != 0.0).collect();
+            assert_eq!(cols.to_vec(), expected, "row {i}");
+        }
+        let expected: Vec<usize> = (0..13).filter(|&j| E3[j] != 0.0 || E5[j] != 0.0).collect();
+        assert_eq!(E_NONZERO.to_vec(), expected);
+    }
 
     /// The tableau is consistent: every row of A sums to its node c_i (to rounding), the
     /// weights b (row 12) sum to 1.

@@ -409,3 +409,24 @@ pub(super) const D: [[f64; 16]; 4] = [
         -149.72683625798564,
     ],
 ];
+
+/// For each row i ≤ 12 of A, the columns j < i where a_ij ≠ 0 (58 of 78): the stage sums skip
+/// the structural zeros. Checked against A by a test.
+pub(super) const A_NONZERO: [&[usize]; 13] = [
+    &[],
+    &[0],
+    &[0, 1],
+    &[0, 2],
+    &[0, 2, 3],
+    &[0, 3, 4],
+    &[0, 3, 4, 5],
+    &[0, 3, 4, 5, 6],
+    &[0, 3, 4, 5, 6, 7],
+    &[0, 3, 4, 5, 6, 7, 8],
+    &[0, 3, 4, 5, 6, 7, 8, 9],
+    &[0, 3, 4, 5, 6, 7, 8, 9, 10],
+    &[0, 5, 6, 7, 8, 9, 10, 11],
+];
+
+/// The stages where E3 or E5 is non-zero (checked by a test).
+pub(super) const E_NONZERO: [usize; 8] = [0, 5, 6, 7, 8, 9, 10, 11];
