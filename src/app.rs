@@ -87,6 +87,8 @@ pub struct GyrorotorApp {
     pending: Vec<Intent>,
     notice: Option<String>,
     applied_presentation: Option<bool>,
+    /// Whether the scene's GPU objects are installed (absent in tests without a renderer).
+    scene_gpu: bool,
 }
 
 impl GyrorotorApp {
@@ -101,6 +103,15 @@ impl GyrorotorApp {
             pending: Vec::new(),
             notice,
             applied_presentation: None,
+            scene_gpu: false,
+        }
+    }
+
+    /// Installs the 3D scene's GPU objects when eframe runs the wgpu renderer.
+    pub fn attach_gpu(&mut self, cc: &eframe::CreationContext<'_>) {
+        if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+            crate::scene::egui_adapter::install(render_state);
+            self.scene_gpu = true;
         }
     }
 
@@ -120,7 +131,9 @@ impl GyrorotorApp {
                 )
             }
         };
-        Self::from_settings(settings, notice)
+        let mut app = Self::from_settings(settings, notice);
+        app.attach_gpu(cc);
+        app
     }
 
     /// The current settings (what `save` stores).
@@ -295,12 +308,9 @@ impl eframe::App for GyrorotorApp {
                 state.time_series_rect =
                     Some(time_series::time_series_ui(ui, sim, view, state, &palette));
             });
+        let gpu = self.scene_gpu;
         egui::CentralPanel::default().show(ui, |ui| {
-            let rect = ui.available_rect_before_wrap();
-            state.scene_rect = Some(rect);
-            ui.centered_and_justified(|ui| {
-                ui.weak("3D view of the disc on its rotating support: comes with the 3D scene.");
-            });
+            crate::ui::scene_view::scene_ui(ui, sim, view, state, gpu);
         });
         help::help_ui(&ctx, &mut state.help_open);
     }

@@ -224,7 +224,11 @@ fn ui_snapshot() {
         .with_size(SNAPSHOT_SIZE)
         .with_step_dt(1.0 / 60.0)
         .wgpu()
-        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
+        .build_eframe(move |cc| {
+            let mut app = GyrorotorApp::from_settings(settings, None);
+            app.attach_gpu(cc);
+            app
+        });
     h.run_steps(30);
     h.state_mut().push_intent(Intent::SetRunning(false));
     h.run_steps(2);

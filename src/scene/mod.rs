@@ -1,6 +1,8 @@
 //! The 3D scene of the disc on its rotating support. This layer reads the physics geometry
-//! (`world_from_disc`) and knows nothing of panels. So far: the CPU side — meshes and the
-//! placement of every part; the wgpu renderer comes next.
+//! (`world_from_disc`) and knows nothing of panels: meshes and placement (CPU, tested), the
+//! wgpu renderer with its own colour + depth target, and the egui paint-callback adapter.
 
+pub mod egui_adapter;
 pub mod mesh;
 pub mod placement;
+pub mod renderer;

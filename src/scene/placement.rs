@@ -146,7 +146,7 @@ pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
             Part::Reaction,
             p_world,
             p_world + force.normalize() * length.min(3.0 * size),
-            1.0,
+            size,
         ));
     }
     ScenePose {

@@ -6,6 +6,7 @@ pub mod help;
 pub mod params;
 pub mod phase_plane;
 pub mod potential;
+pub mod scene_view;
 pub mod theme;
 pub mod time_series;
 
@@ -31,6 +32,8 @@ pub struct ViewOptions {
     pub presentation: bool,
     /// Overlay V(φ) for several values of this parameter.
     pub overlay: Option<ParamField>,
+    /// 3D view in the rotating frame of the support (else the inertial frame).
+    pub scene_rotating_frame: bool,
 }
 
 impl Default for ViewOptions {
@@ -44,6 +47,7 @@ impl Default for ViewOptions {
             trail_s: 4.0,
             presentation: false,
             overlay: None,
+            scene_rotating_frame: false,
         }
     }
 }
@@ -69,8 +73,10 @@ pub struct UiState {
     pub potential_rect: Option<eframe::egui::Rect>,
     /// The time series' rectangle.
     pub time_series_rect: Option<eframe::egui::Rect>,
-    /// The area reserved for the 3D scene.
+    /// The area of the 3D scene.
     pub scene_rect: Option<eframe::egui::Rect>,
+    /// The 3D camera's orbit offsets.
+    pub orbit: scene_view::Orbit,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.

@@ -1,0 +1,108 @@
+//! The central 3D view: the disc on its rotating support, in sync with the selected
+//! trajectory. Drag orbits, scroll zooms, double-click resets the camera.
+
+use eframe::egui;
+use eframe::egui_wgpu;
+use glam::Vec3;
+
+use super::{UiState, ViewOptions};
+use crate::physics::State;
+use crate::scene::egui_adapter::SceneCallback;
+use crate::scene::placement::scene_pose;
+use crate::scene::renderer::{Camera, frame_from_pose};
+use crate::sim::Sim;
+
+/// Orbit camera offsets the user chose (not persisted).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Orbit {
+    /// Added azimuth [rad].
+    pub yaw_rad: f32,
+    /// Added elevation [rad].
+    pub pitch_rad: f32,
+    /// Distance multiplier (zoom).
+    pub zoom: f32,
+}
+
+impl Default for Orbit {
+    fn default() -> Self {
+        Self {
+            yaw_rad: 0.0,
+            pitch_rad: 0.0,
+            zoom: 1.0,
+        }
+    }
+}
+
+/// The 3D view in the remaining central area. `gpu` tells whether the wgpu renderer is there.
+pub fn scene_ui(
+    ui: &mut egui::Ui,
+    sim: &Sim,
+    view: &mut ViewOptions,
+    state: &mut UiState,
+    gpu: bool,
+) {
+    let rect = ui.available_rect_before_wrap();
+    state.scene_rect = Some(rect);
+    if !gpu {
+        ui.centered_and_justified(|ui| {
+            ui.weak("The 3D view needs the wgpu renderer, which is not available here.");
+        });
+        return;
+    }
+    let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
+    if response.dragged() {
+        let d = response.drag_delta();
+        state.orbit.yaw_rad -= 0.01 * d.x;
+        state.orbit.pitch_rad = (state.orbit.pitch_rad + 0.01 * d.y).clamp(-1.2, 1.1);
+    }
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y) + 0.0;
+        let pinch = ui.input(|i| i.zoom_delta());
+        state.orbit.zoom = (state.orbit.zoom * (-0.002 * scroll).exp() / pinch).clamp(0.2, 5.0);
+    }
+    if response.double_clicked() {
+        state.orbit = Orbit::default();
+    }
+    let p = *sim.params();
+    let (y, t_s) = sim
+        .selected_trajectory()
+        .map_or((State::default(), 0.0), |t| (t.state(), t.t_s()));
+    let phi2 = if view.scene_rotating_frame {
+        0.0
+    } else {
+        p.omega2_rad_per_s() * t_s
+    };
+    let pose = scene_pose(&p, y, phi2);
+    let target = Vec3::new(0.0, p.a_m() as f32, -0.4 * (p.r_m() + p.e_m()) as f32);
+    let mut camera = Camera::framing(pose.extent_m as f32, target);
+    camera.yaw_rad += state.orbit.yaw_rad;
+    camera.pitch_rad = (camera.pitch_rad + state.orbit.pitch_rad).clamp(-1.45, 1.45);
+    camera.distance_m *= state.orbit.zoom;
+    let ppp = ui.ctx().pixels_per_point();
+    let size_px = [
+        (rect.width() * ppp).round().max(1.0) as u32,
+        (rect.height() * ppp).round().max(1.0) as u32,
+    ];
+    let frame = frame_from_pose(&pose, p.r_m(), camera);
+    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SceneCallback { frame, size_px },
+    ));
+    // Overlay: the reaction's size and the frame choice.
+    let overlay = egui::Rect::from_min_size(
+        rect.min + egui::vec2(8.0, 8.0),
+        egui::vec2(rect.width() - 16.0, 24.0),
+    );
+    ui.scope_builder(egui::UiBuilder::new().max_rect(overlay), |ui| {
+        ui.horizontal(|ui| {
+            ui.label(format!("bearing reaction |F| = {:.2} N", pose.reaction_n));
+            ui.checkbox(
+                &mut view.scene_rotating_frame,
+                "follow the support (rotating frame)",
+            );
+            if ui.small_button("reset camera").clicked() {
+                state.orbit = Orbit::default();
+            }
+        });
+    });
+}
