@@ -335,3 +335,49 @@ fn help_and_version_succeed() {
         assert!(!out.stdout.is_empty());
     }
 }
+
+#[test]
+fn snapshot_writes_a_png_of_the_scene() {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("scene.png");
+    let path = out.to_str().unwrap();
+    let v = json(&[
+        "snapshot",
+        "--preset",
+        "tilted-eight",
+        "--out",
+        path,
+        "--width",
+        "200",
+        "--height",
+        "120",
+        "--phi",
+        "0.5",
+        "--t",
+        "0.2",
+    ]);
+    assert_eq!(v["width"], 200);
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(&bytes[1..4], b"PNG");
+    // IHDR: width and height, big-endian, at bytes 16..24.
+    assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 200);
+    assert_eq!(u32::from_be_bytes(bytes[20..24].try_into().unwrap()), 120);
+    for (args, flag) in [
+        (vec!["snapshot", "--out", path, "--width", "0"], "--width"),
+        (
+            vec!["snapshot", "--out", path, "--height", "abc"],
+            "--height",
+        ),
+        (vec!["snapshot", "--out", "/nonexistent-dir/x.png"], "--out"),
+        (vec!["snapshot", "--out", "picture.jpg"], "--out"),
+    ] {
+        let o = run(&args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}");
+        assert!(o.stdout.is_empty());
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.contains(flag), "{err}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}

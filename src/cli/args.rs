@@ -32,6 +32,41 @@ pub enum Command {
     Period(InitialCondition),
     /// Bearing reactions (kinetic pressures) at a state, in the support frame.
     Reactions(StateArgs),
+    /// Render a picture without a window (software Vulkan where there is no GPU).
+    Snapshot(SnapshotArgs),
+}
+
+/// What `snapshot` renders.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub enum View {
+    /// The 3D view alone.
+    Scene,
+}
+
+/// `snapshot`'s arguments.
+#[derive(Debug, Args)]
+pub struct SnapshotArgs {
+    /// Output PNG file.
+    #[arg(long, value_name = "FILE.png")]
+    pub out: std::path::PathBuf,
+    /// What to render.
+    #[arg(long, value_enum, default_value_t = View::Scene)]
+    pub view: View,
+    /// Width [px], in [16, 8192].
+    #[arg(long, value_name = "PX", default_value = "1280", allow_negative_numbers = true, value_parser = parse_px)]
+    pub width: u32,
+    /// Height [px], in [16, 8192].
+    #[arg(long, value_name = "PX", default_value = "800", allow_negative_numbers = true, value_parser = parse_px)]
+    pub height: u32,
+    /// Disc angle φ [rad].
+    #[arg(long, value_name = "RAD", default_value = "0", allow_negative_numbers = true, value_parser = parse_angle)]
+    pub phi: f64,
+    /// Disc rate φ' [rad/s] (for the bearing reaction).
+    #[arg(long, value_name = "RAD_PER_S", default_value = "0", allow_negative_numbers = true, value_parser = parse_rate)]
+    pub dphi: f64,
+    /// Time t [s]: the support has turned by ω2 t.
+    #[arg(long, value_name = "S", default_value = "0", allow_negative_numbers = true, value_parser = parse_time)]
+    pub t: f64,
 }
 
 /// Parameter flags; a preset first, explicit flags override it.
@@ -252,6 +287,17 @@ fn parse_t_end(s: &str) -> Result<f64, String> {
     } else {
         Err(format!("out of range; {what}"))
     }
+}
+fn parse_px(s: &str) -> Result<u32, String> {
+    let what = "allowed range is whole numbers in [16, 8192] px";
+    match s.trim().parse::<u32>() {
+        Ok(n) if (16..=8192).contains(&n) => Ok(n),
+        Ok(_) => Err(format!("out of range; {what}")),
+        Err(_) => Err(format!("not a whole number; {what}")),
+    }
+}
+fn parse_time(s: &str) -> Result<f64, String> {
+    parse_in(s, 0.0, MAX_T_END_S, "s")
 }
 fn parse_dt(s: &str) -> Result<f64, String> {
     parse_in(s, 1e-7, 0.1, "s")

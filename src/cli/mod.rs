@@ -5,6 +5,7 @@
 
 mod args;
 mod output;
+mod snapshot;
 
 use std::ffi::OsString;
 use std::fmt;

@@ -80,6 +80,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Simulate(args) => simulate(coefficients, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
+        Command::Snapshot(args) => super::snapshot::snapshot(params, args),
     }
 }
 

@@ -19,7 +19,7 @@ pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Bytes between per-draw uniforms (the dynamic-offset alignment on every backend).
 const DRAW_STRIDE: u64 = 256;
 /// Most draws per frame.
-pub const MAX_DRAWS: usize = 32;
+pub const MAX_DRAWS: usize = 64;
 
 /// Mirrors `Globals` in scene.wgsl (96 bytes, 16-byte aligned members).
 #[repr(C)]
@@ -134,11 +134,28 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
             (kind, to_gpu(&placed.world_from_mesh), color_of(placed.part))
         })
         .collect();
-    // The ground: a thin wide plate under the support.
+    // The ground: a dark plate under the support with a grid of thin bars on it.
     let size = pose.extent_m as f32;
-    let ground = Mat4::from_translation(Vec3::new(0.0, 0.0, pose.ground_z_m as f32 - 0.004 * size))
+    let z = pose.ground_z_m as f32;
+    let ground = Mat4::from_translation(Vec3::new(0.0, 0.0, z - 0.004 * size))
         * Mat4::from_scale(Vec3::new(2.5 * size, 2.5 * size, 0.004 * size));
-    draws.push((MeshKind::Cylinder, ground, [0.12, 0.12, 0.13, 1.0]));
+    draws.push((MeshKind::Cylinder, ground, [0.05, 0.05, 0.055, 1.0]));
+    let half = 2.0 * size;
+    let width = 0.004 * size;
+    let lines = 9;
+    for k in 0..lines {
+        let u = -half + 2.0 * half * k as f32 / (lines - 1) as f32;
+        // Along x at y = u, and along y at x = u (the unit cylinder runs along z).
+        let along_x = Mat4::from_translation(Vec3::new(-half, u, z + 0.5 * width))
+            * Mat4::from_rotation_y(std::f32::consts::FRAC_PI_2)
+            * Mat4::from_scale(Vec3::new(width, width, 2.0 * half));
+        let along_y = Mat4::from_translation(Vec3::new(u, -half, z + 0.5 * width))
+            * Mat4::from_rotation_x(-std::f32::consts::FRAC_PI_2)
+            * Mat4::from_scale(Vec3::new(width, width, 2.0 * half));
+        for m in [along_x, along_y] {
+            draws.push((MeshKind::Cylinder, m, [0.3, 0.3, 0.32, 1.0]));
+        }
+    }
     SceneFrame {
         draws,
         camera,
