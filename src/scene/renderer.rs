@@ -1,7 +1,7 @@
 //! The wgpu renderer of the scene. It draws into its own colour + depth target (egui's render
 //! pass has no depth attachment), so one path serves the window, the browser and headless
 //! renders; the app composites the colour target into egui's pass. WebGL2 limits: uniform
-//! buffers only (no storage buffers, no compute), 256-byte dynamic offsets, no MSAA here.
+//! buffers only (no storage buffers, no compute), 256-byte dynamic offsets, 4× MSAA.
 
 use std::collections::HashMap;
 
@@ -18,6 +18,9 @@ pub const COLOR_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 pub const DEPTH_FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Depth24Plus;
 /// Bytes between per-draw uniforms (the dynamic-offset alignment on every backend).
 const DRAW_STRIDE: u64 = 256;
+/// Multisampling of the scene target (4× is guaranteed for this colour format on every
+/// backend, WebGL2 included); resolved into the single-sample colour texture.
+pub const SAMPLES: u32 = 4;
 /// Most draws per frame.
 pub const MAX_DRAWS: usize = 64;
 
@@ -193,8 +196,11 @@ fn upload(device: &wgpu::Device, m: &Mesh, label: &str) -> GpuMesh {
 }
 
 struct Target {
+    /// The resolved (single-sample) colour: composited, read back.
     color: wgpu::Texture,
     color_view: wgpu::TextureView,
+    /// The multisampled colour the pass draws into.
+    msaa_view: wgpu::TextureView,
     depth_view: wgpu::TextureView,
     size: [u32; 2],
 }
@@ -266,7 +272,10 @@ impl SceneRenderer {
                 stencil: Default::default(),
                 bias: Default::default(),
             }),
-            multisample: Default::default(),
+            multisample: wgpu::MultisampleState {
+                count: SAMPLES,
+                ..Default::default()
+            },
             fragment: Some(wgpu::FragmentState {
                 module: &shader,
                 entry_point: Some("fs_main"),
@@ -344,12 +353,12 @@ impl SceneRenderer {
             height: size[1].max(1),
             depth_or_array_layers: 1,
         };
-        let texture = |format, usage, label| {
+        let texture = |format, usage, samples, label| {
             device.create_texture(&wgpu::TextureDescriptor {
                 label: Some(label),
                 size: extent,
                 mip_level_count: 1,
-                sample_count: 1,
+                sample_count: samples,
                 dimension: wgpu::TextureDimension::D2,
                 format,
                 usage,
@@ -361,16 +370,25 @@ impl SceneRenderer {
             wgpu::TextureUsages::RENDER_ATTACHMENT
                 | wgpu::TextureUsages::TEXTURE_BINDING
                 | wgpu::TextureUsages::COPY_SRC,
+            1,
             "scene colour",
+        );
+        let msaa = texture(
+            COLOR_FORMAT,
+            wgpu::TextureUsages::RENDER_ATTACHMENT,
+            SAMPLES,
+            "scene colour (MSAA)",
         );
         let depth = texture(
             DEPTH_FORMAT,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
+            SAMPLES,
             "scene depth",
         );
         self.target_generation += 1;
         self.target = Some(Target {
             color_view: color.create_view(&Default::default()),
+            msaa_view: msaa.create_view(&Default::default()),
             depth_view: depth.create_view(&Default::default()),
             color,
             size,
@@ -428,12 +446,12 @@ impl SceneRenderer {
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("scene"),
             color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.color_view,
+                view: &target.msaa_view,
                 depth_slice: None,
-                resolve_target: None,
+                resolve_target: Some(&target.color_view),
                 ops: wgpu::Operations {
                     load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Store,
+                    store: wgpu::StoreOp::Discard,
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
