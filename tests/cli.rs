@@ -381,3 +381,34 @@ fn snapshot_writes_a_png_of_the_scene() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn snapshot_of_the_whole_app() {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-cli-app-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let out = dir.join("app.png");
+    let path = out.to_str().unwrap();
+    // The default view is the whole app.
+    json(&[
+        "snapshot",
+        "--preset",
+        "figure-eight",
+        "--out",
+        path,
+        "--width",
+        "960",
+        "--height",
+        "600",
+        "--t",
+        "0.5",
+    ]);
+    let bytes = std::fs::read(&out).unwrap();
+    assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 960);
+    assert_eq!(u32::from_be_bytes(bytes[20..24].try_into().unwrap()), 600);
+    assert!(
+        bytes.len() > 20_000,
+        "a full UI, not a blank image ({} bytes)",
+        bytes.len()
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

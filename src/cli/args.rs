@@ -41,6 +41,8 @@ pub enum Command {
 pub enum View {
     /// The 3D view alone.
     Scene,
+    /// The whole UI at that state.
+    App,
 }
 
 /// `snapshot`'s arguments.
@@ -50,7 +52,7 @@ pub struct SnapshotArgs {
     #[arg(long, value_name = "FILE.png")]
     pub out: std::path::PathBuf,
     /// What to render.
-    #[arg(long, value_enum, default_value_t = View::Scene)]
+    #[arg(long, value_enum, default_value_t = View::App)]
     pub view: View,
     /// Width [px], in [16, 8192].
     #[arg(long, value_name = "PX", default_value = "1280", allow_negative_numbers = true, value_parser = parse_px)]
@@ -58,13 +60,13 @@ pub struct SnapshotArgs {
     /// Height [px], in [16, 8192].
     #[arg(long, value_name = "PX", default_value = "800", allow_negative_numbers = true, value_parser = parse_px)]
     pub height: u32,
-    /// Disc angle φ [rad].
-    #[arg(long, value_name = "RAD", default_value = "0", allow_negative_numbers = true, value_parser = parse_angle)]
-    pub phi: f64,
-    /// Disc rate φ' [rad/s] (for the bearing reaction).
-    #[arg(long, value_name = "RAD_PER_S", default_value = "0", allow_negative_numbers = true, value_parser = parse_rate)]
-    pub dphi: f64,
-    /// Time t [s]: the support has turned by ω2 t.
+    /// Disc angle φ [rad] (app view: the first trajectory starts there).
+    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    pub phi: Option<f64>,
+    /// Disc rate φ' [rad/s] (the bearing reaction; app view: the first trajectory's start).
+    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    pub dphi: Option<f64>,
+    /// Time t [s]: the support has turned by ω2 t (app view: the simulation has run for t).
     #[arg(long, value_name = "S", default_value = "0", allow_negative_numbers = true, value_parser = parse_time)]
     pub t: f64,
 }

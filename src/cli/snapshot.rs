@@ -1,45 +1,61 @@
-//! `gyrorotor snapshot`: renders the 3D view headless to a PNG (figures for slides, tests).
+//! `gyrorotor snapshot`: renders the whole app or the 3D view alone, headless, to a PNG
+//! (figures for slides, and what the tests use).
 
 use glam::Vec3;
 
 use super::UsageError;
-use super::args::SnapshotArgs;
+use super::args::{SnapshotArgs, View};
 use crate::physics::{Params, State};
 use crate::scene::placement::scene_pose;
 use crate::scene::renderer::{Camera, SceneRenderer, frame_from_pose, headless_device};
 
-/// Renders and writes the PNG; prints one line saying what was written.
+/// Renders and writes the PNG; prints one JSON line saying what was written.
 pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, UsageError> {
     // Check the path before any GPU work: an unwritable path is bad input.
     let out = &args.out;
-    if out
-        .extension()
-        .and_then(|e| e.to_str())
-        .map(str::to_ascii_lowercase)
-        .as_deref()
-        != Some("png")
-    {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE.png>': the file name must end in .png",
-            out.display()
-        )));
-    }
-    std::fs::write(out, []).map_err(|e| {
+    let bad_out = |why: String| {
         UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE.png>': cannot write there ({e})",
+            "error: invalid value '{}' for '--out <FILE.png>': {why}",
             out.display()
         ))
-    })?;
-    let (device, queue) = headless_device().map_err(|e| {
+    };
+    let is_png = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("png"));
+    if !is_png {
+        return Err(bad_out("the file name must end in .png".into()));
+    }
+    std::fs::write(out, []).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
+    let no_gpu = |e: String| {
         UsageError(format!(
             "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
         ))
-    })?;
-    let pose = scene_pose(
-        params,
-        State::new(args.phi, args.dphi),
-        params.omega2_rad_per_s() * args.t,
-    );
+    };
+    let (w, h) = (args.width, args.height);
+    let state = State::new(args.phi.unwrap_or(0.0), args.dphi.unwrap_or(0.0));
+    let pixels = match args.view {
+        View::App => {
+            let start = (args.phi.is_some() || args.dphi.is_some()).then_some(state);
+            super::app_snapshot::render_app(params, start, args.t, [w, h]).map_err(no_gpu)?
+        }
+        View::Scene => render_scene(params, state, args.t, [w, h]).map_err(no_gpu)?,
+    };
+    let image = image::RgbaImage::from_raw(w, h, pixels)
+        .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
+    image
+        .save(out)
+        .map_err(|e| bad_out(format!("cannot write the PNG ({e})")))?;
+    Ok(format!(
+        "{{\"out\": {:?}, \"width\": {w}, \"height\": {h}}}\n",
+        out.display().to_string()
+    ))
+}
+
+/// The 3D view alone at state `y` and time `t_s` (the support turned by ω2 t).
+fn render_scene(params: &Params, y: State, t_s: f64, size_px: [u32; 2]) -> Result<Vec<u8>, String> {
+    let (device, queue) = headless_device()?;
+    let pose = scene_pose(params, y, params.omega2_rad_per_s() * t_s);
     let target = Vec3::new(
         0.0,
         params.a_m() as f32,
@@ -52,27 +68,10 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     );
     let mut renderer = SceneRenderer::new(&device);
     let mut encoder = device.create_command_encoder(&Default::default());
-    renderer.render(
-        &device,
-        &queue,
-        &mut encoder,
-        &frame,
-        [args.width, args.height],
-    );
+    renderer.render(&device, &queue, &mut encoder, &frame, size_px);
     queue.submit([encoder.finish()]);
-    let (w, h, pixels) = renderer
+    renderer
         .read_pixels(&device, &queue)
-        .ok_or_else(|| UsageError("error: cannot read the rendered image back".into()))?;
-    let image = image::RgbaImage::from_raw(w, h, pixels)
-        .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
-    image.save(out).map_err(|e| {
-        UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE.png>': cannot write the PNG ({e})",
-            out.display()
-        ))
-    })?;
-    Ok(format!(
-        "{{\"out\": {:?}, \"width\": {w}, \"height\": {h}}}\n",
-        out.display().to_string()
-    ))
+        .map(|(_, _, pixels)| pixels)
+        .ok_or_else(|| "cannot read the rendered image back".to_owned())
 }

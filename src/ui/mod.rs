@@ -95,5 +95,6 @@ pub fn field_label(field: ParamField) -> &'static str {
 
 /// Formats an optional number, "—" where undefined.
 pub fn optional(v: Option<f64>, decimals: usize) -> String {
-    v.map_or_else(|| "—".to_owned(), |x| format!("{x:.decimals$}"))
+    // + 0.0 turns −0 into 0: "ψ = -0.00000" would be noise.
+    v.map_or_else(|| "—".to_owned(), |x| format!("{:.decimals$}", x + 0.0))
 }

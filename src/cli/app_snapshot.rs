@@ -1,0 +1,131 @@
+//! `gyrorotor snapshot --view app`: the whole UI rendered headless, by egui's own wgpu
+//! renderer with the 3D scene's paint callback — the same draw path as the window.
+
+use std::sync::Arc;
+
+use eframe::egui;
+use eframe::egui_wgpu;
+use eframe::wgpu;
+
+use crate::app::{GyrorotorApp, Settings};
+use crate::physics::{Params, State};
+use crate::scene::renderer::{headless_adapter, read_texture};
+use crate::sim::Intent;
+
+/// Frames run before the picture (layout settles, fonts load).
+const WARM_UP_FRAMES: usize = 4;
+
+/// Renders the app at `params`, with the first trajectory started at `start` (if given) and
+/// the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
+pub fn render_app(
+    params: &Params,
+    start: Option<State>,
+    t_s: f64,
+    size_px: [u32; 2],
+) -> Result<Vec<u8>, String> {
+    let (instance, adapter, device, queue) = headless_adapter()?;
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+    let render_state = egui_wgpu::RenderState {
+        adapter: adapter.clone(),
+        available_adapters: vec![adapter],
+        instance,
+        device: device.clone(),
+        queue: queue.clone(),
+        target_format: format,
+        renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
+    };
+    let ctx = egui::Context::default();
+    let mut cc = eframe::CreationContext::_new_kittest(ctx.clone());
+    cc.wgpu_render_state = Some(render_state.clone());
+    let mut frame = eframe::Frame::_new_kittest();
+    frame.wgpu_render_state = Some(render_state.clone());
+
+    let mut settings = Settings::showcase(*params);
+    if let Some(s) = start {
+        settings.initial_conditions.insert(0, s);
+    }
+    let mut app = GyrorotorApp::from_settings(settings, None);
+    app.attach_gpu(&cc);
+    app.push_intent(Intent::SetRunning(false));
+    // Advance in whole steps while paused: the Step intent is 10 ms.
+    let steps = (t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;
+    for _ in 0..steps {
+        app.push_intent(Intent::Step);
+    }
+    let screen = egui::Rect::from_min_size(
+        egui::Pos2::ZERO,
+        egui::vec2(size_px[0] as f32, size_px[1] as f32),
+    );
+    let mut output = egui::FullOutput::default();
+    for _ in 0..WARM_UP_FRAMES {
+        let input = egui::RawInput {
+            screen_rect: Some(screen),
+            ..Default::default()
+        };
+        output = ctx.run_ui(input, |ui| {
+            eframe::App::logic(&mut app, ui.ctx(), &mut frame);
+            eframe::App::ui(&mut app, ui, &mut frame);
+        });
+        let mut renderer = render_state.renderer.write();
+        for (id, deltas) in output.textures_delta.set.drain() {
+            for delta in deltas {
+                renderer.update_texture(&device, &queue, id, &delta);
+            }
+        }
+        for id in output.textures_delta.free.drain() {
+            renderer.free_texture(&id);
+        }
+    }
+    let ppp = ctx.pixels_per_point();
+    let descriptor = egui_wgpu::ScreenDescriptor {
+        size_in_pixels: size_px,
+        pixels_per_point: ppp,
+    };
+    let primitives = ctx.tessellate(output.shapes, ppp);
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("app snapshot"),
+        size: wgpu::Extent3d {
+            width: size_px[0],
+            height: size_px[1],
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&Default::default());
+    let mut encoder = device.create_command_encoder(&Default::default());
+    let mut renderer = render_state.renderer.write();
+    let user_buffers =
+        renderer.update_buffers(&device, &queue, &mut encoder, &primitives, &descriptor);
+    {
+        let mut pass = encoder
+            .begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("app snapshot"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view: &view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color::BLACK),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                ..Default::default()
+            })
+            .forget_lifetime();
+        renderer.render(&mut pass, &primitives, &descriptor);
+    }
+    queue.submit(
+        user_buffers
+            .into_iter()
+            .chain(std::iter::once(encoder.finish())),
+    );
+    drop(renderer);
+    read_texture(&device, &queue, &texture, size_px[0], size_px[1])
+        .ok_or_else(|| "cannot read the rendered image back".to_owned())
+}
