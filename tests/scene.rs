@@ -4,6 +4,8 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
+mod common;
+
 use eframe::wgpu;
 use glam::{DVec3, Vec3, Vec4};
 use gyrorotor::physics::{Preset, State};
@@ -120,4 +122,18 @@ fn scene_renders_the_disc_where_the_geometry_says() {
     // The same state renders to the same bytes.
     let again = render(&device, &queue, &mut renderer, 0.0, 0.0);
     assert_eq!(again.pixels, a.pixels);
+}
+
+/// The scene alone, as a reference image (lavapipe), with the shared tolerance.
+#[test]
+fn scene_snapshot() {
+    let (device, queue) = headless_device().unwrap();
+    let mut renderer = SceneRenderer::new(&device);
+    let r = render(&device, &queue, &mut renderer, 0.8, 0.3);
+    let image = image::RgbaImage::from_raw(W, H, r.pixels).unwrap();
+    egui_kittest::image_snapshot_options(
+        &image,
+        "scene_one_sided",
+        &common::snapshot_options(W, H),
+    );
 }
