@@ -150,6 +150,20 @@ fn observed_order(err_h: f64, err_half: f64) -> f64 {
     (err_h / err_half).log2()
 }
 
+/// Asserts that `err(n)` (the error with n steps) falls like n^(−expected) between each n in
+/// `ns` and 2n, within `tol`.
+fn assert_order(name: &str, err: impl Fn(u64) -> f64, ns: &[u64], expected: f64, tol: f64) {
+    for &n in ns {
+        let (e1, e2) = (err(n), err(2 * n));
+        let order = observed_order(e1, e2);
+        println!("{name}, n = {n}: errors {e1:.3e} {e2:.3e}, observed order {order:.3}");
+        assert!(
+            (order - expected).abs() < tol,
+            "{name}: order {order} at n = {n}"
+        );
+    }
+}
+
 fn reference(c: Coefficients, y0: State, t_end: f64) -> State {
     let mut s = Dop853::new(c, 0.0, y0, AdaptiveOptions::with_tolerance(1e-14)).unwrap();
     s.advance_to(t_end).unwrap()
@@ -169,11 +183,7 @@ fn symplectic_order_is_four() {
         let dt = t_end / n as f64;
         distance(Yoshida4::new(c, dt).steps(y0, n), exact)
     };
-    for n in [200_u64, 400, 800] {
-        let order = observed_order(err(n), err(2 * n));
-        println!("n = {n}: observed order {order:.3}");
-        assert!((order - 4.0).abs() < 0.2, "order {order} at n = {n}");
-    }
+    assert_order("Yoshida", err, &[200, 400, 800], 4.0, 0.2);
 }
 
 #[test]
@@ -183,12 +193,7 @@ fn force_gradient_order_is_four() {
     let t_end = 2.0;
     let exact = reference(c, y0, t_end);
     let err = |n: u64| distance(ForceGradient4::new(c, t_end / n as f64).steps(y0, n), exact);
-    for n in [100_u64, 200, 400] {
-        let (e1, e2) = (err(n), err(2 * n));
-        let order = observed_order(e1, e2);
-        println!("force gradient n = {n}: errors {e1:.3e} {e2:.3e}, observed order {order:.3}");
-        assert!((order - 4.0).abs() < 0.2, "order {order} at n = {n}");
-    }
+    assert_order("force gradient", err, &[100, 200, 400], 4.0, 0.2);
     // Against Yoshida at the same step: a far smaller error constant.
     let yoshida = distance(Yoshida4::new(c, t_end / 200.0).steps(y0, 200), exact);
     println!(
@@ -243,7 +248,7 @@ fn dop853_order_is_eight() {
     let (c, _) = figure_eight();
     let y0 = State::new(1.2, 3.0);
     let t_end = 2.0;
-    let fixed = |n: u32| {
+    let fixed = |n: u64| {
         let mut s = Dop853::new(c, 0.0, y0, AdaptiveOptions::default()).unwrap();
         let h = t_end / n as f64;
         for _ in 0..n {
@@ -254,13 +259,8 @@ fn dop853_order_is_eight() {
     // Reference: the same formula with a far smaller step (its error ~1e-20, below rounding).
     let exact = fixed(2000);
     assert!(distance(exact, reference(c, y0, t_end)) < 1e-11);
-    let err = |n: u32| distance(fixed(n), exact);
-    for n in [20_u32, 40] {
-        let (e1, e2) = (err(n), err(2 * n));
-        let order = observed_order(e1, e2);
-        println!("n = {n}: errors {e1:.3e} {e2:.3e}, observed order {order:.3}");
-        assert!((order - 8.0).abs() < 0.8, "order {order} at n = {n}");
-    }
+    // Pre-asymptotic at these large steps (8.6–8.7 measured), hence ±0.8.
+    assert_order("DOP853", |n| distance(fixed(n), exact), &[20, 40], 8.0, 0.8);
 }
 
 #[test]
