@@ -7,7 +7,9 @@ use std::process::{Command, Output};
 use serde_json::Value;
 
 fn run(args: &[&str]) -> Output {
+    // Without XDG_RUNTIME_DIR, as on a server: the binary must cope (and stay quiet) itself.
     Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
+        .env_remove("XDG_RUNTIME_DIR")
         .args(args)
         .output()
         .expect("the binary runs")
