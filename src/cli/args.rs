@@ -175,7 +175,7 @@ pub struct StateArgs {
 pub enum Method {
     /// DOP853 with error control and dense output.
     Adaptive,
-    /// Fourth-order symplectic (Yoshida), fixed step --dt.
+    /// Fourth-order force-gradient symplectic integrator, fixed step --dt.
     Symplectic,
 }
 
