@@ -1,11 +1,9 @@
-//! Fourth-order explicit symplectic integrators for H = p²/2 + V(φ): Chin's force-gradient
-//! scheme (the one the app and the CLI use) and, as a reference, Yoshida's. Yoshida (1990) is
-//! the triple-jump composition of
-//! the leapfrog), for the separable Hamiltonian H = p²/2 + V(φ), p = φ'.
-//!
-//! Each step is drift–kick–drift–kick–drift–kick–drift: three force evaluations (one
-//! `sin_cos` each), no allocation. Being symplectic, its energy error stays bounded (it
-//! oscillates, with no secular growth) over arbitrarily long runs; the error is O(dt⁴).
+//! Fourth-order explicit symplectic integrators for the separable Hamiltonian
+//! H = p²/2 + V(φ), p = φ': Chin's force-gradient scheme [`ForceGradient4`] (the one the app
+//! and the CLI use: two force evaluations a step) and, as a reference, Yoshida's triple-jump
+//! composition of the leapfrog [`Yoshida4`] (drift–kick–drift–kick–drift–kick–drift: three).
+//! Neither allocates. Being symplectic, their energy error stays bounded (it oscillates, with
+//! no secular growth) over arbitrarily long runs; the error is O(dt⁴).
 
 use crate::physics::{Coefficients, State};
 
