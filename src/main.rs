@@ -1,11 +1,13 @@
 //! The `gyrorotor` binary: the command line, or the app when no subcommand is given.
+//! On wasm32 it starts the web app (`gyrorotor::web::start`) on the page's canvas.
 
+#[cfg(not(target_arch = "wasm32"))]
 use std::process::ExitCode;
 
 /// Gives the graphics stack a valid runtime directory when the environment has none (a
 /// server, CI, a container): without it libwayland prints "XDG_RUNTIME_DIR is invalid or not
 /// set" on stderr during adapter probing, which is noise on a command that succeeded.
-#[cfg(unix)]
+#[cfg(all(unix, not(target_arch = "wasm32")))]
 fn ensure_runtime_dir() {
     use std::os::unix::fs::PermissionsExt as _;
     let valid =
@@ -27,6 +29,12 @@ fn ensure_runtime_dir() {
     }
 }
 
+#[cfg(target_arch = "wasm32")]
+fn main() {
+    gyrorotor::web::start();
+}
+
+#[cfg(not(target_arch = "wasm32"))]
 fn main() -> ExitCode {
     #[cfg(unix)]
     ensure_runtime_dir();

@@ -2,7 +2,6 @@
 //! loading message with a readable one if it cannot start.
 
 use wasm_bindgen::JsCast as _;
-use wasm_bindgen::prelude::wasm_bindgen;
 
 use crate::app::{GyrorotorApp, Start};
 
@@ -25,8 +24,7 @@ fn set_status(text: &str) {
     }
 }
 
-/// Called by the page once the wasm is loaded.
-#[wasm_bindgen(start)]
+/// Starts the app on the page's canvas (called by the wasm binary's `main`).
 pub fn start() {
     wasm_bindgen_futures::spawn_local(async {
         let Some(document) = web_sys::window().and_then(|w| w.document()) else {
