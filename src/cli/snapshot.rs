@@ -1,8 +1,6 @@
 //! `gyrorotor snapshot`: renders the whole app or the 3D view alone, headless, to a PNG
 //! (figures for slides, and what the tests use).
 
-use glam::Vec3;
-
 use super::UsageError;
 use super::args::{SnapshotArgs, View};
 use crate::physics::{Params, State};
@@ -56,16 +54,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
 fn render_scene(params: &Params, y: State, t_s: f64, size_px: [u32; 2]) -> Result<Vec<u8>, String> {
     let (device, queue) = headless_device()?;
     let pose = scene_pose(params, y, params.omega2_rad_per_s() * t_s);
-    let target = Vec3::new(
-        0.0,
-        params.a_m() as f32,
-        -0.4 * (params.r_m() + params.e_m()) as f32,
-    );
-    let frame = frame_from_pose(
-        &pose,
-        params.r_m(),
-        Camera::framing(pose.extent_m as f32, target),
-    );
+    let frame = frame_from_pose(&pose, params.r_m(), Camera::for_scene(params, &pose));
     let mut renderer = SceneRenderer::new(&device);
     let mut encoder = device.create_command_encoder(&Default::default());
     renderer.render(&device, &queue, &mut encoder, &frame, size_px);

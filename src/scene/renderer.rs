@@ -80,6 +80,12 @@ impl Camera {
         }
     }
 
+    /// The default view of a scene: framing it, looking at a point just below the shaft.
+    pub fn for_scene(p: &crate::physics::Params, pose: &ScenePose) -> Self {
+        let target = Vec3::new(0.0, p.a_m() as f32, -0.4 * (p.r_m() + p.e_m()) as f32);
+        Self::framing(pose.extent_m as f32, target)
+    }
+
     /// The eye position [m].
     pub fn eye(&self) -> Vec3 {
         let (sy, cy) = self.yaw_rad.sin_cos();

@@ -10,7 +10,7 @@ pub mod scene_view;
 pub mod theme;
 pub mod time_series;
 
-use crate::physics::{ParamField, State};
+use crate::physics::ParamField;
 
 /// View options the user chose (persisted with the settings).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -65,8 +65,6 @@ pub struct UiState {
     pub phase_manual_bounds: bool,
     /// Text being typed into the parameter fields, and the reason it was refused.
     pub param_text: params::ParamEditor,
-    /// The phase-plane cursor readout (for the status line).
-    pub hover_state: Option<State>,
     /// The phase plane's transform of the last frame (screen ↔ plot).
     pub phase_transform: Option<egui_plot::PlotTransform>,
     /// Screen rectangles of the last frame, for the layout query and tests.

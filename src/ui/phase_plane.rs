@@ -189,11 +189,11 @@ pub fn phase_plane_ui(
         }
     }
     // Status line: the state under the cursor.
-    state.hover_state = r.hover_pos().map(|pos| {
+    let hovered = r.hover_pos().map(|pos| {
         let p = to_plot(pos);
         State::new(p.x, p.y)
     });
-    let text = match state.hover_state {
+    let text = match hovered {
         Some(s) => hover_text(sim, s),
         None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
     };

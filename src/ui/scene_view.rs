@@ -3,7 +3,6 @@
 
 use eframe::egui;
 use eframe::egui_wgpu;
-use glam::Vec3;
 
 use super::{UiState, ViewOptions};
 use crate::physics::State;
@@ -56,7 +55,7 @@ pub fn scene_ui(
         state.orbit.pitch_rad = (state.orbit.pitch_rad + 0.01 * d.y).clamp(-1.2, 1.1);
     }
     if response.hovered() {
-        let scroll = ui.input(|i| i.smooth_scroll_delta.y) + 0.0;
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         let pinch = ui.input(|i| i.zoom_delta());
         state.orbit.zoom = (state.orbit.zoom * (-0.002 * scroll).exp() / pinch).clamp(0.2, 5.0);
     }
@@ -73,8 +72,7 @@ pub fn scene_ui(
         p.omega2_rad_per_s() * t_s
     };
     let pose = scene_pose(&p, y, phi2);
-    let target = Vec3::new(0.0, p.a_m() as f32, -0.4 * (p.r_m() + p.e_m()) as f32);
-    let mut camera = Camera::framing(pose.extent_m as f32, target);
+    let mut camera = Camera::for_scene(&p, &pose);
     camera.yaw_rad += state.orbit.yaw_rad;
     camera.pitch_rad = (camera.pitch_rad + state.orbit.pitch_rad).clamp(-1.45, 1.45);
     camera.distance_m *= state.orbit.zoom;
