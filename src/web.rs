@@ -1,20 +1,136 @@
-//! The WebAssembly entry point: starts the same app on the page's canvas, and replaces the
-//! loading message with a readable one if it cannot start.
+//! The WebAssembly front end: starts the same app on the page's canvas, restores the state
+//! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
+//! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`; see the README), and replaces
+//! the loading message with a readable one when the app cannot start or stops on a panic.
 
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use eframe::egui;
 use wasm_bindgen::JsCast as _;
+use wasm_bindgen::prelude::{Closure, JsValue};
 
-use crate::app::{GyrorotorApp, Start};
+use crate::app::script::{Layout, ScriptState, SetCommand};
+use crate::app::{GyrorotorApp, SETTINGS_KEY, link, settings_from_storage};
 
 /// Id of the canvas in `index.html`.
 pub const CANVAS_ID: &str = "gyrorotor_canvas";
 /// Id of the loading / error message element in `index.html`.
 pub const STATUS_ID: &str = "gyrorotor_status";
+/// The address bar is rewritten at most this often while the state changes (browsers
+/// throttle `history.replaceState`; a dragged slider changes the state every frame).
+const ADDRESS_EVERY_S: f64 = 0.25;
+/// Most warnings `state()` keeps (the newest).
+const MAX_WARNINGS: usize = 50;
 
+/// What the page's scripts see, updated every frame, and what they asked for.
+#[derive(Default)]
+struct Shared {
+    /// The state at the last rendered frame (`None` before the first).
+    state: Option<ScriptState>,
+    /// The panels' rectangles at the last frame [egui points].
+    layout: Layout,
+    /// CSS pixels per egui point.
+    css_px_per_point: f64,
+    /// `set()` calls not yet applied.
+    commands: Vec<SetCommand>,
+    /// Warnings from the address and from `set()`.
+    warnings: Vec<String>,
+    /// To wake the app when a script calls `set()`.
+    ctx: Option<egui::Context>,
+}
+
+type SharedRef = Rc<RefCell<Shared>>;
+
+fn push_warnings(shared: &mut Shared, warnings: Vec<String>) {
+    shared.warnings.extend(warnings);
+    let excess = shared.warnings.len().saturating_sub(MAX_WARNINGS);
+    shared.warnings.drain(..excess);
+}
+
+/// The app plus what only the page has: the address bar, the scripting interface.
+struct WebApp {
+    app: GyrorotorApp,
+    shared: SharedRef,
+    frames: u64,
+    /// The query string last written to the address bar, and when [egui time, s].
+    written_query: Option<String>,
+    written_at_s: f64,
+}
+
+impl WebApp {
+    /// Keeps the address bar in step with the state, without reloading or adding history.
+    fn sync_address(&mut self, ctx: &egui::Context, query: &str) {
+        if self.written_query.as_deref() == Some(query) {
+            return;
+        }
+        let now_s = ctx.input(|i| i.time);
+        let wait_s = ADDRESS_EVERY_S - (now_s - self.written_at_s);
+        if wait_s > 0.0 {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(wait_s));
+            return;
+        }
+        let Some(window) = web_sys::window() else {
+            return;
+        };
+        let path = window.location().pathname().unwrap_or_default();
+        let url = if query.is_empty() {
+            path
+        } else {
+            format!("{path}?{query}")
+        };
+        if let Ok(history) = window.history() {
+            // Failure (a browser's rate limit) leaves the old address; the next change retries.
+            if history
+                .replace_state_with_url(&JsValue::NULL, "", Some(&url))
+                .is_ok()
+            {
+                self.written_query = Some(query.to_owned());
+                self.written_at_s = now_s;
+            }
+        }
+    }
+}
+
+impl eframe::App for WebApp {
+    fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        let commands = std::mem::take(&mut self.shared.borrow_mut().commands);
+        for command in &commands {
+            self.app.apply_script(command);
+        }
+        self.app.logic(ctx, frame);
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
+        self.app.ui(ui, frame);
+        self.frames += 1;
+        if self.frames == 1 {
+            set_status("");
+        }
+        let ctx = ui.ctx().clone();
+        let state = {
+            let shared = self.shared.borrow();
+            ScriptState::of(&self.app, self.frames, &shared.warnings)
+        };
+        self.sync_address(&ctx, &state.link);
+        let mut shared = self.shared.borrow_mut();
+        shared.state = Some(state);
+        shared.layout = self.app.layout();
+        shared.css_px_per_point = f64::from(ctx.zoom_factor());
+    }
+
+    fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        self.app.save(storage);
+    }
+}
+
+fn status_element() -> Option<web_sys::Element> {
+    web_sys::window()?.document()?.get_element_by_id(STATUS_ID)
+}
+
+/// Shows `text` over the canvas (the loading message, or why the app stopped); empty hides it.
 fn set_status(text: &str) {
-    if let Some(el) = web_sys::window()
-        .and_then(|w| w.document())
-        .and_then(|d| d.get_element_by_id(STATUS_ID))
-    {
+    if let Some(el) = status_element() {
         el.set_text_content(Some(text));
         if text.is_empty() {
             let _ = el.set_attribute("hidden", "");
@@ -24,32 +140,171 @@ fn set_status(text: &str) {
     }
 }
 
+/// Shows a failure: a message over the canvas, marked as an error for the page's style.
+fn show_failure(text: &str) {
+    set_status(text);
+    if let Some(el) = status_element() {
+        let _ = el.set_attribute("data-error", "");
+    }
+}
+
+fn js_error_text(e: &JsValue) -> String {
+    if let Some(s) = e.as_string() {
+        return s;
+    }
+    if let Some(err) = e.dyn_ref::<js_sys::Error>() {
+        return String::from(err.message());
+    }
+    format!("{e:?}")
+}
+
+/// Reports any later panic on the page (after the previous hook, eframe's, has logged it):
+/// the canvas would otherwise freeze with no explanation.
+fn install_panic_overlay() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        previous(info);
+        show_failure(&format!(
+            "gyrorotor stopped after an internal error ({info}). Reload the page to start again; \
+             the browser console has the details."
+        ));
+    }));
+}
+
+fn json_to_js(json: &str) -> JsValue {
+    js_sys::JSON::parse(json).unwrap_or(JsValue::NULL)
+}
+
+/// Defines `window.gyrorotor` with `state()`, `layout()` and `set(partial_state)`.
+fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsValue> {
+    let api = js_sys::Object::new();
+
+    let s = Rc::clone(shared);
+    let state = Closure::<dyn Fn() -> JsValue>::new(move || {
+        let shared = s.borrow();
+        shared
+            .state
+            .as_ref()
+            .and_then(|st| serde_json::to_string(st).ok())
+            .map_or(JsValue::NULL, |json| json_to_js(&json))
+    });
+    js_sys::Reflect::set(&api, &"state".into(), &state.into_js_value())?;
+
+    let s = Rc::clone(shared);
+    let layout = Closure::<dyn Fn() -> JsValue>::new(move || {
+        let shared = s.borrow();
+        let (dx, dy) = canvas_page_offset().unwrap_or((0.0, 0.0));
+        let page = shared.layout.to_page(shared.css_px_per_point, dx, dy);
+        serde_json::to_string(&page).map_or(JsValue::NULL, |json| json_to_js(&json))
+    });
+    js_sys::Reflect::set(&api, &"layout".into(), &layout.into_js_value())?;
+
+    let s = Rc::clone(shared);
+    let set = Closure::<dyn Fn(JsValue) -> JsValue>::new(move |partial: JsValue| {
+        let text = js_sys::JSON::stringify(&partial)
+            .ok()
+            .and_then(|t| t.as_string());
+        let value = text
+            .as_deref()
+            .and_then(|t| serde_json::from_str::<serde_json::Value>(t).ok())
+            .unwrap_or(serde_json::Value::Null);
+        let (command, warnings) = SetCommand::parse(&value);
+        let mut shared = s.borrow_mut();
+        shared.commands.push(command);
+        push_warnings(&mut shared, warnings.clone());
+        if let Some(ctx) = &shared.ctx {
+            ctx.request_repaint();
+        }
+        serde_json::to_string(&warnings).map_or(JsValue::NULL, |json| json_to_js(&json))
+    });
+    js_sys::Reflect::set(&api, &"set".into(), &set.into_js_value())?;
+
+    js_sys::Reflect::set(window, &"gyrorotor".into(), &api)?;
+    Ok(())
+}
+
+/// The canvas' top-left corner in page coordinates (CSS pixels).
+fn canvas_page_offset() -> Option<(f64, f64)> {
+    let window = web_sys::window()?;
+    let canvas = window.document()?.get_element_by_id(CANVAS_ID)?;
+    let rect = canvas.get_bounding_client_rect();
+    Some((
+        rect.left() + window.scroll_x().unwrap_or(0.0),
+        rect.top() + window.scroll_y().unwrap_or(0.0),
+    ))
+}
+
 /// Starts the app on the page's canvas (called by the wasm binary's `main`).
 pub fn start() {
     wasm_bindgen_futures::spawn_local(async {
-        let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        let Some(window) = web_sys::window() else {
             return;
         };
-        let Some(canvas) = document
-            .get_element_by_id(CANVAS_ID)
+        let Some(canvas) = window
+            .document()
+            .and_then(|d| d.get_element_by_id(CANVAS_ID))
             .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
         else {
-            set_status("gyrorotor could not start: the page has no canvas.");
+            show_failure("gyrorotor could not start: the page has no canvas.");
             return;
         };
+        let location = window.location();
+        let query = location.search().unwrap_or_default();
+        let base = format!(
+            "{}{}",
+            location.origin().unwrap_or_default(),
+            location.pathname().unwrap_or_default()
+        );
+        let shared: SharedRef = Rc::default();
+        if let Err(e) = install_api(&window, &shared) {
+            show_failure(&format!(
+                "gyrorotor could not define window.gyrorotor: {}",
+                js_error_text(&e)
+            ));
+            return;
+        }
+
+        // eframe installs its own panic hook here; ours goes after it and calls it first.
         let runner = eframe::WebRunner::new();
+        install_panic_overlay();
+        let app_shared = Rc::clone(&shared);
         let result = runner
             .start(
                 canvas,
                 eframe::WebOptions::default(),
-                Box::new(|cc| Ok(Box::new(GyrorotorApp::new(cc, Start::Restore)))),
+                Box::new(move |cc| {
+                    let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
+                    let (saved, notice) = settings_from_storage(stored.as_deref());
+                    let (mut app, warnings) = if query.trim_start_matches('?').is_empty() {
+                        (GyrorotorApp::from_settings(saved, notice), Vec::new())
+                    } else {
+                        let (state, warnings) = link::parse_query(&query, &saved);
+                        (GyrorotorApp::from_link(state, &warnings, notice), warnings)
+                    };
+                    app.attach(cc);
+                    app.set_link_base(base);
+                    {
+                        let mut shared = app_shared.borrow_mut();
+                        push_warnings(&mut shared, warnings);
+                        shared.ctx = Some(cc.egui_ctx.clone());
+                    }
+                    Ok(Box::new(WebApp {
+                        app,
+                        shared: app_shared,
+                        frames: 0,
+                        written_query: None,
+                        written_at_s: f64::NEG_INFINITY,
+                    }))
+                }),
             )
             .await;
-        match result {
-            Ok(()) => set_status(""),
-            Err(e) => set_status(&format!(
-                "gyrorotor could not start (WebGL2 or WebGPU is needed): {e:?}"
-            )),
+        if let Err(e) = result {
+            show_failure(&format!(
+                "gyrorotor could not start: it needs WebGL2 or WebGPU, and this browser offered \
+                 neither ({}). Try a current Firefox, Chrome, Edge or Safari with hardware \
+                 acceleration on.",
+                js_error_text(&e)
+            ));
         }
     });
 }

@@ -226,7 +226,7 @@ fn ui_snapshot() {
         .wgpu()
         .build_eframe(move |cc| {
             let mut app = GyrorotorApp::from_settings(settings, None);
-            app.attach_gpu(cc);
+            app.attach(cc);
             app
         });
     h.run_steps(30);
@@ -285,4 +285,89 @@ fn typed_values_are_refused_or_clamped_with_a_reason() {
     h.run_steps(2);
     h.get_by_label_contains("is not a number");
     assert_eq!(h.state().sim().params().omega2_rad_per_s(), 40.0, "refused");
+}
+
+#[test]
+fn copy_link_copies_the_address_of_the_current_state() {
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(|_cc| {
+            let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+            app.set_link_base("http://127.0.0.1:8080/".to_owned());
+            app
+        });
+    h.run_steps(2);
+    h.get_by_label("double-figure-eight").click();
+    h.run_steps(2);
+    h.state_mut().push_intent(Intent::SetRunning(false));
+    h.run_steps(1);
+    assert!(h.query_by_label("copied").is_none());
+    h.get_by_label("copy link").click();
+    h.run_steps(1);
+    let copied = h
+        .output()
+        .platform_output
+        .commands
+        .iter()
+        .find_map(|c| match c {
+            egui::OutputCommand::CopyText(text) => Some(text.clone()),
+            _ => None,
+        });
+    assert_eq!(
+        copied.as_deref(),
+        Some("http://127.0.0.1:8080/?preset=double-figure-eight&paused=1")
+    );
+    h.run_steps(1);
+    h.get_by_label("copied");
+    // Natively there is no address: no control.
+    let mut native = harness(Settings::default());
+    native.run_steps(2);
+    assert!(native.query_by_label("copy link").is_none());
+}
+
+#[test]
+fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
+    let (state, warnings) =
+        gyrorotor::app::link::parse_query("?e=abc&omega2=12", &Settings::default());
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_link(state, &warnings, None));
+    h.run_steps(3);
+    h.get_by_label("Link: e=abc ignored: not a number; allowed range is [0, 1000] m.");
+    assert_eq!(h.state().sim().params().omega2_rad_per_s(), 12.0);
+    let layout = h.state().layout();
+    let screen = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(SIZE[0], SIZE[1]));
+    for (name, rect) in [
+        ("phase_plane", layout.phase_plane),
+        ("potential", layout.potential),
+        ("time_series", layout.time_series),
+        ("scene", layout.scene),
+    ] {
+        let rect = rect.unwrap_or_else(|| panic!("{name} missing"));
+        assert!(
+            screen.contains_rect(rect) && rect.area() > 100.0 * 100.0,
+            "{name}: {rect:?}"
+        );
+    }
+    // The panels do not overlap, and a click in the phase plane's rectangle adds a trajectory.
+    let pp = layout.phase_plane.unwrap();
+    assert!(!pp.intersects(layout.scene.unwrap()) && !pp.intersects(layout.potential.unwrap()));
+    let before = h.state().sim().trajectories().len();
+    click_at(
+        &mut h,
+        pp.center() + egui::vec2(0.3 * pp.width(), -0.3 * pp.height()),
+        egui::PointerButton::Primary,
+    );
+    assert_eq!(h.state().sim().trajectories().len(), before + 1);
+    // The ω2 slider's rail: a press at its right end sets ω2 near the top of its range.
+    let rail = layout.sliders["omega2"];
+    click_at(
+        &mut h,
+        rail.right_center() - egui::vec2(2.0, 0.0),
+        egui::PointerButton::Primary,
+    );
+    let omega2 = h.state().sim().params().omega2_rad_per_s();
+    assert!(omega2 > 75.0, "ω2 = {omega2}");
 }

@@ -46,7 +46,7 @@ pub fn render_app(
         settings.initial_conditions.insert(0, s);
     }
     let mut app = GyrorotorApp::from_settings(settings, None);
-    app.attach_gpu(&cc);
+    app.attach(&cc);
     app.push_intent(Intent::SetRunning(false));
     // Advance in whole steps while paused: the Step intent is 10 ms.
     let steps = (t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;

@@ -14,13 +14,24 @@ fn rate_label(rate: f64) -> String {
     }
 }
 
-/// The controls row.
+/// The "copy link" control, where the front end can make links (the web page).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LinkControl {
+    /// Whether to show it.
+    pub available: bool,
+    /// Whether a link was copied a moment ago (shown as "copied").
+    pub just_copied: bool,
+}
+
+/// The controls row. Returns whether "copy link" was clicked.
 pub fn controls_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
     view: &mut ViewOptions,
     intents: &mut Vec<Intent>,
-) {
+    link: LinkControl,
+) -> bool {
+    let mut copy_link = false;
     ui.horizontal_wrapped(|ui| {
         let running = sim.is_running();
         if ui
@@ -69,6 +80,16 @@ pub fn controls_ui(
         ui.checkbox(&mut view.contours, "contours");
         ui.checkbox(&mut view.direction_field, "direction field");
         ui.checkbox(&mut view.presentation, "presentation (P)");
+        if link.available {
+            ui.separator();
+            copy_link = ui
+                .button("copy link")
+                .on_hover_text("Copy a link to this state (parameters, trajectories, view)")
+                .clicked();
+            if link.just_copied {
+                ui.weak("copied");
+            }
+        }
     });
     let drift = sim
         .selected_trajectory()
@@ -83,4 +104,5 @@ pub fn controls_ui(
         ))
         .small(),
     );
+    copy_link
 }

@@ -39,6 +39,14 @@ pub const MOTION_FIELDS: [ParamField; 6] = [
 pub struct ParamEditor {
     text: [Option<String>; 8],
     message: Option<(ParamField, String)>,
+    slider_rects: [Option<egui::Rect>; 8],
+}
+
+impl ParamEditor {
+    /// Where the field's slider rail was drawn in the last frame (for the layout query and tests).
+    pub fn slider_rect(&self, field: ParamField) -> Option<egui::Rect> {
+        self.slider_rects[index(field)]
+    }
 }
 
 fn index(field: ParamField) -> usize {
@@ -145,7 +153,14 @@ fn field_row(
             .text(field_label(field))
             .clamping(egui::SliderClamping::Never)
             .max_decimals(5);
-        if ui.add(slider).changed()
+        let slider_response = ui.add(slider);
+        // The rail is the first `slider_width` points (then the value box and the label).
+        let rail = egui::Rect::from_min_size(
+            slider_response.rect.min,
+            egui::vec2(ui.spacing().slider_width, slider_response.rect.height()),
+        );
+        editor.slider_rects[index(field)] = Some(rail);
+        if slider_response.changed()
             && let Ok(p) = new_params.with(field, value.clamp(field.range().min, field.range().max))
         {
             *new_params = p;

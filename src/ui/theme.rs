@@ -1,6 +1,39 @@
-//! Colours, line widths and the presentation mode.
+//! Fonts, colours, line widths and the presentation mode.
+
+use std::sync::Arc;
 
 use eframe::egui::{self, Color32};
+
+/// The proportional font: a subset of egui's Ubuntu Light (`assets/fonts/subset.py`).
+pub const PROPORTIONAL_FONT: &[u8] =
+    include_bytes!("../../assets/fonts/Ubuntu-Light-gyrorotor.ttf");
+/// The monospace font (plot read-outs): a subset of egui's Hack.
+pub const MONOSPACE_FONT: &[u8] = include_bytes!("../../assets/fonts/Hack-Regular-gyrorotor.ttf");
+
+/// The app's fonts: egui's own two, cut to the characters the app uses (the full ones are a
+/// sixth of the web build's download). The same on every platform, so snapshots show what
+/// the browser shows.
+pub fn font_definitions() -> egui::FontDefinitions {
+    let mut defs = egui::FontDefinitions::empty();
+    for (name, bytes) in [
+        ("Ubuntu-Light", PROPORTIONAL_FONT),
+        ("Hack", MONOSPACE_FONT),
+    ] {
+        defs.font_data.insert(
+            name.to_owned(),
+            Arc::new(egui::FontData::from_static(bytes)),
+        );
+    }
+    defs.families.insert(
+        egui::FontFamily::Proportional,
+        vec!["Ubuntu-Light".to_owned()],
+    );
+    defs.families.insert(
+        egui::FontFamily::Monospace,
+        vec!["Hack".to_owned(), "Ubuntu-Light".to_owned()],
+    );
+    defs
+}
 
 /// Colours and widths for the plots, normal or presentation (high contrast, thick).
 #[derive(Clone, Copy, Debug)]

@@ -1,5 +1,10 @@
 //! The eframe application: owns the persisted settings, the live simulation and the panels'
 //! interaction state. `logic` applies intents and advances time; `ui` lays out the panels.
+//! [`link`] writes and reads the state as a query string; [`script`] is the data of the
+//! page's scripting interface.
+
+pub mod link;
+pub mod script;
 
 use eframe::egui;
 
@@ -89,6 +94,10 @@ pub struct GyrorotorApp {
     applied_presentation: Option<bool>,
     /// Whether the scene's GPU objects are installed (absent in tests without a renderer).
     scene_gpu: bool,
+    /// The address links are made from (`https://host/path`), where the front end has one.
+    link_base: Option<String>,
+    /// When the last link was copied (egui time [s]).
+    link_copied_at_s: Option<f64>,
 }
 
 impl GyrorotorApp {
@@ -104,11 +113,78 @@ impl GyrorotorApp {
             notice,
             applied_presentation: None,
             scene_gpu: false,
+            link_base: None,
+            link_copied_at_s: None,
         }
     }
 
-    /// Installs the 3D scene's GPU objects when eframe runs the wgpu renderer.
-    pub fn attach_gpu(&mut self, cc: &eframe::CreationContext<'_>) {
+    /// The app at the state a link describes; `warnings` (the link's ignored values) and
+    /// `notice` (e.g. unreadable saved settings) are shown in the notice line.
+    pub fn from_link(state: link::LinkState, warnings: &[String], notice: Option<String>) -> Self {
+        let mut lines: Vec<String> = notice.into_iter().collect();
+        match warnings {
+            [] => {}
+            [one] => lines.push(format!("Link: {one}.")),
+            many => lines.push(format!(
+                "Link: {} values ignored: {}.",
+                many.len(),
+                many.join("; ")
+            )),
+        }
+        let notice = (!lines.is_empty()).then(|| lines.join(" "));
+        let mut app = Self::from_settings(state.settings, notice);
+        app.sim.apply(Intent::SetRunning(state.running));
+        app
+    }
+
+    /// Shows "copy link", making links from this address (no query string).
+    pub fn set_link_base(&mut self, base: String) {
+        self.link_base = Some(base);
+    }
+
+    /// The state as a link describes it.
+    pub fn link_state(&self) -> link::LinkState {
+        link::LinkState {
+            settings: self.settings(),
+            running: self.sim.is_running(),
+        }
+    }
+
+    /// The link to the current state, where the front end gave an address.
+    pub fn link(&self) -> Option<String> {
+        let base = self.link_base.as_ref()?;
+        let query = link::to_query(&self.link_state());
+        Some(if query.is_empty() {
+            base.clone()
+        } else {
+            format!("{base}?{query}")
+        })
+    }
+
+    /// Queues what a script asked for (applied in the next `logic`, against that frame's state).
+    pub fn apply_script(&mut self, command: &script::SetCommand) {
+        let intents = command.intents(self.sim.params());
+        self.pending.extend(intents);
+    }
+
+    /// The panels' rectangles of the last frame, in egui points.
+    pub fn layout(&self) -> script::Layout {
+        let s = &self.ui_state;
+        script::Layout {
+            phase_plane: s.phase_transform.map(|t| *t.frame()),
+            potential: s.potential_rect,
+            time_series: s.time_series_rect,
+            scene: s.scene_rect,
+            sliders: params::MOTION_FIELDS
+                .into_iter()
+                .filter_map(|f| s.param_text.slider_rect(f).map(|r| (f.name(), r)))
+                .collect(),
+        }
+    }
+
+    /// Installs the fonts, and the 3D scene's GPU objects when eframe runs the wgpu renderer.
+    pub fn attach(&mut self, cc: &eframe::CreationContext<'_>) {
+        cc.egui_ctx.set_fonts(theme::font_definitions());
         if let Some(render_state) = cc.wgpu_render_state.as_ref() {
             crate::scene::egui_adapter::install(render_state);
             self.scene_gpu = true;
@@ -132,7 +208,7 @@ impl GyrorotorApp {
             }
         };
         let mut app = Self::from_settings(settings, notice);
-        app.attach_gpu(cc);
+        app.attach(cc);
         app
     }
 
@@ -246,6 +322,10 @@ impl eframe::App for GyrorotorApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        if self.applied_presentation.is_none() {
+            // Where no creation context installed them (tests building the app directly).
+            ctx.set_fonts(theme::font_definitions());
+        }
         if self.applied_presentation != Some(self.view.presentation) {
             theme::apply(&ctx, self.view.presentation);
             self.applied_presentation = Some(self.view.presentation);
@@ -271,6 +351,7 @@ impl eframe::App for GyrorotorApp {
                 });
             });
         }
+        let mut copy_link = false;
         let width = ui.available_width();
         egui::Panel::left("parameters")
             .resizable(true)
@@ -303,7 +384,14 @@ impl eframe::App for GyrorotorApp {
             .default_size(250.0)
             .min_size(150.0)
             .show(ui, |ui| {
-                controls::controls_ui(ui, sim, view, intents);
+                let now_s = ui.input(|i| i.time);
+                let link_control = controls::LinkControl {
+                    available: self.link_base.is_some(),
+                    just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
+                };
+                if controls::controls_ui(ui, sim, view, intents, link_control) {
+                    copy_link = true;
+                }
                 ui.separator();
                 state.time_series_rect =
                     Some(time_series::time_series_ui(ui, sim, view, state, &palette));
@@ -313,6 +401,11 @@ impl eframe::App for GyrorotorApp {
             crate::ui::scene_view::scene_ui(ui, sim, view, state, gpu);
         });
         help::help_ui(&ctx, &mut state.help_open);
+        if copy_link && let Some(url) = self.link() {
+            ctx.copy_text(url);
+            self.link_copied_at_s = Some(ctx.input(|i| i.time));
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(2.1));
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -1,0 +1,313 @@
+//! The scripting interface's data, platform-independent: what `window.gyrorotor.state()` and
+//! `layout()` return, and what `set(partial_state)` accepts. The web front end binds these to
+//! the page (`src/web.rs`); tests use them natively.
+
+use std::collections::BTreeMap;
+
+use eframe::egui;
+
+use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, State};
+use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
+
+use super::GyrorotorApp;
+use super::link::MAX_IC_ABS;
+
+/// One initial condition, as scripts see it.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct InitialCondition {
+    /// φ0 [rad].
+    pub phi0: f64,
+    /// φ'0 [rad/s].
+    pub dphi0: f64,
+}
+
+/// One equilibrium, as scripts see it.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct EquilibriumEntry {
+    /// φ* in [−π, π) [rad].
+    pub phi: f64,
+    /// `center`, `saddle` or `degenerate`.
+    pub kind: &'static str,
+}
+
+/// What `state()` returns.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ScriptState {
+    /// The parameters `{e, r, beta_deg, a, omega2, g, m, x0}` (SI, β in degrees).
+    pub params: Params,
+    /// The trajectories' initial conditions, in order.
+    pub trajectories: Vec<InitialCondition>,
+    /// The equilibria, sorted by φ.
+    pub equilibria: Vec<EquilibriumEntry>,
+    /// Whether the simulation runs.
+    pub running: bool,
+    /// Index of the selected trajectory.
+    pub selected: Option<usize>,
+    /// Simulated time of the selected trajectory [s].
+    pub t: f64,
+    /// Warnings so far: ignored link values, refused `set` values (oldest first).
+    pub warnings: Vec<String>,
+    /// Frames rendered since the start.
+    pub frame: u64,
+    /// The query string of the current state (what the address bar shows).
+    pub link: String,
+}
+
+impl ScriptState {
+    /// The app's state now.
+    pub fn of(app: &GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
+        let sim = app.sim();
+        Self {
+            params: *sim.params(),
+            trajectories: sim
+                .trajectories()
+                .iter()
+                .map(|t| InitialCondition {
+                    phi0: t.initial.phi_rad,
+                    dphi0: t.initial.dphi_rad_per_s,
+                })
+                .collect(),
+            equilibria: sim
+                .portrait()
+                .equilibria
+                .iter()
+                .map(|e| EquilibriumEntry {
+                    phi: e.phi_rad,
+                    kind: e.kind.name(),
+                })
+                .collect(),
+            running: sim.is_running(),
+            selected: sim.selected(),
+            t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
+            warnings: warnings.to_vec(),
+            frame,
+            link: super::link::to_query(&app.link_state()),
+        }
+    }
+}
+
+/// A rectangle `{x, y, width, height}`.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct RectEntry {
+    /// Left edge.
+    pub x: f64,
+    /// Top edge.
+    pub y: f64,
+    /// Width.
+    pub width: f64,
+    /// Height.
+    pub height: f64,
+}
+
+impl RectEntry {
+    /// The rectangle scaled by `scale` and moved by `(dx, dy)` (egui points → page pixels).
+    pub fn from_rect(r: egui::Rect, scale: f64, dx: f64, dy: f64) -> Self {
+        Self {
+            x: f64::from(r.min.x) * scale + dx,
+            y: f64::from(r.min.y) * scale + dy,
+            width: f64::from(r.width()) * scale,
+            height: f64::from(r.height()) * scale,
+        }
+    }
+}
+
+/// The panels' rectangles in egui points, from the last frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Layout {
+    /// The phase plane's plotting area (inside its axes).
+    pub phase_plane: Option<egui::Rect>,
+    /// The potential plot.
+    pub potential: Option<egui::Rect>,
+    /// The time series plot.
+    pub time_series: Option<egui::Rect>,
+    /// The 3D view.
+    pub scene: Option<egui::Rect>,
+    /// The parameter sliders, by field name.
+    pub sliders: BTreeMap<&'static str, egui::Rect>,
+}
+
+/// What `layout()` returns: [`Layout`] in page pixels.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LayoutEntry {
+    /// The phase plane's plotting area (a click there starts a trajectory).
+    pub phase_plane: Option<RectEntry>,
+    /// The potential plot.
+    pub potential: Option<RectEntry>,
+    /// The time series plot.
+    pub time_series: Option<RectEntry>,
+    /// The 3D view.
+    pub scene: Option<RectEntry>,
+    /// The parameter sliders, by field name (`e`, `omega2`, …).
+    pub sliders: BTreeMap<&'static str, RectEntry>,
+}
+
+impl Layout {
+    /// In page pixels: scaled by `scale` (CSS pixels per egui point) and moved by the canvas'
+    /// position on the page.
+    pub fn to_page(&self, scale: f64, dx: f64, dy: f64) -> LayoutEntry {
+        let f = |r: Option<egui::Rect>| r.map(|r| RectEntry::from_rect(r, scale, dx, dy));
+        LayoutEntry {
+            phase_plane: f(self.phase_plane),
+            potential: f(self.potential),
+            time_series: f(self.time_series),
+            scene: f(self.scene),
+            sliders: self
+                .sliders
+                .iter()
+                .map(|(&k, &r)| (k, RectEntry::from_rect(r, scale, dx, dy)))
+                .collect(),
+        }
+    }
+}
+
+/// A validated `set(partial_state)`: every part optional; applied at the next frame against
+/// the state of that frame.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SetCommand {
+    /// Start from this preset's parameters.
+    pub preset: Option<Preset>,
+    /// Fields to change (after the preset).
+    pub fields: Vec<(ParamField, f64)>,
+    /// Replace every trajectory by these.
+    pub trajectories: Option<Vec<State>>,
+    /// Add these trajectories.
+    pub add: Vec<State>,
+    /// Play or pause.
+    pub running: Option<bool>,
+}
+
+/// The keys `set` accepts.
+pub const SET_KEYS: &str = "preset, params, trajectories, add, running";
+
+impl SetCommand {
+    /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
+    /// with a warning naming it; the rest applies.
+    pub fn parse(value: &serde_json::Value) -> (Self, Vec<String>) {
+        let mut cmd = Self::default();
+        let mut warnings = Vec::new();
+        let Some(object) = value.as_object() else {
+            warnings.push(format!(
+                "set: expected an object with any of {SET_KEYS}; got {value}"
+            ));
+            return (cmd, warnings);
+        };
+        for (key, v) in object {
+            match key.as_str() {
+                "preset" => match v.as_str().and_then(Preset::from_name) {
+                    Some(p) => cmd.preset = Some(p),
+                    None => {
+                        let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
+                        warnings.push(format!(
+                            "set: preset {v} ignored: unknown preset; allowed: {}",
+                            names.join(", ")
+                        ));
+                    }
+                },
+                "params" => match v.as_object() {
+                    Some(fields) => {
+                        for (name, x) in fields {
+                            match ParamField::ALL.into_iter().find(|f| f.name() == name) {
+                                None => warnings.push(format!(
+                                    "set: params.{name} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0"
+                                )),
+                                Some(field) => {
+                                    let range = field.range();
+                                    let ok = x
+                                        .as_f64()
+                                        .filter(|x| (range.min..=range.max).contains(x));
+                                    match ok {
+                                        Some(x) => cmd.fields.push((field, x)),
+                                        None => warnings.push(format!(
+                                            "set: params.{name} = {x} ignored: allowed range is [{}, {}] {}",
+                                            range.min,
+                                            range.max,
+                                            field.unit()
+                                        )),
+                                    }
+                                }
+                            }
+                        }
+                    }
+                    None => {
+                        warnings.push(format!("set: params ignored: expected an object, got {v}"))
+                    }
+                },
+                "trajectories" => {
+                    cmd.trajectories = Some(initial_conditions(key, v, &mut warnings))
+                }
+                "add" => cmd.add = initial_conditions(key, v, &mut warnings),
+                "running" => match v.as_bool() {
+                    Some(b) => cmd.running = Some(b),
+                    None => warnings.push(format!(
+                        "set: running ignored: expected true or false, got {v}"
+                    )),
+                },
+                _ => warnings.push(format!(
+                    "set: {key} ignored: unknown key; allowed: {SET_KEYS}"
+                )),
+            }
+        }
+        (cmd, warnings)
+    }
+
+    /// The intents that carry the command out on a simulation at `current`.
+    pub fn intents(&self, current: &Params) -> Vec<Intent> {
+        let mut intents = Vec::new();
+        let mut params = self.preset.map_or(*current, Preset::params);
+        for &(field, value) in &self.fields {
+            // The values were checked against the field's range when parsed.
+            if let Ok(p) = params.with(field, value) {
+                params = p;
+            }
+        }
+        if params != *current {
+            intents.push(Intent::SetParams(params));
+        }
+        let replace = match (&self.trajectories, self.preset) {
+            (Some(ics), _) => Some(ics.clone()),
+            (None, Some(_)) => Some(showcase_initial_conditions(&PhasePortrait::new(
+                Coefficients::from_params(&params),
+            ))),
+            (None, None) => None,
+        };
+        if let Some(ics) = replace {
+            intents.push(Intent::Clear);
+            intents.extend(ics.into_iter().map(Intent::AddTrajectory));
+            intents.push(Intent::Select(0));
+        }
+        intents.extend(self.add.iter().copied().map(Intent::AddTrajectory));
+        if let Some(running) = self.running {
+            intents.push(Intent::SetRunning(running));
+        }
+        intents
+    }
+}
+
+fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Vec<String>) -> Vec<State> {
+    let Some(items) = v.as_array() else {
+        warnings.push(format!(
+            "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {v}"
+        ));
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for (n, item) in items.iter().enumerate() {
+        let get = |name: &str| {
+            item.get(name)
+                .and_then(serde_json::Value::as_f64)
+                .filter(|x| x.abs() <= MAX_IC_ABS)
+        };
+        match (get("phi0"), get("dphi0")) {
+            (Some(phi), Some(dphi)) if out.len() < MAX_TRAJECTORIES => {
+                out.push(State::new(phi, dphi));
+            }
+            (Some(_), Some(_)) => warnings.push(format!(
+                "set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories"
+            )),
+            _ => warnings.push(format!(
+                "set: {key}[{n}] = {item} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]"
+            )),
+        }
+    }
+    out
+}
