@@ -149,25 +149,38 @@ test('starts without page errors, hides the loading message, shows the 3D disc',
   assert.equal(s.params.omega2 > 0, true);
   assert.ok(s.trajectories.length >= 1, 'the default state has showcase trajectories');
 
+  // Frame rate of this software-rendered browser (for the note; no bound asserted).
+  const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  await page.waitForTimeout(3000);
+  const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  console.log(`frame rate: ${((1000 * (f1 - f0)) / (t1 - t0)).toFixed(1)} frames/s at ${viewport.width}×${viewport.height} (SwiftShader, running)`);
+
+  // A fixed pose for the picture: one trajectory at rest at φ = 0, paused at t = 0 (the
+  // disc turns with φ and the support with ω2 t, so a running picture varies).
+  await page.evaluate(() =>
+    window.gyrorotor.set({ trajectories: [{ phi0: 0, dphi0: 0 }], running: false }),
+  );
+  await page.waitForFunction(() => {
+    const st = window.gyrorotor.state();
+    return !st.running && st.trajectories.length === 1 && st.t === 0;
+  });
+  // Paused and at rest, the app stops repainting: the frame that applied this is on screen.
+  await page.waitForTimeout(500);
   const l = await layout(page);
   for (const name of ['phase_plane', 'potential', 'time_series', 'scene']) {
     assert.ok(l[name] && l[name].width > 50 && l[name].height > 50, `layout().${name}: ${JSON.stringify(l[name])}`);
   }
   const scene = await regionStats(page, l.scene);
+  console.log(`disc-coloured pixels: ${scene.orange} of ${scene.pixels} in the 3D view`);
   assert.ok(scene.colours > 200, `the 3D view is not blank: ${scene.colours} colours`);
   assert.ok(
-    scene.orange > 0.005 * scene.pixels,
+    scene.orange > 0.02 * scene.pixels,
     `the disc shows in the 3D view: ${scene.orange} of ${scene.pixels} pixels disc-coloured`,
   );
   // The default camera frames the apparatus: the disc is in the middle of the view.
   const [cx, cy] = scene.centroid;
   assert.ok(cx > 0.2 && cx < 0.8 && cy > 0.2 && cy < 0.8, `disc pixels centred at ${scene.centroid}`);
 
-  // Frame rate of this software-rendered browser (for the note; no bound asserted).
-  const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
-  await page.waitForTimeout(3000);
-  const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
-  console.log(`frame rate: ${((1000 * (f1 - f0)) / (t1 - t0)).toFixed(1)} frames/s at ${viewport.width}×${viewport.height} (SwiftShader)`);
   assert.deepEqual(errors, []);
   await context.close();
 });
