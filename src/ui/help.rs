@@ -44,5 +44,7 @@ pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
             ui.label("Phase plane: click starts a trajectory there; drag a square (a start) to move it; right-click removes the nearest trajectory; scroll zooms, double-click fits.");
             ui.label("Potential: click releases a new trajectory from rest at that φ.");
             ui.label("Parameters: drag a slider, or type a value and press Enter.");
+            ui.label("Touch: tap starts a trajectory, long-press removes one, a finger drags sliders and turns the 3D view, two fingers zoom.");
+            ui.label("In the browser the address carries the whole state (parameters, trajectories, view): share it, or use \"copy link\".");
         });
 }
