@@ -11,7 +11,9 @@
 //! shortest round-trip form, so a link restores every digit); `ic` only where the trajectories
 //! are not the preset's showcase ones; view options only where they differ from the defaults.
 
-use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, State};
+use crate::physics::{
+    Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_in_range,
+};
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
 use crate::ui::time_series::WINDOWS_S;
@@ -68,35 +70,23 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
     for field in ParamField::ALL {
         let key = field.name();
         let Some(text) = get(key) else { continue };
-        let range = field.range();
-        let allowed = format!(
-            "allowed range is [{}, {}] {}",
-            range.min,
-            range.max,
-            field.unit()
-        );
-        match parse_f64(text) {
-            None => warnings.push(format!("{key}={text} ignored: not a number; {allowed}")),
-            Some(v) => match params.with(field, v) {
-                Ok(p) => params = p,
-                Err(_) => warnings.push(format!("{key}={text} ignored: out of range; {allowed}")),
-            },
+        match field.parse_value(text).map(|v| params.with(field, v)) {
+            Ok(Ok(p)) => params = p,
+            // The value was read in the field's range, so `with` accepts it.
+            Ok(Err(e)) => warnings.push(format!("{key}={text} ignored: {e}")),
+            Err(why) => warnings.push(format!("{key}={text} ignored: {why}")),
         }
     }
     match (get("beta_rad"), get(ParamField::Beta.name())) {
         (Some(text), None) => {
             let range = ParamField::Beta.range();
-            let allowed = format!(
-                "allowed range is [{}, {}] rad",
-                range.min.to_radians(),
-                range.max.to_radians()
-            );
-            match parse_f64(text).map(|v| params.with(ParamField::Beta, v.to_degrees())) {
-                Some(Ok(p)) => params = p,
-                Some(Err(_)) => {
-                    warnings.push(format!("beta_rad={text} ignored: out of range; {allowed}"));
-                }
-                None => warnings.push(format!("beta_rad={text} ignored: not a number; {allowed}")),
+            let (min, max) = (range.min.to_radians(), range.max.to_radians());
+            match parse_in_range(text, min, max, "rad")
+                .map(|v| params.with(ParamField::Beta, v.to_degrees()))
+            {
+                Ok(Ok(p)) => params = p,
+                Ok(Err(e)) => warnings.push(format!("beta_rad={text} ignored: {e}")),
+                Err(why) => warnings.push(format!("beta_rad={text} ignored: {why}")),
             }
         }
         (Some(text), Some(_)) => {

@@ -218,10 +218,8 @@ impl SetCommand {
                                     match ok {
                                         Some(x) => cmd.fields.push((field, x)),
                                         None => warnings.push(format!(
-                                            "set: params.{name} = {x} ignored: allowed range is [{}, {}] {}",
-                                            range.min,
-                                            range.max,
-                                            field.unit()
+                                            "set: params.{name} = {x} ignored: {}",
+                                            field.allowed()
                                         )),
                                     }
                                 }

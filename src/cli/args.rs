@@ -2,7 +2,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
-use crate::physics::{ParamError, ParamField, Params, Preset};
+use crate::physics::{ParamError, ParamField, Params, Preset, parse_finite, parse_in_range};
 
 /// gyrorotor: the nonlinear dynamics of a heavy gyrorotor.
 ///
@@ -220,31 +220,12 @@ pub struct SimulateArgs {
     pub format: Format,
 }
 
-fn parse_number(s: &str, what: &str) -> Result<f64, String> {
-    let v: f64 = s
-        .trim()
-        .parse()
-        .map_err(|_| format!("not a number; {what}"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("not finite; {what}"))
-    }
-}
-
 fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
-    let what = format!("allowed range is [{min}, {max}] {unit}");
-    let v = parse_number(s, &what)?;
-    if (min..=max).contains(&v) {
-        Ok(v)
-    } else {
-        Err(format!("out of range; {what}"))
-    }
+    parse_in_range(s, min, max, unit)
 }
 
 fn parse_field(s: &str, field: ParamField) -> Result<f64, String> {
-    let r = field.range();
-    parse_in(s, r.min, r.max, field.unit())
+    field.parse_value(s)
 }
 
 fn parse_e(s: &str) -> Result<f64, String> {
@@ -283,7 +264,7 @@ fn parse_rate(s: &str) -> Result<f64, String> {
 }
 fn parse_t_end(s: &str) -> Result<f64, String> {
     let what = format!("allowed range is (0, {MAX_T_END_S}] s");
-    let v = parse_number(s, &what)?;
+    let v = parse_finite(s, &what)?;
     if v > 0.0 && v <= MAX_T_END_S {
         Ok(v)
     } else {

@@ -103,6 +103,45 @@ impl ParamField {
         };
         Range { min, max }
     }
+
+    /// "allowed range is [min, max] unit": the wording every front end uses for this field.
+    pub fn allowed(self) -> String {
+        let Range { min, max } = self.range();
+        format!("allowed range is [{min}, {max}] {}", self.unit())
+    }
+
+    /// Reads a value of this field from text (a command-line flag, a link): a finite number
+    /// in its range, or why not (see [`parse_in_range`]).
+    pub fn parse_value(self, text: &str) -> Result<f64, String> {
+        let Range { min, max } = self.range();
+        parse_in_range(text, min, max, self.unit())
+    }
+}
+
+/// Reads a finite number from text, or says why not: "not a number; {what}" or
+/// "not finite; {what}".
+pub fn parse_finite(text: &str, what: &str) -> Result<f64, String> {
+    let v: f64 = text
+        .trim()
+        .parse()
+        .map_err(|_| format!("not a number; {what}"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("not finite; {what}"))
+    }
+}
+
+/// Reads a finite number in [min, max] from text, or says why not, naming the range:
+/// "not a number; allowed range is [0, 1000] m", "not finite; …", "out of range; …".
+pub fn parse_in_range(text: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
+    let what = format!("allowed range is [{min}, {max}] {unit}");
+    let v = parse_finite(text, &what)?;
+    if (min..=max).contains(&v) {
+        Ok(v)
+    } else {
+        Err(format!("out of range; {what}"))
+    }
 }
 
 impl fmt::Display for ParamField {
@@ -129,13 +168,12 @@ impl ParamError {
 
 impl fmt::Display for ParamError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let Range { min, max } = self.range();
         write!(
             f,
-            "{} = {} is invalid: allowed range is [{min}, {max}] {}",
+            "{} = {} is invalid: {}",
             self.field,
             self.value,
-            self.field.unit()
+            self.field.allowed()
         )
     }
 }
