@@ -94,6 +94,8 @@ pub struct GyrorotorApp {
     applied_presentation: Option<bool>,
     /// Whether the scene's GPU objects are installed (absent in tests without a renderer).
     scene_gpu: bool,
+    /// Whether the app's fonts are installed (by `attach`, else in the first `ui`).
+    fonts_installed: bool,
     /// The address links are made from (`https://host/path`), where the front end has one.
     link_base: Option<String>,
     /// When the last link was copied (egui time [s]).
@@ -113,6 +115,7 @@ impl GyrorotorApp {
             notice,
             applied_presentation: None,
             scene_gpu: false,
+            fonts_installed: false,
             link_base: None,
             link_copied_at_s: None,
         }
@@ -185,6 +188,7 @@ impl GyrorotorApp {
     /// Installs the fonts, and the 3D scene's GPU objects when eframe runs the wgpu renderer.
     pub fn attach(&mut self, cc: &eframe::CreationContext<'_>) {
         cc.egui_ctx.set_fonts(theme::font_definitions());
+        self.fonts_installed = true;
         if let Some(render_state) = cc.wgpu_render_state.as_ref() {
             crate::scene::egui_adapter::install(render_state);
             self.scene_gpu = true;
@@ -322,9 +326,10 @@ impl eframe::App for GyrorotorApp {
 
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
-        if self.applied_presentation.is_none() {
+        if !self.fonts_installed {
             // Where no creation context installed them (tests building the app directly).
             ctx.set_fonts(theme::font_definitions());
+            self.fonts_installed = true;
         }
         if self.applied_presentation != Some(self.view.presentation) {
             theme::apply(&ctx, self.view.presentation);
