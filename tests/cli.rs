@@ -47,6 +47,7 @@ fn equilibria_schema_and_values() {
             "coefficients",
             "equilibria",
             "params",
+            "potential_constant",
             "separatrix_energies"
         ]
     );

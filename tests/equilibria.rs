@@ -6,7 +6,8 @@
 use std::f64::consts::PI;
 
 use gyrorotor::physics::{
-    Coefficients, EquilibriumKind, Params, Preset, astroid_measure, astroid_point, lambda_fold,
+    Coefficients, EquilibriumKind, ParamValues, Params, Preset, astroid_measure, astroid_point,
+    lambda_fold,
 };
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestRunner};
@@ -199,7 +200,12 @@ fn tilted_pendulum_when_k_c_vanishes() {
 fn zero_eccentricity() {
     // e = 0: k_g = k_a = 0, k_c = −ω2² cos²β / (1 + sin²β).
     let p = Preset::FigureEight.params();
-    let p = Params::new(0.0, p.r_m(), p.beta_deg(), 0.01, 40.0, 9.81, 1.0, 0.0).unwrap();
+    let p = Params::new(ParamValues {
+        e_m: 0.0,
+        a_m: 0.01,
+        ..p.values()
+    })
+    .unwrap();
     let c = Coefficients::from_params(&p);
     assert_eq!(c.k_g, 0.0);
     assert_eq!(c.k_a, 0.0);
@@ -215,7 +221,12 @@ fn zero_eccentricity() {
 
 #[test]
 fn constant_potential_has_no_isolated_equilibria() {
-    let p = Params::new(0.04, 0.12, 60.0, 0.0, 0.0, 0.0, 1.0, 0.0).unwrap();
+    let p = Params::new(ParamValues {
+        omega2_rad_per_s: 0.0,
+        g_m_per_s2: 0.0,
+        ..Preset::FigureEight.params().values()
+    })
+    .unwrap();
     let c = Coefficients::from_params(&p);
     assert_eq!(c.scale(), 0.0);
     assert!(c.equilibria().is_empty());
@@ -231,16 +242,16 @@ fn coefficients_are_finite_at_the_edges() {
         (0.04, 60.0, 0.0),
         (1e3, 90.0, 1e4),
     ] {
-        let p = Params::new(
-            e,
-            1e-6,
-            f64::to_radians(beta_deg),
-            1e3,
-            omega2,
-            1e3,
-            1.0,
-            0.0,
-        )
+        let p = Params::new(ParamValues {
+            e_m: e,
+            r_m: 1e-6,
+            beta_deg,
+            a_m: 1e3,
+            omega2_rad_per_s: omega2,
+            g_m_per_s2: 1e3,
+            m_kg: 1.0,
+            x0_m: 0.0,
+        })
         .unwrap();
         let c = Coefficients::from_params(&p);
         assert!(
@@ -251,7 +262,13 @@ fn coefficients_are_finite_at_the_edges() {
     }
     // ε sin²β = 1 exactly: tan β = r/(2e).
     let beta = (0.12f64 / 0.08).atan().to_degrees();
-    let p = Params::new(0.04, 0.12, beta, 0.02, 10.0, 9.81, 1.0, 0.0).unwrap();
+    let p = Params::new(ParamValues {
+        beta_deg: beta,
+        a_m: 0.02,
+        omega2_rad_per_s: 10.0,
+        ..Preset::FigureEight.params().values()
+    })
+    .unwrap();
     let c = Coefficients::from_params(&p);
     assert!(c.k_c_vanishes() && c.omega_sq().is_none());
 }

@@ -347,3 +347,24 @@ fn integration_follows_the_separatrix() {
         assert!((y.dphi_rad_per_s.abs() - on_curve).abs() < 1e-5, "{y:?}");
     }
 }
+
+#[test]
+fn small_librations_agree_with_integration() {
+    // Librations of 1e-4 and 1e-2 rad about every centre of every preset: the period (from
+    // the expansion or the quadrature between turning points found from the centre) equals
+    // the period by integration.
+    for preset in Preset::ALL {
+        let p = portrait(preset);
+        for centre in p.equilibria.centers() {
+            for amplitude in [1e-4, 1e-2] {
+                let y0 = State::new(centre.phi_rad, amplitude * centre.v2.sqrt());
+                let t = p.period_s(y0).unwrap();
+                let by_integration = integrated_period(p.coefficients, y0, false);
+                assert!(
+                    (t - by_integration).abs() <= 1e-9 * t,
+                    "{preset} A = {amplitude}: {t} vs {by_integration}"
+                );
+            }
+        }
+    }
+}

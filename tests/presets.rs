@@ -22,16 +22,7 @@ fn has(p: &PhasePortrait, phi: f64, kind: EquilibriumKind, tol: f64) -> bool {
 fn preset_parameters_are_valid() {
     for preset in Preset::ALL {
         let p = preset.params();
-        let again = Params::new(
-            p.e_m(),
-            p.r_m(),
-            p.beta_deg(),
-            p.a_m(),
-            p.omega2_rad_per_s(),
-            p.g_m_per_s2(),
-            p.m_kg(),
-            p.x0_m(),
-        );
+        let again = Params::new(p.values());
         assert_eq!(again, Ok(p), "{preset}");
         assert_eq!(Preset::from_name(preset.name()), Some(preset));
     }

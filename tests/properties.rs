@@ -5,7 +5,7 @@
 
 use gyrorotor::physics::integrators::{AdaptiveOptions, Yoshida4, integrate_samples};
 use gyrorotor::physics::{
-    Coefficients, Orbit, ParamField, Params, PhasePortrait, State, bearing_reactions,
+    Coefficients, Orbit, ParamField, ParamValues, Params, PhasePortrait, State, bearing_reactions,
 };
 use proptest::prelude::*;
 
@@ -15,18 +15,27 @@ fn any_params() -> impl Strategy<Value = Params> {
     (
         prop_oneof![Just(0.0), log(1e-6, 1e3)],
         log(1e-6, 1e3),
-        prop_oneof![
-            Just(0.0),
-            Just(std::f64::consts::FRAC_PI_2),
-            0.0f64..std::f64::consts::FRAC_PI_2
-        ],
+        // β in degrees over [0°, 90°], with both ends and the k_c = 0 skew of typical discs.
+        prop_oneof![Just(0.0), Just(90.0), 0.0f64..=90.0, 55.0f64..58.0],
         prop_oneof![Just(0.0), -1e3f64..1e3, -0.1f64..0.1],
         prop_oneof![Just(0.0), -1e4f64..1e4, -80.0f64..80.0],
         prop_oneof![Just(0.0), 0.0f64..1e3],
         log(1e-9, 1e9),
         -1e3f64..1e3,
     )
-        .prop_map(|(e, r, b, a, w, g, m, x0)| Params::new(e, r, b, a, w, g, m, x0).unwrap())
+        .prop_map(|(e, r, b, a, w, g, m, x0)| {
+            Params::new(ParamValues {
+                e_m: e,
+                r_m: r,
+                beta_deg: b,
+                a_m: a,
+                omega2_rad_per_s: w,
+                g_m_per_s2: g,
+                m_kg: m,
+                x0_m: x0,
+            })
+            .unwrap()
+        })
 }
 
 fn finite(x: f64) -> bool {

@@ -8,7 +8,7 @@ use gyrorotor::physics::geometry::{
     centre_in_support, centre_in_world, inertia_about_shaft, world_from_disc,
 };
 use gyrorotor::physics::reactions::{bearing_reactions_with_acceleration, reactions_newton_euler};
-use gyrorotor::physics::{Coefficients, Params, Preset, State, bearing_reactions};
+use gyrorotor::physics::{Coefficients, ParamValues, Params, Preset, State, bearing_reactions};
 use proptest::prelude::*;
 
 fn close(a: DVec3, b: DVec3, scale: f64) -> bool {
@@ -26,7 +26,19 @@ fn params_strategy() -> impl Strategy<Value = Params> {
         0.1f64..10.0,
         -0.2f64..0.2,
     )
-        .prop_map(|(e, r, b, a, w, g, m, x0)| Params::new(e, r, b, a, w, g, m, x0).unwrap())
+        .prop_map(|(e, r, b, a, w, g, m, x0)| {
+            Params::new(ParamValues {
+                e_m: e,
+                r_m: r,
+                beta_deg: b,
+                a_m: a,
+                omega2_rad_per_s: w,
+                g_m_per_s2: g,
+                m_kg: m,
+                x0_m: x0,
+            })
+            .unwrap()
+        })
 }
 
 proptest! {

@@ -55,19 +55,19 @@ pub struct SnapshotArgs {
     #[arg(long, value_enum, default_value_t = View::App)]
     pub view: View,
     /// Width [px], in [16, 8192].
-    #[arg(long, value_name = "PX", default_value = "1280", allow_negative_numbers = true, value_parser = parse_px)]
+    #[arg(long, value_name = "PX", default_value = "1280", allow_hyphen_values = true, value_parser = parse_px)]
     pub width: u32,
     /// Height [px], in [16, 8192].
-    #[arg(long, value_name = "PX", default_value = "800", allow_negative_numbers = true, value_parser = parse_px)]
+    #[arg(long, value_name = "PX", default_value = "800", allow_hyphen_values = true, value_parser = parse_px)]
     pub height: u32,
     /// Disc angle φ [rad] (app view: the first trajectory starts there).
-    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
     pub phi: Option<f64>,
     /// Disc rate φ' [rad/s] (the bearing reaction; app view: the first trajectory's start).
-    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi: Option<f64>,
     /// Time t [s]: the support has turned by ω2 t (app view: the simulation has run for t).
-    #[arg(long, value_name = "S", default_value = "0", allow_negative_numbers = true, value_parser = parse_time)]
+    #[arg(long, value_name = "S", default_value = "0", allow_hyphen_values = true, value_parser = parse_time)]
     pub t: f64,
 }
 
@@ -78,31 +78,31 @@ pub struct ParamArgs {
     #[arg(long, global = true, value_name = "NAME", value_parser = parse_preset)]
     pub preset: Option<Preset>,
     /// Eccentricity e [m].
-    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_e)]
+    #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_e)]
     pub e: Option<f64>,
     /// Disc radius r [m].
-    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_r)]
+    #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_r)]
     pub r: Option<f64>,
     /// Skew angle β of the disc to its shaft [degrees].
-    #[arg(long, global = true, value_name = "DEG", allow_negative_numbers = true, value_parser = parse_beta_deg, conflicts_with = "beta_rad")]
+    #[arg(long, global = true, value_name = "DEG", allow_hyphen_values = true, value_parser = parse_beta_deg, conflicts_with = "beta_rad")]
     pub beta_deg: Option<f64>,
     /// Skew angle β of the disc to its shaft [rad].
-    #[arg(long, global = true, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_beta_rad)]
+    #[arg(long, global = true, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_beta_rad)]
     pub beta_rad: Option<f64>,
     /// Signed offset a of the shaft from the support axis [m].
-    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_a)]
+    #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_a)]
     pub a: Option<f64>,
     /// Rate ω2 of the support about the vertical axis [rad/s].
-    #[arg(long, global = true, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_omega2)]
+    #[arg(long, global = true, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2)]
     pub omega2: Option<f64>,
     /// Gravitational acceleration g [m/s²].
-    #[arg(long, global = true, value_name = "M_PER_S2", allow_negative_numbers = true, value_parser = parse_g)]
+    #[arg(long, global = true, value_name = "M_PER_S2", allow_hyphen_values = true, value_parser = parse_g)]
     pub g: Option<f64>,
     /// Disc mass m [kg] (reactions only).
-    #[arg(long, global = true, value_name = "KG", allow_negative_numbers = true, value_parser = parse_m)]
+    #[arg(long, global = true, value_name = "KG", allow_hyphen_values = true, value_parser = parse_m)]
     pub m: Option<f64>,
     /// Axial position x0 of the disc on the shaft [m] (reactions only).
-    #[arg(long, global = true, value_name = "M", allow_negative_numbers = true, value_parser = parse_x0)]
+    #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_x0)]
     pub x0: Option<f64>,
 }
 
@@ -152,10 +152,10 @@ impl ParamArgs {
 #[derive(Debug, Args)]
 pub struct InitialCondition {
     /// Initial angle φ0 [rad].
-    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
     pub phi0: f64,
     /// Initial rate φ'0 [rad/s].
-    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi0: f64,
 }
 
@@ -163,10 +163,10 @@ pub struct InitialCondition {
 #[derive(Debug, Args)]
 pub struct StateArgs {
     /// Angle φ [rad].
-    #[arg(long, value_name = "RAD", allow_negative_numbers = true, value_parser = parse_angle)]
+    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
     pub phi: f64,
     /// Rate φ' [rad/s].
-    #[arg(long, value_name = "RAD_PER_S", allow_negative_numbers = true, value_parser = parse_rate)]
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi: f64,
 }
 
@@ -201,19 +201,21 @@ pub struct SimulateArgs {
     #[command(flatten)]
     pub initial: InitialCondition,
     /// End time [s], in (0, 1e5].
-    #[arg(long, value_name = "S", allow_negative_numbers = true, value_parser = parse_t_end)]
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_t_end)]
     pub t_end: f64,
     /// Number of samples, evenly spaced from 0 to t-end inclusive, in [2, 1000000].
-    #[arg(long, value_name = "N", default_value = "101", allow_negative_numbers = true, value_parser = parse_samples)]
+    #[arg(long, value_name = "N", default_value = "101", allow_hyphen_values = true, value_parser = parse_samples)]
     pub samples: u64,
     /// Integration method.
     #[arg(long, value_enum, default_value_t = Method::Adaptive)]
     pub method: Method,
-    /// Step of the symplectic method [s], in [1e-7, 0.1].
-    #[arg(long, value_name = "S", default_value = "0.001", allow_negative_numbers = true, value_parser = parse_dt)]
-    pub dt: f64,
+    /// Step of the symplectic method [s], in [1e-7, 0.1], and at most the largest stable
+    /// step for the parameters (the error message names it). Default: chosen from the
+    /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
+    pub dt: Option<f64>,
     /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2].
-    #[arg(long, value_name = "REL", default_value = "1e-10", allow_negative_numbers = true, value_parser = parse_tol)]
+    #[arg(long, value_name = "REL", default_value = "1e-10", allow_hyphen_values = true, value_parser = parse_tol)]
     pub tol: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
@@ -272,12 +274,28 @@ fn parse_t_end(s: &str) -> Result<f64, String> {
     }
 }
 fn parse_px(s: &str) -> Result<u32, String> {
-    let what = "allowed range is whole numbers in [16, 8192] px";
-    match s.trim().parse::<u32>() {
-        Ok(n) if (16..=8192).contains(&n) => Ok(n),
-        Ok(_) => Err(format!("out of range; {what}")),
-        Err(_) => Err(format!("not a whole number; {what}")),
+    let n = parse_whole(s, 16, 8192, "px")?;
+    u32::try_from(n)
+        .map_err(|_| "out of range; allowed range is whole numbers in [16, 8192] px".into())
+}
+/// A whole number in [min, max], written as programs print numbers: `1000`, `1e3`, `1E+3`,
+/// `1000.0` (a float that is whole).
+fn parse_whole(s: &str, min: u64, max: u64, unit: &str) -> Result<u64, String> {
+    let unit = if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    };
+    let what = format!("allowed range is whole numbers in [{min}, {max}]{unit}");
+    let v = parse_finite(s, &what).map_err(|_| format!("not a whole number; {what}"))?;
+    if v.fract() != 0.0 {
+        return Err(format!("not a whole number; {what}"));
     }
+    if v < min as f64 || v > max as f64 {
+        return Err(format!("out of range; {what}"));
+    }
+    // Whole and within [min, max] ⊂ [0, 2^53]: exact.
+    Ok(v as u64)
 }
 fn parse_time(s: &str) -> Result<f64, String> {
     parse_in(s, 0.0, MAX_T_END_S, "s")
@@ -289,12 +307,7 @@ fn parse_tol(s: &str) -> Result<f64, String> {
     parse_in(s, 1e-14, 1e-2, "(relative)")
 }
 fn parse_samples(s: &str) -> Result<u64, String> {
-    let what = format!("allowed range is integers in [2, {MAX_SAMPLES}]");
-    match s.trim().parse::<u64>() {
-        Ok(n) if (2..=MAX_SAMPLES).contains(&n) => Ok(n),
-        Ok(_) => Err(format!("out of range; {what}")),
-        Err(_) => Err(format!("not a whole number in range; {what}")),
-    }
+    parse_whole(s, 2, MAX_SAMPLES, "")
 }
 fn parse_preset(s: &str) -> Result<Preset, String> {
     Preset::from_name(s.trim()).ok_or_else(|| {

@@ -7,11 +7,12 @@ use serde::Serialize;
 use super::UsageError;
 use super::args::{Command, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
 use crate::physics::integrators::{
-    AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples,
+    AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples, step_size,
 };
 use crate::physics::{
     Coefficients, EquilibriumKind, Orbit, Params, PhasePortrait, Preset, State, bearing_reactions,
 };
+use crate::sim::DT_S as LIVE_TICK_S;
 
 #[derive(Serialize)]
 struct CoefficientsOut {
@@ -35,6 +36,9 @@ struct EquilibriumOut {
 struct EquilibriaOut {
     params: Params,
     coefficients: CoefficientsOut,
+    /// k_g = k_c = k_a = 0: V is constant, every φ an equilibrium (none listed) and every
+    /// motion a uniform rotation.
+    potential_constant: bool,
     equilibria: Vec<EquilibriumOut>,
     separatrix_energies: Vec<f64>,
 }
@@ -111,6 +115,7 @@ fn equilibria(params: &Params, c: Coefficients) -> EquilibriaOut {
             lambda: c.lambda(),
             psi: c.psi(),
         },
+        potential_constant: c.potential_is_constant(),
         equilibria: portrait
             .equilibria
             .iter()
@@ -143,13 +148,14 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
         }
         Method::Symplectic => {
-            if args.t_end / args.dt > MAX_SYMPLECTIC_STEPS {
+            let dt = symplectic_step_s(&c, y0, args)?;
+            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
                 return Err(UsageError(format!(
                     "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
-                    args.t_end / args.dt
+                    args.t_end / dt
                 )));
             }
-            integrate_symplectic_samples(c, y0, args.t_end, n, args.dt, &mut samples);
+            integrate_symplectic_samples(c, y0, args.t_end, n, dt, &mut samples);
         }
     }
     if let Some(bad) = samples.iter().find(|s| {
@@ -183,6 +189,26 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 );
             }
             Ok(out)
+        }
+    }
+}
+
+/// The symplectic step: `--dt` where given (refused beyond the largest stable step for these
+/// coefficients), else the live simulation's: 1 ms split into the sub-steps that keep the
+/// relative energy error within 1e-6 (physics::integrators::step_size).
+fn symplectic_step_s(c: &Coefficients, y0: State, args: &SimulateArgs) -> Result<f64, UsageError> {
+    match args.dt {
+        Some(dt) => match step_size::largest_accepted_step_s(c) {
+            Some(largest) if dt > largest => Err(UsageError(format!(
+                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
+                dt * step_size::stiffness_bound(c).sqrt(),
+                step_size::stiffness_bound(c).sqrt(),
+            ))),
+            _ => Ok(dt),
+        },
+        None => {
+            let n = step_size::substeps_for_orbit(c, y0, LIVE_TICK_S);
+            Ok(LIVE_TICK_S / f64::from(n))
         }
     }
 }

@@ -41,6 +41,50 @@ impl State {
 /// At tan β = r/(2e) rounding leaves k_c ~ 1e-15 of the others; λ = 10¹⁵ would be noise.
 pub const K_C_ZERO_REL: f64 = 1e-12;
 
+/// |N| at or below `N_NOISE_REL` times the sum of its two terms (plus the effect of β's own
+/// rounding) is rounding noise (see [`Coefficients::from_params`]).
+pub const N_NOISE_REL: f64 = 8.0 * f64::EPSILON;
+
+/// sin and cos of an angle in degrees in [0°, 90°], reduced in degrees first: exact at 0°
+/// and 90°, and as accurate near 90° as near 0° (cos(90° − x) = sin x with 90° − x exact).
+/// Angles outside [0°, 90°] are computed directly.
+pub fn sin_cos_deg(angle_deg: f64) -> (f64, f64) {
+    if !(0.0..=90.0).contains(&angle_deg) {
+        return angle_deg.to_radians().sin_cos();
+    }
+    if angle_deg <= 45.0 {
+        angle_deg.to_radians().sin_cos()
+    } else {
+        // 90 − β is exact for β in [45, 90] (Sterbenz).
+        let (s, c) = (90.0 - angle_deg).to_radians().sin_cos();
+        (c, s)
+    }
+}
+
+/// The exponent k with 2^k ≤ |x| < 2^(k+1), for finite non-zero x (subnormals included).
+fn binary_exponent(x: f64) -> i32 {
+    let bits = x.abs().to_bits();
+    let biased = ((bits >> 52) & 0x7ff) as i32;
+    if biased == 0 {
+        // Subnormal: value = mantissa · 2^−1074.
+        let mantissa = bits & ((1u64 << 52) - 1);
+        63 - mantissa.leading_zeros() as i32 - 1074
+    } else {
+        biased - 1023
+    }
+}
+
+/// x · 2^k, exactly wherever the result is a normal number (in steps that never overflow
+/// or lose bits on the way).
+fn scale_by_pow2(mut x: f64, mut k: i32) -> f64 {
+    while k != 0 {
+        let step = k.clamp(-1000, 1000);
+        x *= f64::from_bits(((1023 + step) as u64) << 52);
+        k -= step;
+    }
+    x
+}
+
 /// Wraps an angle into [−π, π).
 pub fn wrap_angle(phi_rad: f64) -> f64 {
     if (-std::f64::consts::PI..std::f64::consts::PI).contains(&phi_rad) {
@@ -60,12 +104,24 @@ impl Coefficients {
     /// Coefficients from the physical parameters (physics.md §2).
     ///
     /// N = ε sin²β − 1 and D = ε sin²β + 1 are computed as (2e/r)² sin²β − cos²β and
-    /// (2e/r)² sin²β + 1 + sin²β: no cancellation beyond the physical one.
+    /// (2e/r)² sin²β + 1 + sin²β: no cancellation beyond the physical one. sin β and cos β
+    /// come from β in degrees reduced to [0°, 45°] first, so they are exact at 0° and 90°
+    /// (cos 90° is 0, not 6e-17). Where N is below the rounding of its own two terms and of
+    /// β (ε sin²β = 1 to rounding: tan β = r/(2e)), it is rounding noise and taken as 0, so
+    /// k_c = 0 exactly there.
     pub fn from_params(p: &Params) -> Self {
-        let (sin_b, cos_b) = p.beta_rad().sin_cos();
+        let (sin_b, cos_b) = sin_cos_deg(p.beta_deg());
         let q = 2.0 * p.e_m() / p.r_m(); // 2e/r
         let q2_sin2 = q * q * sin_b * sin_b;
-        let n = q2_sin2 - cos_b * cos_b;
+        let cos2 = cos_b * cos_b;
+        let n = q2_sin2 - cos2;
+        // Each term carries a few roundings (sin, cos, squares, q), and β itself is known to
+        // half a unit in its last place (in degrees), which moves N by dN/dβ = 2 sin β cos β
+        // (q² + 1) per radian: |N| within those is indistinguishable from 0.
+        let beta_rounding_rad = f64::EPSILON * p.beta_rad();
+        let noise = N_NOISE_REL * (q2_sin2 + cos2)
+            + 2.0 * (2.0 * sin_b * cos_b * (q * q + 1.0)).abs() * beta_rounding_rad;
+        let n = if n.abs() <= noise { 0.0 } else { n };
         let d = q2_sin2 + 1.0 + sin_b * sin_b; // ≥ 1
         let w2 = p.omega2_rad_per_s() * p.omega2_rad_per_s();
         // 4 e sin β / (r² D) = 2 q sin β / (r D)
@@ -74,6 +130,28 @@ impl Coefficients {
             k_g: p.g_m_per_s2() * geometric,
             k_c: w2 * n / d,
             k_a: w2 * p.a_m() * geometric,
+        }
+    }
+
+    /// Whether V is constant (k_g = k_c = k_a = 0): every φ is then an equilibrium and every
+    /// motion a uniform rotation.
+    pub fn potential_is_constant(&self) -> bool {
+        self.k_g == 0.0 && self.k_c == 0.0 && self.k_a == 0.0
+    }
+
+    /// The same coefficients multiplied by a power of two (exactly, also from subnormal
+    /// values) so that the largest has magnitude in [1, 2): the shape of V, its equilibria and
+    /// their kinds, without underflow. Zero coefficients stay zero; all zero gives all zero.
+    pub fn normalised(&self) -> Self {
+        let largest = self.k_g.abs().max(self.k_c.abs()).max(self.k_a.abs());
+        if largest == 0.0 || !largest.is_finite() {
+            return *self;
+        }
+        let exponent = binary_exponent(largest);
+        Self {
+            k_g: scale_by_pow2(self.k_g, -exponent),
+            k_c: scale_by_pow2(self.k_c, -exponent),
+            k_a: scale_by_pow2(self.k_a, -exponent),
         }
     }
 
@@ -168,18 +246,27 @@ impl Coefficients {
     /// V(y) − V(y + dy), from y and the (possibly tiny) step dy itself, without forming
     /// y + dy: this keeps full relative accuracy even where y + dy would round.
     pub fn potential_step(&self, y_rad: f64, dy_rad: f64) -> f64 {
-        let half_sum = y_rad + 0.5 * dy_rad;
-        let half_diff = 0.5 * dy_rad; // ((y + dy) − y) / 2
-        let (s_hd, c_hd) = half_diff.sin_cos();
-        let (s_hs, c_hs) = half_sum.sin_cos();
+        -self.potential_gap(y_rad + 0.5 * dy_rad, 0.5 * dy_rad)
+    }
+
+    /// V(m + h) − V(m − h) [1/s²], from the midpoint m and the half-difference h themselves:
+    /// full relative accuracy for any h (rounding in m only scales the result by 1 + O(ε)).
+    pub fn potential_gap(&self, mid_rad: f64, half_diff_rad: f64) -> f64 {
+        let (s_hd, c_hd) = half_diff_rad.sin_cos();
+        let (s_hs, c_hs) = mid_rad.sin_cos();
         // cos x − cos y = −2 sin((x+y)/2) sin((x−y)/2)
         let d_cos = -2.0 * s_hs * s_hd;
         // sin x − sin y = 2 cos((x+y)/2) sin((x−y)/2)
         let d_sin = 2.0 * c_hs * s_hd;
         // sin²x − sin²y = sin(x+y) sin(x−y)
         let d_sin2 = (2.0 * s_hs * c_hs) * (2.0 * s_hd * c_hd);
-        // V(y + dy) − V(y), negated.
-        self.k_g * d_cos + self.k_a * d_sin + 0.5 * self.k_c * d_sin2
+        -self.k_g * d_cos - self.k_a * d_sin - 0.5 * self.k_c * d_sin2
+    }
+
+    /// V''''(φ) = −k_g cos φ − k_a sin φ + 4 k_c cos 2φ [1/s²].
+    pub fn potential_d4(&self, phi_rad: f64) -> f64 {
+        let (s, c) = phi_rad.sin_cos();
+        -self.k_g * c - self.k_a * s + 4.0 * self.k_c * (c - s) * (c + s)
     }
 
     /// Energy E = φ'²/2 + V(φ) [1/s²] (conserved; physics.md §3).

@@ -139,13 +139,16 @@ impl Coefficients {
     /// precision (see `roots`); |V'| at each is at rounding level. Where V is constant
     /// (k_g = k_c = k_a = 0) every point is an equilibrium and none is isolated: empty.
     pub fn equilibria(&self) -> Equilibria {
-        let scale = self.scale();
+        // Locations and kinds depend on the shape of V only: find them on the normalised
+        // coefficients, so that tiny (even subnormal) coefficients do not underflow.
+        let unit = self.normalised();
+        let unit_scale = unit.scale();
         let mut out = Equilibria::default();
-        for &TrigRoot { phi_rad, .. } in self.potential_d1_poly().roots().as_slice() {
-            let v2 = self.potential_d2(phi_rad);
-            let kind = if v2.abs() <= DEGENERATE_REL * scale {
+        for &TrigRoot { phi_rad, .. } in unit.potential_d1_poly().roots().as_slice() {
+            let unit_v2 = unit.potential_d2(phi_rad);
+            let kind = if unit_v2.abs() <= DEGENERATE_REL * unit_scale {
                 EquilibriumKind::Degenerate
-            } else if v2 > 0.0 {
+            } else if unit_v2 > 0.0 {
                 EquilibriumKind::Center
             } else {
                 EquilibriumKind::Saddle
@@ -154,7 +157,7 @@ impl Coefficients {
                 out.items[out.len] = Equilibrium {
                     phi_rad,
                     kind,
-                    v2,
+                    v2: self.potential_d2(phi_rad),
                     energy: self.potential(phi_rad),
                 };
                 out.len += 1;

@@ -12,14 +12,14 @@ use super::Params;
 
 /// Unit normal of the disc plane in disc coordinates: k = (sin β, 0, cos β).
 pub fn disc_normal(p: &Params) -> DVec3 {
-    let (s, c) = p.beta_rad().sin_cos();
+    let (s, c) = crate::physics::coefficients::sin_cos_deg(p.beta_deg());
     DVec3::new(s, 0.0, c)
 }
 
 /// The disc centre C in disc coordinates (from P): c = (e cos β, 0, −e sin β) [m].
 /// It lies in the disc plane (c · k = 0), at distance d = e sin β from the shaft.
 pub fn disc_centre(p: &Params) -> DVec3 {
-    let (s, c) = p.beta_rad().sin_cos();
+    let (s, c) = crate::physics::coefficients::sin_cos_deg(p.beta_deg());
     DVec3::new(p.e_m() * c, 0.0, -p.e_m() * s)
 }
 
@@ -43,7 +43,7 @@ pub fn world_from_disc(p: &Params, phi_rad: f64, phi2_rad: f64) -> DAffine3 {
 /// coordinates. A flat disc of radius r in the body xy-plane is the physical disc.
 pub fn disc_from_body(p: &Params) -> DAffine3 {
     let k = disc_normal(p);
-    let (s, c) = p.beta_rad().sin_cos();
+    let (s, c) = crate::physics::coefficients::sin_cos_deg(p.beta_deg());
     // In-plane unit vector from C towards P (−c/|c|), defined for e = 0 too.
     let x = DVec3::new(-c, 0.0, s);
     let y = k.cross(x);
@@ -71,7 +71,7 @@ pub fn inertia_about_centre_disc(p: &Params) -> DMat3 {
 
 /// Moment of inertia about the shaft I11 = (m r²/4) D [kg m²] (physics.md §2).
 pub fn inertia_about_shaft(p: &Params) -> f64 {
-    let (s, _) = p.beta_rad().sin_cos();
+    let (s, _) = crate::physics::coefficients::sin_cos_deg(p.beta_deg());
     let q = 2.0 * p.e_m() / p.r_m();
     let d = q * q * s * s + 1.0 + s * s;
     p.m_kg() * p.r_m() * p.r_m() / 4.0 * d

@@ -21,5 +21,7 @@ pub use equilibria::{
     lambda_fold,
 };
 pub use orbits::{Orbit, PhasePortrait, SeparatrixBranch};
-pub use params::{ParamError, ParamField, Params, Preset, Range, parse_finite, parse_in_range};
+pub use params::{
+    ParamError, ParamField, ParamValues, Params, Preset, Range, parse_finite, parse_in_range,
+};
 pub use reactions::{Reactions, bearing_reactions};

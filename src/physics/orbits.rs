@@ -10,9 +10,13 @@ use super::{Coefficients, State};
 
 /// Energies within `SEPARATRIX_BAND_REL · scale` of a saddle's count as on its separatrix.
 pub const SEPARATRIX_BAND_REL: f64 = 1e-10;
-/// A state within `EQUILIBRIUM_BAND` (rad, and rad/s per √(1/s²) of scale) of an equilibrium
-/// counts as at rest there.
-pub const EQUILIBRIUM_BAND: f64 = 1e-9;
+/// A state at rest (φ' = 0) exactly at an equilibrium φ* is at rest there, and so is one
+/// given outside [−π, π) that wraps to within `AT_REST_WRAP_REL · max(|φ|, π)` of it (the
+/// rounding of the wrap: at most 1.5 units in the last place). Anything else moves.
+pub const AT_REST_WRAP_REL: f64 = f64::EPSILON;
+/// Librations whose relative anharmonic period correction is below this use the
+/// second-order expansion of the period about the centre (see [`PhasePortrait::period_s`]).
+pub const SMALL_OSCILLATION_REL: f64 = 1e-8;
 /// Relative tolerance of the period quadrature.
 pub const PERIOD_REL_TOL: f64 = 1e-13;
 
@@ -97,34 +101,59 @@ impl PhasePortrait {
     }
 
     /// Classifies the orbit through `y`.
+    ///
+    /// Only a state exactly at rest at an equilibrium (φ' = 0, φ within a few units in the
+    /// last place of it) is an equilibrium. Any other state in a centre's basin (below both
+    /// barriers that enclose it) librates about that centre, however small its amplitude:
+    /// its turning points are found from the energy measured from the centre,
+    /// ΔE = φ'²/2 + V(φ) − V(φ*), which keeps full relative accuracy where E − V(φ*) is
+    /// below the rounding of E itself.
     pub fn classify(&self, y: State) -> Orbit {
+        self.analyse(y).0
+    }
+
+    /// The orbit and, for a libration, where its turning points are (see `LibrationEnds`).
+    fn analyse(&self, y: State) -> (Orbit, Option<LibrationEnds>) {
         let c = &self.coefficients;
         let scale = c.scale();
         let phi = wrap_angle(y.phi_rad);
         let energy = c.energy(y);
-        let sqrt_scale = scale.sqrt();
+        let direction = if y.dphi_rad_per_s >= 0.0 { 1 } else { -1 };
 
-        for eq in self.equilibria.iter() {
-            if wrap_angle(phi - eq.phi_rad).abs() <= EQUILIBRIUM_BAND
-                && y.dphi_rad_per_s.abs() <= EQUILIBRIUM_BAND * sqrt_scale.max(1.0)
-            {
-                return Orbit::Equilibrium {
-                    phi_rad: eq.phi_rad,
-                    kind: eq.kind,
+        if y.dphi_rad_per_s == 0.0 {
+            for eq in self.equilibria.iter() {
+                // Exactly there, or, for a φ given outside [−π, π), within the rounding of
+                // wrapping it.
+                let wrapping = if phi == y.phi_rad {
+                    0.0
+                } else {
+                    AT_REST_WRAP_REL * y.phi_rad.abs().max(PI)
                 };
+                if cyclic_difference(phi, eq.phi_rad).abs() <= wrapping {
+                    let orbit = Orbit::Equilibrium {
+                        phi_rad: eq.phi_rad,
+                        kind: eq.kind,
+                    };
+                    return (orbit, None);
+                }
             }
         }
-        let direction = if y.dphi_rad_per_s >= 0.0 { 1 } else { -1 };
-        let Some(v_max) = self.max_potential() else {
-            // V constant: free rotation (or rest, handled above only with equilibria, so
-            // rest here is rotation with zero rate: call it an equilibrium at φ).
-            if y.dphi_rad_per_s == 0.0 {
-                return Orbit::Equilibrium {
+        if c.potential_is_constant() {
+            // V constant: every φ is an equilibrium, every motion a uniform rotation.
+            let orbit = if y.dphi_rad_per_s == 0.0 {
+                Orbit::Equilibrium {
                     phi_rad: phi,
                     kind: EquilibriumKind::Degenerate,
-                };
-            }
-            return Orbit::Rotation { direction };
+                }
+            } else {
+                Orbit::Rotation { direction }
+            };
+            return (orbit, None);
+        }
+        let Some(v_max) = self.max_potential() else {
+            // Not constant but without a maximum: only where rounding hides every
+            // equilibrium; the motion is then a rotation to rounding.
+            return (Orbit::Rotation { direction }, None);
         };
         let band = SEPARATRIX_BAND_REL * scale;
 
@@ -133,13 +162,23 @@ impl PhasePortrait {
             if (energy - saddle.energy).abs() <= band
                 && self.connected(phi, saddle.phi_rad, saddle.energy + band)
             {
-                return Orbit::Separatrix {
+                let orbit = Orbit::Separatrix {
                     saddle_phi_rad: saddle.phi_rad,
                 };
+                return (orbit, None);
             }
         }
+        if let Some(lib) = self.libration_in_basin(phi, y.dphi_rad_per_s) {
+            let orbit = Orbit::Libration {
+                phi_min_rad: lib.centre_phi_rad - lib.left_rad,
+                phi_max_rad: lib.centre_phi_rad + lib.right_rad,
+                center_phi_rad: Some(lib.centre_phi_rad),
+                centers_enclosed: 1,
+            };
+            return (orbit, Some(lib));
+        }
         if energy > v_max {
-            return Orbit::Rotation { direction };
+            return (Orbit::Rotation { direction }, None);
         }
         match self.well(phi, energy) {
             Some((lo, hi)) => {
@@ -151,12 +190,19 @@ impl PhasePortrait {
                         centre = Some(cen.phi_rad);
                     }
                 }
-                Orbit::Libration {
+                let orbit = Orbit::Libration {
                     phi_min_rad: lo,
                     phi_max_rad: hi,
                     center_phi_rad: if count == 1 { centre } else { None },
                     centers_enclosed: count,
-                }
+                };
+                let lib = LibrationEnds {
+                    centre_phi_rad: lo,
+                    left_rad: 0.0,
+                    right_rad: hi - lo,
+                    delta_energy: None,
+                };
+                (orbit, Some(lib))
             }
             // No turning points found although E ≤ max V: only at rounding level, where the
             // state is in fact at the top; report it as a separatrix of the highest saddle.
@@ -165,12 +211,73 @@ impl PhasePortrait {
                 .saddles()
                 .max_by(|a, b| a.energy.total_cmp(&b.energy))
             {
-                Some(s) => Orbit::Separatrix {
-                    saddle_phi_rad: s.phi_rad,
-                },
-                None => Orbit::Rotation { direction },
+                Some(s) => (
+                    Orbit::Separatrix {
+                        saddle_phi_rad: s.phi_rad,
+                    },
+                    None,
+                ),
+                None => (Orbit::Rotation { direction }, None),
             },
         }
+    }
+
+    /// The libration about a centre whose basin holds the state (φ wrapped, φ'), if any: the
+    /// state lies between the two non-centre equilibria that flank the centre, with
+    /// ΔE = φ'²/2 + V(φ) − V(φ*) strictly below both of their barriers. Its turning points
+    /// are the roots of V(φ* + x) − V(φ*) = ΔE on either side, where that difference rises
+    /// monotonically from 0 to the barrier (no equilibrium lies in between).
+    fn libration_in_basin(&self, phi: f64, dphi: f64) -> Option<LibrationEnds> {
+        let c = &self.coefficients;
+        let eqs = self.equilibria.as_slice();
+        let n = eqs.len();
+        for (i, centre) in eqs.iter().enumerate() {
+            if centre.kind != EquilibriumKind::Center {
+                continue;
+            }
+            // The nearest non-centre equilibrium on each side, cyclically.
+            let right = (1..n)
+                .map(|k| eqs[(i + k) % n])
+                .find(|e| e.kind != EquilibriumKind::Center)?;
+            let left = (1..n)
+                .map(|k| eqs[(i + n - k) % n])
+                .find(|e| e.kind != EquilibriumKind::Center)?;
+            let c_phi = centre.phi_rad;
+            let d_right = positive_arc(c_phi, right.phi_rad);
+            let d_left = positive_arc(left.phi_rad, c_phi);
+            // The state's offset from the centre, on the arc (−d_left, d_right).
+            let mut x = cyclic_difference(phi, c_phi);
+            if x >= 0.0 && x >= d_right {
+                x -= TAU;
+            } else if x < 0.0 && -x >= d_left {
+                x += TAU;
+            }
+            if !(x > -d_left && x < d_right) {
+                continue;
+            }
+            let rise = |offset: f64| -c.potential_step(c_phi, offset); // V(φ*+x) − V(φ*)
+            let delta_energy = 0.5 * dphi * dphi + rise(x);
+            let barrier_right = rise(d_right);
+            let barrier_left = rise(-d_left);
+            if !(delta_energy < barrier_right && delta_energy < barrier_left) {
+                continue;
+            }
+            let guess = (2.0 * delta_energy / centre.v2.max(f64::MIN_POSITIVE)).sqrt();
+            let solve = |side: f64, limit: f64| {
+                if dphi == 0.0 && x != 0.0 && x.signum() == side {
+                    x.abs() // released from rest: φ is this side's turning point
+                } else {
+                    turning_offset(|t| rise(side * t) - delta_energy, limit, guess)
+                }
+            };
+            return Some(LibrationEnds {
+                centre_phi_rad: c_phi,
+                left_rad: solve(-1.0, d_left),
+                right_rad: solve(1.0, d_right),
+                delta_energy: Some((delta_energy, *centre)),
+            });
+        }
+        None
     }
 
     /// Whether φ and the saddle at `saddle_phi` are joined by an arc on which V ≤ `level`.
@@ -223,38 +330,62 @@ impl PhasePortrait {
     /// The period of the orbit through `y` [s], by quadrature of the energy integral
     /// (physics.md §5): for a libration T = 2 ∫ dφ / √(2(E − V)) between the turning points,
     /// with φ = mid + half·sin θ removing the endpoint singularities; for a rotation the time
-    /// to advance 2π. `None` for an equilibrium or a separatrix (infinite period).
+    /// to advance 2π (2π/|φ'| where V is constant). `None` for an equilibrium or a separatrix
+    /// (infinite period).
+    ///
+    /// A libration so small about its centre φ* that the anharmonic correction to the
+    /// small-oscillation period 2π/√V''(φ*) is below [`SMALL_OSCILLATION_REL`] takes that
+    /// correction from the expansion of the frequency to second order in the amplitude
+    /// (Landau & Lifshitz, Mechanics §28): ω = ω0 (1 + (V''''/(16 V'') − 5 V'''²/(48 V''²)) A²),
+    /// A² = 2ΔE/V''. Its neglected terms are of the square of that correction, far below
+    /// rounding; down to amplitudes where ΔE is below the rounding of E it tends to the
+    /// linearised period, as it must.
     pub fn period_s(&self, y: State) -> Option<f64> {
-        match self.classify(y) {
-            Orbit::Libration {
-                phi_min_rad,
-                phi_max_rad,
-                ..
-            } => self.libration_period(phi_min_rad, phi_max_rad),
-            Orbit::Rotation { .. } => self.rotation_period(self.coefficients.energy(y)),
-            Orbit::Equilibrium { .. } | Orbit::Separatrix { .. } => None,
+        match self.analyse(y) {
+            (Orbit::Libration { .. }, Some(lib)) => self.libration_period(&lib),
+            (Orbit::Rotation { .. }, _) => self.rotation_period(self.coefficients.energy(y)),
+            _ => None,
         }
     }
 
-    /// T = 2 ∫_{lo}^{hi} dφ / √(2(E − V)), E = V(lo) = V(hi). With φ = mid + half·sin θ,
-    /// dφ = half cos θ dθ and E − V is computed as V(end) − V(φ) from angle differences
-    /// (`potential_difference`), so the integrand cos θ / √(2(E − V)) is smooth and finite up
-    /// to θ = ±π/2.
-    fn libration_period(&self, lo: f64, hi: f64) -> Option<f64> {
+    /// The period of a libration [s] (see [`Self::period_s`]).
+    fn libration_period(&self, lib: &LibrationEnds) -> Option<f64> {
+        if let Some((delta_energy, centre)) = lib.delta_energy {
+            let c = &self.coefficients;
+            let v2 = centre.v2;
+            let amplitude_sq = 2.0 * delta_energy / v2;
+            let v3 = c.potential_d3(centre.phi_rad);
+            let v4 = c.potential_d4(centre.phi_rad);
+            let shift = (v4 / (16.0 * v2) - 5.0 * v3 * v3 / (48.0 * v2 * v2)) * amplitude_sq;
+            if shift.is_finite() && shift.abs() <= SMALL_OSCILLATION_REL {
+                return Self::small_oscillation_period_s(v2).map(|t0| t0 / (1.0 + shift));
+            }
+        }
+        self.libration_quadrature(lib.centre_phi_rad, -lib.left_rad, lib.right_rad)
+    }
+
+    /// T = 2 ∫ dφ / √(2(E − V)) between the turning points base + lo and base + hi
+    /// (offsets lo < hi from a base angle). With φ = base + mid + half·sin θ, dφ = half cos θ dθ,
+    /// and E − V near each end is computed as V(end) − V(φ) from the distance to that end
+    /// itself (`potential_gap`), so the integrand cos θ / √(2(E − V)) is smooth and finite up
+    /// to θ = ±π/2, and small librations keep full accuracy (the offsets, not the rounded
+    /// absolute angles, carry the amplitude).
+    fn libration_quadrature(&self, base: f64, lo: f64, hi: f64) -> Option<f64> {
         let c = &self.coefficients;
         let half = 0.5 * (hi - lo);
         let integrand = |theta: f64| -> f64 {
-            // Distance to the nearer end, without cancellation:
+            // Half the distance to the nearer end, without cancellation:
             // 1 − sin θ = 2 sin²(π/4 − θ/2), 1 + sin θ = 2 sin²(π/4 + θ/2).
-            let (end, offset, cos_theta) = if theta >= 0.0 {
+            let cos_theta = theta.cos();
+            let kinetic = if theta >= 0.0 {
                 let w = (0.25 * PI - 0.5 * theta).sin();
-                (hi, -2.0 * half * w * w, theta.cos())
+                let h = half * w * w; // (hi − x)/2
+                c.potential_gap(base + (hi - h), h) // V(hi) − V(x)
             } else {
                 let w = (0.25 * PI + 0.5 * theta).sin();
-                (lo, 2.0 * half * w * w, theta.cos())
+                let h = half * w * w; // (x − lo)/2
+                -c.potential_gap(base + (lo + h), h) // V(lo) − V(x)
             };
-            // E − V(φ) with E = V(end), from the offset itself (end + offset would round).
-            let kinetic = c.potential_step(end, offset);
             if kinetic <= 0.0 || cos_theta <= 0.0 {
                 // Only at θ = ±π/2 exactly, which GK15 never samples; the limit is finite.
                 return 0.0;
@@ -415,6 +546,82 @@ pub struct SeparatrixBranch {
     pub energy: f64,
     /// Points (φ [rad], φ' [rad/s]), φ in [−π, π].
     pub points: Vec<[f64; 2]>,
+}
+
+/// A libration's turning points, as offsets from a base angle (the centre, for a libration in
+/// one centre's basin), so that small amplitudes keep their accuracy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct LibrationEnds {
+    /// The base angle [rad]: the centre φ*, or the lower turning point.
+    centre_phi_rad: f64,
+    /// Distance from the base down to the lower turning point [rad] (≥ 0).
+    left_rad: f64,
+    /// Distance from the base up to the upper turning point [rad] (> 0).
+    right_rad: f64,
+    /// ΔE = E − V(φ*) [1/s²] and the centre, for a libration in one centre's basin.
+    delta_energy: Option<(f64, super::Equilibrium)>,
+}
+
+/// a − b for angles in [−π, π), brought into [−π, π) without rounding beyond that of a − b
+/// (the shift by 2π is exact there).
+fn cyclic_difference(a: f64, b: f64) -> f64 {
+    let d = a - b;
+    if d >= PI {
+        d - TAU
+    } else if d < -PI {
+        d + TAU
+    } else {
+        d
+    }
+}
+
+/// The arc from `from` to `to` going up, in (0, 2π] (2π when they coincide).
+fn positive_arc(from: f64, to: f64) -> f64 {
+    let d = (to - from).rem_euclid(TAU);
+    if d == 0.0 { TAU } else { d }
+}
+
+/// The root t in (0, limit) of an increasing f with f(0) < 0 < f(limit): Newton's method
+/// (slope from a small secant) from `guess`, kept inside the bracket the evaluations build
+/// up, falling back on bisection (geometric while the bracket spans decades); it stops where
+/// the step or the bracket is a few units in the last place of t.
+fn turning_offset(f: impl Fn(f64) -> f64, limit: f64, guess: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0_f64, limit);
+    let mut t = if guess > 0.0 && guess < limit {
+        guess
+    } else {
+        0.5 * limit
+    };
+    for _ in 0..200 {
+        let ft = f(t);
+        if ft == 0.0 {
+            return t;
+        }
+        if ft < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        if hi - lo <= 4.0 * f64::EPSILON * hi {
+            return 0.5 * (lo + hi);
+        }
+        let dt = (hi - lo).min(t) * 1e-4;
+        let slope = (f(t + dt) - ft) / dt;
+        let newton = t - ft / slope;
+        if newton.is_finite() && newton > lo && newton < hi {
+            if (newton - t).abs() <= 2.0 * f64::EPSILON * t {
+                return newton;
+            }
+            t = newton;
+        } else if lo == 0.0 {
+            t = 0.25 * hi;
+        } else if hi > 4.0 * lo {
+            t = (lo * hi).sqrt();
+        } else {
+            t = 0.5 * (lo + hi);
+        }
+    }
+    t
 }
 
 /// Whether `x` lies in the cyclic interval (lo, hi) (continuous angles, hi − lo ≤ 2π).

@@ -7,7 +7,7 @@ use std::fmt;
 /// The physical parameters, in SI units, validated on construction.
 ///
 /// The fields are private so that every `Params` in the program has been checked:
-/// build one with [`Params::new`] (or [`ParamsBuilder`]), read it with the accessors.
+/// build one with [`Params::new`] from [`ParamValues`] (by name), read it with the accessors.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(try_from = "RawParams", into = "RawParams")]
 pub struct Params {
@@ -180,44 +180,86 @@ impl fmt::Display for ParamError {
 
 impl std::error::Error for ParamError {}
 
+/// The parameters by name, in SI units (β in degrees), not yet validated: the one way to
+/// build [`Params`] from numbers (`Params::new(ParamValues { beta_deg: 90.0, ..base })`), so
+/// that every value is written next to its name and unit and cannot slip into the wrong slot.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamValues {
+    /// Eccentricity e [m], in [0, 1000].
+    pub e_m: f64,
+    /// Disc radius r [m], in [1e-6, 1000].
+    pub r_m: f64,
+    /// Skew angle β [deg], in [0, 90].
+    pub beta_deg: f64,
+    /// Signed offset a [m], in [−1000, 1000].
+    pub a_m: f64,
+    /// Support rate ω2 [rad/s], in [−1e4, 1e4].
+    pub omega2_rad_per_s: f64,
+    /// Gravitational acceleration g [m/s²], in [0, 1000].
+    pub g_m_per_s2: f64,
+    /// Disc mass m [kg], in [1e-9, 1e9].
+    pub m_kg: f64,
+    /// Axial position x0 of P on the shaft [m], in [−1000, 1000].
+    pub x0_m: f64,
+}
+
+impl ParamValues {
+    /// Value of one field (β in degrees).
+    fn get(&self, field: ParamField) -> f64 {
+        match field {
+            ParamField::E => self.e_m,
+            ParamField::R => self.r_m,
+            ParamField::Beta => self.beta_deg,
+            ParamField::A => self.a_m,
+            ParamField::Omega2 => self.omega2_rad_per_s,
+            ParamField::G => self.g_m_per_s2,
+            ParamField::M => self.m_kg,
+            ParamField::X0 => self.x0_m,
+        }
+    }
+
+    /// Validates the values (see [`Params::new`]).
+    pub fn validate(self) -> Result<Params, ParamError> {
+        Params::new(self)
+    }
+}
+
 impl Params {
     /// Validates and builds the parameters. Every field must be finite and in
-    /// [`ParamField::range`]; the first offending field is reported. β is given in degrees
-    /// (the unit of every front end; radians are derived, so 60° prints as 60).
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        e_m: f64,
-        r_m: f64,
-        beta_deg: f64,
-        a_m: f64,
-        omega2_rad_per_s: f64,
-        g_m_per_s2: f64,
-        m_kg: f64,
-        x0_m: f64,
-    ) -> Result<Self, ParamError> {
-        let values = [
-            e_m,
-            r_m,
-            beta_deg,
-            a_m,
-            omega2_rad_per_s,
-            g_m_per_s2,
-            m_kg,
-            x0_m,
-        ];
-        for (field, value) in ParamField::ALL.into_iter().zip(values) {
-            check(field, value)?;
+    /// [`ParamField::range`]; the first offending field is reported.
+    pub fn new(values: ParamValues) -> Result<Self, ParamError> {
+        for field in ParamField::ALL {
+            check(field, values.get(field))?;
         }
-        Ok(Self {
-            e_m,
-            r_m,
-            beta_deg,
-            a_m,
-            omega2_rad_per_s,
-            g_m_per_s2,
-            m_kg,
-            x0_m,
-        })
+        Ok(Self::from_values_unchecked(values))
+    }
+
+    fn from_values_unchecked(v: ParamValues) -> Self {
+        Self {
+            e_m: v.e_m,
+            r_m: v.r_m,
+            beta_deg: v.beta_deg,
+            a_m: v.a_m,
+            omega2_rad_per_s: v.omega2_rad_per_s,
+            g_m_per_s2: v.g_m_per_s2,
+            m_kg: v.m_kg,
+            x0_m: v.x0_m,
+        }
+    }
+
+    /// The values by name (to change several fields at once:
+    /// `Params::new(ParamValues { a_m: 0.0, ..p.values() })`).
+    pub fn values(&self) -> ParamValues {
+        ParamValues {
+            e_m: self.e_m,
+            r_m: self.r_m,
+            beta_deg: self.beta_deg,
+            a_m: self.a_m,
+            omega2_rad_per_s: self.omega2_rad_per_s,
+            g_m_per_s2: self.g_m_per_s2,
+            m_kg: self.m_kg,
+            x0_m: self.x0_m,
+        }
     }
 
     /// Eccentricity e [m]: distance from P (where the shaft pierces the disc) to the centre C.
@@ -259,16 +301,7 @@ impl Params {
 
     /// Value of one field (β in degrees).
     pub fn get(&self, field: ParamField) -> f64 {
-        match field {
-            ParamField::E => self.e_m,
-            ParamField::R => self.r_m,
-            ParamField::Beta => self.beta_deg,
-            ParamField::A => self.a_m,
-            ParamField::Omega2 => self.omega2_rad_per_s,
-            ParamField::G => self.g_m_per_s2,
-            ParamField::M => self.m_kg,
-            ParamField::X0 => self.x0_m,
-        }
+        self.values().get(field)
     }
 
     /// A copy with one field changed, validated.
@@ -321,16 +354,16 @@ struct RawParams {
 impl TryFrom<RawParams> for Params {
     type Error = ParamError;
     fn try_from(raw: RawParams) -> Result<Self, ParamError> {
-        Self::new(
-            raw.e,
-            raw.r,
-            raw.beta_deg,
-            raw.a,
-            raw.omega2,
-            raw.g,
-            raw.m,
-            raw.x0,
-        )
+        Self::new(ParamValues {
+            e_m: raw.e,
+            r_m: raw.r,
+            beta_deg: raw.beta_deg,
+            a_m: raw.a,
+            omega2_rad_per_s: raw.omega2,
+            g_m_per_s2: raw.g,
+            m_kg: raw.m,
+            x0_m: raw.x0,
+        })
     }
 }
 
@@ -412,48 +445,42 @@ impl Preset {
     /// The preset's parameters (e = 0.04 m, r = 0.12 m, β = 60°, g = 9.81 m/s², m = 1 kg,
     /// x0 = 0 unless the preset changes them).
     pub fn params(self) -> Params {
-        let base = RawParams {
-            e: 0.04,
-            r: 0.12,
+        let base = ParamValues {
+            e_m: 0.04,
+            r_m: 0.12,
             beta_deg: 60.0,
-            a: 0.0,
-            omega2: 40.0,
-            g: 9.81,
-            m: 1.0,
-            x0: 0.0,
+            a_m: 0.0,
+            omega2_rad_per_s: 40.0,
+            g_m_per_s2: 9.81,
+            m_kg: 1.0,
+            x0_m: 0.0,
         };
-        let raw = match self {
-            Self::HeavyPendulum => RawParams {
-                omega2: 4.0,
+        let values = match self {
+            Self::HeavyPendulum => ParamValues {
+                omega2_rad_per_s: 4.0,
                 ..base
             },
             Self::FigureEight => base,
-            Self::TiltedEight => RawParams { a: 0.0005, ..base },
-            Self::OneSidedSeparatrix => RawParams { a: 0.01, ..base },
-            Self::DoubleFigureEight => RawParams {
-                e: 0.01,
-                omega2: 12.0,
+            Self::TiltedEight => ParamValues {
+                a_m: 0.0005,
                 ..base
             },
-            Self::TiltedPendulum => RawParams {
-                beta_deg: (base.r / (2.0 * base.e)).atan().to_degrees(),
-                a: 0.02,
-                omega2: 10.0,
+            Self::OneSidedSeparatrix => ParamValues { a_m: 0.01, ..base },
+            Self::DoubleFigureEight => ParamValues {
+                e_m: 0.01,
+                omega2_rad_per_s: 12.0,
+                ..base
+            },
+            Self::TiltedPendulum => ParamValues {
+                beta_deg: (base.r_m / (2.0 * base.e_m)).atan().to_degrees(),
+                a_m: 0.02,
+                omega2_rad_per_s: 10.0,
                 ..base
             },
         };
         // The preset values are constants well inside every range (a test checks them
         // against `Params::new`), so they are taken as they are.
-        Params {
-            e_m: raw.e,
-            r_m: raw.r,
-            beta_deg: raw.beta_deg,
-            a_m: raw.a,
-            omega2_rad_per_s: raw.omega2,
-            g_m_per_s2: raw.g,
-            m_kg: raw.m,
-            x0_m: raw.x0,
-        }
+        Params::from_values_unchecked(values)
     }
 }
 

@@ -52,7 +52,7 @@ pub fn bearing_reactions_with_acceleration(p: &Params, y: State, ddphi: f64) -> 
     let m = p.m_kg();
     let w2 = p.omega2_rad_per_s();
     let g = p.g_m_per_s2();
-    let (sin_b, cos_b) = p.beta_rad().sin_cos();
+    let (sin_b, cos_b) = crate::physics::coefficients::sin_cos_deg(p.beta_deg());
     let (s, co) = y.phi_rad.sin_cos();
     let dphi = y.dphi_rad_per_s;
     let d = p.e_m() * sin_b;

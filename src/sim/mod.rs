@@ -5,7 +5,7 @@ pub mod clock;
 pub mod portrait;
 pub mod trajectory;
 
-use crate::physics::integrators::{ForceGradient4, StateWithForce};
+use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
 pub use clock::{Clock, DT_S, RATES, next_rate};
@@ -14,8 +14,23 @@ pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
 
 /// Most trajectories at once.
 pub const MAX_TRAJECTORIES: usize = 100;
-/// A single step (the "step" control) advances this many physics steps (10 ms).
+/// A single step (the "step" control) advances this many physics ticks (10 ms).
 pub const SINGLE_STEP_STEPS: u64 = 10;
+/// Most integrator sub-steps (all trajectories together) one frame may take: about 3 ms of
+/// work natively (35 ns a sub-step in lockstep). Beyond it playback slows (see
+/// [`Sim::slowdown`]); the trajectories themselves do not change.
+pub const MAX_SUBSTEPS_PER_FRAME: u64 = 100_000;
+
+/// Playback slower than asked because the frame budget was reached.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Slowdown {
+    /// The playback rate reached (physics seconds per wall second).
+    pub effective_rate: f64,
+    /// The rate asked for.
+    pub requested_rate: f64,
+    /// Integrator sub-steps per tick of [`DT_S`], all trajectories together.
+    pub substeps_per_tick: u64,
+}
 
 /// Something the user asked for, from a slider, a click, a key, a URL or the CLI.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -67,6 +82,8 @@ pub struct Sim {
     clock_steps: u64,
     /// Scratch for stepping all trajectories in lockstep (no allocation per frame).
     scratch: Vec<StateWithForce>,
+    /// The last frame's slowdown, where the frame budget capped it.
+    slowdown: Option<Slowdown>,
 }
 
 impl Sim {
@@ -86,6 +103,7 @@ impl Sim {
             notice: None,
             clock_steps: 0,
             scratch: Vec::new(),
+            slowdown: None,
         };
         for &ic in initial_conditions {
             sim.apply(Intent::AddTrajectory(ic));
@@ -159,7 +177,8 @@ impl Sim {
                 self.clock.reset();
             }
             Intent::Step => {
-                self.step_all(SINGLE_STEP_STEPS);
+                // Within the frame budget too (a stiff step spreads over several presses).
+                self.run_ticks(SINGLE_STEP_STEPS, MAX_SUBSTEPS_PER_FRAME);
             }
             Intent::Reset => {
                 let c = self.portrait.coefficients;
@@ -178,29 +197,121 @@ impl Sim {
     }
 
     /// Advances the running simulation by `wall_dt_s` seconds of wall time (scaled by the
-    /// playback rate, paid out in whole steps of [`DT_S`]). Returns the steps taken.
+    /// playback rate, paid out in whole ticks of [`DT_S`]), at most
+    /// [`MAX_SUBSTEPS_PER_FRAME`] integrator sub-steps in all: beyond that the owed time is
+    /// dropped and [`Self::slowdown`] says how much slower playback ran. Where even one tick
+    /// is more work than that (extremely stiff parameters), the tick is spread over frames.
+    /// Either way every trajectory takes the same sub-steps in the same order: the motion does
+    /// not depend on the frames. Returns the ticks completed.
     pub fn advance(&mut self, wall_dt_s: f64) -> u64 {
         if !self.running {
+            self.slowdown = None;
             return 0;
         }
-        let n = self.clock.steps_for(wall_dt_s);
-        self.step_all(n);
-        n
+        let requested = self.clock.steps_for(wall_dt_s);
+        let per_tick = self.substeps_per_tick().max(1);
+        let (ticks, work) = self.run_ticks(requested, MAX_SUBSTEPS_PER_FRAME);
+        let asked = requested.saturating_mul(per_tick);
+        self.slowdown = (ticks < requested).then(|| Slowdown {
+            effective_rate: self.clock.rate * work as f64 / asked as f64,
+            requested_rate: self.clock.rate,
+            substeps_per_tick: per_tick,
+        });
+        ticks
+    }
+
+    /// Takes up to `ticks` ticks within `budget` sub-steps: first the rest of a tick in
+    /// progress, then whole ticks in lockstep, then, where not even one whole tick fits, part
+    /// of the next. Returns the ticks completed and the sub-steps taken.
+    fn run_ticks(&mut self, ticks: u64, budget: u64) -> (u64, u64) {
+        let mut done = 0;
+        let mut work = 0;
+        if ticks == 0 {
+            return (0, 0);
+        }
+        if self.trajectories.iter().any(Trajectory::in_tick) {
+            work += self.step_within_tick(budget);
+            if self.trajectories.iter().any(Trajectory::in_tick) {
+                return (0, work);
+            }
+            done += 1;
+        }
+        let per_tick = self.substeps_per_tick().max(1);
+        let whole = (ticks - done).min((budget - work) / per_tick);
+        self.step_all(whole);
+        done += whole;
+        work += whole * per_tick;
+        if done < ticks && done == 0 && work < budget {
+            work += self.step_within_tick(budget - work);
+            if !self.trajectories.iter().any(Trajectory::in_tick) {
+                done += 1;
+            }
+        }
+        (done, work)
+    }
+
+    /// Sub-steps of the tick in progress (or of a new one), trajectory by trajectory, within
+    /// `budget`; completes the tick (with its history point) when every trajectory is through.
+    fn step_within_tick(&mut self, mut budget: u64) -> u64 {
+        let c = self.portrait.coefficients;
+        let mut work = 0;
+        for t in &mut self.trajectories {
+            let n = t.step_within_tick(&c, budget);
+            work += n;
+            budget -= n;
+        }
+        if self
+            .trajectories
+            .iter()
+            .all(|t| t.substeps_left_in_tick() == 0)
+        {
+            for t in &mut self.trajectories {
+                t.finish_tick();
+            }
+            self.clock_steps += 1;
+            if self.clock_steps.is_multiple_of(HISTORY_EVERY_STEPS) {
+                for t in &mut self.trajectories {
+                    t.checkpoint();
+                }
+            }
+        }
+        work
+    }
+
+    /// Integrator sub-steps per tick of [`DT_S`], all trajectories together.
+    pub fn substeps_per_tick(&self) -> u64 {
+        self.trajectories
+            .iter()
+            .map(|t| u64::from(t.substeps()))
+            .sum()
+    }
+
+    /// The last frame's slowdown: `Some` where the frame budget made playback slower than
+    /// the playback rate asks (stiff parameters, many trajectories).
+    pub fn slowdown(&self) -> Option<Slowdown> {
+        self.slowdown
+    }
+
+    /// The live integrator's step [s]: the smallest sub-step any trajectory takes (1 ms, or an
+    /// equal fraction of it for stiff parameters or fast orbits); without trajectories, the
+    /// step the coefficients alone ask for.
+    pub fn step_s(&self) -> f64 {
+        self.trajectories
+            .iter()
+            .map(Trajectory::step_s)
+            .reduce(f64::min)
+            .unwrap_or_else(|| {
+                let n = step_size::substeps_per_tick(&self.portrait.coefficients, 0.0, DT_S);
+                DT_S / f64::from(n)
+            })
     }
 
     fn step_all(&mut self, mut n: u64) {
-        let integrator = ForceGradient4::new(self.portrait.coefficients, DT_S);
         while n > 0 {
             // Up to the next history point of the clock.
             let to_checkpoint = HISTORY_EVERY_STEPS - self.clock_steps % HISTORY_EVERY_STEPS;
             let k = n.min(to_checkpoint);
-            self.scratch.clear();
-            self.scratch
-                .extend(self.trajectories.iter().map(Trajectory::integrator_state));
-            integrator.steps_batch(&mut self.scratch, k);
-            for (t, s) in self.trajectories.iter_mut().zip(&self.scratch) {
-                t.set_integrator_state(*s, k);
-            }
+            self.step_trajectories(k);
             self.clock_steps += k;
             n -= k;
             if self.clock_steps.is_multiple_of(HISTORY_EVERY_STEPS) {
@@ -208,6 +319,45 @@ impl Sim {
                     t.checkpoint();
                 }
             }
+        }
+    }
+
+    /// Advances every trajectory by `ticks` ticks: those with the same sub-steps per tick
+    /// together, in lockstep (usually all of them at once).
+    fn step_trajectories(&mut self, ticks: u64) {
+        let c = self.portrait.coefficients;
+        let mut remaining = self.trajectories.len();
+        let mut below: Option<u32> = None; // the next group has the most sub-steps below this
+        while remaining > 0 {
+            let Some(substeps) = self
+                .trajectories
+                .iter()
+                .map(Trajectory::substeps)
+                .filter(|&s| below.is_none_or(|b| s < b))
+                .max()
+            else {
+                break;
+            };
+            below = Some(substeps);
+            let group = |t: &&mut Trajectory| t.substeps() == substeps;
+            self.scratch.clear();
+            self.scratch.extend(
+                self.trajectories
+                    .iter_mut()
+                    .filter(group)
+                    .map(|t| t.integrator_state()),
+            );
+            let integrator = ForceGradient4::new(c, DT_S / f64::from(substeps));
+            integrator.steps_batch(&mut self.scratch, ticks * u64::from(substeps));
+            for (t, s) in self
+                .trajectories
+                .iter_mut()
+                .filter(group)
+                .zip(&self.scratch)
+            {
+                t.set_integrator_state(*s, ticks);
+            }
+            remaining -= self.scratch.len();
         }
     }
 

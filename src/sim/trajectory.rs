@@ -2,7 +2,7 @@
 
 use std::collections::VecDeque;
 
-use crate::physics::integrators::{ForceGradient4, StateWithForce};
+use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, State};
 
 use super::clock::DT_S;
@@ -31,8 +31,14 @@ pub struct Trajectory {
     pub initial: State,
     /// Colour slot (stable while the trajectory lives).
     pub color_index: usize,
-    /// Steps taken since the start.
+    /// Ticks of [`DT_S`] taken since the start.
     steps: u64,
+    /// Equal sub-steps of the integrator per tick (≥ 1), chosen at the start from the
+    /// coefficients and the orbit's top speed (`step_size::substeps_for_orbit`).
+    substeps: u32,
+    /// Sub-steps already taken of the tick in progress (0 between ticks; only where one
+    /// tick is more work than a frame may take, see `Sim::advance`).
+    substeps_in_tick: u32,
     /// Current state with φ kept within a turn of 0 (and the force there); `turns` holds
     /// the whole turns.
     state: StateWithForce,
@@ -50,6 +56,8 @@ impl Trajectory {
             initial,
             color_index,
             steps: 0,
+            substeps: 1,
+            substeps_in_tick: 0,
             state: StateWithForce {
                 state: initial,
                 acceleration: 0.0,
@@ -65,13 +73,15 @@ impl Trajectory {
     /// Back to the initial condition (under possibly new coefficients).
     pub fn restart(&mut self, coefficients: &Coefficients) {
         self.steps = 0;
+        self.substeps_in_tick = 0;
         let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
         self.turns = k;
         let start = State::new(
             self.initial.phi_rad - k * std::f64::consts::TAU,
             self.initial.dphi_rad_per_s,
         );
-        self.state = ForceGradient4::new(*coefficients, DT_S).prepare(start);
+        self.substeps = step_size::substeps_for_orbit(coefficients, self.initial, DT_S);
+        self.state = ForceGradient4::new(*coefficients, self.step_s()).prepare(start);
         self.energy0 = coefficients.energy(self.initial);
         self.history.clear();
         self.record();
@@ -82,7 +92,49 @@ impl Trajectory {
         self.state
     }
 
-    /// Takes the integrator's state back after `n` steps.
+    /// The integrator's step [s]: [`DT_S`] / [`Self::substeps`].
+    pub fn step_s(&self) -> f64 {
+        DT_S / f64::from(self.substeps)
+    }
+
+    /// Equal sub-steps of the integrator per tick of [`DT_S`] (1 unless the parameters or the
+    /// orbit's speed are stiff).
+    pub fn substeps(&self) -> u32 {
+        self.substeps
+    }
+
+    /// Takes up to `budget` sub-steps of the tick in progress, one trajectory alone (bit-identical
+    /// to the lockstep path); returns how many it took. The tick itself is counted by
+    /// [`Self::finish_tick`] once every trajectory has taken all of its sub-steps.
+    pub(super) fn step_within_tick(&mut self, coefficients: &Coefficients, budget: u64) -> u64 {
+        let left = u64::from(self.substeps - self.substeps_in_tick);
+        let n = left.min(budget);
+        let integrator = ForceGradient4::new(*coefficients, self.step_s());
+        for _ in 0..n {
+            self.state = integrator.step(self.state);
+        }
+        // n ≤ left ≤ u32::MAX.
+        self.substeps_in_tick += n as u32;
+        n
+    }
+
+    /// Sub-steps still to take in the tick in progress.
+    pub(super) fn substeps_left_in_tick(&self) -> u64 {
+        u64::from(self.substeps - self.substeps_in_tick)
+    }
+
+    /// Whether a tick is in progress (some sub-steps taken, not all).
+    pub(super) fn in_tick(&self) -> bool {
+        self.substeps_in_tick > 0
+    }
+
+    /// Ends the tick in progress (all sub-steps taken).
+    pub(super) fn finish_tick(&mut self) {
+        self.substeps_in_tick = 0;
+        self.steps += 1;
+    }
+
+    /// Takes the integrator's state back after `n` ticks.
     pub(super) fn set_integrator_state(&mut self, state: StateWithForce, n: u64) {
         self.state = state;
         self.steps += n;
@@ -133,7 +185,7 @@ impl Trajectory {
         self.steps as f64 * DT_S
     }
 
-    /// Steps since the start.
+    /// Ticks of [`DT_S`] since the start.
     pub fn steps(&self) -> u64 {
         self.steps
     }

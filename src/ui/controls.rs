@@ -6,6 +6,16 @@ use eframe::egui;
 use super::ViewOptions;
 use crate::sim::{DT_S, Intent, RATES, Sim};
 
+/// The integrator's step: "1 ms", or "21.3 µs (47 per ms)" where a tick is split.
+fn step_label(step_s: f64) -> String {
+    let per_ms = (DT_S / step_s).round();
+    if per_ms <= 1.0 {
+        format!("{} ms", DT_S * 1e3)
+    } else {
+        format!("{:.3} µs ({per_ms} per ms)", step_s * 1e6)
+    }
+}
+
 fn rate_label(rate: f64) -> String {
     if rate >= 1.0 {
         format!("×{rate}")
@@ -91,18 +101,30 @@ pub fn controls_ui(
             }
         }
     });
-    let drift = sim
-        .selected_trajectory()
-        .map(|t| t.energy_drift(&sim.portrait().coefficients));
+    let selected = sim.selected_trajectory();
+    let drift = selected.map(|t| t.energy_drift(&sim.portrait().coefficients));
+    let step_s = selected.map_or_else(|| sim.step_s(), |t| t.step_s());
     ui.label(
         egui::RichText::new(format!(
-            "Integrator: force-gradient symplectic, 4th order, dt = {} ms · |ΔE|/scale of the selected trajectory: {} · t = {:.2} s · {} trajectories",
-            DT_S * 1e3,
+            "Integrator: force-gradient symplectic, 4th order, step {} · |ΔE|/scale of the selected trajectory: {} · t = {:.2} s · {} trajectories",
+            step_label(step_s),
             drift.map_or("—".to_owned(), |d| format!("{d:.1e}")),
-            sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
+            selected.map_or(0.0, |t| t.t_s()),
             sim.trajectories().len()
         ))
         .small(),
     );
+    if let Some(slow) = sim.slowdown() {
+        ui.label(
+            egui::RichText::new(format!(
+                "Playback slowed to ×{:.3} of the asked {}: these parameters need {} integrator steps per ms (all trajectories), more than a frame can take; the motion itself is unchanged.",
+                slow.effective_rate,
+                rate_label(slow.requested_rate),
+                slow.substeps_per_tick
+            ))
+            .small()
+            .color(ui.visuals().warn_fg_color),
+        );
+    }
     copy_link
 }

@@ -223,6 +223,11 @@ fn readout_ui(ui: &mut egui::Ui, p: &PhasePortrait) {
         });
         ui.end_row();
         ui.label("equilibria");
+        if c.potential_is_constant() {
+            ui.label("V is constant: every φ is an equilibrium, every motion a uniform rotation");
+            ui.end_row();
+            return;
+        }
         ui.label(format!(
             "{}: {} centre(s), {} saddle(s){}",
             p.equilibria.len(),

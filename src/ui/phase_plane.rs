@@ -205,7 +205,12 @@ pub fn phase_plane_ui(
 pub fn hover_text(sim: &Sim, s: State) -> String {
     let p = sim.portrait();
     let energy = p.coefficients.energy(s);
+    let constant = p.coefficients.potential_is_constant();
     let orbit = match p.classify(s) {
+        Orbit::Equilibrium { .. } if constant => {
+            "at rest (V is constant: every φ is an equilibrium)".to_owned()
+        }
+        Orbit::Rotation { .. } if constant => "uniform rotation (V is constant)".to_owned(),
         Orbit::Equilibrium { kind, .. } => format!("at a {}", kind.name()),
         Orbit::Libration {
             center_phi_rad: Some(c),

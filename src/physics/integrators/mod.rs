@@ -3,6 +3,7 @@
 
 pub mod adaptive;
 mod dop853_tableau;
+pub mod step_size;
 pub mod symplectic;
 
 #[cfg(not(target_arch = "wasm32"))]

@@ -1,0 +1,75 @@
+//! The step of the fixed-step symplectic integrator, chosen from the coefficients.
+//!
+//! The force-gradient scheme ([`super::ForceGradient4`]) applied to a harmonic oscillator of
+//! frequency ω is stable for h ω < 2√3 (the trace of its one-step matrix reaches −2 there; a
+//! test computes it) and its energy error is O((h ω)⁴). Here ω is the fastest
+//! small-oscillation frequency the potential can have: ω² bounds |V''(φ)| over the circle,
+//! |V''| ≤ √(k_g² + k_a²) + |k_c|. A fast rotation sees the force change at the rate it
+//! turns, so the step also respects the trajectory's top speed where that is faster.
+//!
+//! The live simulation advances in ticks of 1 ms and takes a whole number of equal sub-steps
+//! per tick, so a trajectory stays the same at any frame rate and playback rate.
+
+use crate::physics::{Coefficients, State};
+
+/// The linear stability limit of the force-gradient scheme: stable for h ω < 2√3.
+pub const STABILITY_H_OMEGA: f64 = 3.464_101_615_137_754_6;
+
+/// The largest h ω an explicit step may have. The scheme is linearly stable up to 2√3, but on
+/// the nonlinear motion its energy error grows fast beyond h ω ≈ 1: measured over every kind
+/// of orbit of the presets and of the stiff edge (ω2 = 10⁴ rad/s, β = 90°), the worst
+/// |ΔE| / (|k_g| + |k_c| + |k_a|) over 100 periods is 1.4e-2 at h ω = 1, 7.7e-2 at 1.3 and 3.5
+/// at 1.7. So a step is accepted up to h ω = 1, where the motion is still the right one.
+pub const ACCEPTED_H_OMEGA: f64 = 1.0;
+
+/// The h ω (ω the larger of √max|V''| and the orbit's top speed) at which the relative energy
+/// error |ΔE| / (|k_g| + |k_c| + |k_a|) stays ≤ [`ENERGY_ERROR_GOAL`] over every kind of orbit.
+/// Measured as above: worst 1.9e-8 at 0.05, 3.0e-7 at 0.1, 4.9e-6 at 0.2 (the error is
+/// O((h ω)⁴)); 0.1 keeps a factor 3 below the goal. `tests/step_size.rs` checks the goal over
+/// the whole allowed range.
+pub const ACCURATE_H_OMEGA: f64 = 0.1;
+
+/// The relative energy error the chosen step keeps to.
+pub const ENERGY_ERROR_GOAL: f64 = 1e-6;
+
+/// ω² bounding |V''(φ)| over the circle [1/s²]: √(k_g² + k_a²) + |k_c|.
+pub fn stiffness_bound(c: &Coefficients) -> f64 {
+    c.k_g.hypot(c.k_a) + c.k_c.abs()
+}
+
+/// The number of equal sub-steps per tick of `tick_s` seconds that keeps the relative energy
+/// error within [`ENERGY_ERROR_GOAL`] for these coefficients and for speeds up to
+/// `top_speed_rad_per_s` (|φ'| a trajectory reaches; 0 to ignore), at least 1.
+pub fn substeps_per_tick(c: &Coefficients, top_speed_rad_per_s: f64, tick_s: f64) -> u32 {
+    let omega = stiffness_bound(c).sqrt().max(top_speed_rad_per_s.abs());
+    let n = (tick_s * omega / ACCURATE_H_OMEGA).ceil();
+    if n.is_finite() && n >= 1.0 {
+        // A valid parameter set has ω < 1e5 rad/s (a test checks the whole range), so this
+        // stays far below u32::MAX; speeds beyond that are clamped.
+        n.min(f64::from(u32::MAX)) as u32
+    } else {
+        1
+    }
+}
+
+/// The largest explicit step [s] accepted for these coefficients (h ω ≤ [`ACCEPTED_H_OMEGA`],
+/// ω = √max|V''|);
+/// `None` where V is constant (any step is exact then).
+pub fn largest_accepted_step_s(c: &Coefficients) -> Option<f64> {
+    let omega = stiffness_bound(c).sqrt();
+    (omega > 0.0).then(|| ACCEPTED_H_OMEGA / omega)
+}
+
+/// The top speed |φ'| [rad/s] on the orbit of energy `energy`: √(2 (E − min V)), from a
+/// bound min V ≥ −(√(k_g² + k_a²) + |k_c|/2) (V = −k_g cos φ − k_a sin φ − (k_c/2) sin²φ).
+pub fn top_speed_bound(c: &Coefficients, energy: f64) -> f64 {
+    let v_min_bound = -(c.k_g.hypot(c.k_a) + 0.5 * c.k_c.abs());
+    (2.0 * (energy - v_min_bound)).max(0.0).sqrt()
+}
+
+/// The sub-steps per tick for the orbit through `y0`: [`substeps_per_tick`] with the orbit's
+/// top speed bounded from its energy. The live simulation and `gyrorotor simulate` (without
+/// `--dt`) both take their step from here.
+pub fn substeps_for_orbit(c: &Coefficients, y0: State, tick_s: f64) -> u32 {
+    substeps_per_tick(c, top_speed_bound(c, c.energy(y0)), tick_s)
+}
