@@ -5,6 +5,8 @@
 //! See `README.md` and `../shared/ARCHITECTURE.md`.
 
 pub mod app;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod atomic_file;
 pub mod physics;
 pub mod scene;
 pub mod sim;

@@ -414,3 +414,121 @@ fn snapshot_of_the_whole_app() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// A scratch directory of its own for one test (removed first if a previous run left it).
+fn scratch_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-cli-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn dir_entries(dir: &std::path::Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn a_failed_snapshot_leaves_the_old_file_untouched() {
+    let dir = scratch_dir("keep");
+    let keep = dir.join("keep.png");
+    let old = b"the figure of last week".to_vec();
+    std::fs::write(&keep, &old).unwrap();
+    let path = keep.to_str().unwrap();
+    // No adapter: the DirectX 12 backend does not exist on this platform.
+    for view in ["scene", "app"] {
+        let o = Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
+            .env("WGPU_BACKEND", "dx12")
+            .args([
+                "snapshot", "--view", view, "--out", path, "--width", "64", "--height", "48",
+            ])
+            .output()
+            .unwrap();
+        let err = String::from_utf8(o.stderr).unwrap();
+        assert_eq!(o.status.code(), Some(2), "{view}: {err}");
+        assert!(o.stdout.is_empty());
+        assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+        assert!(err.starts_with("error: cannot render: "), "{err}");
+        assert_eq!(
+            std::fs::read(&keep).unwrap(),
+            old,
+            "{view}: keep.png changed"
+        );
+        assert_eq!(
+            dir_entries(&dir),
+            ["keep.png"],
+            "{view}: a file was left behind"
+        );
+    }
+    // The render succeeds but the file cannot replace a directory of that name: an error
+    // after the picture was written to the temporary file, which goes.
+    let taken = dir.join("taken.png");
+    std::fs::create_dir(&taken).unwrap();
+    let o = run(&[
+        "snapshot",
+        "--view",
+        "scene",
+        "--out",
+        taken.to_str().unwrap(),
+        "--width",
+        "64",
+        "--height",
+        "48",
+    ]);
+    let err = String::from_utf8(o.stderr).unwrap();
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    assert!(err.contains("--out"), "{err}");
+    assert_eq!(dir_entries(&dir), ["keep.png", "taken.png"]);
+    assert!(taken.is_dir());
+    // And a good render replaces the old file whole.
+    json(&[
+        "snapshot", "--view", "scene", "--out", path, "--width", "64", "--height", "48",
+    ]);
+    assert_eq!(&std::fs::read(&keep).unwrap()[1..4], b"PNG");
+    assert_eq!(dir_entries(&dir), ["keep.png", "taken.png"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn snapshot_prints_the_path_as_json_whatever_it_contains() {
+    let dir = scratch_dir("json").join("a \"quoted\" dir\\with back\\slashes");
+    std::fs::create_dir_all(&dir).unwrap();
+    // "café" with a combining acute accent (e + U+0301), spaces, quotes, a tab-free name.
+    let out = dir.join("cafe\u{301} au \"lait\" \\ 1.png");
+    let path = out.to_str().unwrap();
+    let v = json(&[
+        "snapshot", "--view", "scene", "--out", path, "--width", "32", "--height", "24",
+    ]);
+    assert_eq!(v["out"].as_str(), Some(path), "{v}");
+    assert_eq!(keys(&v), ["height", "out", "width"]);
+    assert_eq!(v["width"], 32);
+    assert!(out.is_file());
+    std::fs::remove_dir_all(dir.parent().unwrap()).unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn a_path_that_is_not_utf8_still_gives_valid_json() {
+    use std::os::unix::ffi::OsStrExt as _;
+    let dir = scratch_dir("non-utf8");
+    let out = dir.join(std::ffi::OsStr::from_bytes(b"fig\xff.png"));
+    let o = Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
+        .arg("snapshot")
+        .args([
+            "--view", "scene", "--width", "32", "--height", "24", "--out",
+        ])
+        .arg(&out)
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: Value = serde_json::from_slice(&o.stdout).unwrap();
+    let shown = v["out"].as_str().unwrap();
+    assert!(shown.ends_with("fig\u{fffd}.png"), "{shown}");
+    assert!(out.is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

@@ -9,6 +9,7 @@ use eframe::wgpu;
 
 use crate::app::{GyrorotorApp, Settings};
 use crate::physics::{Params, State};
+use crate::scene::gpu_errors::capture;
 use crate::scene::renderer::{headless_adapter, read_texture};
 use crate::sim::Intent;
 
@@ -24,6 +25,27 @@ pub fn render_app(
     size_px: [u32; 2],
 ) -> Result<Vec<u8>, String> {
     let (instance, adapter, device, queue) = headless_adapter()?;
+    // Every GPU error of the render ends as one line (not wgpu's default panic).
+    let gpu_device = device.clone();
+    capture(&gpu_device, move || {
+        render_on(
+            instance, adapter, device, queue, params, start, t_s, size_px,
+        )
+    })?
+}
+
+/// [`render_app`] on the given device.
+#[allow(clippy::too_many_arguments)] // the device quadruple, then render_app's own arguments
+fn render_on(
+    instance: wgpu::Instance,
+    adapter: wgpu::Adapter,
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    params: &Params,
+    start: Option<State>,
+    t_s: f64,
+    size_px: [u32; 2],
+) -> Result<Vec<u8>, String> {
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
     let render_state = egui_wgpu::RenderState {

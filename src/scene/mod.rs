@@ -3,6 +3,7 @@
 //! wgpu renderer with its own colour + depth target, and the egui paint-callback adapter.
 
 pub mod egui_adapter;
+pub mod gpu_errors;
 pub mod mesh;
 pub mod placement;
 pub mod renderer;
