@@ -371,3 +371,50 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     let omega2 = h.state().sim().params().omega2_rad_per_s();
     assert!(omega2 > 75.0, "ω2 = {omega2}");
 }
+
+#[test]
+fn a_gpu_error_is_a_notice_and_turns_the_3d_view_off_not_a_crash() {
+    let device: std::sync::Arc<std::sync::Mutex<Option<eframe::wgpu::Device>>> =
+        std::sync::Arc::default();
+    let device_out = std::sync::Arc::clone(&device);
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+            app.attach(cc);
+            let render_state = cc.wgpu_render_state.as_ref().unwrap();
+            *device_out.lock().unwrap() = Some(render_state.device.clone());
+            app
+        });
+    h.run_steps(2);
+    assert!(h.state().scene_drawn());
+    assert!(h.state().notice().is_none());
+    // A validation error outside any error scope, as a broken draw would raise: wgpu's
+    // default handler panics (exit 101 natively, a dead canvas on the web).
+    let device = device.lock().unwrap().clone().unwrap();
+    let _invalid = device.create_texture(&eframe::wgpu::TextureDescriptor {
+        label: Some("invalid on purpose"),
+        size: eframe::wgpu::Extent3d {
+            width: 0,
+            height: 4,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: eframe::wgpu::TextureDimension::D2,
+        format: eframe::wgpu::TextureFormat::Rgba8Unorm,
+        usage: eframe::wgpu::TextureUsages::RENDER_ATTACHMENT,
+        view_formats: &[],
+    });
+    h.run_steps(2);
+    let notice = h.state().notice().unwrap().to_owned();
+    assert!(
+        notice.starts_with("The 3D view is off after a GPU error: GPU validation error: "),
+        "{notice}"
+    );
+    assert!(!h.state().scene_drawn());
+    h.get_by_label_contains("The 3D view is off after a GPU error (see the notice above).");
+    h.get_by_label_contains("GPU validation error");
+}

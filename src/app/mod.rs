@@ -9,11 +9,24 @@ pub mod script;
 use eframe::egui;
 
 use crate::physics::{Coefficients, Params, PhasePortrait, Preset, State};
+use crate::scene::gpu_errors::ErrorLog;
 use crate::sim::{Intent, Sim, showcase_initial_conditions};
+use crate::ui::scene_view::SceneGpu;
 use crate::ui::theme::{self, Palette};
 use crate::ui::{
     UiState, ViewOptions, controls, help, params, phase_plane, potential, time_series,
 };
+
+/// Most characters of a GPU error shown in the notice line (wgpu's can run to paragraphs).
+const NOTICE_ERROR_CHARS: usize = 300;
+
+/// `text` cut to at most `max_chars` characters, with "…" where it was cut.
+fn shortened(text: &str, max_chars: usize) -> String {
+    match text.char_indices().nth(max_chars) {
+        Some((at, _)) => format!("{}…", &text[..at]),
+        None => text.to_owned(),
+    }
+}
 
 /// Storage key of the persisted settings (JSON).
 pub const SETTINGS_KEY: &str = "gyrorotor.settings";
@@ -92,8 +105,11 @@ pub struct GyrorotorApp {
     pending: Vec<Intent>,
     notice: Option<String>,
     applied_presentation: Option<bool>,
-    /// Whether the scene's GPU objects are installed (absent in tests without a renderer).
-    scene_gpu: bool,
+    /// Whether the scene's GPU objects are installed (absent in tests without a renderer),
+    /// or were turned off after a GPU error.
+    scene_gpu: SceneGpu,
+    /// GPU errors no error scope caught (the device's handler), shown as a notice.
+    gpu_errors: Option<ErrorLog>,
     /// Whether the app's fonts are installed (by `attach`, else in the first `ui`).
     fonts_installed: bool,
     /// The address links are made from (`https://host/path`), where the front end has one.
@@ -114,7 +130,8 @@ impl GyrorotorApp {
             pending: Vec::new(),
             notice,
             applied_presentation: None,
-            scene_gpu: false,
+            scene_gpu: SceneGpu::Absent,
+            gpu_errors: None,
             fonts_installed: false,
             link_base: None,
             link_copied_at_s: None,
@@ -185,13 +202,43 @@ impl GyrorotorApp {
         }
     }
 
-    /// Installs the fonts, and the 3D scene's GPU objects when eframe runs the wgpu renderer.
+    /// Installs the fonts, and the 3D scene's GPU objects when eframe runs the wgpu renderer,
+    /// with a handler that turns GPU errors into a notice (wgpu's default one panics).
     pub fn attach(&mut self, cc: &eframe::CreationContext<'_>) {
         cc.egui_ctx.set_fonts(theme::font_definitions());
         self.fonts_installed = true;
         if let Some(render_state) = cc.wgpu_render_state.as_ref() {
+            self.gpu_errors = Some(ErrorLog::install(&render_state.device));
             crate::scene::egui_adapter::install(render_state);
-            self.scene_gpu = true;
+            self.scene_gpu = SceneGpu::Ready;
+        }
+    }
+
+    /// Whether the 3D view draws (false without a renderer, or after a GPU error).
+    pub fn scene_drawn(&self) -> bool {
+        self.scene_gpu == SceneGpu::Ready
+    }
+
+    /// Turns the GPU errors recorded since the last frame into the notice, and the 3D view
+    /// off (its GPU objects may be unusable after one).
+    fn check_gpu_errors(&mut self) {
+        let Some(log) = &self.gpu_errors else {
+            return;
+        };
+        let errors = log.take();
+        let Some(first) = errors.first() else {
+            return;
+        };
+        let more = match errors.len() {
+            1 => String::new(),
+            n => format!(" (and {} more)", n - 1),
+        };
+        self.notice = Some(format!(
+            "The 3D view is off after a GPU error{more}: {}",
+            shortened(first, NOTICE_ERROR_CHARS)
+        ));
+        if self.scene_gpu == SceneGpu::Ready {
+            self.scene_gpu = SceneGpu::Failed;
         }
     }
 
@@ -312,6 +359,7 @@ impl GyrorotorApp {
 
 impl eframe::App for GyrorotorApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+        self.check_gpu_errors();
         self.shortcuts(ctx);
         for intent in self.pending.drain(..) {
             self.sim.apply(intent);

@@ -32,19 +32,37 @@ impl Default for Orbit {
     }
 }
 
-/// The 3D view in the remaining central area. `gpu` tells whether the wgpu renderer is there.
+/// Whether the 3D view can draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SceneGpu {
+    /// The scene's GPU objects are installed.
+    Ready,
+    /// No wgpu renderer (e.g. a test without one).
+    Absent,
+    /// Turned off after a GPU error (the notice line says which).
+    Failed,
+}
+
+/// The 3D view in the remaining central area, where `gpu` allows.
 pub fn scene_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
     view: &mut ViewOptions,
     state: &mut UiState,
-    gpu: bool,
+    gpu: SceneGpu,
 ) {
     let rect = ui.available_rect_before_wrap();
     state.scene_rect = Some(rect);
-    if !gpu {
+    let why_not = match gpu {
+        SceneGpu::Ready => None,
+        SceneGpu::Absent => {
+            Some("The 3D view needs the wgpu renderer, which is not available here.")
+        }
+        SceneGpu::Failed => Some("The 3D view is off after a GPU error (see the notice above)."),
+    };
+    if let Some(text) = why_not {
         ui.centered_and_justified(|ui| {
-            ui.weak("The 3D view needs the wgpu renderer, which is not available here.");
+            ui.weak(text);
         });
         return;
     }
