@@ -9,24 +9,19 @@ use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use eframe::wgpu;
-use glam::Vec3;
 use gyrorotor::physics::{Preset, State};
+use gyrorotor::scene::camera::Camera;
 use gyrorotor::scene::placement::scene_pose;
-use gyrorotor::scene::renderer::{Camera, SceneRenderer, frame_from_pose, headless_device};
+use gyrorotor::scene::renderer::{SceneRenderer, frame_from_pose, headless_device};
 
 fn benches(c: &mut Criterion) {
     let p = Preset::TiltedEight.params();
-    let target = Vec3::new(0.0, p.a_m() as f32, -0.06);
     c.bench_function("scene CPU: placement + draw list for one frame", |b| {
         let mut phi = 0.0;
         b.iter(|| {
             phi += 0.01;
             let pose = scene_pose(&p, black_box(State::new(phi, 1.0)), 0.3 * phi);
-            frame_from_pose(
-                &pose,
-                p.r_m(),
-                Camera::framing(pose.extent_m as f32, target),
-            )
+            frame_from_pose(&pose, p.r_m(), Camera::for_scene(&p, &pose))
         })
     });
     let Ok((device, queue)) = headless_device() else {
@@ -41,11 +36,7 @@ fn benches(c: &mut Criterion) {
         b.iter(|| {
             phi += 0.01;
             let pose = scene_pose(&p, State::new(phi, 1.0), 0.3 * phi);
-            let frame = frame_from_pose(
-                &pose,
-                p.r_m(),
-                Camera::framing(pose.extent_m as f32, target),
-            );
+            let frame = frame_from_pose(&pose, p.r_m(), Camera::for_scene(&p, &pose));
             let mut encoder = device.create_command_encoder(&Default::default());
             renderer.render(&device, &queue, &mut encoder, &frame, [1280, 720]);
             queue.submit([encoder.finish()]);

@@ -532,3 +532,33 @@ fn a_path_that_is_not_utf8_still_gives_valid_json() {
     assert!(out.is_file());
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn the_scene_snapshot_shows_the_disc_far_out_on_the_shaft() {
+    let dir = scratch_dir("far-disc");
+    let out = dir.join("far.png");
+    json(&[
+        "snapshot",
+        "--view",
+        "scene",
+        "--x0",
+        "1000",
+        "--out",
+        out.to_str().unwrap(),
+        "--width",
+        "320",
+        "--height",
+        "200",
+    ]);
+    let image = image::open(&out).unwrap().to_rgba8();
+    // The disc's orange (lit or shaded), not the red, green or blue markers.
+    let disc_px = image
+        .pixels()
+        .filter(|c| {
+            let [r, g, b] = [c[0], c[1], c[2]].map(i32::from);
+            r > 110 && r > g + 25 && g > b + 25
+        })
+        .count();
+    assert!(disc_px >= 100, "{disc_px} disc pixels");
+    std::fs::remove_dir_all(&dir).unwrap();
+}

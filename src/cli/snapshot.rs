@@ -12,9 +12,10 @@ use super::UsageError;
 use super::args::{SnapshotArgs, View};
 use crate::atomic_file::AtomicFile;
 use crate::physics::{Params, State};
+use crate::scene::camera::Camera;
 use crate::scene::gpu_errors::capture;
 use crate::scene::placement::scene_pose;
-use crate::scene::renderer::{Camera, SceneRenderer, frame_from_pose, headless_device};
+use crate::scene::renderer::{SceneRenderer, frame_from_pose, headless_device};
 
 /// What `snapshot` prints (one JSON line).
 #[derive(Serialize)]

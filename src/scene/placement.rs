@@ -3,6 +3,7 @@
 
 use glam::{DAffine3, DMat3, DVec3, Mat4};
 
+use super::dimensions::{Dimensions, arrow_length};
 use crate::physics::geometry::{
     centre_in_world, disc_from_body, world_from_disc, world_from_support,
 };
@@ -45,12 +46,16 @@ pub struct ScenePose {
     pub parts: Vec<Placed>,
     /// The centre of mass C in world coordinates [m].
     pub centre_world: DVec3,
+    /// P, where the shaft pierces the disc plane, in world coordinates [m].
+    pub pivot_world: DVec3,
     /// Height of the ground plane [m].
     pub ground_z_m: f64,
-    /// A length that frames the whole apparatus [m].
+    /// The support's scale (see [`Dimensions::size_m`]) [m].
     pub extent_m: f64,
     /// The bearing reaction's magnitude [N].
     pub reaction_n: f64,
+    /// The disc's weight m g [N] (the reaction arrow's unit).
+    pub weight_n: f64,
 }
 
 /// A map from the unit z axis to `direction` (any unit vector), as a rotation.
@@ -80,42 +85,42 @@ fn stretched(part: Part, from: DVec3, to: DVec3, radius: f64) -> Placed {
 /// The scene for parameters `p`, state `y` (φ, φ') and support angle `phi2_rad` = ω2 t.
 pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
     let r = p.r_m();
-    let e = p.e_m();
-    let size = r + e + p.a_m().abs() + 0.02;
-    let ground = -(r + e) - 0.25 * size;
+    let dims = Dimensions::new(p);
+    let size = dims.size_m;
+    let ground = dims.ground_z_m;
     let support = world_from_support(phi2_rad);
     let at = |v: DVec3| support.transform_point3(v);
-    let thin = 0.04 * size;
-    let shaft_half = (0.6 * size).max(1.5 * r);
     let x0 = p.x0_m();
     let a = p.a_m();
+    let (shaft_from_x, shaft_to_x) = dims.shaft_span_m(p);
     let mut parts = vec![
         stretched(
             Part::Post,
             DVec3::new(0.0, 0.0, ground),
             DVec3::new(0.0, 0.0, 0.0),
-            thin,
+            dims.post_radius_m,
         ),
         stretched(
             Part::Arm,
             at(DVec3::ZERO),
             at(DVec3::new(0.0, a, 0.0)),
-            0.8 * thin,
+            dims.arm_radius_m,
         ),
         stretched(
             Part::Shaft,
-            at(DVec3::new(x0 - shaft_half, a, 0.0)),
-            at(DVec3::new(x0 + shaft_half, a, 0.0)),
-            0.5 * thin,
+            at(DVec3::new(shaft_from_x, a, 0.0)),
+            at(DVec3::new(shaft_to_x, a, 0.0)),
+            dims.shaft_radius_m,
         ),
     ];
     for side in [-1.0, 1.0] {
-        let c = DVec3::new(x0 + side * 0.85 * shaft_half, a, 0.0);
+        let c = DVec3::new(x0 + side * dims.bearing_offset_m, a, 0.0);
+        let half = DVec3::new(dims.bearing_half_length_m, 0.0, 0.0);
         parts.push(stretched(
             Part::Bearing,
-            at(c - DVec3::new(0.06 * size, 0.0, 0.0)),
-            at(c + DVec3::new(0.06 * size, 0.0, 0.0)),
-            1.4 * thin,
+            at(c - half),
+            at(c + half),
+            dims.bearing_radius_m,
         ));
     }
     let world_from_body = world_from_disc(p, y.phi_rad, phi2_rad) * disc_from_body(p);
@@ -132,29 +137,32 @@ pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
             at,
         ),
     };
-    parts.push(sphere(Part::Centre, centre, 0.8 * thin));
+    parts.push(sphere(Part::Centre, centre, dims.centre_marker_radius_m));
     let rim = world_from_body.transform_point3(DVec3::new(-r, 0.0, 0.0));
-    parts.push(sphere(Part::RimMarker, rim, 0.6 * thin));
-    // The bearing reaction at P, in world components, scaled so that m g is a quarter size.
+    parts.push(sphere(Part::RimMarker, rim, dims.rim_marker_radius_m));
+    // The bearing reaction at P, in world components: m g draws half a size, larger
+    // forces a bounded, logarithmic length (`arrow_length`).
     let reactions = bearing_reactions(p, y).to_world(phi2_rad);
     let force = reactions.force_n;
-    let weight = p.m_kg() * p.g_m_per_s2().max(1e-9);
-    let length = 0.25 * size * force.length() / weight;
+    let weight_n = p.m_kg() * p.g_m_per_s2();
+    let force_over_weight = force.length() / weight_n.max(f64::MIN_POSITIVE);
     let p_world = at(DVec3::new(x0, a, 0.0));
     if force.length() > 0.0 {
         parts.push(stretched(
             Part::Reaction,
             p_world,
-            p_world + force.normalize() * length.min(3.0 * size),
-            size,
+            p_world + force.normalize() * arrow_length(force_over_weight) * size,
+            dims.arrow_section_m,
         ));
     }
     ScenePose {
         parts,
         centre_world: centre,
+        pivot_world: p_world,
         ground_z_m: ground,
         extent_m: size,
         reaction_n: force.length(),
+        weight_n,
     }
 }
 
@@ -166,8 +174,9 @@ pub fn to_gpu(t: &DAffine3) -> Mat4 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::physics::Preset;
     use crate::physics::geometry::disc_normal;
+    use crate::physics::{ParamField, Preset};
+    use crate::scene::dimensions::MAX_ARROW_LENGTH;
 
     #[test]
     fn the_disc_is_where_the_physics_puts_it() {
@@ -221,5 +230,60 @@ mod tests {
         assert!(pose.reaction_n > 0.0);
         let m = to_gpu(&arrow.world_from_mesh);
         assert!(m.is_finite());
+    }
+
+    /// Length of the drawn reaction arrow [m].
+    fn drawn_arrow_m(pose: &ScenePose) -> f64 {
+        let arrow = pose
+            .parts
+            .iter()
+            .find(|x| x.part == Part::Reaction)
+            .unwrap();
+        arrow.world_from_mesh.transform_vector3(DVec3::Z).length()
+    }
+
+    #[test]
+    fn the_reaction_arrow_stays_short_at_high_rates() {
+        // ω2 = 80 rad/s: the force is over 10 m g. The arrow was 0.25 size per m g, capped
+        // at 3 sizes, and crossed the whole view.
+        let p = Preset::FigureEight
+            .params()
+            .with(ParamField::Omega2, 80.0)
+            .unwrap();
+        let pose = scene_pose(&p, State::new(0.784, 0.0), 0.0);
+        let q = pose.reaction_n / pose.weight_n;
+        assert!(q > 10.0, "{q}");
+        let length_m = drawn_arrow_m(&pose);
+        assert!(length_m <= MAX_ARROW_LENGTH * pose.extent_m, "{length_m}");
+        // Inside the view: less than the framed radius of the default camera.
+        let camera = crate::scene::camera::Camera::for_scene(&p, &pose);
+        assert!(length_m < camera.framed_radius_m, "{length_m}");
+        eprintln!(
+            "ω2 = 80 rad/s: |F| = {:.1} N = {q:.2} m g, arrow {length_m:.4} m ({:.3} sizes; \
+             the view frames {:.4} m round its target)",
+            pose.reaction_n,
+            length_m / pose.extent_m,
+            camera.framed_radius_m
+        );
+        assert!((length_m - arrow_length(q) * pose.extent_m).abs() < 1e-12);
+        // At the extreme rate, too.
+        for omega2 in [1.0e4, -1.0e4] {
+            let p = p.with(ParamField::Omega2, omega2).unwrap();
+            let pose = scene_pose(&p, State::new(1.0, 300.0), 0.3);
+            assert!(drawn_arrow_m(&pose) < MAX_ARROW_LENGTH * pose.extent_m);
+        }
+    }
+
+    #[test]
+    fn the_shaft_reaches_the_arm_however_far_out_the_disc_is() {
+        let p = Preset::FigureEight
+            .params()
+            .with(ParamField::X0, 1000.0)
+            .unwrap();
+        let pose = scene_pose(&p, State::new(0.0, 0.0), 0.0);
+        let shaft = pose.parts.iter().find(|x| x.part == Part::Shaft).unwrap();
+        let from = shaft.world_from_mesh.transform_point3(DVec3::ZERO);
+        let to = shaft.world_from_mesh.transform_point3(DVec3::Z);
+        assert!(from.x <= 0.0 && to.x >= 1000.0, "{from} → {to}");
     }
 }

@@ -6,9 +6,10 @@
 use std::collections::HashMap;
 
 use eframe::wgpu;
-use glam::{Mat4, Vec3};
+use glam::{DAffine3, DVec3, Mat4, Vec3};
 use wgpu::util::DeviceExt as _;
 
+use super::camera::Camera;
 use super::mesh::{self, Mesh};
 use super::placement::{Part, ScenePose, to_gpu};
 
@@ -56,56 +57,11 @@ pub enum MeshKind {
     Disc,
 }
 
-/// An orbiting camera looking at `target` [m].
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Camera {
-    /// Azimuth about the vertical axis [rad].
-    pub yaw_rad: f32,
-    /// Elevation above the horizontal [rad].
-    pub pitch_rad: f32,
-    /// Distance from the target [m].
-    pub distance_m: f32,
-    /// The point looked at [m].
-    pub target: Vec3,
-}
-
-impl Camera {
-    /// A camera framing a scene of size `extent_m` round `target`.
-    pub fn framing(extent_m: f32, target: Vec3) -> Self {
-        Self {
-            yaw_rad: -0.9,
-            pitch_rad: 0.35,
-            distance_m: 4.2 * extent_m,
-            target,
-        }
-    }
-
-    /// The default view of a scene: framing it, looking at a point just below the shaft.
-    pub fn for_scene(p: &crate::physics::Params, pose: &ScenePose) -> Self {
-        let target = Vec3::new(0.0, p.a_m() as f32, -0.4 * (p.r_m() + p.e_m()) as f32);
-        Self::framing(pose.extent_m as f32, target)
-    }
-
-    /// The eye position [m].
-    pub fn eye(&self) -> Vec3 {
-        let (sy, cy) = self.yaw_rad.sin_cos();
-        let (sp, cp) = self.pitch_rad.sin_cos();
-        self.target + self.distance_m * Vec3::new(cp * cy, cp * sy, sp)
-    }
-
-    /// Clip from world, for an aspect ratio width / height.
-    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
-        let view = Mat4::look_at_rh(self.eye(), self.target, Vec3::Z);
-        let near = 0.01 * self.distance_m;
-        let proj = Mat4::perspective_rh(0.75, aspect.max(1e-3), near, 100.0 * self.distance_m);
-        proj * view
-    }
-}
-
 /// One frame's worth of plain data: what to draw and from where.
 #[derive(Clone, Debug, PartialEq)]
 pub struct SceneFrame {
-    /// (mesh, world-from-mesh, linear RGBA colour) per draw.
+    /// (mesh, target-from-mesh, linear RGBA colour) per draw: placed relative to the
+    /// camera's target [m, world axes].
     pub draws: Vec<(MeshKind, Mat4, [f32; 4])>,
     /// The camera.
     pub camera: Camera,
@@ -128,8 +84,11 @@ fn color_of(part: Part) -> [f32; 4] {
     }
 }
 
-/// The frame for a pose, seen by `camera`.
+/// The frame for a pose, seen by `camera`. The draws are placed relative to the camera's
+/// target (in f64, before the f32 the GPU takes), so that precision follows the camera.
 pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> SceneFrame {
+    let target_from_world = DAffine3::from_translation(-camera.target_m);
+    let relative = |world_from_mesh: &DAffine3| to_gpu(&(target_from_world * *world_from_mesh));
     let mut draws: Vec<(MeshKind, Mat4, [f32; 4])> = pose
         .parts
         .iter()
@@ -140,29 +99,37 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
                 Part::Centre | Part::RimMarker => MeshKind::Sphere,
                 Part::Reaction => MeshKind::Arrow,
             };
-            (kind, to_gpu(&placed.world_from_mesh), color_of(placed.part))
+            (
+                kind,
+                relative(&placed.world_from_mesh),
+                color_of(placed.part),
+            )
         })
         .collect();
     // The ground: a dark plate under the support with a grid of thin bars on it.
-    let size = pose.extent_m as f32;
-    let z = pose.ground_z_m as f32;
-    let ground = Mat4::from_translation(Vec3::new(0.0, 0.0, z - 0.004 * size))
-        * Mat4::from_scale(Vec3::new(2.5 * size, 2.5 * size, 0.004 * size));
-    draws.push((MeshKind::Cylinder, ground, [0.05, 0.05, 0.055, 1.0]));
+    let size = pose.extent_m;
+    let z = pose.ground_z_m;
+    let ground = DAffine3::from_translation(DVec3::new(0.0, 0.0, z - 0.004 * size))
+        * DAffine3::from_scale(DVec3::new(2.5 * size, 2.5 * size, 0.004 * size));
+    draws.push((
+        MeshKind::Cylinder,
+        relative(&ground),
+        [0.05, 0.05, 0.055, 1.0],
+    ));
     let half = 2.0 * size;
     let width = 0.004 * size;
     let lines = 9;
     for k in 0..lines {
-        let u = -half + 2.0 * half * k as f32 / (lines - 1) as f32;
+        let u = -half + 2.0 * half * f64::from(k) / f64::from(lines - 1);
         // Along x at y = u, and along y at x = u (the unit cylinder runs along z).
-        let along_x = Mat4::from_translation(Vec3::new(-half, u, z + 0.5 * width))
-            * Mat4::from_rotation_y(std::f32::consts::FRAC_PI_2)
-            * Mat4::from_scale(Vec3::new(width, width, 2.0 * half));
-        let along_y = Mat4::from_translation(Vec3::new(u, -half, z + 0.5 * width))
-            * Mat4::from_rotation_x(-std::f32::consts::FRAC_PI_2)
-            * Mat4::from_scale(Vec3::new(width, width, 2.0 * half));
+        let along_x = DAffine3::from_translation(DVec3::new(-half, u, z + 0.5 * width))
+            * DAffine3::from_rotation_y(std::f64::consts::FRAC_PI_2)
+            * DAffine3::from_scale(DVec3::new(width, width, 2.0 * half));
+        let along_y = DAffine3::from_translation(DVec3::new(u, -half, z + 0.5 * width))
+            * DAffine3::from_rotation_x(-std::f64::consts::FRAC_PI_2)
+            * DAffine3::from_scale(DVec3::new(width, width, 2.0 * half));
         for m in [along_x, along_y] {
-            draws.push((MeshKind::Cylinder, m, [0.3, 0.3, 0.32, 1.0]));
+            draws.push((MeshKind::Cylinder, relative(&m), [0.3, 0.3, 0.32, 1.0]));
         }
     }
     SceneFrame {
@@ -170,6 +137,18 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
         camera,
         disc_radius_m: disc_radius_m as f32,
         clear: [0.08, 0.08, 0.09, 1.0],
+    }
+}
+
+/// The mesh drawn for each kind (`disc_radius_m` for the disc), as uploaded: the one source
+/// for the renderer and for tests that check where the drawn vertices go.
+pub fn mesh_of(kind: MeshKind, disc_radius_m: f32) -> Mesh {
+    match kind {
+        MeshKind::Cylinder => mesh::cylinder(1.0, 0.0, 1.0, 48),
+        MeshKind::Sphere => mesh::sphere(1.0, 16, 32),
+        // Unit arrow; its cross-section is scaled by the scene size, its length by the force.
+        MeshKind::Arrow => mesh::arrow(1.0, 0.02, 0.06, 0.15, 24),
+        MeshKind::Disc => mesh::disc(disc_radius_m, 0.04 * disc_radius_m, 96),
     }
 }
 
@@ -324,19 +303,13 @@ impl SceneRenderer {
         );
         let draws_group = group(&draws_layout, &draws, 144);
         let mut meshes = HashMap::new();
-        meshes.insert(
-            MeshKind::Cylinder,
-            upload(device, &mesh::cylinder(1.0, 0.0, 1.0, 48), "cylinder"),
-        );
-        meshes.insert(
-            MeshKind::Sphere,
-            upload(device, &mesh::sphere(1.0, 16, 32), "sphere"),
-        );
-        // Unit arrow; its cross-section is scaled by the scene size, its length by the force.
-        meshes.insert(
-            MeshKind::Arrow,
-            upload(device, &mesh::arrow(1.0, 0.02, 0.06, 0.15, 24), "arrow"),
-        );
+        for (kind, label) in [
+            (MeshKind::Cylinder, "cylinder"),
+            (MeshKind::Sphere, "sphere"),
+            (MeshKind::Arrow, "arrow"),
+        ] {
+            meshes.insert(kind, upload(device, &mesh_of(kind, 1.0), label));
+        }
         Self {
             pipeline,
             globals,
@@ -415,15 +388,16 @@ impl SceneRenderer {
             let r = frame.disc_radius_m;
             self.meshes.insert(
                 MeshKind::Disc,
-                upload(device, &mesh::disc(r, 0.04 * r, 96), "disc"),
+                upload(device, &mesh_of(MeshKind::Disc, r), "disc"),
             );
             self.disc_radius_m = r;
         }
-        let aspect = size[0].max(1) as f32 / size[1].max(1) as f32;
-        let eye = frame.camera.eye();
+        let aspect = f64::from(size[0].max(1)) / f64::from(size[1].max(1));
+        // Relative to the target, as the draws are.
+        let eye = (frame.camera.eye_m() - frame.camera.target_m).as_vec3();
         let light = Vec3::new(0.4, -0.6, 1.0).normalize();
         let globals = GlobalsUniform {
-            view_proj: frame.camera.clip_from_world(aspect).to_cols_array_2d(),
+            view_proj: frame.camera.clip_from_target(aspect).to_cols_array_2d(),
             camera_pos: [eye.x, eye.y, eye.z, 1.0],
             light_dir: [light.x, light.y, light.z, 0.0],
         };

@@ -6,9 +6,10 @@ use eframe::egui_wgpu;
 
 use super::{UiState, ViewOptions};
 use crate::physics::State;
+use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
 use crate::scene::placement::scene_pose;
-use crate::scene::renderer::{Camera, frame_from_pose};
+use crate::scene::renderer::frame_from_pose;
 use crate::sim::Sim;
 
 /// Orbit camera offsets the user chose (not persisted).
@@ -91,9 +92,9 @@ pub fn scene_ui(
     };
     let pose = scene_pose(&p, y, phi2);
     let mut camera = Camera::for_scene(&p, &pose);
-    camera.yaw_rad += state.orbit.yaw_rad;
-    camera.pitch_rad = (camera.pitch_rad + state.orbit.pitch_rad).clamp(-1.45, 1.45);
-    camera.distance_m *= state.orbit.zoom;
+    camera.yaw_rad += f64::from(state.orbit.yaw_rad);
+    camera.pitch_rad = (camera.pitch_rad + f64::from(state.orbit.pitch_rad)).clamp(-1.45, 1.45);
+    camera.distance_m *= f64::from(state.orbit.zoom);
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,
@@ -111,7 +112,11 @@ pub fn scene_ui(
     );
     ui.scope_builder(egui::UiBuilder::new().max_rect(overlay), |ui| {
         ui.horizontal(|ui| {
-            ui.label(format!("bearing reaction |F| = {:.2} N", pose.reaction_n));
+            ui.label(reaction_label(pose.reaction_n, pose.weight_n))
+                .on_hover_text(
+                    "The bearing reaction at P. The arrow's length is linear up to the \
+                     weight m g, logarithmic above it.",
+                );
             ui.checkbox(
                 &mut view.scene_rotating_frame,
                 "follow the support (rotating frame)",
@@ -121,4 +126,53 @@ pub fn scene_ui(
             }
         });
     });
+}
+
+/// The overlay's line on the bearing reaction at P: the magnitude, and how it compares with
+/// the weight m g (the arrow's length is linear up to m g and logarithmic above).
+pub fn reaction_label(reaction_n: f64, weight_n: f64) -> String {
+    let magnitude = format_si(reaction_n);
+    if weight_n > 0.0 {
+        format!(
+            "reaction |F| = {magnitude} N = {} m g",
+            format_si(reaction_n / weight_n)
+        )
+    } else {
+        format!("reaction |F| = {magnitude} N")
+    }
+}
+
+/// Three significant figures, in plain notation from 0.01 to 10⁵ and scientific outside.
+fn format_si(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 || (0.01..1e5).contains(&magnitude) {
+        let decimals = if magnitude >= 100.0 {
+            0
+        } else if magnitude >= 10.0 {
+            1
+        } else {
+            2
+        };
+        format!("{value:.decimals$}")
+    } else {
+        format!("{value:.2e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_label_carries_the_magnitude() {
+        assert_eq!(
+            reaction_label(490.4, 9.81),
+            "reaction |F| = 490 N = 50.0 m g"
+        );
+        assert_eq!(
+            reaction_label(3.2e9, 9.81),
+            "reaction |F| = 3.20e9 N = 3.26e8 m g"
+        );
+        assert_eq!(reaction_label(1.5, 0.0), "reaction |F| = 1.50 N");
+    }
 }
