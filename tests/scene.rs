@@ -233,6 +233,33 @@ fn the_generator_covers_the_allowed_ranges_and_their_extremes() {
     }
 }
 
+#[test]
+fn the_generated_scenes_reach_every_framing() {
+    // Whole apparatus, the neighbourhood round P, and round C: each a good share of cases.
+    let mut runner = TestRunner::deterministic();
+    let strategy = any_scene();
+    let (mut whole, mut round_p, mut round_c) = (0, 0, 0);
+    for _ in 0..1000 {
+        let (p, y, phi2) = strategy.new_tree(&mut runner).unwrap().current();
+        let pose = scene_pose(&p, y, phi2);
+        let camera = Camera::for_scene(&p, &pose);
+        let (centre, radius_m) = Dimensions::new(&p).apparatus_sphere(&p);
+        if radius_m <= largest_framed_radius_m(p.r_m()) {
+            assert_eq!(camera.target_m, centre);
+            whole += 1;
+        } else if camera.target_m == pose.pivot_world {
+            round_p += 1;
+        } else {
+            assert_eq!(camera.target_m, pose.centre_world);
+            round_c += 1;
+        }
+    }
+    eprintln!("framings: whole {whole}, round P {round_p}, round C {round_c} of 1000");
+    for (name, n) in [("whole", whole), ("round P", round_p), ("round C", round_c)] {
+        assert!(n >= 50, "{name}: {n} of 1000");
+    }
+}
+
 /// The vertices of every drawn part but the reaction arrow, in world coordinates [m].
 fn part_vertices(pose: &ScenePose, r_m: f64) -> Vec<(Part, Vec<DVec3>)> {
     pose.parts

@@ -284,6 +284,6 @@ mod tests {
         let shaft = pose.parts.iter().find(|x| x.part == Part::Shaft).unwrap();
         let from = shaft.world_from_mesh.transform_point3(DVec3::ZERO);
         let to = shaft.world_from_mesh.transform_point3(DVec3::Z);
-        assert!(from.x <= 0.0 && to.x >= 1000.0, "{from} → {to}");
+        assert!(from.x <= 0.0 && to.x >= 1000.0, "from {from} to {to}");
     }
 }
