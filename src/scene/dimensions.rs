@@ -119,9 +119,9 @@ impl Dimensions {
 /// `force_over_weight` = |F| / (m g): linear up to m g (half a size: past the rim of a disc
 /// on the presets' proportions), then growing with the logarithm and bounded:
 /// ℓ = ½ (1 + 2L / (2 + L)), L = ln(|F| / m g), so 10 m g draws 1.04, 100 m g 1.20,
-/// 10⁴ m g 1.32, and nothing reaches [`MAX_ARROW_LENGTH`] (1.5). The slope is continuous
+/// 10⁴ m g 1.32, and nothing reaches [`MAX_ARROW_LENGTH_SIZES`] (1.5). The slope is continuous
 /// at m g. The magnitude itself is in the label.
-pub fn arrow_length(force_over_weight: f64) -> f64 {
+pub fn arrow_length_sizes(force_over_weight: f64) -> f64 {
     if force_over_weight.is_nan() {
         return 0.0;
     }
@@ -130,13 +130,13 @@ pub fn arrow_length(force_over_weight: f64) -> f64 {
     }
     let l = force_over_weight.ln();
     if l.is_infinite() {
-        return MAX_ARROW_LENGTH;
+        return MAX_ARROW_LENGTH_SIZES;
     }
     0.5 * (1.0 + 2.0 * l / (2.0 + l))
 }
 
-/// The bound of [`arrow_length`] (scene sizes).
-pub const MAX_ARROW_LENGTH: f64 = 1.5;
+/// The bound of [`arrow_length_sizes`] (scene sizes).
+pub const MAX_ARROW_LENGTH_SIZES: f64 = 1.5;
 
 #[cfg(test)]
 mod tests {
@@ -145,28 +145,28 @@ mod tests {
 
     #[test]
     fn arrow_length_is_linear_to_the_weight_then_logarithmic_and_bounded() {
-        assert_eq!(arrow_length(0.0), 0.0);
-        assert_eq!(arrow_length(0.5), 0.25);
-        assert_eq!(arrow_length(1.0), 0.5);
-        assert_eq!(arrow_length(f64::NAN), 0.0);
+        assert_eq!(arrow_length_sizes(0.0), 0.0);
+        assert_eq!(arrow_length_sizes(0.5), 0.25);
+        assert_eq!(arrow_length_sizes(1.0), 0.5);
+        assert_eq!(arrow_length_sizes(f64::NAN), 0.0);
         // Continuous with a continuous slope at m g.
         let h = 1e-7;
-        let slope_above = (arrow_length(1.0 + h) - arrow_length(1.0)) / h;
+        let slope_above = (arrow_length_sizes(1.0 + h) - arrow_length_sizes(1.0)) / h;
         assert!((slope_above - 0.5).abs() < 1e-5, "{slope_above}");
         // Strictly increasing and below the bound over every magnitude an f64 holds.
-        let mut previous = arrow_length(1.0);
+        let mut previous = arrow_length_sizes(1.0);
         for k in 1..=3080 {
             let q = 10f64.powf(0.1 * k as f64);
-            let l = arrow_length(q);
-            assert!(l < MAX_ARROW_LENGTH, "q = {q:e}: {l}");
+            let l = arrow_length_sizes(q);
+            assert!(l < MAX_ARROW_LENGTH_SIZES, "q = {q:e}: {l}");
             if q.is_finite() && q < 1e300 {
                 assert!(l > previous, "q = {q:e}: {l} after {previous}");
             }
             previous = l;
         }
-        assert_eq!(arrow_length(f64::INFINITY), MAX_ARROW_LENGTH);
-        assert!((arrow_length(10.0) - 1.04).abs() < 0.005);
-        assert!((arrow_length(100.0) - 1.20).abs() < 0.005);
+        assert_eq!(arrow_length_sizes(f64::INFINITY), MAX_ARROW_LENGTH_SIZES);
+        assert!((arrow_length_sizes(10.0) - 1.04).abs() < 0.005);
+        assert!((arrow_length_sizes(100.0) - 1.20).abs() < 0.005);
     }
 
     #[test]

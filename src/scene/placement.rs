@@ -3,7 +3,7 @@
 
 use glam::{DAffine3, DMat3, DVec3, Mat4};
 
-use super::dimensions::{Dimensions, arrow_length};
+use super::dimensions::{Dimensions, arrow_length_sizes};
 use crate::physics::geometry::{
     centre_in_world, disc_from_body, world_from_disc, world_from_support,
 };
@@ -141,7 +141,7 @@ pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
     let rim = world_from_body.transform_point3(DVec3::new(-r, 0.0, 0.0));
     parts.push(sphere(Part::RimMarker, rim, dims.rim_marker_radius_m));
     // The bearing reaction at P, in world components: m g draws half a size, larger
-    // forces a bounded, logarithmic length (`arrow_length`).
+    // forces a bounded, logarithmic length (`arrow_length_sizes`).
     let reactions = bearing_reactions(p, y).to_world(phi2_rad);
     let force = reactions.force_n;
     let weight_n = p.m_kg() * p.g_m_per_s2();
@@ -151,7 +151,7 @@ pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
         parts.push(stretched(
             Part::Reaction,
             p_world,
-            p_world + force.normalize() * arrow_length(force_over_weight) * size,
+            p_world + force.normalize() * arrow_length_sizes(force_over_weight) * size,
             dims.arrow_section_m,
         ));
     }
@@ -176,7 +176,7 @@ mod tests {
     use super::*;
     use crate::physics::geometry::disc_normal;
     use crate::physics::{ParamField, Preset};
-    use crate::scene::dimensions::MAX_ARROW_LENGTH;
+    use crate::scene::dimensions::MAX_ARROW_LENGTH_SIZES;
 
     #[test]
     fn the_disc_is_where_the_physics_puts_it() {
@@ -254,7 +254,10 @@ mod tests {
         let q = pose.reaction_n / pose.weight_n;
         assert!(q > 10.0, "{q}");
         let length_m = drawn_arrow_m(&pose);
-        assert!(length_m <= MAX_ARROW_LENGTH * pose.extent_m, "{length_m}");
+        assert!(
+            length_m <= MAX_ARROW_LENGTH_SIZES * pose.extent_m,
+            "{length_m}"
+        );
         // Inside the view: less than the framed radius of the default camera.
         let camera = crate::scene::camera::Camera::for_scene(&p, &pose);
         assert!(length_m < camera.framed_radius_m, "{length_m}");
@@ -265,12 +268,12 @@ mod tests {
             length_m / pose.extent_m,
             camera.framed_radius_m
         );
-        assert!((length_m - arrow_length(q) * pose.extent_m).abs() < 1e-12);
+        assert!((length_m - arrow_length_sizes(q) * pose.extent_m).abs() < 1e-12);
         // At the extreme rate, too.
         for omega2 in [1.0e4, -1.0e4] {
             let p = p.with(ParamField::Omega2, omega2).unwrap();
             let pose = scene_pose(&p, State::new(1.0, 300.0), 0.3);
-            assert!(drawn_arrow_m(&pose) < MAX_ARROW_LENGTH * pose.extent_m);
+            assert!(drawn_arrow_m(&pose) < MAX_ARROW_LENGTH_SIZES * pose.extent_m);
         }
     }
 
