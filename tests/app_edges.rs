@@ -1,0 +1,77 @@
+//! The app at the edges of the allowed ranges (issue 9): what it says where V is constant,
+//! the step it shows for stiff parameters, and playback that slows and says so.
+
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use gyrorotor::app::{GyrorotorApp, Settings};
+use gyrorotor::physics::{ParamValues, Params, Preset, State};
+use gyrorotor::sim::{DT_S, Intent};
+
+fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
+    Harness::builder()
+        .with_size([1600.0, 1000.0])
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None))
+}
+
+fn settings(values: ParamValues, initial_conditions: Vec<State>) -> Settings {
+    Settings {
+        params: Params::new(values).unwrap(),
+        initial_conditions,
+        ..Settings::default()
+    }
+}
+
+#[test]
+fn a_constant_potential_is_said_so() {
+    let values = ParamValues {
+        e_m: 0.0,
+        beta_deg: 90.0,
+        ..Preset::FigureEight.params().values()
+    };
+    let mut h = harness(settings(values, vec![State::new(0.5, 2.0)]));
+    h.run_steps(3);
+    h.get_by_label("V is constant: every φ is an equilibrium, every motion a uniform rotation");
+    // The trajectory turns uniformly: φ' is unchanged, φ advanced by φ' t exactly (to rounding).
+    let t = &h.state().sim().trajectories()[0];
+    let s = t.state();
+    assert_eq!(s.dphi_rad_per_s, 2.0);
+    assert!((s.phi_rad - (0.5 + 2.0 * t.t_s())).abs() < 1e-12, "{s:?}");
+    assert!(t.t_s() > 0.0);
+}
+
+#[test]
+fn stiff_parameters_show_their_step_and_keep_the_energy() {
+    let values = ParamValues {
+        omega2_rad_per_s: 1e4,
+        beta_deg: 90.0,
+        ..Preset::FigureEight.params().values()
+    };
+    let mut h = harness(settings(values, vec![State::new(0.1, 0.0)]));
+    h.run_steps(30);
+    let sim = h.state().sim();
+    let t = &sim.trajectories()[0];
+    let per_ms = t.substeps();
+    assert!(per_ms > 1);
+    // The read-out names the step in use.
+    h.get_by_label_contains(&format!("({per_ms} per ms)"));
+    assert!(t.energy_drift(&sim.portrait().coefficients) <= 1e-6);
+    assert_eq!(sim.step_s(), DT_S / f64::from(per_ms));
+}
+
+#[test]
+fn playback_that_cannot_keep_up_slows_and_says_so() {
+    let values = ParamValues {
+        omega2_rad_per_s: 1e4,
+        beta_deg: 90.0,
+        ..Preset::FigureEight.params().values()
+    };
+    let ics = (0..100).map(|k| State::new(0.01 * k as f64, 0.0)).collect();
+    let mut h = harness(settings(values, ics));
+    h.state_mut().push_intent(Intent::SetRate(8.0));
+    h.run_steps(5);
+    h.get_by_label_contains("Playback slowed to ×");
+    assert!(h.state().sim().slowdown().is_some());
+}
