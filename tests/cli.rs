@@ -2,41 +2,12 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
-use std::process::{Command, Output};
+mod common;
 
+use std::process::Command;
+
+use common::cli::{json, keys, num, run};
 use serde_json::Value;
-
-fn run(args: &[&str]) -> Output {
-    // Without XDG_RUNTIME_DIR, as on a server: the binary must cope (and stay quiet) itself.
-    Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
-        .env_remove("XDG_RUNTIME_DIR")
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
-    let text = String::from_utf8(out.stdout).unwrap();
-    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
-    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{args:?}: {e}: {text}"))
-}
-
-fn keys(v: &Value) -> Vec<&str> {
-    let mut k: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
-    k.sort_unstable();
-    k
-}
-
-fn num(v: &Value) -> f64 {
-    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
-}
 
 #[test]
 fn equilibria_schema_and_values() {

@@ -3,40 +3,15 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
+mod common;
+
+use common::params::any_params;
 use gyrorotor::physics::integrators::{AdaptiveOptions, Yoshida4, integrate_samples};
 use gyrorotor::physics::{
-    Coefficients, Orbit, ParamField, ParamValues, Params, PhasePortrait, State, bearing_reactions,
+    Coefficients, Orbit, ParamField, Params, PhasePortrait, State, astroid_measure,
+    bearing_reactions,
 };
 use proptest::prelude::*;
-
-/// Any valid parameters, over the whole allowed ranges (log-uniform for lengths and rates).
-fn any_params() -> impl Strategy<Value = Params> {
-    let log = |lo: f64, hi: f64| (lo.ln()..hi.ln()).prop_map(f64::exp);
-    (
-        prop_oneof![Just(0.0), log(1e-6, 1e3)],
-        log(1e-6, 1e3),
-        // β in degrees over [0°, 90°], with both ends and the k_c = 0 skew of typical discs.
-        prop_oneof![Just(0.0), Just(90.0), 0.0f64..=90.0, 55.0f64..58.0],
-        prop_oneof![Just(0.0), -1e3f64..1e3, -0.1f64..0.1],
-        prop_oneof![Just(0.0), -1e4f64..1e4, -80.0f64..80.0],
-        prop_oneof![Just(0.0), 0.0f64..1e3],
-        log(1e-9, 1e9),
-        -1e3f64..1e3,
-    )
-        .prop_map(|(e, r, b, a, w, g, m, x0)| {
-            Params::new(ParamValues {
-                e_m: e,
-                r_m: r,
-                beta_deg: b,
-                a_m: a,
-                omega2_rad_per_s: w,
-                g_m_per_s2: g,
-                m_kg: m,
-                x0_m: x0,
-            })
-            .unwrap()
-        })
-}
 
 fn finite(x: f64) -> bool {
     x.is_finite()
@@ -59,7 +34,16 @@ proptest! {
         }
         if c.scale() > 0.0 {
             prop_assert!(portrait.equilibria.len() >= 2 && portrait.equilibria.len() <= 4);
-            prop_assert_eq!(portrait.equilibria.len(), c.predicted_equilibrium_count());
+            // On the astroid itself (a fold, or one of its vertices λ = 0, |ψ| = 1, which the
+            // ends of the ranges hit exactly: e = r = a = 1000 m, β = 90°, g = 0) the count is
+            // not defined: there roots coincide to rounding and are merged.
+            let on_astroid = match (c.lambda(), c.psi()) {
+                (Some(l), Some(s)) => (astroid_measure(l, s) - 1.0).abs() < 1e-9,
+                _ => false,
+            };
+            if !on_astroid {
+                prop_assert_eq!(portrait.equilibria.len(), c.predicted_equilibrium_count());
+            }
         }
         let dphi = dphi_rel * c.scale().sqrt();
         let y = State::new(phi, dphi);

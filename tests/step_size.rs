@@ -4,6 +4,9 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
+mod common;
+
+use common::params::any_params;
 use gyrorotor::physics::integrators::ForceGradient4;
 use gyrorotor::physics::integrators::step_size::{
     ACCEPTED_H_OMEGA, ENERGY_ERROR_GOAL, STABILITY_H_OMEGA, largest_accepted_step_s,
@@ -124,32 +127,6 @@ fn chosen_step_keeps_the_energy_error_within_the_goal_for_the_presets_and_the_st
         }
     }
     println!("worst relative energy error at the chosen step: {worst:.2e}");
-}
-
-/// Any valid parameters, over the whole allowed ranges (log-uniform lengths and rates, both
-/// ends included), as in tests/properties.rs.
-fn any_params() -> impl Strategy<Value = Params> {
-    let log = |lo: f64, hi: f64| (lo.ln()..hi.ln()).prop_map(f64::exp);
-    (
-        prop_oneof![Just(0.0), Just(1e3), log(1e-6, 1e3)],
-        prop_oneof![Just(1e-6), Just(1e3), log(1e-6, 1e3)],
-        prop_oneof![Just(0.0), Just(90.0), 0.0f64..=90.0],
-        prop_oneof![Just(0.0), -1e3f64..1e3, -0.1f64..0.1],
-        prop_oneof![Just(1e4), Just(-1e4), -1e4f64..1e4, -80.0f64..80.0],
-        prop_oneof![Just(0.0), Just(1e3), 0.0f64..1e3],
-    )
-        .prop_map(|(e, r, b, a, w, g)| {
-            Params::new(ParamValues {
-                e_m: e,
-                r_m: r,
-                beta_deg: b,
-                a_m: a,
-                omega2_rad_per_s: w,
-                g_m_per_s2: g,
-                ..Preset::FigureEight.params().values()
-            })
-            .unwrap()
-        })
 }
 
 proptest! {

@@ -2,6 +2,9 @@
 
 #![allow(dead_code)] // each test binary uses a part of it
 
+pub mod cli;
+pub mod params;
+
 use egui_kittest::SnapshotOptions;
 
 /// Snapshot tolerance for every snapshot test, decided here only.

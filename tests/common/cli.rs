@@ -1,0 +1,46 @@
+//! Running the binary: the command line as a script sees it.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+/// Runs `gyrorotor` with these arguments. Without XDG_RUNTIME_DIR, as on a server: the binary
+/// must cope (and stay quiet) itself.
+pub fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
+        .env_remove("XDG_RUNTIME_DIR")
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+/// The JSON a successful command prints (nothing on stderr, no NaN or infinity).
+pub fn json(args: &[&str]) -> Value {
+    let out = run(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.stderr.is_empty(), "{args:?} wrote to stderr");
+    let text = String::from_utf8(out.stdout).expect("UTF-8 output");
+    assert!(!text.contains("NaN") && !text.contains("inf"), "{text}");
+    serde_json::from_str(&text).unwrap_or_else(|e| panic!("{args:?}: {e}: {text}"))
+}
+
+/// The keys of a JSON object, sorted.
+pub fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    k.sort_unstable();
+    k
+}
+
+/// A JSON number.
+pub fn num(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
