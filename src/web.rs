@@ -11,7 +11,7 @@ use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::{Closure, JsValue};
 
 use crate::app::script::{Layout, ScriptState, SetCommand};
-use crate::app::{GyrorotorApp, SETTINGS_KEY, link, settings_from_storage};
+use crate::app::{GyrorotorApp, SETTINGS_KEY};
 
 /// Id of the canvas in `index.html`.
 pub const CANVAS_ID: &str = "gyrorotor_canvas";
@@ -110,7 +110,7 @@ impl eframe::App for WebApp {
         let ctx = ui.ctx().clone();
         let state = {
             let shared = self.shared.borrow();
-            ScriptState::of(&self.app, self.frames, &shared.warnings)
+            ScriptState::of(&mut self.app, self.frames, &shared.warnings)
         };
         self.sync_address(&ctx, &state.link);
         let mut shared = self.shared.borrow_mut();
@@ -211,11 +211,12 @@ fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsVal
         let (command, warnings) = SetCommand::parse(&value);
         let mut shared = s.borrow_mut();
         shared.commands.push(command);
-        push_warnings(&mut shared, warnings.clone());
+        let lines = warnings.lines();
+        push_warnings(&mut shared, lines.clone());
         if let Some(ctx) = &shared.ctx {
             ctx.request_repaint();
         }
-        serde_json::to_string(&warnings).map_or(JsValue::NULL, |json| json_to_js(&json))
+        serde_json::to_string(&lines).map_or(JsValue::NULL, |json| json_to_js(&json))
     });
     js_sys::Reflect::set(&api, &"set".into(), &set.into_js_value())?;
 
@@ -274,18 +275,13 @@ pub fn start() {
                 eframe::WebOptions::default(),
                 Box::new(move |cc| {
                     let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
-                    let (saved, notice) = settings_from_storage(stored.as_deref());
-                    let (mut app, warnings) = if query.trim_start_matches('?').is_empty() {
-                        (GyrorotorApp::from_settings(saved, notice), Vec::new())
-                    } else {
-                        let (state, warnings) = link::parse_query(&query, &saved);
-                        (GyrorotorApp::from_link(state, &warnings, notice), warnings)
-                    };
+                    let (mut app, warnings) =
+                        GyrorotorApp::from_storage_and_query(stored.as_deref(), &query);
                     app.attach(cc);
                     app.set_link_base(base);
                     {
                         let mut shared = app_shared.borrow_mut();
-                        push_warnings(&mut shared, warnings);
+                        push_warnings(&mut shared, warnings.lines());
                         shared.ctx = Some(cc.egui_ctx.clone());
                     }
                     Ok(Box::new(WebApp {

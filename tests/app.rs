@@ -2,6 +2,7 @@
 //! step, persistence, and a snapshot of the UI rendered by wgpu on the software adapter.
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+#![allow(clippy::disallowed_types)] // native-only tests time parsing: std::time::Instant is fine here
 
 mod common;
 
@@ -9,6 +10,7 @@ use eframe::egui::{self, Pos2};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_plot::PlotPoint;
+use gyrorotor::app::script::ScriptState;
 use gyrorotor::app::{GyrorotorApp, Settings, settings_from_storage};
 use gyrorotor::physics::{EquilibriumKind, Preset, State};
 use gyrorotor::sim::{DT_S, Intent, Sim};
@@ -192,13 +194,10 @@ fn corrupt_persisted_state_loads_defaults() {
     assert_eq!(settings, Settings::default());
     let notice = notice.unwrap();
     assert!(notice.contains("could not be read"), "{notice}");
-    // Out-of-range values are refused too (Params validates on load).
-    let bad = serde_json::to_string(&Settings::default())
-        .unwrap()
-        .replace("\"r\":0.12", "\"r\":-1.0");
-    let (settings, notice) = settings_from_storage(Some(&bad));
+    // JSON of the wrong shape.
+    let (settings, notice) = settings_from_storage(Some("[1, 2]"));
     assert_eq!(settings, Settings::default());
-    assert!(notice.is_some());
+    assert!(notice.unwrap().contains("expected an object, got [1,2]"));
     // A good one round-trips.
     let mut s = Settings::showcase(Preset::TiltedEight.params());
     s.rate = 2.0;
@@ -370,4 +369,183 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     );
     let omega2 = h.state().sim().params().omega2_rad_per_s();
     assert!(omega2 > 75.0, "ω2 = {omega2}");
+}
+
+#[test]
+fn the_link_is_made_again_only_when_the_state_changes() {
+    let mut h = harness(Settings::default());
+    let mut links = Vec::new();
+    for frame in 0..30 {
+        h.run_steps(1);
+        links.push(ScriptState::of(h.state_mut(), frame, &[]).link);
+    }
+    // Running, the trajectories move but the state a link describes does not.
+    assert!(h.state().sim().is_running());
+    assert_eq!(h.state().query_computations(), 1, "made once in 30 frames");
+    assert!(links.iter().all(|l| l.is_empty()), "{links:?}");
+    h.state_mut()
+        .push_intent(Intent::SetParams(Preset::TiltedEight.params()));
+    h.run_steps(1);
+    let link = ScriptState::of(h.state_mut(), 31, &[]).link;
+    assert!(link.starts_with("preset=tilted-eight"), "{link}");
+    assert_eq!(h.state().query_computations(), 2);
+    for frame in 32..40 {
+        h.run_steps(1);
+        assert_eq!(ScriptState::of(h.state_mut(), frame, &[]).link, link);
+    }
+    assert_eq!(h.state().query_computations(), 2);
+}
+
+#[test]
+fn saved_settings_fall_back_field_by_field() {
+    let mut saved = Settings::showcase(Preset::TiltedEight.params());
+    saved.rate = 2.0;
+    saved.view.unwrapped = true;
+    saved.view.time_window_s = 30.0;
+    let good: serde_json::Value = serde_json::to_value(&saved).unwrap();
+    let edit = |f: &dyn Fn(&mut serde_json::Value)| {
+        let mut v = good.clone();
+        f(&mut v);
+        settings_from_storage(Some(&v.to_string()))
+    };
+    // One bad parameter: only it falls back (to the figure-eight preset's value).
+    let (back, notice) = edit(&|v| v["params"]["r"] = (-1.0).into());
+    let notice = notice.unwrap();
+    assert_eq!(back.params.r_m(), Preset::FigureEight.params().r_m());
+    assert_eq!(
+        back.params.a_m(),
+        saved.params.a_m(),
+        "the other fields stay"
+    );
+    assert_eq!(back.initial_conditions, saved.initial_conditions);
+    assert_eq!((back.view.clone(), back.rate), (saved.view.clone(), 2.0));
+    assert_eq!(
+        notice,
+        "Saved settings: params.r = -1.0 ignored: allowed range is [0.000001, 1000] m; \
+         defaults used for it."
+    );
+    // Fields that were accepted unchecked before: rate, time window, trail, overlay.
+    let (back, notice) = edit(&|v| {
+        v["rate"] = 1e300.into();
+        v["view"]["time_window_s"] = (-5.0).into();
+        v["view"]["trail_s"] = 1e9.into();
+        v["view"]["overlay"] = "Bogus".into();
+    });
+    let notice = notice.unwrap();
+    assert_eq!(back.rate, 1.0);
+    assert_eq!(back.view.time_window_s, 10.0);
+    assert_eq!(back.view.trail_s, 4.0);
+    assert_eq!(back.view.overlay, None);
+    assert!(back.view.unwrapped, "the other view options stay");
+    assert_eq!(back.params, saved.params);
+    for name in [
+        "rate = 1e+300",
+        "view.time_window_s = -5.0",
+        "view.trail_s = 1000000000.0",
+        "view.overlay = \"Bogus\"",
+    ] {
+        assert!(notice.contains(name), "{name} not in {notice}");
+    }
+    // An initial condition a link cannot carry is dropped on its own, so every link written
+    // from the restored state reads back (before: accepted, and its links unreadable).
+    let (back, notice) = edit(&|v| {
+        let ics = v["initial_conditions"].as_array_mut().unwrap();
+        ics.insert(
+            1,
+            serde_json::json!({"phi_rad": 1e300, "dphi_rad_per_s": 0.0}),
+        );
+        ics.push(serde_json::json!({"phi_rad": "x"}));
+    });
+    assert_eq!(back.initial_conditions, saved.initial_conditions);
+    let notice = notice.unwrap();
+    assert!(notice.contains("initial_conditions[1] = {"), "{notice}");
+    let last = saved.initial_conditions.len() + 1;
+    assert!(
+        notice.contains(&format!(
+            "initial_conditions[{last}] = {{\"phi_rad\":\"x\"}} ignored"
+        )),
+        "{notice}"
+    );
+    let state = gyrorotor::app::link::LinkState {
+        settings: back,
+        running: true,
+    };
+    let (read, warnings) = gyrorotor::app::link::parse_query(
+        &gyrorotor::app::link::to_query(&state),
+        &Settings::default(),
+    );
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(read, state);
+    // Whole sections of the wrong type, and older saves without view or rate.
+    let (back, notice) = edit(&|v| v["params"] = "x".into());
+    assert_eq!(back.params, Preset::FigureEight.params());
+    assert!(
+        notice
+            .unwrap()
+            .starts_with("Saved settings: params = \"x\" ignored: expected an object")
+    );
+    let (back, notice) = edit(&|v| {
+        let o = v.as_object_mut().unwrap();
+        o.remove("view");
+        o.remove("rate");
+    });
+    assert_eq!(notice, None);
+    assert_eq!(
+        (back.view, back.rate),
+        (gyrorotor::ui::ViewOptions::default(), 1.0)
+    );
+    // Many bad fields: the notice names a handful.
+    let (_, notice) = edit(&|v| {
+        for key in ["e", "r", "beta_deg", "a", "omega2", "g", "m", "x0"] {
+            v["params"][key] = "y".repeat(10_000).into();
+        }
+    });
+    let notice = notice.unwrap();
+    assert!(notice.contains("and 3 more"), "{notice}");
+    assert!(notice.len() < 700, "{} bytes", notice.len());
+    // The app names the field in its notice line.
+    let stored = good
+        .to_string()
+        .replace("\"omega2\":40.0", "\"omega2\":1e9");
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| {
+            let (settings, notice) = settings_from_storage(Some(&stored));
+            GyrorotorApp::from_settings(settings, notice)
+        });
+    h.run_steps(2);
+    h.get_by_label_contains("params.omega2 = 1000000000.0 ignored");
+    assert_eq!(h.state().sim().params().a_m(), saved.params.a_m());
+}
+
+#[test]
+fn a_page_opened_with_an_unknown_key_keeps_the_saved_session() {
+    let mut saved = Settings::showcase(Preset::DoubleFigureEight.params());
+    saved.initial_conditions.truncate(1);
+    saved.rate = 0.5;
+    let stored = serde_json::to_string(&saved).unwrap();
+    let (app, warnings) = GyrorotorApp::from_storage_and_query(Some(&stored), "?fbclid=IwAR0x");
+    assert_eq!(warnings.shown(), ["fbclid ignored: unknown key"]);
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| app);
+    h.run_steps(2);
+    h.get_by_label("Link: fbclid ignored: unknown key.");
+    // The state, and so what the next autosave writes, is the saved session.
+    assert_eq!(h.state().settings(), saved);
+    // A crafted link: quick, and a notice line of a handful of warnings.
+    let query: String = (0..100_000).map(|k| format!("&k{k}=1")).collect();
+    let started = std::time::Instant::now();
+    let (app, warnings) = GyrorotorApp::from_storage_and_query(Some(&stored), &query);
+    assert!(started.elapsed().as_secs_f64() < 1.0);
+    assert!(warnings.len() > 1000);
+    let notice = app.notice().unwrap().to_owned();
+    assert!(
+        notice.ends_with(&format!("; and {} more.", warnings.len() - 5)),
+        "{notice}"
+    );
+    assert!(notice.len() < 400, "{notice}");
+    assert_eq!(app.settings(), saved);
 }

@@ -2,16 +2,21 @@
 //! the browser test checks the same through the page.
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+#![allow(clippy::disallowed_types)] // native-only tests time parsing: std::time::Instant is fine here
 
-use gyrorotor::app::link::{LinkState, parse_query, percent_decode, to_query};
+use gyrorotor::app::link::{
+    LinkState, MAX_IC_ABS, MAX_QUERY_BYTES, parse_query, percent_decode, to_query,
+};
 use gyrorotor::app::script::SetCommand;
+use gyrorotor::app::warnings::{MAX_QUOTED_CHARS, MAX_SHOWN, Warnings};
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::{Coefficients, EquilibriumKind, ParamField, PhasePortrait, Preset, State};
-use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, Sim, showcase_initial_conditions};
+use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
+use gyrorotor::ui::time_series::WINDOWS_S;
 use proptest::prelude::*;
 
-fn parse(query: &str) -> (LinkState, Vec<String>) {
+fn parse(query: &str) -> (LinkState, Warnings) {
     parse_query(query, &Settings::default())
 }
 
@@ -54,9 +59,8 @@ fn preset_and_overrides_apply_like_the_command_line() {
 
 #[test]
 fn malformed_values_are_ignored_one_by_one_with_a_warning() {
-    let (state, warnings) = parse(
-        "?e=abc&omega2=12&r=-1&preset=nope&ic=0.5,1;x,2;3&frame=sideways&window=7&bogus=1&beta_deg=45",
-    );
+    let query = "?e=abc&omega2=12&r=-1&preset=nope&ic=0.5,1;x,2;3&frame=sideways&window=7&bogus=1&beta_deg=45";
+    let (state, warnings) = parse(query);
     let defaults = Preset::FigureEight.params();
     let p = state.settings.params;
     assert_eq!(p.omega2_rad_per_s(), 12.0);
@@ -79,9 +83,22 @@ fn malformed_values_are_ignored_one_by_one_with_a_warning() {
         "bogus ignored: unknown key",
     ];
     assert_eq!(warnings.len(), expected.len(), "{warnings:#?}");
-    for (w, e) in warnings.iter().zip(expected) {
+    // The first few are kept as text, the rest counted.
+    assert_eq!(warnings.shown().len(), MAX_SHOWN);
+    assert_eq!(warnings.more(), expected.len() - MAX_SHOWN);
+    assert_eq!(
+        warnings.lines().last().map(String::as_str),
+        Some("and 3 more")
+    );
+    for (w, e) in warnings.shown().iter().zip(expected) {
         assert!(w.starts_with(e), "{w:?} should start with {e:?}");
     }
+    // The last three on their own.
+    let (_, rest) = parse("frame=sideways&window=7&bogus=1");
+    for (w, e) in rest.shown().iter().zip(&expected[MAX_SHOWN..]) {
+        assert!(w.starts_with(e), "{w:?} should start with {e:?}");
+    }
+    assert_eq!(rest.len(), 3);
 }
 
 #[test]
@@ -101,7 +118,10 @@ fn out_of_range_and_non_finite_numbers_are_refused() {
             "{query}"
         );
         assert_eq!(warnings.len(), 1, "{query}: {warnings:?}");
-        assert!(warnings[0].starts_with(&format!("{key}=")), "{warnings:?}");
+        assert!(
+            warnings.shown()[0].starts_with(&format!("{key}=")),
+            "{warnings:?}"
+        );
     }
     let (state, warnings) = parse("beta_rad=0.5");
     assert!(warnings.is_empty());
@@ -127,7 +147,7 @@ fn view_options_rate_and_pause_round_trip() {
 #[test]
 fn percent_encoding_and_repeated_keys() {
     assert_eq!(
-        percent_decode("0.5%2C1%3B-2%2c3+x%zz%4"),
+        percent_decode("0.5%2C1%3B-2%2c3%20x%zz%4"),
         "0.5,1;-2,3 x%zz%4"
     );
     let (state, _) = parse("ic=0.5%2C1%3B-2%2C3&omega2=5&omega2=7");
@@ -211,15 +231,19 @@ fn set_command_validates_each_part() {
         "set: what ignored: unknown key; allowed: preset, params, trajectories, add, running",
     ];
     assert_eq!(warnings.len(), expected.len(), "{warnings:#?}");
-    for e in expected {
+    // The first few kept as text (serde_json orders an object's keys), the rest counted.
+    let lines = warnings.lines();
+    assert_eq!(lines.len(), MAX_SHOWN + 1, "{lines:#?}");
+    assert_eq!(lines[MAX_SHOWN], "and 1 more");
+    for w in warnings.shown() {
         assert!(
-            warnings.iter().any(|w| w.starts_with(e)),
-            "missing {e:?} in {warnings:#?}"
+            expected.iter().any(|e| w.starts_with(e)),
+            "unexpected {w:?} (expected one of {expected:#?})"
         );
     }
     let (_, w) = SetCommand::parse(&serde_json::json!(42));
     assert_eq!(w.len(), 1);
-    assert!(w[0].starts_with("set: expected an object"));
+    assert!(w.shown()[0].starts_with("set: expected an object"));
 }
 
 #[test]
@@ -277,4 +301,272 @@ fn the_app_reports_link_warnings_and_makes_links_to_its_state() {
         app.link().as_deref(),
         Some("http://127.0.0.1:8080/?omega2=12&paused=1")
     );
+}
+
+/// A saved session unlike the defaults: another preset, own trajectories, own view and rate.
+fn saved_session() -> Settings {
+    let mut saved = Settings::showcase(
+        Preset::HeavyPendulum
+            .params()
+            .with(ParamField::E, 0.07)
+            .unwrap(),
+    );
+    saved.initial_conditions.push(State::new(1.25, -0.5));
+    saved.view.unwrapped = true;
+    saved.view.time_window_s = 30.0;
+    saved.rate = 0.5;
+    saved
+}
+
+#[test]
+fn a_link_without_parameters_or_trajectories_keeps_the_saved_session() {
+    let saved = saved_session();
+    // What social sites append to every shared link.
+    let (state, warnings) = parse_query("?fbclid=IwAR0x", &saved);
+    assert_eq!(state.settings, saved, "the saved session, whole");
+    assert!(state.running);
+    assert_eq!(warnings.shown(), ["fbclid ignored: unknown key"]);
+    // Keys that are present override, the rest stays; a bad physics value sets nothing.
+    let (state, warnings) = parse_query("?utm_source=x&rate=2&preset=nope&paused=1", &saved);
+    assert_eq!(state.settings.params, saved.params);
+    assert_eq!(state.settings.initial_conditions, saved.initial_conditions);
+    assert_eq!(state.settings.view, saved.view);
+    assert_eq!(state.settings.rate, 2.0);
+    assert!(!state.running);
+    assert_eq!(warnings.len(), 2, "{warnings:?}");
+    // A link that sets parameters describes them whole, as `to_query` writes them: relative
+    // to the figure-eight preset, with the showcase trajectories of the result.
+    let (state, _) = parse_query("?omega2=12", &saved);
+    let expected = Preset::FigureEight
+        .params()
+        .with(ParamField::Omega2, 12.0)
+        .unwrap();
+    assert_eq!(state.settings.params, expected);
+    assert_eq!(state.settings.initial_conditions, showcase(&expected));
+    assert_eq!(
+        state.settings.view, saved.view,
+        "view options stay the session's"
+    );
+    // Trajectories alone: a figure-eight link with its own trajectories.
+    let (state, _) = parse_query("?ic=1,0", &saved);
+    assert_eq!(state.settings.params, Preset::FigureEight.params());
+    assert_eq!(
+        state.settings.initial_conditions,
+        vec![State::new(1.0, 0.0)]
+    );
+    // So every link written from a state reads back to it over any saved session.
+    let written = LinkState {
+        settings: Settings {
+            view: saved.view.clone(),
+            rate: saved.rate,
+            ..Settings::showcase(Preset::TiltedEight.params())
+        },
+        running: false,
+    };
+    assert_eq!(parse_query(&to_query(&written), &saved).0, written);
+}
+
+#[test]
+fn a_plus_in_a_number_is_its_sign() {
+    let (state, warnings) = parse("ic=1e+3,0;-2,+0.5&omega2=+12&g=9.8e+0");
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(
+        state.settings.initial_conditions,
+        vec![State::new(1000.0, 0.0), State::new(-2.0, 0.5)]
+    );
+    assert_eq!(state.settings.params.omega2_rad_per_s(), 12.0);
+    assert_eq!(state.settings.params.g_m_per_s2(), 9.8);
+    // `%2B` is a `+` as well.
+    assert_eq!(
+        parse("ic=1e%2B3,0").0.settings.initial_conditions,
+        vec![State::new(1000.0, 0.0)]
+    );
+}
+
+#[test]
+fn a_crafted_link_is_read_in_linear_time_with_a_handful_of_warnings() {
+    // 10⁵ distinct unknown keys: 28.9 s before (a scan of the pairs per key), and 10⁵
+    // warnings joined into the notice line.
+    let many_keys: String = (0..100_000).map(|k| format!("k{k}=1&")).collect();
+    let started = std::time::Instant::now();
+    let (state, warnings) = parse(&many_keys);
+    let elapsed = started.elapsed();
+    println!(
+        "10^5 keys ({} bytes) parsed in {elapsed:?}",
+        many_keys.len()
+    );
+    assert!(elapsed.as_secs_f64() < 1.0, "{elapsed:?}");
+    assert_eq!(state.settings, Settings::default());
+    assert!(
+        warnings.shown()[0].starts_with(&format!(
+            "link of {} bytes: only its first {MAX_QUERY_BYTES} are read",
+            many_keys.len()
+        )),
+        "{warnings:?}"
+    );
+    // Only the pairs within the bound are read, each an unknown key.
+    assert!(warnings.len() > 1000 && warnings.len() <= MAX_QUERY_BYTES / 4);
+    assert!(warnings.lines().len() <= MAX_SHOWN + 1);
+    assert!(warnings.joined().len() < 600, "{}", warnings.joined());
+
+    // `ic` with 10⁵ entries: beyond the bound, so not read at all (before: 99 900 warnings,
+    // 5.8 MB of text).
+    let ics: Vec<String> = (0..100_000).map(|k| format!("{k},0")).collect();
+    let started = std::time::Instant::now();
+    let (state, warnings) = parse(&format!("omega2=12&ic={}", ics.join(";")));
+    assert!(started.elapsed().as_secs_f64() < 1.0);
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert_eq!(
+        state.settings.params.omega2_rad_per_s(),
+        12.0,
+        "read up to the bound"
+    );
+    // Within the bound: 2 000 entries, of which the first 100 are read.
+    let ics: Vec<String> = (0..2_000).map(|k| format!("{},0", k % 10)).collect();
+    let (state, warnings) = parse(&format!("ic={}", ics.join(";")));
+    assert_eq!(state.settings.initial_conditions.len(), MAX_TRAJECTORIES);
+    assert_eq!(warnings.len(), 2_000 - MAX_TRAJECTORIES);
+    assert_eq!(warnings.shown().len(), MAX_SHOWN);
+}
+
+#[test]
+fn a_bound_cuts_whole_pairs_only() {
+    // `omega2=12` straddling the bound would read as `omega2=1`: it is dropped whole.
+    let pad = "x".repeat(MAX_QUERY_BYTES - "pad=".len() - "&omega2=1".len());
+    let query = format!("pad={pad}&omega2=12");
+    assert!(query.len() > MAX_QUERY_BYTES);
+    let (state, warnings) = parse(&query);
+    assert_eq!(state.settings.params, Preset::FigureEight.params());
+    assert_eq!(warnings.len(), 2, "{warnings:?}"); // the bound, and `pad`
+}
+
+#[test]
+fn warnings_quote_a_short_prefix_of_a_value() {
+    let long = "x".repeat(1_000_000);
+    for query in [
+        format!("preset={long}"),
+        format!("{long}=1"),
+        format!("frame={long}"),
+        format!("ic={long}"),
+    ] {
+        // A 1 MB value is over the bound: cut to it, the pair is dropped whole.
+        let within = &query[..MAX_QUERY_BYTES / 2];
+        let (_, warnings) = parse(within);
+        assert_eq!(warnings.len(), 1, "{warnings:?}");
+        let w = &warnings.shown()[0];
+        assert!(w.len() < 200, "{} bytes: {}…", w.len(), &w[..100]);
+        assert!(
+            w.contains(&format!("{}…", "x".repeat(MAX_QUOTED_CHARS))),
+            "{w}"
+        );
+    }
+    // `set()` quotes a prefix too (before: the whole 50 MB string, copied every frame).
+    let started = std::time::Instant::now();
+    let (_, warnings) = SetCommand::parse(&serde_json::json!({
+        "preset": "x".repeat(50_000_000),
+        "params": {"e": "y".repeat(1_000_000)},
+        "add": [{"phi0": "z".repeat(1_000_000)}],
+    }));
+    assert_eq!(warnings.len(), 3);
+    for w in warnings.shown() {
+        assert!(w.len() < 250, "{} bytes", w.len());
+        assert!(w.contains('…'), "{w}");
+    }
+    assert!(started.elapsed().as_secs_f64() < 2.0);
+}
+
+#[test]
+fn the_longest_link_fits_the_bound_and_reads_back() {
+    // Every parameter off its preset with 17 significant digits, the most trajectories at
+    // the largest magnitudes with 17 digits, every view option changed.
+    let mut params = Preset::TiltedEight.params();
+    for (field, v) in [
+        (ParamField::E, 0.012345678901234567),
+        (ParamField::R, 0.12345678901234567),
+        (ParamField::Beta, 12.345678901234567),
+        (ParamField::A, -0.0012345678901234567),
+        (ParamField::Omega2, -1234.5678901234567),
+        (ParamField::G, 9.876543210987654),
+        (ParamField::M, 1.2345678901234567e-7),
+        (ParamField::X0, -123.45678901234567),
+    ] {
+        params = params.with(field, v).unwrap();
+    }
+    let initial_conditions = (0..MAX_TRAJECTORIES)
+        .map(|k| {
+            let x = -(MAX_IC_ABS - 0.123456789012345 * (k + 1) as f64);
+            State::new(x, x / 3.0)
+        })
+        .collect();
+    let state = LinkState {
+        settings: Settings {
+            params,
+            initial_conditions,
+            view: ViewOptions {
+                scene_rotating_frame: true,
+                unwrapped: true,
+                direction_field: true,
+                contours: false,
+                show_dphi: true,
+                presentation: true,
+                time_window_s: 60.0,
+                overlay: Some(ParamField::Omega2),
+                ..ViewOptions::default()
+            },
+            rate: 0.125,
+        },
+        running: false,
+    };
+    let query = to_query(&state);
+    println!("longest link: {} bytes", query.len());
+    assert!(query.len() < MAX_QUERY_BYTES / 2, "{} bytes", query.len());
+    let (back, warnings) = parse(&query);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(back, state);
+    // Tiny numbers are written with an exponent (1e-300, not 300 zeros).
+    let tiny = LinkState {
+        settings: Settings {
+            initial_conditions: vec![State::new(1e-300, -2.5e-200)],
+            ..Settings::default()
+        },
+        running: true,
+    };
+    assert_eq!(to_query(&tiny), "ic=1e-300,-2.5e-200");
+    assert_eq!(parse(&to_query(&tiny)).0, tiny);
+}
+
+proptest! {
+    /// Any valid settings saved and restored come back exactly, without a notice.
+    #[test]
+    fn saved_settings_round_trip_exactly(
+        preset in 0usize..6,
+        omega2 in -80.0f64..80.0,
+        ics in proptest::collection::vec((-MAX_IC_ABS..MAX_IC_ABS, -MAX_IC_ABS..MAX_IC_ABS), 0..=MAX_TRAJECTORIES),
+        flags in proptest::collection::vec(any::<bool>(), 6),
+        window in 0usize..WINDOWS_S.len(),
+        trail_s in 0.01f64..60.0,
+        overlay in proptest::option::of(0usize..8),
+        rate in 0usize..RATES.len(),
+    ) {
+        let settings = Settings {
+            params: Preset::ALL[preset].params().with(ParamField::Omega2, omega2).unwrap(),
+            initial_conditions: ics.iter().map(|&(p, d)| State::new(p, d)).collect(),
+            view: ViewOptions {
+                unwrapped: flags[0],
+                direction_field: flags[1],
+                contours: flags[2],
+                show_dphi: flags[3],
+                presentation: flags[4],
+                scene_rotating_frame: flags[5],
+                time_window_s: WINDOWS_S[window],
+                trail_s,
+                overlay: overlay.map(|k| ParamField::ALL[k]),
+            },
+            rate: RATES[rate],
+        };
+        let stored = serde_json::to_string(&settings).unwrap();
+        let (back, notice) = gyrorotor::app::settings_from_storage(Some(&stored));
+        prop_assert_eq!(notice, None);
+        prop_assert_eq!(back, settings);
+    }
 }

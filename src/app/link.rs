@@ -6,10 +6,13 @@
 //! `window=30`, `presentation=1`, `overlay=omega2`) and playback (`rate=2`, `paused=1`).
 //!
 //! Reading is forgiving: every malformed value is ignored on its own with a warning naming the
-//! key and what is allowed, and the rest still applies. Writing is short and exact: the preset
+//! key and what is allowed, and the rest still applies; a link that sets neither parameters nor
+//! trajectories (`?fbclid=…`) keeps the saved ones. Writing is short and exact: the preset
 //! nearest to the parameters, then only the fields that differ from it (numbers in Rust's
 //! shortest round-trip form, so a link restores every digit); `ic` only where the trajectories
 //! are not the preset's showcase ones; view options only where they differ from the defaults.
+
+use std::collections::HashMap;
 
 use crate::physics::{
     Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_in_range,
@@ -19,6 +22,7 @@ use crate::ui::ViewOptions;
 use crate::ui::time_series::WINDOWS_S;
 
 use super::Settings;
+use super::warnings::{Warnings, list, quote};
 
 /// Largest |φ0| [rad] and |φ'0| [rad/s] a link may carry (the command line's range).
 pub const MAX_IC_ABS: f64 = 1.0e6;
@@ -32,49 +36,90 @@ pub struct LinkState {
     pub running: bool,
 }
 
-/// Reads a query string (with or without the leading `?`). Keys that are absent keep the
-/// values of `base` (view options, rate) or the defaults (parameters: the figure-eight preset
-/// unless `preset` says otherwise; trajectories: the parameters' showcase ones unless `ic`
-/// is given). Returns the state and one warning per ignored key or value.
-pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
-    let mut warnings = Vec::new();
+/// Longest query string read [bytes] (the link to the largest state is about a quarter of
+/// this; see the test `the_longest_link_fits_the_bound`). Beyond it, whole `key=value` pairs
+/// are dropped with a warning, so that a crafted link cannot stall the page.
+pub const MAX_QUERY_BYTES: usize = 16 * 1024;
+
+/// The keys that describe the physics: the parameters and the trajectories.
+fn is_physics_key(key: &str) -> bool {
+    matches!(key, "preset" | "beta_rad" | "ic") || ParamField::ALL.iter().any(|f| f.name() == key)
+}
+
+/// Reads a query string (with or without the leading `?`) over `base` (the saved session).
+///
+/// - Parameters and trajectories: a link that sets any of them (an accepted `preset`, field,
+///   `beta_rad` or `ic`) describes them whole, as [`to_query`] writes them: the figure-eight
+///   preset unless `preset` says otherwise, its fields over it, and the parameters' showcase
+///   trajectories unless `ic` is given. A link that sets none of them (`?fbclid=…`, `?rate=2`)
+///   keeps `base`'s parameters and trajectories.
+/// - View options and rate: each key present overrides `base`'s value; absent keys keep it.
+/// - `paused=1` stops the simulation; it runs otherwise.
+///
+/// Every unknown key and malformed value is ignored on its own with a warning. Runs in time
+/// linear in the length of the query, of which at most [`MAX_QUERY_BYTES`] are read.
+pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
+    let mut warnings = Warnings::new();
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let query = if query.len() > MAX_QUERY_BYTES {
+        // Whole pairs only: a value cut short could read as another valid value.
+        let kept = query.as_bytes()[..=MAX_QUERY_BYTES]
+            .iter()
+            .rposition(|&b| b == b'&')
+            .unwrap_or(0);
+        warnings.push(format!(
+            "link of {} bytes: only its first {MAX_QUERY_BYTES} are read; {} bytes ignored",
+            query.len(),
+            query.len() - kept
+        ));
+        &query[..kept]
+    } else {
+        query
+    };
     let mut pairs: Vec<(String, String)> = Vec::new();
-    for part in query.trim_start_matches('?').split('&') {
+    for part in query.split('&') {
         if part.is_empty() {
             continue;
         }
         let (key, value) = part.split_once('=').unwrap_or((part, ""));
-        let (key, value) = (percent_decode(key), percent_decode(value));
-        // A repeated key: the last one counts (as in a form that was edited).
-        pairs.retain(|(k, _)| *k != key);
-        pairs.push((key, value));
+        pairs.push((percent_decode(key), percent_decode(value)));
     }
-    let get = |key: &str| {
-        pairs
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| v.as_str())
-    };
+    // A repeated key: the last one counts (as in a form that was edited).
+    let mut last: HashMap<&str, usize> = HashMap::with_capacity(pairs.len());
+    for (index, (key, _)) in pairs.iter().enumerate() {
+        last.insert(key.as_str(), index);
+    }
+    let get = |key: &str| last.get(key).map(|&index| pairs[index].1.as_str());
 
     // Parameters: the preset first, then the fields over it, each on its own.
     let mut params = Preset::FigureEight.params();
+    let mut params_set = false;
     if let Some(name) = get("preset") {
         match Preset::from_name(name.trim()) {
-            Some(p) => params = p.params(),
-            None => warnings.push(format!(
-                "preset={name} ignored: unknown preset; allowed: {}",
-                preset_names()
-            )),
+            Some(p) => {
+                params = p.params();
+                params_set = true;
+            }
+            None => warnings.push_with(|| {
+                format!(
+                    "preset={} ignored: unknown preset; allowed: {}",
+                    quote(name),
+                    preset_names()
+                )
+            }),
         }
     }
     for field in ParamField::ALL {
         let key = field.name();
         let Some(text) = get(key) else { continue };
         match field.parse_value(text).map(|v| params.with(field, v)) {
-            Ok(Ok(p)) => params = p,
+            Ok(Ok(p)) => {
+                params = p;
+                params_set = true;
+            }
             // The value was read in the field's range, so `with` accepts it.
-            Ok(Err(e)) => warnings.push(format!("{key}={text} ignored: {e}")),
-            Err(why) => warnings.push(format!("{key}={text} ignored: {why}")),
+            Ok(Err(e)) => warnings.push_with(|| format!("{key}={} ignored: {e}", quote(text))),
+            Err(why) => warnings.push_with(|| format!("{key}={} ignored: {why}", quote(text))),
         }
     }
     match (get("beta_rad"), get(ParamField::Beta.name())) {
@@ -84,31 +129,41 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
             match parse_in_range(text, min, max, "rad")
                 .map(|v| params.with(ParamField::Beta, v.to_degrees()))
             {
-                Ok(Ok(p)) => params = p,
-                Ok(Err(e)) => warnings.push(format!("beta_rad={text} ignored: {e}")),
-                Err(why) => warnings.push(format!("beta_rad={text} ignored: {why}")),
+                Ok(Ok(p)) => {
+                    params = p;
+                    params_set = true;
+                }
+                Ok(Err(e)) => {
+                    warnings.push_with(|| format!("beta_rad={} ignored: {e}", quote(text)))
+                }
+                Err(why) => {
+                    warnings.push_with(|| format!("beta_rad={} ignored: {why}", quote(text)))
+                }
             }
         }
-        (Some(text), Some(_)) => {
-            warnings.push(format!("beta_rad={text} ignored: beta_deg is given too"));
-        }
+        (Some(text), Some(_)) => warnings
+            .push_with(|| format!("beta_rad={} ignored: beta_deg is given too", quote(text))),
         (None, _) => {}
     }
+    let link_ics = get("ic").and_then(|text| parse_initial_conditions(text, &mut warnings));
 
-    let initial_conditions = match get("ic") {
-        Some(text) => parse_initial_conditions(text, &mut warnings),
-        None => showcase(&params),
+    let (params, initial_conditions) = match link_ics {
+        Some(ics) => (params, ics),
+        None if params_set => (params, showcase(&params)),
+        None => (base.params, base.initial_conditions.clone()),
     };
 
     let mut view = base.view.clone();
     let mut rate = base.rate;
     let mut running = true;
-    for (key, text) in &pairs {
+    for (index, (key, text)) in pairs.iter().enumerate() {
+        if last.get(key.as_str()) != Some(&index) {
+            continue; // an earlier copy of a repeated key
+        }
         let key = key.as_str();
         let text = text.as_str();
         match key {
-            "preset" | "ic" | "beta_rad" => {}
-            k if ParamField::ALL.iter().any(|f| f.name() == k) => {}
+            k if is_physics_key(k) => {}
             "frame" => match text {
                 "rotating" => set(&mut view.scene_rotating_frame, true),
                 "inertial" => set(&mut view.scene_rotating_frame, false),
@@ -124,23 +179,13 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
                 flag(&mut paused, key, text, &mut warnings);
                 running = !paused;
             }
-            "window" => match parse_f64(text).filter(|w| WINDOWS_S.contains(w)) {
+            "window" => match parse_f64(text).filter(|&w| is_time_window_s(w)) {
                 Some(w) => set(&mut view.time_window_s, w),
-                None => warn(
-                    &mut warnings,
-                    key,
-                    text,
-                    &format!("allowed: {}", list(&WINDOWS_S, " s")),
-                ),
+                None => warn(&mut warnings, key, text, &allowed_time_windows()),
             },
-            "rate" => match parse_f64(text).filter(|r| RATES.contains(r)) {
+            "rate" => match parse_f64(text).filter(|&r| is_rate(r)) {
                 Some(r) => set(&mut rate, r),
-                None => warn(
-                    &mut warnings,
-                    key,
-                    text,
-                    &format!("allowed: {}", list(&RATES, "")),
-                ),
+                None => warn(&mut warnings, key, text, &allowed_rates()),
             },
             "overlay" => {
                 if text == "none" {
@@ -148,16 +193,11 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
                 } else {
                     match ParamField::ALL.into_iter().find(|f| f.name() == text) {
                         Some(f) => set(&mut view.overlay, Some(f)),
-                        None => warn(
-                            &mut warnings,
-                            key,
-                            text,
-                            "allowed: none or a parameter name (e, r, beta_deg, a, omega2, g, m, x0)",
-                        ),
+                        None => warn(&mut warnings, key, text, ALLOWED_OVERLAYS),
                     }
                 }
             }
-            _ => warnings.push(format!("{key} ignored: unknown key")),
+            _ => warnings.push_with(|| format!("{} ignored: unknown key", quote(key))),
         }
     }
 
@@ -173,6 +213,62 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Vec<String>) {
         },
         warnings,
     )
+}
+
+/// Whether `window_s` is one of the time-series windows [s] ([`WINDOWS_S`]).
+pub fn is_time_window_s(window_s: f64) -> bool {
+    WINDOWS_S.contains(&window_s)
+}
+
+/// Whether `rate` is one of the playback rates ([`RATES`]).
+pub fn is_rate(rate: f64) -> bool {
+    RATES.contains(&rate)
+}
+
+/// Whether an initial condition is one a link can carry: |φ0| and |φ'0| at most
+/// [`MAX_IC_ABS`] (rad, rad/s), finite.
+pub fn is_initial_condition(ic: State) -> bool {
+    ic.phi_rad.abs() <= MAX_IC_ABS && ic.dphi_rad_per_s.abs() <= MAX_IC_ABS
+}
+
+/// "allowed: 5 s, 10 s, 30 s, 60 s".
+pub fn allowed_time_windows() -> String {
+    format!("allowed: {}", list(&WINDOWS_S, " s"))
+}
+
+/// "allowed: 0.125, 0.25, …, 8".
+pub fn allowed_rates() -> String {
+    format!("allowed: {}", list(&RATES, ""))
+}
+
+/// What `overlay` may be.
+pub const ALLOWED_OVERLAYS: &str =
+    "allowed: none or a parameter name (e, r, beta_deg, a, omega2, g, m, x0)";
+
+/// The query string of a state, made again only when the state changes (the page asks for
+/// it every frame to keep the address bar in step; making it builds a phase portrait).
+#[derive(Clone, Debug, Default)]
+pub struct QueryCache {
+    state: Option<LinkState>,
+    query: String,
+    computations: u64,
+}
+
+impl QueryCache {
+    /// The query string of `state` ([`to_query`]).
+    pub fn query(&mut self, state: LinkState) -> &str {
+        if self.state.as_ref() != Some(&state) {
+            self.query = to_query(&state);
+            self.state = Some(state);
+            self.computations += 1;
+        }
+        &self.query
+    }
+
+    /// How many times the query string was made (for tests of the caching).
+    pub fn computations(&self) -> u64 {
+        self.computations
+    }
 }
 
 /// Writes the query string (without `?`; empty for the default state) that [`parse_query`]
@@ -261,49 +357,70 @@ fn showcase(params: &Params) -> Vec<State> {
     showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(params)))
 }
 
-fn parse_initial_conditions(text: &str, warnings: &mut Vec<String>) -> Vec<State> {
+/// The initial conditions of `ic=PHI0,DPHI0;…`, or `None` where it names none that can be
+/// used (an empty `ic=` is used: no trajectories). Each bad entry is left out with a warning.
+fn parse_initial_conditions(text: &str, warnings: &mut Warnings) -> Option<Vec<State>> {
     let mut out = Vec::new();
+    let mut bad = 0;
     for (n, entry) in text.split(';').enumerate() {
         let entry = entry.trim();
         if entry.is_empty() {
             continue;
         }
         let parsed = entry.split_once(',').and_then(|(phi, dphi)| {
-            let phi = parse_f64(phi).filter(|x| x.abs() <= MAX_IC_ABS)?;
-            let dphi = parse_f64(dphi).filter(|x| x.abs() <= MAX_IC_ABS)?;
-            Some(State::new(phi, dphi))
+            let ic = State::new(parse_f64(phi)?, parse_f64(dphi)?);
+            is_initial_condition(ic).then_some(ic)
         });
         match parsed {
             Some(_) if out.len() >= MAX_TRAJECTORIES => {
-                warnings.push(format!(
-                    "ic entry {} ({entry}) ignored: at most {MAX_TRAJECTORIES} trajectories",
-                    n + 1
-                ));
+                bad += 1;
+                warnings.push_with(|| {
+                    format!(
+                        "ic entry {} ({}) ignored: at most {MAX_TRAJECTORIES} trajectories",
+                        n + 1,
+                        quote(entry)
+                    )
+                });
             }
             Some(ic) => out.push(ic),
-            None => warnings.push(format!(
-                "ic entry {} ({entry}) ignored: expected PHI0,DPHI0 with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}] (rad, rad/s)",
-                n + 1
-            )),
+            None => {
+                bad += 1;
+                warnings.push_with(|| {
+                    format!(
+                        "ic entry {} ({}) ignored: expected PHI0,DPHI0 with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}] (rad, rad/s)",
+                        n + 1,
+                        quote(entry)
+                    )
+                });
+            }
         }
     }
-    out
+    (!out.is_empty() || bad == 0).then_some(out)
 }
 
 fn parse_f64(text: &str) -> Option<f64> {
     text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
 }
 
-/// Rust's shortest representation that reads back to the same `f64`; `-0` written as `0`.
+/// The shortest text that reads back to the same `f64`: Rust's shortest round-trip digits,
+/// positional (`0.25`, `40`) or with an exponent (`1e-300`, never a `+`) where that is
+/// shorter; `-0` written as `0`.
 fn number(v: f64) -> String {
-    format!("{}", v + 0.0)
+    let v = v + 0.0;
+    let positional = format!("{v}");
+    let exponent = format!("{v:e}");
+    if exponent.len() < positional.len() {
+        exponent
+    } else {
+        positional
+    }
 }
 
 fn set<T>(slot: &mut T, value: T) {
     *slot = value;
 }
 
-fn flag(slot: &mut bool, key: &str, text: &str, warnings: &mut Vec<String>) {
+fn flag(slot: &mut bool, key: &str, text: &str, warnings: &mut Warnings) {
     match text {
         "1" | "true" | "on" | "yes" => set(slot, true),
         "0" | "false" | "off" | "no" => set(slot, false),
@@ -311,13 +428,8 @@ fn flag(slot: &mut bool, key: &str, text: &str, warnings: &mut Vec<String>) {
     }
 }
 
-fn warn(warnings: &mut Vec<String>, key: &str, text: &str, allowed: &str) {
-    warnings.push(format!("{key}={text} ignored: {allowed}"));
-}
-
-fn list(values: &[f64], unit: &str) -> String {
-    let items: Vec<String> = values.iter().map(|v| format!("{v}{unit}")).collect();
-    items.join(", ")
+fn warn(warnings: &mut Warnings, key: &str, text: &str, allowed: &str) {
+    warnings.push_with(|| format!("{key}={} ignored: {allowed}", quote(text)));
 }
 
 fn preset_names() -> String {
@@ -325,15 +437,15 @@ fn preset_names() -> String {
     names.join(", ")
 }
 
-/// Decodes `%XX` escapes and `+` (a space in form encoding). Invalid escapes are kept as they
-/// are; invalid UTF-8 becomes U+FFFD.
+/// Decodes `%XX` escapes. A `+` stays a `+` (not a space, as in form encoding): every value of
+/// a link is a number or a name, where `+` can only be a sign (`1e+3`). Invalid escapes are
+/// kept as they are; invalid UTF-8 becomes U+FFFD.
 pub fn percent_decode(text: &str) -> String {
     let bytes = text.as_bytes();
     let mut out = Vec::with_capacity(bytes.len());
     let mut i = 0;
     while i < bytes.len() {
         match bytes[i] {
-            b'+' => out.push(b' '),
             b'%' if i + 2 < bytes.len() => match (hex(bytes[i + 1]), hex(bytes[i + 2])) {
                 (Some(h), Some(l)) => {
                     out.push(h * 16 + l);

@@ -4,7 +4,11 @@
 //! page's scripting interface.
 
 pub mod link;
+mod saved;
 pub mod script;
+pub mod warnings;
+
+pub use saved::settings_from_storage;
 
 use eframe::egui;
 
@@ -20,22 +24,17 @@ pub const SETTINGS_KEY: &str = "gyrorotor.settings";
 
 /// What is saved across restarts: parameters, initial conditions, view options, playback
 /// rate. (Panel sizes are saved by egui itself.) Live state and GPU objects are not.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+/// Stored as this JSON; read back field by field by [`settings_from_storage`].
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Settings {
     /// The parameters.
     pub params: Params,
     /// The trajectories' initial conditions.
     pub initial_conditions: Vec<State>,
     /// View options.
-    #[serde(default)]
     pub view: ViewOptions,
     /// Playback rate.
-    #[serde(default = "one")]
     pub rate: f64,
-}
-
-fn one() -> f64 {
-    1.0
 }
 
 impl Settings {
@@ -55,23 +54,6 @@ impl Default for Settings {
     /// The figure-eight preset with its showcase trajectories.
     fn default() -> Self {
         Self::showcase(Preset::FigureEight.params())
-    }
-}
-
-/// Restores settings from their stored JSON: `(settings, notice)`, with defaults and a
-/// one-line notice when the stored text cannot be read.
-pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>) {
-    match stored {
-        None => (Settings::default(), None),
-        Some(text) => match serde_json::from_str::<Settings>(text) {
-            Ok(s) => (s, None),
-            Err(e) => (
-                Settings::default(),
-                Some(format!(
-                    "Saved settings could not be read ({e}); defaults loaded."
-                )),
-            ),
-        },
     }
 }
 
@@ -100,6 +82,8 @@ pub struct GyrorotorApp {
     link_base: Option<String>,
     /// When the last link was copied (egui time [s]).
     link_copied_at_s: Option<f64>,
+    /// The query string of the state, made again only when the state changes.
+    query: link::QueryCache,
 }
 
 impl GyrorotorApp {
@@ -118,26 +102,37 @@ impl GyrorotorApp {
             fonts_installed: false,
             link_base: None,
             link_copied_at_s: None,
+            query: link::QueryCache::default(),
         }
     }
 
     /// The app at the state a link describes; `warnings` (the link's ignored values) and
     /// `notice` (e.g. unreadable saved settings) are shown in the notice line.
-    pub fn from_link(state: link::LinkState, warnings: &[String], notice: Option<String>) -> Self {
+    pub fn from_link(
+        state: link::LinkState,
+        warnings: &warnings::Warnings,
+        notice: Option<String>,
+    ) -> Self {
         let mut lines: Vec<String> = notice.into_iter().collect();
-        match warnings {
-            [] => {}
-            [one] => lines.push(format!("Link: {one}.")),
-            many => lines.push(format!(
-                "Link: {} values ignored: {}.",
-                many.len(),
-                many.join("; ")
-            )),
+        match warnings.len() {
+            0 => {}
+            1 => lines.push(format!("Link: {}.", warnings.joined())),
+            n => lines.push(format!("Link: {n} values ignored: {}.", warnings.joined())),
         }
         let notice = (!lines.is_empty()).then(|| lines.join(" "));
         let mut app = Self::from_settings(state.settings, notice);
         app.sim.apply(Intent::SetRunning(state.running));
         app
+    }
+
+    /// The app as a page starts it: the saved settings (`stored`, their JSON), then the
+    /// address' query string over them ([`link::parse_query`]: a query without parameters or
+    /// trajectories, such as `?fbclid=…`, keeps the saved ones). Returns the link's warnings
+    /// too (also shown in the notice line).
+    pub fn from_storage_and_query(stored: Option<&str>, query: &str) -> (Self, warnings::Warnings) {
+        let (saved, notice) = settings_from_storage(stored);
+        let (state, warnings) = link::parse_query(query, &saved);
+        (Self::from_link(state, &warnings, notice), warnings)
     }
 
     /// Shows "copy link", making links from this address (no query string).
@@ -153,12 +148,24 @@ impl GyrorotorApp {
         }
     }
 
+    /// The query string of the current state (without `?`), made again only when the state
+    /// changed since the last call.
+    pub fn query(&mut self) -> &str {
+        let state = self.link_state();
+        self.query.query(state)
+    }
+
+    /// How many times [`Self::query`] had to make the query string (for tests).
+    pub fn query_computations(&self) -> u64 {
+        self.query.computations()
+    }
+
     /// The link to the current state, where the front end gave an address.
-    pub fn link(&self) -> Option<String> {
-        let base = self.link_base.as_ref()?;
-        let query = link::to_query(&self.link_state());
+    pub fn link(&mut self) -> Option<String> {
+        let base = self.link_base.clone()?;
+        let query = self.query();
         Some(if query.is_empty() {
-            base.clone()
+            base
         } else {
             format!("{base}?{query}")
         })

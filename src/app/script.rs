@@ -10,7 +10,8 @@ use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, St
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
 use super::GyrorotorApp;
-use super::link::MAX_IC_ABS;
+use super::link::{MAX_IC_ABS, is_initial_condition};
+use super::warnings::{Warnings, quote, quote_json};
 
 /// One initial condition, as scripts see it.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
@@ -54,8 +55,9 @@ pub struct ScriptState {
 }
 
 impl ScriptState {
-    /// The app's state now.
-    pub fn of(app: &GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
+    /// The app's state now (the link is made again only where the state changed).
+    pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
+        let link = app.query().to_owned();
         let sim = app.sim();
         Self {
             params: *sim.params(),
@@ -81,7 +83,7 @@ impl ScriptState {
             t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
             warnings: warnings.to_vec(),
             frame,
-            link: super::link::to_query(&app.link_state()),
+            link,
         }
     }
 }
@@ -182,12 +184,15 @@ pub const SET_KEYS: &str = "preset, params, trajectories, add, running";
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
     /// with a warning naming it; the rest applies.
-    pub fn parse(value: &serde_json::Value) -> (Self, Vec<String>) {
+    /// Values are quoted by a short prefix ([`quote_json`]), so that a huge argument costs
+    /// its reading once and nothing per frame.
+    pub fn parse(value: &serde_json::Value) -> (Self, Warnings) {
         let mut cmd = Self::default();
-        let mut warnings = Vec::new();
+        let mut warnings = Warnings::new();
         let Some(object) = value.as_object() else {
             warnings.push(format!(
-                "set: expected an object with any of {SET_KEYS}; got {value}"
+                "set: expected an object with any of {SET_KEYS}; got {}",
+                quote_json(value)
             ));
             return (cmd, warnings);
         };
@@ -195,20 +200,22 @@ impl SetCommand {
             match key.as_str() {
                 "preset" => match v.as_str().and_then(Preset::from_name) {
                     Some(p) => cmd.preset = Some(p),
-                    None => {
+                    None => warnings.push_with(|| {
                         let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
-                        warnings.push(format!(
-                            "set: preset {v} ignored: unknown preset; allowed: {}",
+                        format!(
+                            "set: preset {} ignored: unknown preset; allowed: {}",
+                            quote_json(v),
                             names.join(", ")
-                        ));
-                    }
+                        )
+                    }),
                 },
                 "params" => match v.as_object() {
                     Some(fields) => {
                         for (name, x) in fields {
                             match ParamField::ALL.into_iter().find(|f| f.name() == name) {
-                                None => warnings.push(format!(
-                                    "set: params.{name} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0"
+                                None => warnings.push_with(|| format!(
+                                    "set: params.{} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0",
+                                    quote(name)
                                 )),
                                 Some(field) => {
                                     let range = field.range();
@@ -217,8 +224,9 @@ impl SetCommand {
                                         .filter(|x| (range.min..=range.max).contains(x));
                                     match ok {
                                         Some(x) => cmd.fields.push((field, x)),
-                                        None => warnings.push(format!(
-                                            "set: params.{name} = {x} ignored: {}",
+                                        None => warnings.push_with(|| format!(
+                                            "set: params.{name} = {} ignored: {}",
+                                            quote_json(x),
                                             field.allowed()
                                         )),
                                     }
@@ -226,9 +234,12 @@ impl SetCommand {
                             }
                         }
                     }
-                    None => {
-                        warnings.push(format!("set: params ignored: expected an object, got {v}"))
-                    }
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: params ignored: expected an object, got {}",
+                            quote_json(v)
+                        )
+                    }),
                 },
                 "trajectories" => {
                     cmd.trajectories = Some(initial_conditions(key, v, &mut warnings))
@@ -236,13 +247,19 @@ impl SetCommand {
                 "add" => cmd.add = initial_conditions(key, v, &mut warnings),
                 "running" => match v.as_bool() {
                     Some(b) => cmd.running = Some(b),
-                    None => warnings.push(format!(
-                        "set: running ignored: expected true or false, got {v}"
-                    )),
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: running ignored: expected true or false, got {}",
+                            quote_json(v)
+                        )
+                    }),
                 },
-                _ => warnings.push(format!(
-                    "set: {key} ignored: unknown key; allowed: {SET_KEYS}"
-                )),
+                _ => warnings.push_with(|| {
+                    format!(
+                        "set: {} ignored: unknown key; allowed: {SET_KEYS}",
+                        quote(key)
+                    )
+                }),
             }
         }
         (cmd, warnings)
@@ -281,29 +298,33 @@ impl SetCommand {
     }
 }
 
-fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Vec<String>) -> Vec<State> {
+fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Warnings) -> Vec<State> {
     let Some(items) = v.as_array() else {
-        warnings.push(format!(
-            "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {v}"
-        ));
+        warnings.push_with(|| {
+            format!(
+                "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {}",
+                quote_json(v)
+            )
+        });
         return Vec::new();
     };
     let mut out = Vec::new();
     for (n, item) in items.iter().enumerate() {
-        let get = |name: &str| {
-            item.get(name)
-                .and_then(serde_json::Value::as_f64)
-                .filter(|x| x.abs() <= MAX_IC_ABS)
-        };
-        match (get("phi0"), get("dphi0")) {
-            (Some(phi), Some(dphi)) if out.len() < MAX_TRAJECTORIES => {
-                out.push(State::new(phi, dphi));
+        let get = |name: &str| item.get(name).and_then(serde_json::Value::as_f64);
+        let ic = match (get("phi0"), get("dphi0")) {
+            (Some(phi), Some(dphi)) => {
+                Some(State::new(phi, dphi)).filter(|&ic| is_initial_condition(ic))
             }
-            (Some(_), Some(_)) => warnings.push(format!(
-                "set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories"
-            )),
-            _ => warnings.push(format!(
-                "set: {key}[{n}] = {item} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]"
+            _ => None,
+        };
+        match ic {
+            Some(ic) if out.len() < MAX_TRAJECTORIES => out.push(ic),
+            Some(_) => warnings.push_with(|| {
+                format!("set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories")
+            }),
+            None => warnings.push_with(|| format!(
+                "set: {key}[{n}] = {} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]",
+                quote_json(item)
             )),
         }
     }

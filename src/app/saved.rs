@@ -1,0 +1,234 @@
+//! Saved settings read back field by field: each field is checked as a link checks it (the
+//! parameters' ranges, the time windows and rates offered, initial conditions a link can
+//! carry), and a bad field falls back on its default on its own, named in the notice. The
+//! stored form is [`Settings`]' JSON (`serde::Serialize`).
+
+use serde_json::{Map, Value};
+
+use crate::physics::{ParamField, Params, State};
+use crate::sim::MAX_TRAJECTORIES;
+use crate::sim::trajectory::HISTORY_SPAN_S;
+use crate::ui::ViewOptions;
+
+use super::Settings;
+use super::link::{
+    ALLOWED_OVERLAYS, MAX_IC_ABS, allowed_rates, allowed_time_windows, is_initial_condition,
+    is_rate, is_time_window_s,
+};
+use super::warnings::{Warnings, quote, quote_json};
+
+/// Restores settings from their stored JSON: `(settings, notice)`. Each field that cannot be
+/// used (unreadable, out of its range, not one of the values offered) is replaced by its
+/// default on its own, and the notice names it; text that is not JSON gives the defaults.
+/// Absent view options and rate take their defaults silently (older saves lack them).
+pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>) {
+    let Some(text) = stored else {
+        return (Settings::default(), None);
+    };
+    let object = match serde_json::from_str::<Value>(text) {
+        Ok(Value::Object(object)) => object,
+        Ok(other) => {
+            let notice = format!(
+                "Saved settings could not be read (expected an object, got {}); defaults loaded.",
+                quote_json(&other)
+            );
+            return (Settings::default(), Some(notice));
+        }
+        Err(e) => {
+            let notice = format!("Saved settings could not be read ({e}); defaults loaded.");
+            return (Settings::default(), Some(notice));
+        }
+    };
+    let mut warnings = Warnings::new();
+    let params = read_params(object.get("params"), &mut warnings);
+    let initial_conditions = match object.get("initial_conditions") {
+        Some(Value::Array(items)) => read_initial_conditions(items, &mut warnings),
+        other => {
+            ignored(
+                &mut warnings,
+                "initial_conditions",
+                other,
+                "expected an array",
+            );
+            Settings::showcase(params).initial_conditions
+        }
+    };
+    let view = match object.get("view") {
+        None => ViewOptions::default(),
+        Some(Value::Object(view)) => read_view(view, &mut warnings),
+        Some(other) => {
+            ignored(&mut warnings, "view", Some(other), "expected an object");
+            ViewOptions::default()
+        }
+    };
+    let rate = match object.get("rate") {
+        None => 1.0,
+        Some(v) => match v.as_f64().filter(|&r| is_rate(r)) {
+            Some(r) => r,
+            None => {
+                ignored(&mut warnings, "rate", Some(v), &allowed_rates());
+                1.0
+            }
+        },
+    };
+    let settings = Settings {
+        params,
+        initial_conditions,
+        view,
+        rate,
+    };
+    let notice = (!warnings.is_empty()).then(|| {
+        format!(
+            "Saved settings: {}; defaults used for {}.",
+            warnings.joined(),
+            if warnings.len() == 1 { "it" } else { "these" }
+        )
+    });
+    (settings, notice)
+}
+
+/// Each field over the default parameters (the figure-eight preset), on its own.
+fn read_params(value: Option<&Value>, warnings: &mut Warnings) -> Params {
+    let mut params = Params::default();
+    let Some(Value::Object(fields)) = value else {
+        ignored(warnings, "params", value, "expected an object");
+        return params;
+    };
+    for field in ParamField::ALL {
+        let key = field.name();
+        let v = fields.get(key);
+        match v.and_then(Value::as_f64).map(|x| params.with(field, x)) {
+            Some(Ok(p)) => params = p,
+            _ => ignored(warnings, &format!("params.{key}"), v, &field.allowed()),
+        }
+    }
+    params
+}
+
+fn read_initial_conditions(items: &[Value], warnings: &mut Warnings) -> Vec<State> {
+    let mut out = Vec::new();
+    for (n, item) in items.iter().enumerate() {
+        let ic = serde_json::from_value::<State>(item.clone())
+            .ok()
+            .filter(|&ic| is_initial_condition(ic));
+        match ic {
+            Some(_) if out.len() >= MAX_TRAJECTORIES => ignored(
+                warnings,
+                &format!("initial_conditions[{n}]"),
+                Some(item),
+                &format!("at most {MAX_TRAJECTORIES} trajectories"),
+            ),
+            Some(ic) => out.push(ic),
+            None => ignored(
+                warnings,
+                &format!("initial_conditions[{n}]"),
+                Some(item),
+                &format!(
+                    "expected {{phi_rad, dphi_rad_per_s}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]"
+                ),
+            ),
+        }
+    }
+    out
+}
+
+fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions {
+    let d = ViewOptions::default();
+    let mut flag = |key: &str, default: bool| match view.get(key) {
+        None => default,
+        Some(v) => v.as_bool().unwrap_or_else(|| {
+            ignored(
+                warnings,
+                &format!("view.{key}"),
+                Some(v),
+                "expected true or false",
+            );
+            default
+        }),
+    };
+    let unwrapped = flag("unwrapped", d.unwrapped);
+    let direction_field = flag("direction_field", d.direction_field);
+    let contours = flag("contours", d.contours);
+    let show_dphi = flag("show_dphi", d.show_dphi);
+    let presentation = flag("presentation", d.presentation);
+    let scene_rotating_frame = flag("scene_rotating_frame", d.scene_rotating_frame);
+    let mut number =
+        |key: &str, default: f64, valid: &dyn Fn(f64) -> bool, allowed: &str| match view.get(key) {
+            None => default,
+            Some(v) => v.as_f64().filter(|&x| valid(x)).unwrap_or_else(|| {
+                ignored(warnings, &format!("view.{key}"), Some(v), allowed);
+                default
+            }),
+        };
+    let time_window_s = number(
+        "time_window_s",
+        d.time_window_s,
+        &is_time_window_s,
+        &allowed_time_windows(),
+    );
+    let trail_s = number(
+        "trail_s",
+        d.trail_s,
+        &|t| t > 0.0 && t <= HISTORY_SPAN_S,
+        &format!("allowed: more than 0 and at most {HISTORY_SPAN_S} s"),
+    );
+    let overlay = match view.get("overlay") {
+        None => d.overlay,
+        Some(v) => serde_json::from_value::<Option<ParamField>>(v.clone()).unwrap_or_else(|_| {
+            ignored(warnings, "view.overlay", Some(v), ALLOWED_OVERLAYS);
+            d.overlay
+        }),
+    };
+    ViewOptions {
+        unwrapped,
+        direction_field,
+        contours,
+        show_dphi,
+        time_window_s,
+        trail_s,
+        presentation,
+        overlay,
+        scene_rotating_frame,
+    }
+}
+
+/// "`key` = `value` ignored: `why`" (or "`key` missing: `why`").
+fn ignored(warnings: &mut Warnings, key: &str, value: Option<&Value>, why: &str) {
+    warnings.push_with(|| match value {
+        Some(v) => format!("{} = {} ignored: {why}", quote(key), quote_json(v)),
+        None => format!("{} missing: {why}", quote(key)),
+    });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The keys of [`ViewOptions`]' JSON that [`read_view`] reads.
+    const VIEW_KEYS: [&str; 9] = [
+        "unwrapped",
+        "direction_field",
+        "contours",
+        "show_dphi",
+        "time_window_s",
+        "trail_s",
+        "presentation",
+        "overlay",
+        "scene_rotating_frame",
+    ];
+
+    #[test]
+    fn every_key_of_the_view_options_is_read() {
+        let json = serde_json::to_value(ViewOptions::default()).ok();
+        let keys: Vec<&str> = json
+            .as_ref()
+            .and_then(Value::as_object)
+            .map(|o| o.keys().map(String::as_str).collect())
+            .unwrap_or_default();
+        let mut expected = VIEW_KEYS.to_vec();
+        expected.sort_unstable();
+        let mut keys = keys;
+        keys.sort_unstable();
+        assert_eq!(keys, expected, "a new view option needs its reader here");
+    }
+}
