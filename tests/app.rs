@@ -372,6 +372,59 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
 }
 
 #[test]
+fn the_script_state_reports_each_trajectory_now_and_its_energy_drift() {
+    let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+    let before = ScriptState::of(&mut app, 0, &[]);
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(0.1)
+        .build_eframe(move |_cc| app);
+    assert_eq!(before.trajectories.len(), 4);
+    for t in &before.trajectories {
+        assert_eq!((t.phi, t.dphi), (t.phi0, t.dphi0), "at the start");
+        assert_eq!(t.energy_drift, 0.0);
+    }
+    // Three simulated seconds later: the numbers are the live simulation's.
+    h.run_steps(30);
+    let after = ScriptState::of(h.state_mut(), 30, &[]);
+    let sim = h.state().sim();
+    let coefficients = sim.portrait().coefficients;
+    assert_eq!(after.trajectories.len(), sim.trajectories().len());
+    for (entry, t) in after.trajectories.iter().zip(sim.trajectories()) {
+        assert_eq!(
+            (entry.phi0, entry.dphi0),
+            (t.initial.phi_rad, t.initial.dphi_rad_per_s)
+        );
+        assert_eq!(
+            (entry.phi, entry.dphi),
+            (t.state().phi_rad, t.state().dphi_rad_per_s)
+        );
+        assert_eq!(entry.energy_drift, t.energy_drift(&coefficients));
+        assert!(entry.energy_drift < 1e-6, "drift {}", entry.energy_drift);
+    }
+    assert!(after.t > 2.9, "t = {}", after.t);
+    assert!(
+        after
+            .trajectories
+            .iter()
+            .zip(&before.trajectories)
+            .all(|(a, b)| a.phi != b.phi),
+        "every trajectory moved: {:?}",
+        after.trajectories
+    );
+    // The showcase rotation goes round: φ is continuous, past whole turns.
+    assert!(
+        after
+            .trajectories
+            .iter()
+            .any(|t| t.phi.abs() > 2.0 * std::f64::consts::TAU),
+        "{:?} at t = {}",
+        after.trajectories,
+        after.t
+    );
+}
+
+#[test]
 fn the_link_is_made_again_only_when_the_state_changes() {
     let mut h = harness(Settings::default());
     let mut links = Vec::new();

@@ -13,13 +13,20 @@ use super::GyrorotorApp;
 use super::link::{MAX_IC_ABS, is_initial_condition};
 use super::warnings::{Warnings, quote, quote_json};
 
-/// One initial condition, as scripts see it.
+/// One trajectory, as scripts see it: where it started and where it is now.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct InitialCondition {
-    /// φ0 [rad].
+pub struct TrajectoryEntry {
+    /// Initial angle φ0 [rad].
     pub phi0: f64,
-    /// φ'0 [rad/s].
+    /// Initial rate φ'0 [rad/s].
     pub dphi0: f64,
+    /// Angle φ now [rad], continuous (whole turns counted, not wrapped).
+    pub phi: f64,
+    /// Rate φ' now [rad/s].
+    pub dphi: f64,
+    /// Relative energy drift since the start, |E − E0| / (|k_g| + |k_c| + |k_a|)
+    /// (dimensionless; the integrator keeps it near 1e-10 and below).
+    pub energy_drift: f64,
 }
 
 /// One equilibrium, as scripts see it.
@@ -36,8 +43,8 @@ pub struct EquilibriumEntry {
 pub struct ScriptState {
     /// The parameters `{e, r, beta_deg, a, omega2, g, m, x0}` (SI, β in degrees).
     pub params: Params,
-    /// The trajectories' initial conditions, in order.
-    pub trajectories: Vec<InitialCondition>,
+    /// The trajectories, in order: initial conditions, current state, energy drift.
+    pub trajectories: Vec<TrajectoryEntry>,
     /// The equilibria, sorted by φ.
     pub equilibria: Vec<EquilibriumEntry>,
     /// Whether the simulation runs.
@@ -59,14 +66,21 @@ impl ScriptState {
     pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
         let link = app.query().to_owned();
         let sim = app.sim();
+        let coefficients = sim.portrait().coefficients;
         Self {
             params: *sim.params(),
             trajectories: sim
                 .trajectories()
                 .iter()
-                .map(|t| InitialCondition {
-                    phi0: t.initial.phi_rad,
-                    dphi0: t.initial.dphi_rad_per_s,
+                .map(|t| {
+                    let now = t.state();
+                    TrajectoryEntry {
+                        phi0: t.initial.phi_rad,
+                        dphi0: t.initial.dphi_rad_per_s,
+                        phi: now.phi_rad,
+                        dphi: now.dphi_rad_per_s,
+                        energy_drift: t.energy_drift(&coefficients),
+                    }
                 })
                 .collect(),
             equilibria: sim
