@@ -34,15 +34,6 @@ impl Warnings {
         self.push_with(|| text);
     }
 
-    /// Adds every warning of `other`, in order.
-    pub fn extend(&mut self, other: Self) {
-        let left_out = other.total - other.shown.len();
-        for text in other.shown {
-            self.push(text);
-        }
-        self.total += left_out;
-    }
-
     /// How many warnings there were, kept or not.
     pub fn len(&self) -> usize {
         self.total
@@ -132,4 +123,42 @@ impl std::io::Write for Bounded {
 pub fn list(values: &[f64], unit: &str) -> String {
     let items: Vec<String> = values.iter().map(|v| format!("{v}{unit}")).collect();
     items.join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_handful_is_kept_and_the_rest_counted() {
+        let mut w = Warnings::new();
+        let mut made = 0;
+        for k in 0..1000 {
+            w.push_with(|| {
+                made += 1;
+                format!("w{k}")
+            });
+        }
+        assert_eq!((w.len(), w.shown().len(), w.more()), (1000, MAX_SHOWN, 995));
+        assert_eq!(
+            made, MAX_SHOWN,
+            "texts beyond the handful are not even made"
+        );
+        assert_eq!(w.joined(), "w0; w1; w2; w3; w4; and 995 more");
+        assert!(Warnings::new().lines().is_empty());
+    }
+
+    #[test]
+    fn quotes_cut_on_character_boundaries() {
+        assert_eq!(quote("short"), "short");
+        let long = "é".repeat(100);
+        assert_eq!(quote(&long), format!("{}…", "é".repeat(MAX_QUOTED_CHARS)));
+        let exact = "x".repeat(MAX_QUOTED_CHARS);
+        assert_eq!(quote(&exact), exact);
+        let json = serde_json::json!({"k": "ü".repeat(10_000)});
+        let q = quote_json(&json);
+        assert!(q.starts_with("{\"k\":\"üü") && q.ends_with('…'), "{q}");
+        assert_eq!(q.chars().count(), MAX_QUOTED_CHARS + 1);
+        assert_eq!(quote_json(&serde_json::json!([1, 2])), "[1,2]");
+    }
 }
