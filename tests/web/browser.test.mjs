@@ -42,7 +42,8 @@ let browser;
 
 before(async () => {
   assert.ok(fs.existsSync(path.join(dist, 'index.html')), `no web build in ${dist}: run trunk build --release`);
-  server = http.createServer((req, res) => {
+  // Headers up to 2 MiB (Chromium's longest URL): a test opens a link of 10⁵ keys.
+  server = http.createServer({ maxHeaderSize: 2 ** 21 }, (req, res) => {
     const url = new URL(req.url, 'http://127.0.0.1');
     const rel = decodeURIComponent(url.pathname).replace(/^\/+/, '') || 'index.html';
     const file = path.resolve(dist, rel);
@@ -81,6 +82,26 @@ async function open(page, query = '', frames = 3) {
 }
 
 const state = (page) => page.evaluate(() => window.gyrorotor.state());
+/** The app's saved settings (localStorage), parsed; null when none. */
+const saved = (page) => page.evaluate(() => JSON.parse(localStorage.getItem('gyrorotor.settings') ?? 'null'));
+
+/**
+ * Makes the app save its settings now and waits until `predicate(saved settings)` holds: the
+ * app saves when its canvas loses focus (eframe), else every 30 s.
+ */
+async function saveSession(page, predicate) {
+  await page.focus('#gyrorotor_canvas');
+  await page.waitForTimeout(200);
+  await page.evaluate(() => document.getElementById('gyrorotor_canvas').blur());
+  await page.waitForFunction(
+    (source) => {
+      const settings = JSON.parse(localStorage.getItem('gyrorotor.settings') ?? 'null');
+      return settings !== null && new Function('s', `return (${source})(s)`)(settings);
+    },
+    predicate.toString(),
+    { timeout: 40_000, polling: 200 },
+  );
+}
 const layout = (page) => page.evaluate(() => window.gyrorotor.layout());
 
 /** Waits until the number of trajectories is `n`. */
@@ -277,12 +298,128 @@ test('the address follows the state, and opening it restores the state', async (
   const { context: c2, page: p2, errors: e2 } = await newPage();
   await open(p2, search);
   const restored = await state(p2);
+  const starts = (st) => st.trajectories.map(({ phi0, dphi0 }) => ({ phi0, dphi0 }));
   assert.deepEqual(restored.params, s.params);
-  assert.deepEqual(restored.trajectories, s.trajectories);
+  assert.deepEqual(starts(restored), starts(s));
   assert.deepEqual(restored.warnings, []);
   assert.deepEqual(errors, []);
   assert.deepEqual(e2, []);
   await c2.close();
+  await context.close();
+});
+
+test('a link without parameters (?fbclid=…) keeps the saved session and warns', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page);
+  await page.evaluate(() =>
+    window.gyrorotor.set({
+      preset: 'tilted-eight',
+      params: { omega2: 33 },
+      trajectories: [{ phi0: 0.5, dphi0: -1.25 }, { phi0: 1e-300, dphi0: 2 }],
+    }),
+  );
+  await page.waitForFunction(() => window.gyrorotor.state().params.omega2 === 33, null, { timeout: 10_000 });
+  const before = await state(page);
+  await saveSession(page, (s) => s.params.omega2 === 33);
+
+  // What social sites append to every shared link.
+  await open(page, '?fbclid=IwAR0xYz');
+  const s = await state(page);
+  assert.deepEqual(s.params, before.params, 'the saved parameters');
+  assert.deepEqual(
+    s.trajectories.map(({ phi0, dphi0 }) => [phi0, dphi0]),
+    [[0.5, -1.25], [1e-300, 2]],
+    'the saved trajectories',
+  );
+  assert.deepEqual(s.warnings, ['fbclid ignored: unknown key']);
+  // The address now says what the state is, and the next save keeps the session.
+  await page.waitForFunction((link) => location.search === `?${link}`, s.link, { timeout: 10_000 });
+  assert.match(s.link, /preset=tilted-eight&omega2=33&ic=0\.5,-1\.25;1e-300,2/);
+  await page.evaluate(() => window.gyrorotor.set({ add: [{ phi0: 0.25, dphi0: 0 }] }));
+  await saveSession(page, (st) => st.initial_conditions.length === 3);
+  assert.equal((await saved(page)).params.omega2, 33, 'the session survives the next save');
+
+  // A `+` in a number is its sign; a key present overrides the session's value.
+  await open(page, '?ic=1e+3,0&rate=2');
+  const plus = await state(page);
+  assert.deepEqual(plus.trajectories.map((t) => t.phi0), [1000]);
+  assert.deepEqual(plus.warnings, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('a crafted link of 10⁵ keys loads quickly and shows a handful of warnings', async () => {
+  const { context, page, errors } = await newPage();
+  const plainStart = performance.now();
+  await open(page);
+  const plainMs = performance.now() - plainStart;
+  const keys = Array.from({ length: 100_000 }, (_, k) => `k${k}=1`).join('&');
+  const craftedStart = performance.now();
+  await open(page, `?${keys}`);
+  const craftedMs = performance.now() - craftedStart;
+  console.log(
+    `10⁵-key link (${keys.length} bytes): first frames after ${craftedMs.toFixed(0)} ms ` +
+      `(plain page: ${plainMs.toFixed(0)} ms)`,
+  );
+  const s = await state(page);
+  assert.ok(s.warnings.length <= 6, JSON.stringify(s.warnings));
+  assert.match(s.warnings[0], /^link of \d+ bytes: only its first 16384 are read/);
+  assert.match(s.warnings[s.warnings.length - 1], /^and \d+ more$/);
+  assert.ok(JSON.stringify(s.warnings).length < 1000);
+  // It keeps drawing at its usual pace (the notice line is short).
+  const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  await page.waitForTimeout(1500);
+  const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  console.log(`frame rate with the crafted link: ${((1000 * (f1 - f0)) / (t1 - t0)).toFixed(1)} frames/s`);
+  assert.ok(f1 > f0 + 3, `frames ${f0} → ${f1}`);
+
+  // `ic` with 10⁵ entries is over the bound: not read, one warning.
+  const ics = Array.from({ length: 100_000 }, (_, k) => `${k},0`).join(';');
+  await open(page, `?ic=${ics}`);
+  assert.equal((await state(page)).warnings.length, 1);
+
+  // A huge value given to set(): the warning quotes a prefix, and state() stays small.
+  const stateMs = () =>
+    page.evaluate(() => {
+      const started = performance.now();
+      for (let k = 0; k < 20; k += 1) window.gyrorotor.state();
+      return (performance.now() - started) / 20;
+    });
+  const beforeMs = await stateMs();
+  const warnings = await page.evaluate(() => window.gyrorotor.set({ preset: 'x'.repeat(5e7) }));
+  assert.equal(warnings.length, 1);
+  assert.ok(warnings[0].length < 200, `${warnings[0].length} characters`);
+  await page.waitForFunction((f) => window.gyrorotor.state().frame > f + 2, (await state(page)).frame);
+  const afterMs = await stateMs();
+  console.log(`state(): ${beforeMs.toFixed(2)} ms per call before a 50 MB set(), ${afterMs.toFixed(2)} ms after`);
+  assert.ok(JSON.stringify(await state(page)).length < 10_000);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('state() reports each trajectory now, its energy drift, and φ advances while running', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page);
+  const s0 = await state(page);
+  await page.waitForFunction((t) => window.gyrorotor.state().t > t + 1, s0.t, { timeout: 30_000 });
+  const s1 = await state(page);
+  assert.ok(s1.trajectories.length >= 1);
+  for (const [a, b] of s1.trajectories.map((t, k) => [s0.trajectories[k], t])) {
+    for (const key of ['phi0', 'dphi0', 'phi', 'dphi', 'energy_drift']) {
+      assert.equal(typeof b[key], 'number', `${key} in ${JSON.stringify(b)}`);
+    }
+    assert.deepEqual([b.phi0, b.dphi0], [a.phi0, a.dphi0], 'the starts stay');
+    assert.notEqual(b.phi, a.phi, `φ advances: ${a.phi} → ${b.phi}`);
+    assert.ok(b.energy_drift >= 0 && b.energy_drift < 1e-6, `energy drift ${b.energy_drift}`);
+  }
+  console.log(`energy drift after ${s1.t.toFixed(2)} s: ${Math.max(...s1.trajectories.map((t) => t.energy_drift)).toExponential(2)} at most`);
+  // Paused, φ stands still.
+  await page.evaluate(() => window.gyrorotor.set({ running: false }));
+  await page.waitForFunction(() => !window.gyrorotor.state().running);
+  const p0 = (await state(page)).trajectories.map((t) => t.phi);
+  await page.waitForTimeout(300);
+  assert.deepEqual((await state(page)).trajectories.map((t) => t.phi), p0);
+  assert.deepEqual(errors, []);
   await context.close();
 });
 
