@@ -403,6 +403,23 @@ fn the_script_state_reports_each_trajectory_now_and_its_energy_drift() {
         assert!(entry.energy_drift < 1e-6, "drift {}", entry.energy_drift);
     }
     assert!(after.t > 2.9, "t = {}", after.t);
+    // The live step: 1 ms at the figure-eight preset, finer at stiff parameters.
+    assert_eq!(after.step_s, sim.step_s());
+    assert_eq!(after.step_s, DT_S);
+    let stiff = Preset::FigureEight
+        .params()
+        .with(gyrorotor::physics::ParamField::Omega2, 1e4)
+        .and_then(|p| p.with(gyrorotor::physics::ParamField::Beta, 90.0))
+        .unwrap();
+    h.state_mut().push_intent(Intent::SetParams(stiff));
+    h.run_steps(2);
+    let stiff_state = ScriptState::of(h.state_mut(), 32, &[]);
+    assert_eq!(stiff_state.step_s, h.state().sim().step_s());
+    assert!(
+        stiff_state.step_s > 0.0 && stiff_state.step_s < DT_S,
+        "step {} s",
+        stiff_state.step_s
+    );
     assert!(
         after
             .trajectories

@@ -53,6 +53,9 @@ pub struct ScriptState {
     pub selected: Option<usize>,
     /// Simulated time of the selected trajectory [s].
     pub t: f64,
+    /// The live integrator's step [s]: 1 ms, or an equal fraction of it where the
+    /// coefficients or a fast orbit ask for a finer one ([`crate::sim::Sim::step_s`]).
+    pub step_s: f64,
     /// Warnings so far: ignored link values, refused `set` values (oldest first).
     pub warnings: Vec<String>,
     /// Frames rendered since the start.
@@ -95,6 +98,7 @@ impl ScriptState {
             running: sim.is_running(),
             selected: sim.selected(),
             t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
+            step_s: sim.step_s(),
             warnings: warnings.to_vec(),
             frame,
             link,

@@ -397,7 +397,7 @@ test('a crafted link of 10⁵ keys loads quickly and shows a handful of warnings
   await context.close();
 });
 
-test('state() reports each trajectory now, its energy drift, and φ advances while running', async () => {
+test('state() reports each trajectory now, its energy drift, the live step, and φ advances while running', async () => {
   const { context, page, errors } = await newPage();
   await open(page);
   const s0 = await state(page);
@@ -413,6 +413,13 @@ test('state() reports each trajectory now, its energy drift, and φ advances whi
     assert.ok(b.energy_drift >= 0 && b.energy_drift < 1e-6, `energy drift ${b.energy_drift}`);
   }
   console.log(`energy drift after ${s1.t.toFixed(2)} s: ${Math.max(...s1.trajectories.map((t) => t.energy_drift)).toExponential(2)} at most`);
+  // The live step: 1 ms here, a fraction of it at stiff parameters.
+  assert.equal(s1.step_s, 0.001);
+  await page.evaluate(() => window.gyrorotor.set({ params: { omega2: 1e4, beta_deg: 90 } }));
+  await page.waitForFunction(() => window.gyrorotor.state().params.omega2 === 1e4, null, { timeout: 10_000 });
+  const stiff = await state(page);
+  console.log(`live step at ω2 = 10⁴ rad/s, β = 90°: ${stiff.step_s} s`);
+  assert.ok(stiff.step_s > 0 && stiff.step_s < 0.001, `step_s ${stiff.step_s}`);
   // Paused, φ stands still.
   await page.evaluate(() => window.gyrorotor.set({ running: false }));
   await page.waitForFunction(() => !window.gyrorotor.state().running);
