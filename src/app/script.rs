@@ -10,15 +10,23 @@ use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, St
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
 use super::GyrorotorApp;
-use super::link::MAX_IC_ABS;
+use super::link::{MAX_IC_ABS, is_initial_condition};
+use super::warnings::{Warnings, quote, quote_json};
 
-/// One initial condition, as scripts see it.
+/// One trajectory, as scripts see it: where it started and where it is now.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct InitialCondition {
-    /// φ0 [rad].
+pub struct TrajectoryEntry {
+    /// Initial angle φ0 [rad].
     pub phi0: f64,
-    /// φ'0 [rad/s].
+    /// Initial rate φ'0 [rad/s].
     pub dphi0: f64,
+    /// Angle φ now [rad], continuous (whole turns counted, not wrapped).
+    pub phi: f64,
+    /// Rate φ' now [rad/s].
+    pub dphi: f64,
+    /// Relative energy drift since the start, |E − E0| / (|k_g| + |k_c| + |k_a|)
+    /// (dimensionless; the integrator keeps it near 1e-10 and below).
+    pub energy_drift: f64,
 }
 
 /// One equilibrium, as scripts see it.
@@ -35,8 +43,8 @@ pub struct EquilibriumEntry {
 pub struct ScriptState {
     /// The parameters `{e, r, beta_deg, a, omega2, g, m, x0}` (SI, β in degrees).
     pub params: Params,
-    /// The trajectories' initial conditions, in order.
-    pub trajectories: Vec<InitialCondition>,
+    /// The trajectories, in order: initial conditions, current state, energy drift.
+    pub trajectories: Vec<TrajectoryEntry>,
     /// The equilibria, sorted by φ.
     pub equilibria: Vec<EquilibriumEntry>,
     /// Whether the simulation runs.
@@ -45,6 +53,9 @@ pub struct ScriptState {
     pub selected: Option<usize>,
     /// Simulated time of the selected trajectory [s].
     pub t: f64,
+    /// The live integrator's step [s]: 1 ms, or an equal fraction of it where the
+    /// coefficients or a fast orbit ask for a finer one ([`crate::sim::Sim::step_s`]).
+    pub step_s: f64,
     /// Warnings so far: ignored link values, refused `set` values (oldest first).
     pub warnings: Vec<String>,
     /// Frames rendered since the start.
@@ -54,17 +65,25 @@ pub struct ScriptState {
 }
 
 impl ScriptState {
-    /// The app's state now.
-    pub fn of(app: &GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
+    /// The app's state now (the link is made again only where the state changed).
+    pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
+        let link = app.query().to_owned();
         let sim = app.sim();
+        let coefficients = sim.portrait().coefficients;
         Self {
             params: *sim.params(),
             trajectories: sim
                 .trajectories()
                 .iter()
-                .map(|t| InitialCondition {
-                    phi0: t.initial.phi_rad,
-                    dphi0: t.initial.dphi_rad_per_s,
+                .map(|t| {
+                    let now = t.state();
+                    TrajectoryEntry {
+                        phi0: t.initial.phi_rad,
+                        dphi0: t.initial.dphi_rad_per_s,
+                        phi: now.phi_rad,
+                        dphi: now.dphi_rad_per_s,
+                        energy_drift: t.energy_drift(&coefficients),
+                    }
                 })
                 .collect(),
             equilibria: sim
@@ -79,9 +98,10 @@ impl ScriptState {
             running: sim.is_running(),
             selected: sim.selected(),
             t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
+            step_s: sim.step_s(),
             warnings: warnings.to_vec(),
             frame,
-            link: super::link::to_query(&app.link_state()),
+            link,
         }
     }
 }
@@ -182,12 +202,15 @@ pub const SET_KEYS: &str = "preset, params, trajectories, add, running";
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
     /// with a warning naming it; the rest applies.
-    pub fn parse(value: &serde_json::Value) -> (Self, Vec<String>) {
+    /// Values are quoted by a short prefix ([`quote_json`]), so that a huge argument costs
+    /// its reading once and nothing per frame.
+    pub fn parse(value: &serde_json::Value) -> (Self, Warnings) {
         let mut cmd = Self::default();
-        let mut warnings = Vec::new();
+        let mut warnings = Warnings::new();
         let Some(object) = value.as_object() else {
             warnings.push(format!(
-                "set: expected an object with any of {SET_KEYS}; got {value}"
+                "set: expected an object with any of {SET_KEYS}; got {}",
+                quote_json(value)
             ));
             return (cmd, warnings);
         };
@@ -195,20 +218,22 @@ impl SetCommand {
             match key.as_str() {
                 "preset" => match v.as_str().and_then(Preset::from_name) {
                     Some(p) => cmd.preset = Some(p),
-                    None => {
+                    None => warnings.push_with(|| {
                         let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
-                        warnings.push(format!(
-                            "set: preset {v} ignored: unknown preset; allowed: {}",
+                        format!(
+                            "set: preset {} ignored: unknown preset; allowed: {}",
+                            quote_json(v),
                             names.join(", ")
-                        ));
-                    }
+                        )
+                    }),
                 },
                 "params" => match v.as_object() {
                     Some(fields) => {
                         for (name, x) in fields {
                             match ParamField::ALL.into_iter().find(|f| f.name() == name) {
-                                None => warnings.push(format!(
-                                    "set: params.{name} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0"
+                                None => warnings.push_with(|| format!(
+                                    "set: params.{} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0",
+                                    quote(name)
                                 )),
                                 Some(field) => {
                                     let range = field.range();
@@ -217,8 +242,9 @@ impl SetCommand {
                                         .filter(|x| (range.min..=range.max).contains(x));
                                     match ok {
                                         Some(x) => cmd.fields.push((field, x)),
-                                        None => warnings.push(format!(
-                                            "set: params.{name} = {x} ignored: {}",
+                                        None => warnings.push_with(|| format!(
+                                            "set: params.{name} = {} ignored: {}",
+                                            quote_json(x),
                                             field.allowed()
                                         )),
                                     }
@@ -226,9 +252,12 @@ impl SetCommand {
                             }
                         }
                     }
-                    None => {
-                        warnings.push(format!("set: params ignored: expected an object, got {v}"))
-                    }
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: params ignored: expected an object, got {}",
+                            quote_json(v)
+                        )
+                    }),
                 },
                 "trajectories" => {
                     cmd.trajectories = Some(initial_conditions(key, v, &mut warnings))
@@ -236,13 +265,19 @@ impl SetCommand {
                 "add" => cmd.add = initial_conditions(key, v, &mut warnings),
                 "running" => match v.as_bool() {
                     Some(b) => cmd.running = Some(b),
-                    None => warnings.push(format!(
-                        "set: running ignored: expected true or false, got {v}"
-                    )),
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: running ignored: expected true or false, got {}",
+                            quote_json(v)
+                        )
+                    }),
                 },
-                _ => warnings.push(format!(
-                    "set: {key} ignored: unknown key; allowed: {SET_KEYS}"
-                )),
+                _ => warnings.push_with(|| {
+                    format!(
+                        "set: {} ignored: unknown key; allowed: {SET_KEYS}",
+                        quote(key)
+                    )
+                }),
             }
         }
         (cmd, warnings)
@@ -281,29 +316,33 @@ impl SetCommand {
     }
 }
 
-fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Vec<String>) -> Vec<State> {
+fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Warnings) -> Vec<State> {
     let Some(items) = v.as_array() else {
-        warnings.push(format!(
-            "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {v}"
-        ));
+        warnings.push_with(|| {
+            format!(
+                "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {}",
+                quote_json(v)
+            )
+        });
         return Vec::new();
     };
     let mut out = Vec::new();
     for (n, item) in items.iter().enumerate() {
-        let get = |name: &str| {
-            item.get(name)
-                .and_then(serde_json::Value::as_f64)
-                .filter(|x| x.abs() <= MAX_IC_ABS)
-        };
-        match (get("phi0"), get("dphi0")) {
-            (Some(phi), Some(dphi)) if out.len() < MAX_TRAJECTORIES => {
-                out.push(State::new(phi, dphi));
+        let get = |name: &str| item.get(name).and_then(serde_json::Value::as_f64);
+        let ic = match (get("phi0"), get("dphi0")) {
+            (Some(phi), Some(dphi)) => {
+                Some(State::new(phi, dphi)).filter(|&ic| is_initial_condition(ic))
             }
-            (Some(_), Some(_)) => warnings.push(format!(
-                "set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories"
-            )),
-            _ => warnings.push(format!(
-                "set: {key}[{n}] = {item} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]"
+            _ => None,
+        };
+        match ic {
+            Some(ic) if out.len() < MAX_TRAJECTORIES => out.push(ic),
+            Some(_) => warnings.push_with(|| {
+                format!("set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories")
+            }),
+            None => warnings.push_with(|| format!(
+                "set: {key}[{n}] = {} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]",
+                quote_json(item)
             )),
         }
     }
