@@ -191,7 +191,7 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
                 if text == "none" {
                     set(&mut view.overlay, None)
                 } else {
-                    match ParamField::ALL.into_iter().find(|f| f.name() == text) {
+                    match ParamField::from_name(text) {
                         Some(f) => set(&mut view.overlay, Some(f)),
                         None => warn(&mut warnings, key, text, ALLOWED_OVERLAYS),
                     }

@@ -230,7 +230,7 @@ impl SetCommand {
                 "params" => match v.as_object() {
                     Some(fields) => {
                         for (name, x) in fields {
-                            match ParamField::ALL.into_iter().find(|f| f.name() == name) {
+                            match ParamField::from_name(name) {
                                 None => warnings.push_with(|| format!(
                                     "set: params.{} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0",
                                     quote(name)

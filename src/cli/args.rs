@@ -309,6 +309,39 @@ fn parse_tol(s: &str) -> Result<f64, String> {
 fn parse_samples(s: &str) -> Result<u64, String> {
     parse_whole(s, 2, MAX_SAMPLES, "")
 }
+/// A parameter that enters the motion, by its link name (`e`, `r`, `beta_deg`, `a`, `omega2`,
+/// `g`): what `bifurcation` and `atlas` sweep.
+#[expect(
+    dead_code,
+    reason = "used by the parameter-space subcommands (issue 10), landing next"
+)]
+pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
+    ParamField::from_name(s.trim())
+        .filter(|f| ParamField::MOTION.contains(f))
+        .ok_or_else(|| {
+            let names: Vec<&str> = ParamField::MOTION.iter().map(|f| f.name()).collect();
+            format!("unknown parameter; allowed: {}", names.join(", "))
+        })
+}
+
+/// A number of samples in [2, max] (counts as programs print them: `400`, `4e2`).
+#[expect(
+    dead_code,
+    reason = "used by the parameter-space subcommands (issue 10), landing next"
+)]
+pub(super) fn parse_count(s: &str, max: u64) -> Result<u64, String> {
+    parse_whole(s, 2, max, "")
+}
+
+/// Any finite number (a sweep's end, checked against its parameter's range afterwards).
+#[expect(
+    dead_code,
+    reason = "used by the parameter-space subcommands (issue 10), landing next"
+)]
+pub(super) fn parse_any_finite(s: &str) -> Result<f64, String> {
+    parse_finite(s, "a finite number is allowed")
+}
+
 fn parse_preset(s: &str) -> Result<Preset, String> {
     Preset::from_name(s.trim()).ok_or_else(|| {
         let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();

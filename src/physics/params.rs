@@ -64,6 +64,16 @@ impl ParamField {
         Self::X0,
     ];
 
+    /// The fields that enter the motion (every one but m and x0): the parameters a
+    /// bifurcation diagram or an atlas can sweep.
+    pub const MOTION: [Self; 6] = [Self::E, Self::R, Self::Beta, Self::A, Self::Omega2, Self::G];
+
+    /// Looks a field up by its machine name (`e`, `r`, `beta_deg`, `a`, `omega2`, `g`, `m`,
+    /// `x0`).
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+
     /// Short machine name, as used in JSON and URLs (`e`, `r`, `beta_deg`, …).
     pub fn name(self) -> &'static str {
         match self {
