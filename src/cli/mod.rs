@@ -5,6 +5,7 @@
 
 mod app_snapshot;
 mod args;
+mod atlas;
 mod output;
 mod snapshot;
 

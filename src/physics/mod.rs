@@ -11,6 +11,7 @@ pub mod orbits;
 pub mod params;
 pub mod quadrature;
 pub mod reactions;
+pub mod regime;
 pub mod roots;
 pub mod trig;
 mod trig_table;
@@ -25,3 +26,4 @@ pub use params::{
     ParamError, ParamField, ParamValues, Params, Preset, Range, parse_finite, parse_in_range,
 };
 pub use reactions::{Reactions, bearing_reactions};
+pub use regime::{Regime, atlas, linspace};
