@@ -10,6 +10,7 @@ use gyrorotor::physics::regime::atlas_parallel;
 use gyrorotor::physics::{
     Coefficients, ParamField, ParamValues, Params, Preset, Regime, astroid_measure, atlas, linspace,
 };
+use gyrorotor::sim::{AtlasAxis, AtlasJob};
 
 #[test]
 fn the_presets_have_the_regimes_they_are_named_for() {
@@ -187,4 +188,43 @@ fn atlas_bad_input_names_the_flag() {
     nx.extend_from_slice(&["--nx", "1"]);
     let err = String::from_utf8(run(&nx).stderr).unwrap();
     assert!(err.contains("--nx") && err.contains("[2, 4096]"), "{err}");
+}
+
+#[test]
+fn the_progressive_atlas_fills_in_coarse_to_fine_and_ends_as_the_whole_one() {
+    let base = Preset::TiltedEight.params();
+    let x = AtlasAxis::new(ParamField::Omega2, 0.0, 80.0, 100).unwrap();
+    let y = AtlasAxis::new(ParamField::A, -0.02, 0.02, 70).unwrap();
+    let whole = atlas(&base, x.field, &x.values, y.field, &y.values).unwrap();
+    // In slices of any size (the frame budget), natively shared out among the cores or not:
+    // the same cells.
+    for slice in [1, 37, 600, 100_000] {
+        let mut job = AtlasJob::new(base, x.clone(), y.clone());
+        let mut last_progress = 0.0;
+        let mut first_pass = true;
+        while !job.is_complete() {
+            assert!(job.work(slice) > 0);
+            assert!(job.progress() > last_progress);
+            last_progress = job.progress();
+            if first_pass {
+                // After the first slice something is shown everywhere (the coarse picture).
+                assert!((0..100).all(|i| (0..70).all(|j| job.display(i, j).is_some())));
+                first_pass = false;
+            }
+        }
+        assert_eq!(job.work(slice), 0);
+        for j in 0..70 {
+            for i in 0..100 {
+                assert_eq!(
+                    job.cell(i, j),
+                    Some(whole[j * 100 + i]),
+                    "slice {slice}: ({i}, {j})"
+                );
+                assert_eq!(job.display(i, j), job.cell(i, j));
+            }
+        }
+    }
+    // Ends outside the range are refused.
+    assert!(AtlasAxis::new(ParamField::Beta, 0.0, 95.0, 10).is_err());
+    assert!(AtlasAxis::new(ParamField::G, f64::NAN, 1.0, 10).is_err());
 }

@@ -1,6 +1,7 @@
 //! The live experiment: parameters and their analysis, the user's trajectories, the fixed-step
 //! clock, selection. Pure Rust, no UI: the ui layer reads it and sends [`Intent`]s.
 
+pub mod atlas_job;
 pub mod clock;
 pub mod portrait;
 pub mod trajectory;
@@ -8,6 +9,7 @@ pub mod trajectory;
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
+pub use atlas_job::{AtlasAxis, AtlasJob};
 pub use clock::{Clock, DT_S, RATES, next_rate};
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
