@@ -282,7 +282,9 @@ fn typed_values_are_refused_or_clamped_with_a_reason() {
     h.run_steps(1);
     h.key_press(egui::Key::Enter);
     h.run_steps(2);
-    h.get_by_label_contains("is not a number");
+    h.get_by_label_contains(
+        "ω2 [rad/s] = '40x': not a number; allowed range is [-10000, 10000] rad/s",
+    );
     assert_eq!(h.state().sim().params().omega2_rad_per_s(), 40.0, "refused");
 }
 
@@ -538,7 +540,7 @@ fn saved_settings_fall_back_field_by_field() {
     assert_eq!((back.view.clone(), back.rate), (saved.view.clone(), 2.0));
     assert_eq!(
         notice,
-        "Saved settings: params.r = -1.0 ignored: allowed range is [0.000001, 1000] m; \
+        "Saved settings: params.r = -1.0 ignored: out of range; allowed range is [0.000001, 1000] m; \
          defaults used for it."
     );
     // Fields that were accepted unchecked before: rate, time window, trail, overlay.

@@ -223,9 +223,9 @@ fn set_command_validates_each_part() {
     assert_eq!(cmd.add, vec![State::new(0.5, -1.0)]);
     assert_eq!(cmd.running, None);
     let expected = [
-        "set: params.e = \"x\" ignored: allowed range is [0, 1000] m",
+        "set: params.e = \"x\" ignored: not a number; allowed range is [0, 1000] m",
         "set: params.z ignored: unknown parameter",
-        "set: params.beta_deg = 100 ignored: allowed range is [0, 90] deg",
+        "set: params.beta_deg = 100 ignored: out of range; allowed range is [0, 90] deg",
         "set: add[1] = {\"phi0\":1} ignored: expected {phi0, dphi0}",
         "set: running ignored: expected true or false, got \"yes\"",
         "set: what ignored: unknown key; allowed: preset, params, trajectories, add, running",

@@ -15,7 +15,7 @@
 use std::collections::HashMap;
 
 use crate::physics::{
-    Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_in_range,
+    Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_finite, parse_in_range,
 };
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
@@ -104,7 +104,7 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
                 format!(
                     "preset={} ignored: unknown preset; allowed: {}",
                     quote(name),
-                    preset_names()
+                    Preset::names()
                 )
             }),
         }
@@ -398,8 +398,9 @@ fn parse_initial_conditions(text: &str, warnings: &mut Warnings) -> Option<Vec<S
     (!out.is_empty() || bad == 0).then_some(out)
 }
 
+/// A finite number, read as every front end reads one ([`parse_finite`]).
 fn parse_f64(text: &str) -> Option<f64> {
-    text.trim().parse::<f64>().ok().filter(|v| v.is_finite())
+    parse_finite(text, "").ok()
 }
 
 /// The shortest text that reads back to the same `f64`: Rust's shortest round-trip digits,
@@ -430,11 +431,6 @@ fn flag(slot: &mut bool, key: &str, text: &str, warnings: &mut Warnings) {
 
 fn warn(warnings: &mut Warnings, key: &str, text: &str, allowed: &str) {
     warnings.push_with(|| format!("{key}={} ignored: {allowed}", quote(text)));
-}
-
-fn preset_names() -> String {
-    let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
-    names.join(", ")
 }
 
 /// Decodes `%XX` escapes. A `+` stays a `+` (not a space, as in form encoding): every value of

@@ -97,9 +97,13 @@ fn read_params(value: Option<&Value>, warnings: &mut Warnings) -> Params {
     for field in ParamField::ALL {
         let key = field.name();
         let v = fields.get(key);
-        match v.and_then(Value::as_f64).map(|x| params.with(field, x)) {
-            Some(Ok(p)) => params = p,
-            _ => ignored(warnings, &format!("params.{key}"), v, &field.allowed()),
+        let checked = match v.and_then(Value::as_f64) {
+            Some(x) => field.validate(x),
+            None => Err(format!("not a number; {}", field.allowed())),
+        };
+        match checked.and_then(|x| params.with(field, x).map_err(|e| e.to_string())) {
+            Ok(p) => params = p,
+            Err(why) => ignored(warnings, &format!("params.{key}"), v, &why),
         }
     }
     params

@@ -219,11 +219,10 @@ impl SetCommand {
                 "preset" => match v.as_str().and_then(Preset::from_name) {
                     Some(p) => cmd.preset = Some(p),
                     None => warnings.push_with(|| {
-                        let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
                         format!(
                             "set: preset {} ignored: unknown preset; allowed: {}",
                             quote_json(v),
-                            names.join(", ")
+                            Preset::names()
                         )
                     }),
                 },
@@ -236,16 +235,15 @@ impl SetCommand {
                                     quote(name)
                                 )),
                                 Some(field) => {
-                                    let range = field.range();
-                                    let ok = x
-                                        .as_f64()
-                                        .filter(|x| (range.min..=range.max).contains(x));
-                                    match ok {
-                                        Some(x) => cmd.fields.push((field, x)),
-                                        None => warnings.push_with(|| format!(
-                                            "set: params.{name} = {} ignored: {}",
-                                            quote_json(x),
-                                            field.allowed()
+                                    let checked = match x.as_f64() {
+                                        Some(value) => field.validate(value),
+                                        None => Err(format!("not a number; {}", field.allowed())),
+                                    };
+                                    match checked {
+                                        Ok(x) => cmd.fields.push((field, x)),
+                                        Err(why) => warnings.push_with(|| format!(
+                                            "set: params.{name} = {} ignored: {why}",
+                                            quote_json(x)
                                         )),
                                     }
                                 }

@@ -318,8 +318,8 @@ pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
     ParamField::from_name(s.trim())
         .filter(|f| ParamField::MOTION.contains(f))
         .ok_or_else(|| {
-            let names: Vec<&str> = ParamField::MOTION.iter().map(|f| f.name()).collect();
-            format!("unknown parameter; allowed: {}", names.join(", "))
+            let names = ParamField::MOTION.map(ParamField::name).join(", ");
+            format!("unknown parameter; allowed: {names}")
         })
 }
 
@@ -334,10 +334,8 @@ pub(super) fn parse_any_finite(s: &str) -> Result<f64, String> {
 }
 
 fn parse_preset(s: &str) -> Result<Preset, String> {
-    Preset::from_name(s.trim()).ok_or_else(|| {
-        let names: Vec<&str> = Preset::ALL.iter().map(|p| p.name()).collect();
-        format!("unknown preset; allowed: {}", names.join(", "))
-    })
+    Preset::from_name(s.trim())
+        .ok_or_else(|| format!("unknown preset; allowed: {}", Preset::names()))
 }
 
 /// The command-line flag that sets a parameter field.

@@ -126,6 +126,19 @@ impl ParamField {
         let Range { min, max } = self.range();
         parse_in_range(text, min, max, self.unit())
     }
+
+    /// Checks a number for this field (a value that is already a number, such as JSON's):
+    /// itself where finite and in range, else why not, in the words of [`Self::parse_value`].
+    pub fn validate(self, value: f64) -> Result<f64, String> {
+        let Range { min, max } = self.range();
+        if !value.is_finite() {
+            Err(format!("not finite; {}", self.allowed()))
+        } else if (min..=max).contains(&value) {
+            Ok(value)
+        } else {
+            Err(format!("out of range; {}", self.allowed()))
+        }
+    }
 }
 
 /// Reads a finite number from text, or says why not: "not a number; {what}" or
@@ -431,6 +444,12 @@ impl Preset {
             Self::DoubleFigureEight => "double-figure-eight",
             Self::TiltedPendulum => "tilted-pendulum",
         }
+    }
+
+    /// Every preset's name, comma-separated, in order: the one list every "allowed: …"
+    /// message gives.
+    pub fn names() -> String {
+        Self::ALL.map(Self::name).join(", ")
     }
 
     /// Looks a preset up by its kebab-case name.

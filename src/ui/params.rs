@@ -6,7 +6,8 @@ use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points};
 
 use super::{field_label, optional};
 use crate::physics::{
-    EquilibriumKind, ParamField, Params, PhasePortrait, Preset, astroid_point, wrap_angle,
+    EquilibriumKind, ParamField, Params, PhasePortrait, Preset, astroid_point, parse_finite,
+    wrap_angle,
 };
 use crate::sim::{Intent, Sim, showcase_initial_conditions};
 
@@ -57,25 +58,20 @@ fn index(field: ParamField) -> usize {
 }
 
 /// Parses typed text for a field: `Ok(value)` in range, a clamped value with a notice when
-/// out of range, or the reason it is refused.
+/// out of range, or the reason it is refused (the wording every front end uses:
+/// "e [m] = 'abc': not a number; allowed range is [0, 1000] m").
 pub fn parse_typed(field: ParamField, text: &str) -> Result<(f64, Option<String>), String> {
-    let value: f64 = text
-        .trim()
-        .parse()
-        .map_err(|_| format!("{}: '{}' is not a number", field_label(field), text.trim()))?;
-    if !value.is_finite() {
-        return Err(format!("{}: the value must be finite", field_label(field)));
-    }
+    let label = field_label(field);
+    let value = parse_finite(text, &field.allowed())
+        .map_err(|why| format!("{label} = '{}': {why}", text.trim()))?;
     let range = field.range();
     if value < range.min || value > range.max {
         let clamped = value.clamp(range.min, range.max);
         return Ok((
             clamped,
             Some(format!(
-                "{}: {value} is outside [{}, {}], clamped to {clamped}",
-                field_label(field),
-                range.min,
-                range.max
+                "{label} = {value}: out of range, clamped to {clamped}; {}",
+                field.allowed()
             )),
         ));
     }

@@ -287,7 +287,7 @@ test('the address follows the state, and opening it restores the state', async (
   const warnings = await page.evaluate(() =>
     window.gyrorotor.set({ params: { omega2: 20.5, g: 'x' }, add: [{ phi0: 0.5, dphi0: -1.25 }] }),
   );
-  assert.deepEqual(warnings, ['set: params.g = "x" ignored: allowed range is [0, 1000] m/s²']);
+  assert.deepEqual(warnings, ['set: params.g = "x" ignored: not a number; allowed range is [0, 1000] m/s²']);
   await page.waitForFunction(() => location.search.includes('omega2=20.5'), null, { timeout: 10_000 });
   const search = await page.evaluate(() => location.search);
   assert.match(search, /preset=double-figure-eight/);
