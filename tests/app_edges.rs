@@ -5,8 +5,9 @@
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+use egui_plot::PlotPoint;
 use gyrorotor::app::{GyrorotorApp, Settings};
-use gyrorotor::physics::{ParamValues, Params, Preset, State};
+use gyrorotor::physics::{ParamField, ParamValues, Params, Preset, State, astroid_measure};
 use gyrorotor::sim::{DT_S, Intent};
 
 fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
@@ -74,4 +75,82 @@ fn playback_that_cannot_keep_up_slows_and_says_so() {
     h.run_steps(5);
     h.get_by_label_contains("Playback slowed to ×");
     assert!(h.state().sim().slowdown().is_some());
+}
+
+/// Drags the (λ, ψ) point along a straight line, in steps.
+fn drag_lambda_psi(h: &mut Harness<'_, GyrorotorApp>, from: [f64; 2], to: [f64; 2]) {
+    let transform = h.state().lambda_psi_transform().unwrap();
+    let screen = |p: [f64; 2]| transform.position_from_point(&PlotPoint::new(p[0], p[1]));
+    let (a, b) = (screen(from), screen(to));
+    h.drag_at(a);
+    h.run_steps(1);
+    for k in 1..=10 {
+        h.hover_at(a + (b - a) * (k as f32 / 10.0));
+        h.run_steps(1);
+    }
+    h.drop_at(b);
+    h.run_steps(2);
+}
+
+#[test]
+fn dragging_the_lambda_psi_point_across_the_astroid_changes_the_equilibria() {
+    let mut h = harness(Settings::default());
+    h.run_steps(3);
+    let c = h.state().sim().portrait().coefficients;
+    let start = [c.lambda().unwrap(), c.psi().unwrap()];
+    assert_eq!(
+        h.state().sim().portrait().equilibria.len(),
+        4,
+        "figure eight"
+    );
+    let target = [1.2, 0.5]; // outside the astroid
+    assert!(astroid_measure(target[0], target[1]) > 1.0);
+    drag_lambda_psi(&mut h, start, target);
+    let sim = h.state().sim();
+    let c = sim.portrait().coefficients;
+    let (l, s) = (c.lambda().unwrap(), c.psi().unwrap());
+    assert!(
+        (l - 1.2).abs() < 0.03 && (s - 0.5).abs() < 0.03,
+        "(λ, ψ) = ({l}, {s})"
+    );
+    assert_eq!(
+        sim.portrait().equilibria.len(),
+        2,
+        "outside: two equilibria"
+    );
+    // Only ω2 and a moved.
+    let (before, after) = (Settings::default().params, *sim.params());
+    for field in [
+        ParamField::E,
+        ParamField::R,
+        ParamField::Beta,
+        ParamField::G,
+    ] {
+        assert_eq!(before.get(field), after.get(field), "{field}");
+    }
+    assert!(after.a_m() != 0.0 && after.omega2_rad_per_s() < 40.0);
+    // And back inside: four again.
+    drag_lambda_psi(&mut h, [l, s], [0.4, 0.1]);
+    assert_eq!(h.state().sim().portrait().equilibria.len(), 4);
+}
+
+#[test]
+fn another_slider_leaves_a_trace_in_the_lambda_psi_map() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    for omega2 in [40.0, 42.0, 44.0, 46.0] {
+        let p = h
+            .state()
+            .sim()
+            .params()
+            .with(ParamField::Omega2, omega2)
+            .unwrap();
+        h.state_mut().push_intent(Intent::SetParams(p));
+        h.run_steps(2);
+    }
+    assert_eq!(
+        h.state().ui_lambda_psi_trace().len(),
+        4,
+        "one point per value"
+    );
 }

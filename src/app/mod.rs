@@ -295,6 +295,16 @@ impl GyrorotorApp {
         self.ui_state.phase_transform
     }
 
+    /// The (λ, ψ) map's transform of the last frame (plot ↔ screen).
+    pub fn lambda_psi_transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.ui_state.lambda_psi.transform()
+    }
+
+    /// The (λ, ψ) map's trace, oldest first.
+    pub fn ui_lambda_psi_trace(&self) -> Vec<[f64; 2]> {
+        self.ui_state.lambda_psi.trace().collect()
+    }
+
     /// The notice line, if any (load failures, limits).
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref().or(self.sim.notice())
@@ -420,6 +430,7 @@ impl eframe::App for GyrorotorApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     params::params_ui(ui, sim, &mut state.param_text, intents);
+                    state.lambda_psi.ui(ui, sim, intents);
                 });
             });
         egui::Panel::right("plots")

@@ -26,4 +26,4 @@ pub use params::{
     ParamError, ParamField, ParamValues, Params, Preset, Range, parse_finite, parse_in_range,
 };
 pub use reactions::{Reactions, bearing_reactions};
-pub use regime::{Regime, atlas, linspace};
+pub use regime::{Regime, atlas, linspace, omega2_and_a_for};

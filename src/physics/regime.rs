@@ -159,3 +159,52 @@ pub fn linspace(from: f64, to: f64, n: usize) -> Vec<f64> {
             .collect(),
     }
 }
+
+/// The support rate ω2 [rad/s] and offset a [m] that put the paper's (λ, ψ) at the given
+/// point, the other parameters as in `base`, and why not where they cannot.
+///
+/// ψ = k_a / k_c = a · 4 e sin β / (r² N) does not depend on ω2, and λ = k_g / k_c =
+/// g · 4 e sin β / (r² N ω2²) does not depend on a (physics.md §2): so a follows from ψ and
+/// |ω2| from λ (ω2 keeps the sign of `base`'s). λ has the sign of N, whatever ω2: a λ of the
+/// other sign is reached as closely as the range allows (|ω2| at its largest). Values beyond
+/// the allowed ranges are clamped to them. Errors: λ, ψ undefined (N = 0: tan β = r/(2e)),
+/// or fixed at 0 (e = 0 or β = 0).
+pub fn omega2_and_a_for(base: &Params, lambda: f64, psi: f64) -> Result<(f64, f64), String> {
+    if !(lambda.is_finite() && psi.is_finite()) {
+        return Err("λ and ψ must be finite".to_owned());
+    }
+    // Per unit ω2² and unit a: k_c = ω2² n, k_a = ω2² a q, k_g = g q.
+    let unit = base
+        .with(ParamField::Omega2, 1.0)
+        .and_then(|p| p.with(ParamField::A, 1.0))
+        .map_err(|e| e.to_string())?;
+    let c = Coefficients::from_params(&unit);
+    let (n, q) = (c.k_c, c.k_a);
+    if n == 0.0 {
+        return Err(
+            "λ and ψ are undefined at this skew: k_c = 0 for every ω2 (tan β = r/(2e))".to_owned(),
+        );
+    }
+    if q == 0.0 {
+        return Err("λ = ψ = 0 for every ω2 and a here (e = 0 or β = 0)".to_owned());
+    }
+    let a_range = ParamField::A.range();
+    let a_m = (psi * n / q).clamp(a_range.min, a_range.max);
+    let w_range = ParamField::Omega2.range();
+    let sign = if base.omega2_rad_per_s() < 0.0 {
+        -1.0
+    } else {
+        1.0
+    };
+    let w2 = c.k_g / (lambda * n);
+    let magnitude = if c.k_g == 0.0 {
+        // g = 0: λ = 0 for every ω2; keep the current rate (or 1 rad/s from rest).
+        let w = base.omega2_rad_per_s().abs();
+        if w > 0.0 { w } else { 1.0 }
+    } else if w2 > 0.0 && w2.is_finite() {
+        w2.sqrt().min(w_range.max)
+    } else {
+        w_range.max
+    };
+    Ok((sign * magnitude, a_m))
+}

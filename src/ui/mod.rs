@@ -3,6 +3,7 @@
 
 pub mod controls;
 pub mod help;
+pub mod lambda_psi;
 pub mod params;
 pub mod phase_plane;
 pub mod potential;
@@ -75,6 +76,8 @@ pub struct UiState {
     pub scene_rect: Option<eframe::egui::Rect>,
     /// The 3D camera's orbit offsets.
     pub orbit: scene_view::Orbit,
+    /// The (λ, ψ) map's own state (trace, drag).
+    pub lambda_psi: lambda_psi::LambdaPsiView,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.

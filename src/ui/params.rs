@@ -2,12 +2,10 @@
 //! read-out of Ω², λ, ψ, the equilibria and the astroid.
 
 use eframe::egui;
-use egui_plot::{Line, MarkerShape, Plot, PlotPoints, Points};
 
 use super::{field_label, optional};
 use crate::physics::{
-    EquilibriumKind, ParamField, Params, PhasePortrait, Preset, astroid_point, parse_finite,
-    wrap_angle,
+    EquilibriumKind, ParamField, Params, PhasePortrait, Preset, parse_finite, wrap_angle,
 };
 use crate::sim::{Intent, Sim, showcase_initial_conditions};
 
@@ -245,38 +243,9 @@ fn readout_ui(ui: &mut egui::Ui, p: &PhasePortrait) {
             e.energy
         ));
     }
-    astroid_ui(ui, p);
-}
-
-/// The (λ, ψ) plane with the astroid and the current point.
-fn astroid_ui(ui: &mut egui::Ui, p: &PhasePortrait) {
-    let curve: PlotPoints<'_> = (0..=256)
-        .map(|k| {
-            let (l, s) = astroid_point(std::f64::consts::TAU * k as f64 / 256.0);
-            [l, s]
-        })
-        .collect();
-    Plot::new("astroid")
-        .height(150.0)
-        .data_aspect(1.0)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .x_axis_label("λ")
-        .y_axis_label("ψ")
-        .default_x_bounds(-1.6, 1.6)
-        .default_y_bounds(-1.2, 1.2)
-        .show(ui, |plot_ui| {
-            plot_ui.line(Line::new("astroid", curve).color(egui::Color32::GRAY));
-            if let (Some(l), Some(s)) = (p.coefficients.lambda(), p.coefficients.psi()) {
-                let shown = [l.clamp(-1.6, 1.6), s.clamp(-1.2, 1.2)];
-                plot_ui.points(
-                    Points::new("(λ, ψ)", vec![shown])
-                        .shape(MarkerShape::Circle)
-                        .filled(true)
-                        .radius(5.0)
-                        .color(egui::Color32::from_rgb(255, 170, 0)),
-                );
-            }
-        });
+    // Always four lines: what follows (the (λ, ψ) map) must not move while a slider or a
+    // drag changes the number of equilibria.
+    for _ in p.equilibria.len()..4 {
+        ui.label(" ");
+    }
 }

@@ -1,0 +1,208 @@
+//! The (λ, ψ) map: the astroid |λ|^{2/3} + |ψ|^{2/3} = 1 with its regions named, the line
+//! ψ = 0 of the perfect pitchfork, and the current parameter point, draggable: dragging it
+//! sets ω2 and a (λ ∝ 1/ω2², ψ = λ a ω2²/g), the other parameters held. While another slider
+//! moves, the point leaves a short trace.
+
+use std::collections::VecDeque;
+
+use eframe::egui::{self, Pos2};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
+
+use crate::physics::{Coefficients, ParamField, astroid_point, omega2_and_a_for};
+use crate::sim::{Intent, Sim};
+
+/// Points of the trace kept (the last ones).
+const TRACE_POINTS: usize = 48;
+/// How near the point [px] a press grabs it.
+const GRAB_RADIUS_PX: f32 = 14.0;
+/// The plotted window: λ ∈ [−1.6, 1.6], ψ ∈ [−1.2, 1.2]; the point is pinned to its edge
+/// when outside.
+const LAMBDA_EXTENT: f64 = 1.6;
+const PSI_EXTENT: f64 = 1.2;
+
+/// The view's own state: the trace, the drag, and the last frame's transform.
+#[derive(Clone, Debug, Default)]
+pub struct LambdaPsiView {
+    trace: VecDeque<[f64; 2]>,
+    last: Option<[f64; 2]>,
+    dragging: bool,
+    transform: Option<egui_plot::PlotTransform>,
+}
+
+impl LambdaPsiView {
+    /// The last frame's transform between the plot (λ, ψ) and the screen (for tests, the page).
+    pub fn transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.transform
+    }
+
+    /// The trace's points, oldest first.
+    pub fn trace(&self) -> impl Iterator<Item = [f64; 2]> + '_ {
+        self.trace.iter().copied()
+    }
+
+    /// Follows the current point: a move that did not come from this view's drag extends the
+    /// trace; undefined (λ, ψ) clears it.
+    fn follow(&mut self, point: Option<[f64; 2]>) {
+        match point {
+            None => {
+                self.trace.clear();
+                self.last = None;
+            }
+            Some(p) if self.last != Some(p) => {
+                if self.dragging {
+                    self.trace.clear();
+                } else {
+                    if self.trace.is_empty()
+                        && let Some(previous) = self.last
+                    {
+                        self.trace.push_back(previous);
+                    }
+                    self.trace.push_back(p);
+                    while self.trace.len() > TRACE_POINTS {
+                        self.trace.pop_front();
+                    }
+                }
+                self.last = Some(p);
+            }
+            Some(_) => {}
+        }
+    }
+
+    /// The map, with the point draggable; pushes `SetParams` while it is dragged or clicked.
+    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>) {
+        let c = sim.portrait().coefficients;
+        let point = lambda_psi(&c);
+        self.follow(point);
+        let weak = ui.visuals().weak_text_color();
+        let response = Plot::new("lambda_psi")
+            .height(170.0)
+            .data_aspect(1.0)
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_double_click_reset(false)
+            .x_axis_label("λ")
+            .y_axis_label("ψ")
+            .default_x_bounds(-LAMBDA_EXTENT, LAMBDA_EXTENT)
+            .default_y_bounds(-PSI_EXTENT, PSI_EXTENT)
+            .show(ui, |plot_ui| {
+                for item in astroid_items() {
+                    plot_ui.line(item);
+                }
+                for text in region_labels(weak) {
+                    plot_ui.text(text);
+                }
+                if self.trace.len() > 1 {
+                    let trace: PlotPoints<'_> = self.trace.iter().map(|&p| shown(p)).collect();
+                    plot_ui.line(
+                        Line::new("trace", trace)
+                            .color(egui::Color32::from_rgba_unmultiplied(255, 170, 0, 110)),
+                    );
+                }
+                match point {
+                    Some(p) => plot_ui.points(
+                        Points::new("(λ, ψ)", vec![shown(p)])
+                            .shape(MarkerShape::Circle)
+                            .filled(true)
+                            .radius(6.0)
+                            .color(egui::Color32::from_rgb(255, 170, 0)),
+                    ),
+                    None => plot_ui.text(Text::new(
+                        "undefined",
+                        PlotPoint::new(0.0, -0.9),
+                        "λ, ψ undefined here: k_c = 0",
+                    )),
+                }
+            });
+        let transform = response.transform;
+        self.transform = Some(transform);
+        let r = &response.response;
+        let to_plot = |pos: Pos2| transform.value_from_position(pos);
+        let near_point = |pos: Pos2| {
+            point.is_some_and(|p| {
+                let [l, s] = shown(p);
+                transform
+                    .position_from_point(&PlotPoint::new(l, s))
+                    .distance(pos)
+                    <= GRAB_RADIUS_PX
+            })
+        };
+        let press_origin = ui.input(|i| i.pointer.press_origin());
+        if r.drag_started_by(egui::PointerButton::Primary)
+            && let Some(pos) = press_origin.or(r.interact_pointer_pos())
+        {
+            self.dragging = near_point(pos);
+        }
+        let moving = (self.dragging && r.dragged()) || r.clicked();
+        let target = if moving {
+            r.interact_pointer_pos()
+        } else {
+            None
+        };
+        if r.drag_stopped() {
+            self.dragging = false;
+        }
+        if let Some(pos) = target {
+            let p = to_plot(pos);
+            let base = *sim.params();
+            if let Ok((omega2, a)) = omega2_and_a_for(&base, p.x, p.y)
+                && let Ok(params) = base
+                    .with(ParamField::Omega2, omega2)
+                    .and_then(|q| q.with(ParamField::A, a))
+            {
+                intents.push(Intent::SetParams(params));
+            }
+        }
+        if r.hovered() {
+            r.clone().on_hover_text(
+                "Drag the point (or click) to set ω2 and a (λ = k_g/k_c falls as 1/ω2², ψ = k_a/k_c grows with a); the other parameters stay",
+            );
+        }
+    }
+}
+
+/// (λ, ψ) of the coefficients, where defined.
+fn lambda_psi(c: &Coefficients) -> Option<[f64; 2]> {
+    Some([c.lambda()?, c.psi()?])
+}
+
+/// A point pinned to the plotted window.
+fn shown([l, s]: [f64; 2]) -> [f64; 2] {
+    [
+        l.clamp(-LAMBDA_EXTENT, LAMBDA_EXTENT),
+        s.clamp(-PSI_EXTENT, PSI_EXTENT),
+    ]
+}
+
+/// The astroid and the line ψ = 0 of the perfect pitchfork (dashed).
+fn astroid_items() -> [Line<'static>; 2] {
+    let curve: PlotPoints<'_> = (0..=256)
+        .map(|k| {
+            let (l, s) = astroid_point(std::f64::consts::TAU * k as f64 / 256.0);
+            [l, s]
+        })
+        .collect();
+    let axis: PlotPoints<'_> = vec![[-LAMBDA_EXTENT, 0.0], [LAMBDA_EXTENT, 0.0]].into();
+    [
+        Line::new("astroid", curve).color(egui::Color32::GRAY),
+        Line::new("ψ = 0: perfect pitchfork", axis)
+            .color(egui::Color32::DARK_GRAY)
+            .style(LineStyle::dashed_dense()),
+    ]
+}
+
+/// The regions' names.
+fn region_labels(color: egui::Color32) -> [Text; 3] {
+    let label = |x: f64, y: f64, text: &str| {
+        Text::new(
+            text,
+            PlotPoint::new(x, y),
+            egui::RichText::new(text).small().color(color),
+        )
+    };
+    [
+        label(0.0, 0.35, "inside: 4 equilibria"),
+        label(0.0, 1.05, "outside: 2"),
+        label(-1.05, 0.12, "ψ = 0"),
+    ]
+}
