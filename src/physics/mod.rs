@@ -9,6 +9,7 @@ pub mod geometry;
 pub mod integrators;
 pub mod orbits;
 pub mod params;
+pub mod period_energy;
 pub mod quadrature;
 pub mod reactions;
 pub mod roots;
@@ -24,4 +25,5 @@ pub use orbits::{Orbit, PhasePortrait, SeparatrixBranch};
 pub use params::{
     ParamError, ParamField, ParamValues, Params, Preset, Range, parse_finite, parse_in_range,
 };
+pub use period_energy::{FamilyKind, OrbitFamily, PeriodSample};
 pub use reactions::{Reactions, bearing_reactions};

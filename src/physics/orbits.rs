@@ -585,7 +585,7 @@ fn positive_arc(from: f64, to: f64) -> f64 {
 /// (slope from a small secant) from `guess`, kept inside the bracket the evaluations build
 /// up, falling back on bisection (geometric while the bracket spans decades); it stops where
 /// the step or the bracket is a few units in the last place of t.
-fn turning_offset(f: impl Fn(f64) -> f64, limit: f64, guess: f64) -> f64 {
+pub(super) fn turning_offset(f: impl Fn(f64) -> f64, limit: f64, guess: f64) -> f64 {
     let (mut lo, mut hi) = (0.0_f64, limit);
     let mut t = if guess > 0.0 && guess < limit {
         guess
