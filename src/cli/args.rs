@@ -32,6 +32,8 @@ pub enum Command {
     Period(InitialCondition),
     /// Bearing reactions (kinetic pressures) at a state, in the support frame.
     Reactions(StateArgs),
+    /// The period–energy families T(E): every orbit family, its energy range and samples.
+    PeriodEnergy(super::period_energy::PeriodEnergyArgs),
     /// Render a picture without a window (software Vulkan where there is no GPU).
     Snapshot(SnapshotArgs),
 }
@@ -325,10 +327,6 @@ pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
 }
 
 /// A number of samples in [2, max] (counts as programs print them: `400`, `4e2`).
-#[expect(
-    dead_code,
-    reason = "used by the parameter-space subcommands (issue 10), landing next"
-)]
 pub(super) fn parse_count(s: &str, max: u64) -> Result<u64, String> {
     parse_whole(s, 2, max, "")
 }

@@ -6,6 +6,7 @@
 mod app_snapshot;
 mod args;
 mod output;
+mod period_energy;
 mod snapshot;
 
 use std::ffi::OsString;
