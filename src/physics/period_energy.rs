@@ -39,6 +39,14 @@ pub const SEPARATRIX_GAP_REL: f64 = 10.0 * SEPARATRIX_BAND_REL;
 /// Closest approach of a sample to the bottom of a well, relative to the family's width
 /// (energy_max − energy_min): there T is within ~1e-12 of its small-oscillation limit.
 pub const BOTTOM_GAP_REL: f64 = 1e-12;
+/// Closest approach of a sample to a degenerate minimum (the pitchfork), relative to the
+/// family's width: there the turning points of a tiny libration are roots of a near-quadruple
+/// root of the turning-point quartic, known only to ~ε^{1/4} ≈ 1e-4 rad, so amplitudes must be
+/// far larger (≈ 0.02 rad at this ΔE for the pitchfork of physics.md §4).
+pub const DEGENERATE_BOTTOM_GAP_REL: f64 = 1e-8;
+/// Closest approach of a sample to the bottom of a well in units of the rounding of E
+/// (relative to max(|E|, scale)), where [`BOTTOM_GAP_REL`] of the width would be below it.
+pub const BOTTOM_ROUNDING_REL: f64 = 1e-14;
 /// How far above the highest maximum rotation samples reach, relative to the scale: there
 /// T ≈ 2π/√(2E) within ~1 %.
 pub const ROTATION_SPAN_REL: f64 = 1e2;
@@ -358,26 +366,26 @@ impl PhasePortrait {
 
     /// `samples` points of T(E) in `family` (at most [`MAX_SAMPLES`]), energies ascending,
     /// spaced so that they reach both ends: geometrically in the distance to each end, down to
-    /// [`BOTTOM_GAP_REL`] of the width at the bottom of a well and to [`SEPARATRIX_GAP_REL`] ·
-    /// scale at a separatrix (up to [`ROTATION_SPAN_REL`] · scale above the top for
-    /// rotations). Each period is `self.period_s` of the sample's start state; a sample whose
+    /// [`BOTTOM_GAP_REL`] of the width at the bottom of a well (or [`BOTTOM_ROUNDING_REL`] of
+    /// the energy, where that is larger) and to [`SEPARATRIX_GAP_REL`] · scale at a separatrix (up to [`ROTATION_SPAN_REL`] · scale above the top for
+    /// rotations). Each start state is `family.start_state(energy)` and each period
+    /// `self.period_s` of it; a sample whose
     /// start state has no period (a sliver of a family within rounding of a separatrix) is
     /// left out, and a family narrower than [`MIN_SAMPLED_WIDTH_REL`] · scale has none.
     pub fn period_energy_samples(&self, family: &OrbitFamily, samples: usize) -> Vec<PeriodSample> {
         let n = samples.min(MAX_SAMPLES);
         let c = &self.coefficients;
         let scale = c.scale();
-        let base_energy = c.potential(family.base_phi_rad);
-        // Energies as ΔE above the base, for accuracy at the bottom of deep wells.
-        let deltas: Vec<f64> = match family.energy_max {
+        let energies: Vec<f64> = match family.energy_max {
             None => {
                 let (lo, hi) = if c.potential_is_constant() {
                     CONSTANT_POTENTIAL_ENERGIES
                 } else {
                     (SEPARATRIX_GAP_REL * scale, ROTATION_SPAN_REL * scale)
                 };
-                let offset = family.energy_min - base_energy;
-                geometric(lo, hi, n).map(|d| offset + d).collect()
+                geometric(lo, hi, n)
+                    .map(|d| family.energy_min + d)
+                    .collect()
             }
             Some(max) => {
                 let width = max - family.energy_min;
@@ -385,25 +393,31 @@ impl PhasePortrait {
                     return Vec::new();
                 }
                 let gap_sep = SEPARATRIX_GAP_REL * scale / width;
+                // At the bottom of a well, no closer than the rounding of E allows.
                 let gap_min = if family.center_phi_rad.is_some() {
-                    BOTTOM_GAP_REL
+                    let rounding = BOTTOM_ROUNDING_REL * family.energy_min.abs().max(scale);
+                    let relative = if family.small_oscillation_period_s.is_some() {
+                        BOTTOM_GAP_REL
+                    } else {
+                        DEGENERATE_BOTTOM_GAP_REL
+                    };
+                    relative.max(rounding / width)
                 } else {
                     gap_sep
                 };
-                // ratio r = (E − E_min)/(E_max − E), geometric from gap_min to 1/gap_sep.
-                let offset = family.energy_min - base_energy;
+                // r = (E − E_min)/(E_max − E), geometric from gap_min to 1/gap_sep.
                 geometric(gap_min, 1.0 / gap_sep, n)
-                    .map(|r| offset + width * r / (1.0 + r))
+                    .map(|r| family.energy_min + width * r / (1.0 + r))
                     .collect()
             }
         };
-        deltas
+        energies
             .into_iter()
-            .filter_map(|delta| {
-                let start = family.start_state_above_base(delta)?;
+            .filter_map(|energy| {
+                let start = family.start_state(energy)?;
                 let period_s = self.period_s(start)?;
                 Some(PeriodSample {
-                    energy: base_energy + delta,
+                    energy,
                     period_s,
                     start,
                 })
