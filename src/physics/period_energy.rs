@@ -389,7 +389,7 @@ impl PhasePortrait {
             }
             Some(max) => {
                 let width = max - family.energy_min;
-                if !(width > MIN_SAMPLED_WIDTH_REL * scale) {
+                if width.is_nan() || width <= MIN_SAMPLED_WIDTH_REL * scale {
                     return Vec::new();
                 }
                 let gap_sep = SEPARATRIX_GAP_REL * scale / width;
