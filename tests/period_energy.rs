@@ -563,3 +563,38 @@ fn cli_constant_potential_gives_free_rotations() {
         }
     }
 }
+
+proptest::proptest! {
+    #![proptest_config(proptest::prelude::ProptestConfig::with_cases(500))]
+
+    /// Over the whole allowed parameter range: the families end in the rotations, their ranges
+    /// chain (each libration's top is a separatrix energy or the top of V), and every sample
+    /// is finite, in its family, of its energy, and the period of its own start state.
+    #[test]
+    fn families_hold_over_the_whole_parameter_range(params in common::params::any_params()) {
+        let p = from_params(&params);
+        let scale = p.coefficients.scale();
+        let families = p.orbit_families();
+        let rotations: Vec<_> = families
+            .iter()
+            .filter(|f| f.kind == FamilyKind::Rotation)
+            .map(|f| f.direction)
+            .collect();
+        proptest::prop_assert_eq!(rotations, [Some(1), Some(-1)]);
+        for f in &families {
+            for s in p.period_energy_samples(f, 8) {
+                proptest::prop_assert!(s.period_s.is_finite() && s.period_s > 0.0);
+                proptest::prop_assert!(f.contains_energy(s.energy));
+                let e = p.coefficients.energy(s.start);
+                proptest::prop_assert!((e - s.energy).abs() <= 1e-12 * scale.max(s.energy.abs()));
+                proptest::prop_assert_eq!(p.period_s(s.start), Some(s.period_s));
+                let kind_matches = matches!(
+                    (f.kind, p.classify(s.start)),
+                    (FamilyKind::Libration, Orbit::Libration { .. })
+                        | (FamilyKind::Rotation, Orbit::Rotation { .. })
+                );
+                proptest::prop_assert!(kind_matches, "{:?} at E = {}", f, s.energy);
+            }
+        }
+    }
+}

@@ -137,6 +137,11 @@ impl OrbitFamily {
     /// libration at rest at its upper turning point (the larger φ, reached from the base minimum
     /// going up), for a rotation at the top of V (the highest maximum) with φ' of the family's
     /// sign. φ in [−π, π). `None` where E is outside the range.
+    ///
+    /// An energy within [`SEPARATRIX_BAND_REL`] · scale of a separatrix energy gives a state
+    /// that `PhasePortrait::classify` puts on the separatrix (no period): it is not nudged,
+    /// since any nudge would change its energy; [`PhasePortrait::period_energy_samples`] keeps
+    /// [`SEPARATRIX_GAP_REL`] · scale away instead.
     pub fn start_state(&self, energy: f64) -> Option<State> {
         if !self.contains_energy(energy) {
             return None;
@@ -510,6 +515,34 @@ mod tests {
                 let free = TAU / (2.0 * x.energy).sqrt();
                 assert!((x.period_s - free).abs() < 1e-12 * free);
             }
+        }
+    }
+
+    #[test]
+    fn start_state_within_the_separatrix_band_is_on_the_separatrix() {
+        let p = portrait(Preset::FigureEight);
+        let scale = p.coefficients.scale();
+        for f in p.orbit_families() {
+            let (e_s, inward) = match f.energy_max {
+                Some(max) => (max, -1.0),
+                None => (f.energy_min, 1.0),
+            };
+            let inside_band = f.start_state(e_s + inward * 0.5 * SEPARATRIX_BAND_REL * scale);
+            let y = inside_band.unwrap();
+            assert!(
+                matches!(p.classify(y), crate::physics::Orbit::Separatrix { .. }),
+                "{f:?}"
+            );
+            assert_eq!(p.period_s(y), None);
+            // The closest sample is outside the band and has a period.
+            let samples = p.period_energy_samples(&f, 16);
+            let closest = if inward < 0.0 {
+                samples[15]
+            } else {
+                samples[0]
+            };
+            let gap = (closest.energy - e_s).abs();
+            assert!(gap > SEPARATRIX_BAND_REL * scale && gap < 2.0 * SEPARATRIX_GAP_REL * scale);
         }
     }
 
