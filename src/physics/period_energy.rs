@@ -547,6 +547,29 @@ mod tests {
     }
 
     #[test]
+    fn a_well_too_shallow_for_the_separatrix_band_has_no_samples() {
+        // Just inside the fold: a centre–saddle pair whose well is ~1e-12 of the scale deep.
+        let psi = 0.3;
+        let lambda = crate::physics::lambda_fold(psi).unwrap() * (1.0 - 1e-8);
+        let p = PhasePortrait::new(Coefficients::from_paper(1.0, lambda, psi));
+        assert_eq!(p.equilibria.len(), 4);
+        let scale = p.coefficients.scale();
+        let families = p.orbit_families();
+        let shallow: Vec<_> = families
+            .iter()
+            .filter(|f| {
+                f.energy_max
+                    .is_some_and(|m| m - f.energy_min < MIN_SAMPLED_WIDTH_REL * scale)
+            })
+            .collect();
+        assert!(!shallow.is_empty(), "{families:?}");
+        for f in &families {
+            let n = p.period_energy_samples(f, 8).len();
+            assert_eq!(n, if shallow.contains(&f) { 0 } else { 8 }, "{f:?}");
+        }
+    }
+
+    #[test]
     fn start_state_outside_the_range_is_none() {
         let p = portrait(Preset::HeavyPendulum);
         let f = p.orbit_families();
