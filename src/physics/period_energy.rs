@@ -16,7 +16,9 @@
 //! Degenerate equilibria are placed by the sign of V' on either side: a degenerate minimum
 //! (at the pitchfork) or maximum bounds families like a centre or a saddle (its small-oscillation
 //! period is infinite and the divergence at it is a power law, so neither is reported); a
-//! degenerate inflection (on a fold) bounds nothing and is passed over.
+//! degenerate inflection (on a fold, to rounding) bounds nothing and is passed over: its energy
+//! then lies inside a libration or rotation family, where T has an isolated power-law peak (the
+//! orbit at that energy creeps up to the inflection and never leaves it).
 //!
 //! Where V is constant (k_g = k_c = k_a = 0, V ≡ 0) every motion is a uniform rotation,
 //! T = 2π/√(2E): the two rotation families start at E = 0 and are sampled over
@@ -83,13 +85,15 @@ struct Extremum {
 }
 
 /// One family of orbits: a continuum of orbits of one kind, one per energy in
-/// (`energy_min`, `energy_max`), whose period T(E) is continuous there.
+/// (`energy_min`, `energy_max`), whose period T(E) is continuous there (except at the energy of
+/// a degenerate inflection exactly on a fold; see the module documentation).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct OrbitFamily {
     /// Libration or rotation.
     pub kind: FamilyKind,
-    /// For a libration about one minimum of V: its φ [rad] in [−π, π); `None` for the
-    /// librations round a whole figure eight and for rotations.
+    /// For a libration about one minimum of V (a centre, or a degenerate minimum at the
+    /// pitchfork): its φ [rad] in [−π, π); `None` for the librations round a whole figure eight
+    /// and for rotations.
     pub center_phi_rad: Option<f64>,
     /// Number of minima of V the orbits enclose (1 or 2 for librations, 0 for rotations).
     pub minima_enclosed: u8,
