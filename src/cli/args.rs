@@ -32,6 +32,8 @@ pub enum Command {
     Period(InitialCondition),
     /// Bearing reactions (kinetic pressures) at a state, in the support frame.
     Reactions(StateArgs),
+    /// The period–energy families T(E): every orbit family, its energy range and samples.
+    PeriodEnergy(super::period_energy::PeriodEnergyArgs),
     /// Render a picture without a window (software Vulkan where there is no GPU).
     Snapshot(SnapshotArgs),
     /// The regime of the portrait (centres, saddles, sign of Ω², symmetry) over a grid of two

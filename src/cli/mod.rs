@@ -7,6 +7,7 @@ mod app_snapshot;
 mod args;
 mod atlas;
 mod output;
+mod period_energy;
 mod snapshot;
 
 use std::ffi::OsString;

@@ -86,6 +86,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),
         Command::Atlas(args) => super::atlas::atlas(params, args),
+        Command::PeriodEnergy(args) => super::period_energy::period_energy(coefficients, args),
     }
 }
 
