@@ -141,3 +141,48 @@ fn the_expansion_hands_over_to_the_quadrature_smoothly() {
     }
     assert!(checked >= 8, "{checked} centres");
 }
+
+#[test]
+fn librations_about_the_degenerate_minimum_at_the_pitchfork() {
+    // λ = 1, ψ = 0 exactly: at φ = 0 V'' = 0 and V rises as φ⁴ (k_c/8 · φ⁴... a quartic well).
+    let p = PhasePortrait::new(Coefficients::from_paper(1.0, 1.0, 0.0));
+    let at_zero = p
+        .equilibria
+        .iter()
+        .find(|e| e.phi_rad.abs() < 1e-6)
+        .unwrap();
+    assert_eq!(at_zero.kind, EquilibriumKind::Degenerate);
+    let mut periods = Vec::new();
+    for amplitude in [1e-2, 1e-3, 1e-4, 1e-6] {
+        for y in [State::new(amplitude, 0.0), State::new(-amplitude, 0.0)] {
+            match p.classify(y) {
+                Orbit::Libration {
+                    center_phi_rad: Some(c),
+                    phi_min_rad,
+                    phi_max_rad,
+                    ..
+                } => {
+                    assert_eq!(c, at_zero.phi_rad);
+                    // Symmetric well: the turning points are ±A, to the rounding of V(A) − V(0),
+                    // a difference of terms O(A²) that cancel to O(A⁴) (~1e-8 relative at
+                    // A = 1e-4, ~1e-5 at 1e-6).
+                    let tolerance = if amplitude >= 1e-4 { 1e-6 } else { 1e-3 };
+                    assert!(
+                        (phi_max_rad - amplitude).abs() < tolerance * amplitude,
+                        "{y:?}"
+                    );
+                    assert!(
+                        (phi_min_rad + amplitude).abs() < tolerance * amplitude,
+                        "{y:?}: [{phi_min_rad}, {phi_max_rad}] about {c}"
+                    );
+                }
+                other => panic!("{y:?}: {other:?}"),
+            }
+        }
+        periods.push(p.period_s(State::new(amplitude, 0.0)).unwrap());
+    }
+    // In a quartic well T ∝ 1/A: ten times smaller, ten times slower (to the φ⁶ correction).
+    for w in periods.windows(2).take(2) {
+        assert!((w[1] / w[0] - 10.0).abs() < 0.01, "{periods:?}");
+    }
+}

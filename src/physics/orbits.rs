@@ -14,6 +14,9 @@ pub const SEPARATRIX_BAND_REL: f64 = 1e-10;
 /// given outside [−π, π) that wraps to within `AT_REST_WRAP_REL · max(|φ|, π)` of it (the
 /// rounding of the wrap: at most 1.5 units in the last place). Anything else moves.
 pub const AT_REST_WRAP_REL: f64 = f64::EPSILON;
+/// How far from a degenerate equilibrium [rad] V is probed to tell a minimum (V rises on both
+/// sides, as at the pitchfork) from a maximum or an inflection.
+const DEGENERATE_PROBE_RAD: f64 = 1e-4;
 /// Librations whose relative anharmonic period correction is below this use the
 /// second-order expansion of the period about the centre (see [`PhasePortrait::period_s`]).
 pub const SMALL_OSCILLATION_REL: f64 = 1e-8;
@@ -231,17 +234,25 @@ impl PhasePortrait {
         let c = &self.coefficients;
         let eqs = self.equilibria.as_slice();
         let n = eqs.len();
+        // A minimum of V: a centre, or a degenerate equilibrium (V'' = 0 to rounding, as at
+        // the pitchfork itself) that V rises from on both sides.
+        let is_minimum = |e: &super::Equilibrium| match e.kind {
+            EquilibriumKind::Center => true,
+            EquilibriumKind::Saddle => false,
+            EquilibriumKind::Degenerate => {
+                let rise = |x: f64| -c.potential_step(e.phi_rad, x);
+                rise(DEGENERATE_PROBE_RAD) > 0.0 && rise(-DEGENERATE_PROBE_RAD) > 0.0
+            }
+        };
         for (i, centre) in eqs.iter().enumerate() {
-            if centre.kind != EquilibriumKind::Center {
+            if !is_minimum(centre) {
                 continue;
             }
-            // The nearest non-centre equilibrium on each side, cyclically.
-            let right = (1..n)
-                .map(|k| eqs[(i + k) % n])
-                .find(|e| e.kind != EquilibriumKind::Center)?;
+            // The nearest equilibrium on each side, cyclically, that is not a minimum.
+            let right = (1..n).map(|k| eqs[(i + k) % n]).find(|e| !is_minimum(e))?;
             let left = (1..n)
                 .map(|k| eqs[(i + n - k) % n])
-                .find(|e| e.kind != EquilibriumKind::Center)?;
+                .find(|e| !is_minimum(e))?;
             let c_phi = centre.phi_rad;
             let d_right = positive_arc(c_phi, right.phi_rad);
             let d_left = positive_arc(left.phi_rad, c_phi);
@@ -350,7 +361,9 @@ impl PhasePortrait {
 
     /// The period of a libration [s] (see [`Self::period_s`]).
     fn libration_period(&self, lib: &LibrationEnds) -> Option<f64> {
-        if let Some((delta_energy, centre)) = lib.delta_energy {
+        if let Some((delta_energy, centre)) = lib.delta_energy
+            && centre.kind == EquilibriumKind::Center
+        {
             let c = &self.coefficients;
             let v2 = centre.v2;
             let amplitude_sq = 2.0 * delta_energy / v2;
