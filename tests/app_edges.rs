@@ -3,12 +3,14 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
+use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_plot::PlotPoint;
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::{ParamField, ParamValues, Params, Preset, State, astroid_measure};
 use gyrorotor::sim::{DT_S, Intent};
+use gyrorotor::ui::LowerView;
 
 fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
     Harness::builder()
@@ -153,4 +155,80 @@ fn another_slider_leaves_a_trace_in_the_lambda_psi_map() {
         4,
         "one point per value"
     );
+}
+
+#[test]
+fn a_click_on_t_of_e_starts_an_orbit_of_that_energy_and_period() {
+    let mut h = harness(Settings {
+        initial_conditions: vec![],
+        ..Settings::default()
+    });
+    h.state_mut().show_lower_view(LowerView::PeriodEnergy);
+    h.run_steps(3);
+    // A point on the libration family about +0.784, halfway up its energy range.
+    let (family, point) = {
+        let view = h.state().period_energy_view();
+        let (family, points) = view
+            .curves()
+            .find(|(f, _)| f.center_phi_rad.is_some_and(|c| c > 0.5))
+            .unwrap();
+        (*family, points[points.len() / 2])
+    };
+    let transform = h.state().period_energy_view().transform().unwrap();
+    let pos = transform.position_from_point(&PlotPoint::new(point[0], point[1]));
+    let clicked_energy = transform.value_from_position(pos).x;
+    h.hover_at(pos);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    h.run_steps(2);
+    let sim = h.state().sim();
+    assert_eq!(sim.trajectories().len(), 1, "one trajectory started");
+    let c = sim.portrait().coefficients;
+    let start = sim.trajectories()[0].initial;
+    let scale = c.scale();
+    assert!(
+        (c.energy(start) - clicked_energy).abs() <= 1e-9 * scale,
+        "E = {} vs clicked {clicked_energy}",
+        c.energy(start)
+    );
+    assert!(family.contains_energy(clicked_energy));
+    // Its period by integration equals the plotted T(E) at that energy.
+    let plotted = sim.portrait().period_s(start).unwrap();
+    let measured = integrated_libration_period(c, start);
+    assert!(
+        (measured - plotted).abs() <= 1e-6 * plotted,
+        "{measured} vs {plotted}"
+    );
+}
+
+/// The period of a libration by DOP853 at tol 1e-12: the time between the first two
+/// upward crossings of φ' = 0 (the lower turning point), on the dense output.
+fn integrated_libration_period(c: gyrorotor::physics::Coefficients, y0: State) -> f64 {
+    use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853};
+    let mut s = Dop853::new(c, 0.0, y0, AdaptiveOptions::with_tolerance(1e-12)).unwrap();
+    let mut crossings = Vec::new();
+    while crossings.len() < 2 {
+        let (t0, v0) = (s.t_s(), s.state().dphi_rad_per_s);
+        s.step(f64::INFINITY).unwrap();
+        if v0 < 0.0 && s.state().dphi_rad_per_s >= 0.0 {
+            let (mut lo, mut hi) = (t0, s.t_s());
+            for _ in 0..100 {
+                let mid = 0.5 * (lo + hi);
+                if s.dense_state(mid).dphi_rad_per_s < 0.0 {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            crossings.push(0.5 * (lo + hi));
+        }
+    }
+    crossings[1] - crossings[0]
 }

@@ -18,7 +18,7 @@ use crate::sim::{Intent, Sim, showcase_initial_conditions};
 use crate::ui::scene_view::SceneGpu;
 use crate::ui::theme::{self, Palette};
 use crate::ui::{
-    UiState, ViewOptions, controls, help, params, phase_plane, potential, time_series,
+    LowerView, UiState, ViewOptions, controls, help, params, phase_plane, potential, time_series,
 };
 
 /// Most characters of a GPU error shown in the notice line (wgpu's can run to paragraphs).
@@ -300,6 +300,16 @@ impl GyrorotorApp {
         self.ui_state.lambda_psi.transform()
     }
 
+    /// Shows the potential or the period–energy view in the lower right panel.
+    pub fn show_lower_view(&mut self, lower: crate::ui::LowerView) {
+        self.ui_state.lower_view = lower;
+    }
+
+    /// The period–energy view (its transform and curves of the last frame).
+    pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
+        &self.ui_state.period_energy
+    }
+
     /// The (λ, ψ) map's trace, oldest first.
     pub fn ui_lambda_psi_trace(&self) -> Vec<[f64; 2]> {
         self.ui_state.lambda_psi.trace().collect()
@@ -446,9 +456,22 @@ impl eframe::App for GyrorotorApp {
                     state.phase_transform = Some(t);
                 });
                 ui.separator();
-                state.potential_rect = Some(potential::potential_ui(
-                    ui, sim, view, state, &palette, intents,
-                ));
+                ui.horizontal(|ui| {
+                    ui.selectable_value(&mut state.lower_view, LowerView::Potential, "V(φ)");
+                    ui.selectable_value(&mut state.lower_view, LowerView::PeriodEnergy, "T(E)")
+                        .on_hover_text("The period of every orbit family against its energy");
+                });
+                match state.lower_view {
+                    LowerView::Potential => {
+                        state.potential_rect = Some(potential::potential_ui(
+                            ui, sim, view, state, &palette, intents,
+                        ));
+                    }
+                    LowerView::PeriodEnergy => {
+                        state.potential_rect = None;
+                        state.period_energy.ui(ui, sim, &palette, intents);
+                    }
+                }
             });
         egui::Panel::bottom("time")
             .resizable(true)

@@ -5,6 +5,7 @@ pub mod controls;
 pub mod help;
 pub mod lambda_psi;
 pub mod params;
+pub mod period_energy;
 pub mod phase_plane;
 pub mod potential;
 pub mod scene_view;
@@ -78,6 +79,20 @@ pub struct UiState {
     pub orbit: scene_view::Orbit,
     /// The (λ, ψ) map's own state (trace, drag).
     pub lambda_psi: lambda_psi::LambdaPsiView,
+    /// The period–energy view's own state (its curves for the current parameters).
+    pub period_energy: period_energy::PeriodEnergyView,
+    /// Which view the lower right panel shows.
+    pub lower_view: LowerView,
+}
+
+/// The views the lower right panel can show.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LowerView {
+    /// The potential V(φ).
+    #[default]
+    Potential,
+    /// The period–energy families T(E).
+    PeriodEnergy,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.
