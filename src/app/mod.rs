@@ -202,6 +202,8 @@ impl GyrorotorApp {
             potential: s.potential_rect,
             time_series: s.time_series_rect,
             scene: s.scene_rect,
+            lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
+            period_energy: s.period_energy.transform().map(|t| *t.frame()),
             sliders: params::MOTION_FIELDS
                 .into_iter()
                 .filter_map(|f| s.param_text.slider_rect(f).map(|r| (f.name(), r)))
@@ -463,6 +465,7 @@ impl eframe::App for GyrorotorApp {
                 });
                 match state.lower_view {
                     LowerView::Potential => {
+                        state.period_energy.hidden();
                         state.potential_rect = Some(potential::potential_ui(
                             ui, sim, view, state, &palette, intents,
                         ));

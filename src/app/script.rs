@@ -142,6 +142,10 @@ pub struct Layout {
     pub time_series: Option<egui::Rect>,
     /// The 3D view.
     pub scene: Option<egui::Rect>,
+    /// The (λ, ψ) map's plotting area.
+    pub lambda_psi: Option<egui::Rect>,
+    /// The period–energy view's plotting area (where it is shown).
+    pub period_energy: Option<egui::Rect>,
     /// The parameter sliders, by field name.
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
@@ -157,6 +161,10 @@ pub struct LayoutEntry {
     pub time_series: Option<RectEntry>,
     /// The 3D view.
     pub scene: Option<RectEntry>,
+    /// The (λ, ψ) map's plotting area (dragging the point there sets ω2 and a).
+    pub lambda_psi: Option<RectEntry>,
+    /// The period–energy view's plotting area, where it is shown (a click starts an orbit).
+    pub period_energy: Option<RectEntry>,
     /// The parameter sliders, by field name (`e`, `omega2`, …).
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
@@ -171,6 +179,8 @@ impl Layout {
             potential: f(self.potential),
             time_series: f(self.time_series),
             scene: f(self.scene),
+            lambda_psi: f(self.lambda_psi),
+            period_energy: f(self.period_energy),
             sliders: self
                 .sliders
                 .iter()

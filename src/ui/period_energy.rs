@@ -40,6 +40,11 @@ impl PeriodEnergyView {
         self.transform
     }
 
+    /// Marks the view as not shown this frame (it has no place on screen then).
+    pub fn hidden(&mut self) {
+        self.transform = None;
+    }
+
     /// The families with their drawn points (E [1/s²], T [s]).
     pub fn curves(&self) -> impl Iterator<Item = (&OrbitFamily, &[[f64; 2]])> {
         self.families
