@@ -14,8 +14,9 @@ use std::time::Instant;
 
 use egui_kittest::Harness;
 use gyrorotor::app::{GyrorotorApp, Settings};
-use gyrorotor::physics::{ParamField, Preset, State};
+use gyrorotor::physics::{ParamField, Params, Preset, State};
 use gyrorotor::sim::Intent;
+use gyrorotor::ui::LowerView;
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;
@@ -41,6 +42,20 @@ fn main() {
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
     h.run_steps(30);
+    for (view_label, view) in LOWER_VIEWS {
+        h.state_mut().show_lower_view(view);
+        h.run_steps(5);
+        measure(&mut h, &params, view_label);
+    }
+}
+
+/// The views of the lower right panel, each measured in turn.
+const LOWER_VIEWS: [(&str, LowerView); 2] = [
+    ("V(φ)", LowerView::Potential),
+    ("T(E)", LowerView::PeriodEnergy),
+];
+
+fn measure(h: &mut Harness<'_, GyrorotorApp>, params: &Params, view_label: &str) {
     for (label, dragging) in [("slider dragged", true), ("running, no drag", false)] {
         let mut times = Vec::with_capacity(600);
         for frame in 0..600 {
@@ -57,7 +72,7 @@ fn main() {
         assert_eq!(h.state().sim().trajectories().len(), 50);
         times.sort_by(f64::total_cmp);
         println!(
-            "app frame ({label}), 1600×1000, 50 trajectories: median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
+            "app frame ({label}, {view_label} shown), 1600×1000, 50 trajectories: median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
             percentile(&times, 0.5),
             percentile(&times, 0.95),
             times[times.len() - 1]

@@ -13,8 +13,11 @@ use crate::sim::{Intent, Sim};
 
 use super::theme::Palette;
 
-/// Samples per family drawn (recomputed when the parameters change).
+/// Samples per family drawn once the parameters rest.
 const SAMPLES_PER_FAMILY: usize = 48;
+/// Samples per family while the parameters change from frame to frame (a slider being
+/// dragged): a coarser curve, refined on the first frame they rest.
+const SAMPLES_WHILE_CHANGING: usize = 12;
 /// How near a curve [px] a click must be to start a trajectory in its family.
 const PICK_RADIUS_PX: f32 = 24.0;
 
@@ -29,6 +32,8 @@ struct DrawnFamily {
 #[derive(Clone, Debug, Default)]
 pub struct PeriodEnergyView {
     computed_for: Option<Coefficients>,
+    /// Whether the curves are the coarse ones (to refine once the parameters rest).
+    coarse: bool,
     families: Vec<DrawnFamily>,
     separatrix_energies: Vec<f64>,
     transform: Option<egui_plot::PlotTransform>,
@@ -53,9 +58,17 @@ impl PeriodEnergyView {
     }
 
     fn update(&mut self, portrait: &PhasePortrait) {
-        if self.computed_for == Some(portrait.coefficients) {
+        let changed = self.computed_for != Some(portrait.coefficients);
+        if !changed && !self.coarse {
             return;
         }
+        // A change while the last one is fresh: coarse now, fine when they rest.
+        let samples = if changed && self.computed_for.is_some() {
+            SAMPLES_WHILE_CHANGING
+        } else {
+            SAMPLES_PER_FAMILY
+        };
+        self.coarse = samples < SAMPLES_PER_FAMILY;
         self.computed_for = Some(portrait.coefficients);
         self.separatrix_energies = portrait.separatrix_energies.as_slice().to_vec();
         let families = portrait.orbit_families();
@@ -80,7 +93,7 @@ impl PeriodEnergyView {
             .into_iter()
             .map(|family| {
                 let points = portrait
-                    .period_energy_samples(&family, SAMPLES_PER_FAMILY)
+                    .period_energy_samples(&family, samples)
                     .into_iter()
                     .filter(|s| family.kind == FamilyKind::Libration || s.energy <= shown_max)
                     .map(|s| [s.energy, s.period_s])
