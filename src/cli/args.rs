@@ -34,6 +34,8 @@ pub enum Command {
     Reactions(StateArgs),
     /// Render a picture without a window (software Vulkan where there is no GPU).
     Snapshot(SnapshotArgs),
+    /// Equilibria against one parameter, and every value where their number changes.
+    Bifurcation(super::bifurcation::BifurcationArgs),
 }
 
 /// What `snapshot` renders.
@@ -311,10 +313,6 @@ fn parse_samples(s: &str) -> Result<u64, String> {
 }
 /// A parameter that enters the motion, by its link name (`e`, `r`, `beta_deg`, `a`, `omega2`,
 /// `g`): what `bifurcation` and `atlas` sweep.
-#[expect(
-    dead_code,
-    reason = "used by the parameter-space subcommands (issue 10), landing next"
-)]
 pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
     ParamField::from_name(s.trim())
         .filter(|f| ParamField::MOTION.contains(f))
@@ -325,19 +323,11 @@ pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
 }
 
 /// A number of samples in [2, max] (counts as programs print them: `400`, `4e2`).
-#[expect(
-    dead_code,
-    reason = "used by the parameter-space subcommands (issue 10), landing next"
-)]
 pub(super) fn parse_count(s: &str, max: u64) -> Result<u64, String> {
     parse_whole(s, 2, max, "")
 }
 
 /// Any finite number (a sweep's end, checked against its parameter's range afterwards).
-#[expect(
-    dead_code,
-    reason = "used by the parameter-space subcommands (issue 10), landing next"
-)]
 pub(super) fn parse_any_finite(s: &str) -> Result<f64, String> {
     parse_finite(s, "a finite number is allowed")
 }

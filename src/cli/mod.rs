@@ -5,6 +5,7 @@
 
 mod app_snapshot;
 mod args;
+mod bifurcation;
 mod output;
 mod snapshot;
 

@@ -85,10 +85,11 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),
+        Command::Bifurcation(args) => super::bifurcation::bifurcation(params, args),
     }
 }
 
-fn json(value: &impl Serialize) -> Result<String, UsageError> {
+pub(super) fn json(value: &impl Serialize) -> Result<String, UsageError> {
     let mut text = serde_json::to_string_pretty(value)
         .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
     text.push('\n');

@@ -12,6 +12,7 @@ pub mod params;
 pub mod quadrature;
 pub mod reactions;
 pub mod roots;
+pub mod transitions;
 pub mod trig;
 mod trig_table;
 
@@ -25,3 +26,6 @@ pub use params::{
     ParamError, ParamField, ParamValues, Params, Preset, Range, parse_finite, parse_in_range,
 };
 pub use reactions::{Reactions, bearing_reactions};
+pub use transitions::{
+    ParamSweep, SweepError, Transition, TransitionKind, astroid_excess, degenerate_phi,
+};

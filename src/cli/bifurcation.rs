@@ -1,0 +1,124 @@
+//! `bifurcation`: the equilibria against one motion parameter, and every value where their
+//! number changes (folds and pitchforks, located exactly; physics::transitions).
+
+use clap::Args;
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::{parse_any_finite, parse_count, parse_motion_param};
+use crate::physics::{
+    EquilibriumKind, ParamField, ParamSweep, Params, Range, SweepError, TransitionKind,
+};
+
+/// Most values `bifurcation` samples.
+pub const MAX_BIFURCATION_SAMPLES: u64 = 100_000;
+
+/// `bifurcation`'s arguments.
+#[derive(Debug, Args)]
+pub struct BifurcationArgs {
+    /// Parameter to sweep: e, r, beta_deg, a, omega2 or g (in its flag's unit; the other
+    /// parameters keep their values).
+    #[arg(long, value_name = "NAME", value_parser = parse_motion_param)]
+    pub param: ParamField,
+    /// Lower end of the sweep, within the parameter's allowed range.
+    #[arg(long, value_name = "X", allow_hyphen_values = true, value_parser = parse_any_finite)]
+    pub from: f64,
+    /// Upper end of the sweep, above --from and within the parameter's allowed range.
+    #[arg(long, value_name = "Y", allow_hyphen_values = true, value_parser = parse_any_finite)]
+    pub to: f64,
+    /// Number of values, evenly spaced from --from to --to inclusive, in [2, 100000].
+    #[arg(long, value_name = "N", default_value = "401", allow_hyphen_values = true, value_parser = parse_samples)]
+    pub samples: u64,
+}
+
+fn parse_samples(s: &str) -> Result<u64, String> {
+    parse_count(s, MAX_BIFURCATION_SAMPLES)
+}
+
+#[derive(Serialize)]
+struct EquilibriumOut {
+    phi: f64,
+    kind: EquilibriumKind,
+}
+
+#[derive(Serialize)]
+struct TransitionOut {
+    value: f64,
+    phi: f64,
+    #[serde(rename = "type")]
+    kind: TransitionKind,
+}
+
+#[derive(Serialize)]
+struct BifurcationOut {
+    param: &'static str,
+    values: Vec<f64>,
+    equilibria: Vec<Vec<EquilibriumOut>>,
+    transitions: Vec<TransitionOut>,
+}
+
+/// The diagram as JSON, or the one-line error naming the offending flag.
+pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<String, UsageError> {
+    let field = args.param;
+    let Range { min, max } = field.range();
+    for (flag, value) in [("--from <X>", args.from), ("--to <Y>", args.to)] {
+        if !(min..=max).contains(&value) {
+            return Err(UsageError(format!(
+                "error: invalid value '{value}' for '{flag}': out of range for --param {field}; {}",
+                field.allowed()
+            )));
+        }
+    }
+    if args.from >= args.to {
+        return Err(UsageError(format!(
+            "error: invalid value '{}' for '--to <Y>': must be greater than --from ({})",
+            args.to, args.from
+        )));
+    }
+    let sweep = ParamSweep::new(*params, field).map_err(sweep_error)?;
+    let n = usize::try_from(args.samples)
+        .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
+    let last = (n - 1) as f64;
+    let values: Vec<f64> = (0..n)
+        .map(|i| match i {
+            0 => args.from,
+            _ if i + 1 == n => args.to,
+            _ => args.from + (args.to - args.from) * (i as f64 / last),
+        })
+        .collect();
+    let mut equilibria = Vec::new();
+    sweep
+        .equilibria_into(&values, &mut equilibria)
+        .map_err(|e| sweep_error(e.into()))?;
+    let transitions = sweep
+        .transitions(args.from, args.to)
+        .map_err(sweep_error)?;
+    super::output::json(&BifurcationOut {
+        param: field.name(),
+        values,
+        equilibria: equilibria
+            .iter()
+            .map(|eq| {
+                eq.iter()
+                    .map(|e| EquilibriumOut {
+                        phi: e.phi_rad,
+                        kind: e.kind,
+                    })
+                    .collect()
+            })
+            .collect(),
+        transitions: transitions
+            .iter()
+            .map(|t| TransitionOut {
+                value: t.value,
+                phi: t.phi_rad,
+                kind: t.kind,
+            })
+            .collect(),
+    })
+}
+
+/// A sweep refused after the checks above (cannot happen for checked input; still one line).
+fn sweep_error(e: SweepError) -> UsageError {
+    UsageError(format!("error: invalid value for '--param': {e}"))
+}

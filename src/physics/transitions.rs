@@ -1,0 +1,482 @@
+//! The equilibria against one parameter and the values where their number changes: the
+//! bifurcation diagram of physics.md §4 (folds on the astroid, pitchforks at its vertices).
+//!
+//! Transitions are located by eliminating φ from V'(φ) = V''(φ) = 0, which gives the astroid
+//! λ = cos³φ*, ψ = −sin³φ* exactly (with φ* the degenerate equilibrium itself). Multiplied by
+//! |k_c|^{2/3} that is the zero set of the *astroid excess*
+//!
+//! ```text
+//! G(p) = (|k_g|^{2/3} + |k_a|^{2/3} − |k_c|^{2/3}) / (|k_g| + |k_a| + |k_c|)^{2/3}
+//! ```
+//!
+//! (below 0: four equilibria; above 0: two), which is finite and continuous for every parameter
+//! set, k_c = 0 included (there λ, ψ pass through infinity but G stays positive: no spurious
+//! transition), and scale-free. Its roots in the parameter are found by a safeguarded
+//! regula falsi to the last few bits, and φ* = atan2(−∛(k_a/k_c), ∛(k_g/k_c)) follows in closed
+//! form: a well-conditioned equivalent of a Newton solve on (φ, p).
+
+use super::equilibria::Equilibria;
+use super::{Coefficients, ParamError, ParamField, Params, wrap_angle};
+
+/// Nodes of the uniform scanning grid over the swept interval (a second, geometric grid of as
+/// many nodes resolves intervals that span decades; see [`ParamSweep::transitions`]).
+pub const SCAN_NODES: usize = 2048;
+
+/// |V'''(φ*)| at or below `PITCHFORK_REL · (|k_g| + |k_a| + |k_c|)` makes a transition a
+/// pitchfork. On the astroid V'''(φ*) = 3 k_c sin φ* cos φ*, which vanishes only at its four
+/// vertices (λ = ±1, ψ = 0 and λ = 0, ψ = ±1), the symmetric cases where one equilibrium splits
+/// into three; 1e-9 is |ψ| ≲ 1e-27 from a vertex, a perfect pitchfork to any precision.
+pub const PITCHFORK_REL: f64 = 1e-9;
+
+/// Kind of a change in the number of equilibria (physics.md §4).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TransitionKind {
+    /// Saddle–node: a centre–saddle pair is born or dies (V' = V'' = 0, V''' ≠ 0); (λ, ψ)
+    /// crosses the astroid |λ|^{2/3} + |ψ|^{2/3} = 1 away from its vertices.
+    Fold,
+    /// One equilibrium splits into three (V' = V'' = V''' = 0): the symmetric λ = ±1, ψ = 0
+    /// (a = 0; the paper's "trigger of coupled singularities" at λ = 1, the double figure
+    /// eight at λ = −1), or λ = 0, ψ = ±1 (g = 0).
+    Pitchfork,
+}
+
+impl TransitionKind {
+    /// Lower-case name, as in the CLI's JSON (`fold`, `pitchfork`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Fold => "fold",
+            Self::Pitchfork => "pitchfork",
+        }
+    }
+}
+
+/// A parameter value where the number of equilibria changes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Transition {
+    /// The swept parameter's value there, in its unit (β in degrees), to the last few bits.
+    pub value: f64,
+    /// The degenerate equilibrium φ* (V'(φ*) = V''(φ*) = 0) in [−π, π) [rad].
+    pub phi_rad: f64,
+    /// Fold or pitchfork.
+    pub kind: TransitionKind,
+    /// Number of equilibria just below `value` (2 or 4).
+    pub count_below: usize,
+    /// Number of equilibria just above `value` (4 or 2).
+    pub count_above: usize,
+}
+
+/// Why a sweep cannot be made.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum SweepError {
+    /// The field does not enter the motion (m, x0): nothing changes along it.
+    NotAMotionParameter(ParamField),
+    /// A value outside the field's range (or not finite).
+    Param(ParamError),
+    /// The interval (from, to) is empty: `from` must be below `to`.
+    EmptyInterval {
+        /// Lower end given.
+        from: f64,
+        /// Upper end given.
+        to: f64,
+    },
+}
+
+impl std::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NotAMotionParameter(field) => {
+                write!(f, "{field} does not enter the motion")
+            }
+            Self::Param(e) => e.fmt(f),
+            Self::EmptyInterval { from, to } => {
+                write!(f, "empty interval ({from}, {to}): from must be below to")
+            }
+        }
+    }
+}
+
+impl std::error::Error for SweepError {}
+
+impl From<ParamError> for SweepError {
+    fn from(e: ParamError) -> Self {
+        Self::Param(e)
+    }
+}
+
+/// The astroid excess G of the module documentation (dimensionless, in [−1, 2]): negative
+/// strictly inside the astroid (four equilibria), positive outside (two), zero on it (a fold or
+/// a pitchfork) and where V is constant. Defined for k_c = 0 (then positive).
+pub fn astroid_excess(c: &Coefficients) -> f64 {
+    let unit = c.normalised(); // no underflow when squaring tiny coefficients
+    let scale = unit.scale();
+    if scale == 0.0 {
+        return 0.0;
+    }
+    let two_thirds = |k: f64| {
+        let x = k / scale;
+        (x * x).cbrt()
+    };
+    two_thirds(unit.k_g) + two_thirds(unit.k_a) - two_thirds(unit.k_c)
+}
+
+/// The degenerate equilibrium on the astroid: φ* with λ = cos³φ*, ψ = −sin³φ*, i.e.
+/// atan2(−∛(k_a/k_c), ∛(k_g/k_c)) wrapped to [−π, π) [rad]. Meaningful where
+/// [`astroid_excess`] vanishes (elsewhere it is where the nearest degenerate point would be).
+pub fn degenerate_phi(c: &Coefficients) -> f64 {
+    let unit = c.normalised();
+    let sign = if unit.k_c < 0.0 { -1.0 } else { 1.0 };
+    // + 0.0: a φ* of −0 (the pitchfork at 0) prints as 0.
+    wrap_angle((-sign * unit.k_a.cbrt()).atan2(sign * unit.k_g.cbrt())) + 0.0
+}
+
+/// A one-parameter family of the motion: a base parameter set with one field (among
+/// [`ParamField::MOTION`]) swept.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ParamSweep {
+    base: Params,
+    field: ParamField,
+}
+
+impl ParamSweep {
+    /// The family through `base` along `field`; refused for m and x0, which do not enter the
+    /// motion.
+    pub fn new(base: Params, field: ParamField) -> Result<Self, SweepError> {
+        if ParamField::MOTION.contains(&field) {
+            Ok(Self { base, field })
+        } else {
+            Err(SweepError::NotAMotionParameter(field))
+        }
+    }
+
+    /// The swept field.
+    pub fn field(&self) -> ParamField {
+        self.field
+    }
+
+    /// The parameters at one value of the swept field (in its unit, β in degrees).
+    pub fn params_at(&self, value: f64) -> Result<Params, ParamError> {
+        self.base.with(self.field, value)
+    }
+
+    /// The coefficients k_g, k_c, k_a [1/s²] at one value of the swept field.
+    pub fn coefficients_at(&self, value: f64) -> Result<Coefficients, ParamError> {
+        self.params_at(value).map(|p| Coefficients::from_params(&p))
+    }
+
+    /// The equilibria at each value, appended to `out` (cleared first); no allocation beyond
+    /// `out`'s growth. Fails on the first value outside the field's range.
+    pub fn equilibria_into(
+        &self,
+        values: &[f64],
+        out: &mut Vec<Equilibria>,
+    ) -> Result<(), ParamError> {
+        out.clear();
+        out.reserve(values.len());
+        for &value in values {
+            out.push(self.coefficients_at(value)?.equilibria());
+        }
+        Ok(())
+    }
+
+    /// Every value in the open interval (from, to) where the number of equilibria changes,
+    /// ascending, each located to a few units in the last place of the parameter, with its
+    /// degenerate equilibrium and kind.
+    ///
+    /// The sign of [`astroid_excess`] is scanned on [`SCAN_NODES`] uniform nodes, as many
+    /// geometric ones where the interval spans decades, and the values where k_g, k_a or k_c
+    /// vanish (where G has cusps: the astroid's vertices, k_c = 0); a local extremum of G on
+    /// that grid that points towards zero is searched for a hidden pair of roots. Sign changes
+    /// are then refined. An isolated value where V is constant (ω2 = 0 with g = 0) is not a
+    /// transition: the count is the same on both sides. A pair of transitions closer than the
+    /// grid and away from every cusp and grid extremum can still be missed.
+    pub fn transitions(&self, from: f64, to: f64) -> Result<Vec<Transition>, SweepError> {
+        self.params_at(from)?;
+        self.params_at(to)?;
+        if from.partial_cmp(&to) != Some(std::cmp::Ordering::Less) {
+            return Err(SweepError::EmptyInterval { from, to });
+        }
+        let excess = |p: f64| self.coefficients_at(p).map(|c| astroid_excess(&c));
+        let mut nodes = self.scan_nodes(from, to);
+        let mut g: Vec<f64> = nodes.iter().map(|&p| excess(p)).collect::<Result<_, _>>()?;
+        self.add_hidden_roots(&mut nodes, &mut g)?;
+
+        let mut out = Vec::new();
+        let mut last: Option<(f64, f64)> = None; // last node with G ≠ 0, and G there
+        for (&p, &gp) in nodes.iter().zip(&g) {
+            if gp == 0.0 {
+                continue;
+            }
+            if let Some((q, gq)) = last
+                && (gq < 0.0) != (gp < 0.0)
+            {
+                let value = refine_root(&excess, q, gq, p, gp)?;
+                if value > from && value < to {
+                    out.push(self.transition_at(value, gq < 0.0)?);
+                }
+            }
+            last = Some((p, gp));
+        }
+        Ok(out)
+    }
+
+    /// The transition at a root `value` of G; `inside_below`: four equilibria below it.
+    fn transition_at(&self, value: f64, inside_below: bool) -> Result<Transition, ParamError> {
+        let c = self.coefficients_at(value)?;
+        let phi_rad = degenerate_phi(&c);
+        let unit = c.normalised();
+        let kind = if unit.potential_d3(phi_rad).abs() <= PITCHFORK_REL * unit.scale() {
+            TransitionKind::Pitchfork
+        } else {
+            TransitionKind::Fold
+        };
+        let (count_below, count_above) = if inside_below { (4, 2) } else { (2, 4) };
+        Ok(Transition {
+            value,
+            phi_rad,
+            kind,
+            count_below,
+            count_above,
+        })
+    }
+
+    /// The scanning grid over [from, to], sorted, without duplicates (see `transitions`).
+    fn scan_nodes(&self, from: f64, to: f64) -> Vec<f64> {
+        let mut nodes = Vec::with_capacity(2 * SCAN_NODES + 8);
+        let cells = (SCAN_NODES - 1) as f64;
+        for i in 0..SCAN_NODES {
+            let t = i as f64 / cells;
+            nodes.push(if i + 1 == SCAN_NODES {
+                to
+            } else {
+                from + (to - from) * t
+            });
+        }
+        // Geometric nodes on each side of zero, from 1e-12 of the largest |value| outwards.
+        let largest = from.abs().max(to.abs());
+        let floor = 1e-12 * largest;
+        for (lo, hi, sign) in [(from.max(0.0), to, 1.0), (-to.min(0.0), -from, -1.0)] {
+            let lo = lo.max(floor);
+            if hi > 10.0 * lo && lo > 0.0 {
+                let ratio = (hi / lo).ln();
+                let half = SCAN_NODES / 2;
+                for i in 0..=half {
+                    nodes.push(sign * lo * (ratio * i as f64 / half as f64).exp());
+                }
+            }
+        }
+        nodes.extend(self.cusp_values());
+        nodes.retain(|&p| p >= from && p <= to);
+        nodes.sort_by(f64::total_cmp);
+        nodes.dedup();
+        nodes
+    }
+
+    /// Values of the swept field where k_g, k_a or k_c vanishes (G's cusps: the astroid's
+    /// vertices and k_c = 0), for the base's other fields.
+    fn cusp_values(&self) -> [f64; 2] {
+        let p = &self.base;
+        // N = (2e/r)² sin²β − cos²β = 0 (k_c = 0 for ω2 ≠ 0), solved for the swept field.
+        let (sin_b, cos_b) = super::coefficients::sin_cos_deg(p.beta_deg());
+        let n_zero = match self.field {
+            ParamField::E => 0.5 * p.r_m() * cos_b / sin_b,
+            ParamField::R => 2.0 * p.e_m() * sin_b / cos_b,
+            ParamField::Beta => (0.5 * p.r_m() / p.e_m()).atan().to_degrees(),
+            _ => 0.0,
+        };
+        // Zero: a = 0 (k_a), ω2 = 0 (k_a, k_c), e, β, g = 0 (k_g, k_a) where in range.
+        [0.0, if n_zero.is_finite() { n_zero } else { 0.0 }]
+    }
+
+    /// Where three consecutive nodes have G of one sign with the middle one nearest zero, G may
+    /// dip through zero and back between them: minimise |G| there (golden section) and insert
+    /// the minimiser as a node if G changes sign at it.
+    fn add_hidden_roots(&self, nodes: &mut Vec<f64>, g: &mut Vec<f64>) -> Result<(), ParamError> {
+        let mut found = Vec::new();
+        for i in 1..nodes.len().saturating_sub(1) {
+            let (ga, gb, gc) = (g[i - 1], g[i], g[i + 1]);
+            let sign = gb.signum();
+            if gb == 0.0 || ga.signum() != sign || gc.signum() != sign {
+                continue;
+            }
+            if sign * gb < sign * ga && sign * gb <= sign * gc {
+                let (p, gp) = golden_min(
+                    |x| self.coefficients_at(x).map(|c| sign * astroid_excess(&c)),
+                    nodes[i - 1],
+                    nodes[i + 1],
+                )?;
+                if gp <= 0.0 {
+                    found.push((p, sign * gp));
+                }
+            }
+        }
+        for (p, gp) in found {
+            let at = nodes.partition_point(|&q| q < p);
+            if nodes.get(at) != Some(&p) {
+                nodes.insert(at, p);
+                g.insert(at, gp);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// The minimum of f on [lo, hi] by golden-section search down to rounding (≤ 100 steps).
+fn golden_min<E>(
+    f: impl Fn(f64) -> Result<f64, E>,
+    mut lo: f64,
+    mut hi: f64,
+) -> Result<(f64, f64), E> {
+    const INV_PHI: f64 = 0.618_033_988_749_894_8;
+    let mut x1 = hi - INV_PHI * (hi - lo);
+    let mut x2 = lo + INV_PHI * (hi - lo);
+    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
+    for _ in 0..100 {
+        if f1 < 0.0 || f2 < 0.0 || hi - lo <= 4.0 * f64::EPSILON * lo.abs().max(hi.abs()) {
+            break;
+        }
+        if f1 <= f2 {
+            hi = x2;
+            (x2, f2) = (x1, f1);
+            x1 = hi - INV_PHI * (hi - lo);
+            f1 = f(x1)?;
+        } else {
+            lo = x1;
+            (x1, f1) = (x2, f2);
+            x2 = lo + INV_PHI * (hi - lo);
+            f2 = f(x2)?;
+        }
+    }
+    Ok(if f1 <= f2 { (x1, f1) } else { (x2, f2) })
+}
+
+/// A root of f between a and b, where f(a) and f(b) are non-zero with opposite signs: the
+/// Illinois variant of regula falsi, with a bisection whenever a step fails to halve the
+/// bracket, until the bracket is a few units in the last place wide (≤ 200 steps).
+fn refine_root<E>(
+    f: &impl Fn(f64) -> Result<f64, E>,
+    mut a: f64,
+    mut fa: f64,
+    mut b: f64,
+    mut fb: f64,
+) -> Result<f64, E> {
+    let mut side = 0i8; // which end was kept last: for the Illinois halving
+    for _ in 0..200 {
+        let width = (b - a).abs();
+        if width <= 2.0 * f64::EPSILON * a.abs().max(b.abs()) || width == 0.0 {
+            break;
+        }
+        let falsi = (a * fb - b * fa) / (fb - fa);
+        let mid = 0.5 * (a + b);
+        let lo = a.min(b);
+        let hi = a.max(b);
+        let mut x = if falsi > lo && falsi < hi { falsi } else { mid };
+        if x == a || x == b {
+            x = mid;
+            if x == a || x == b {
+                break;
+            }
+        }
+        let fx = f(x)?;
+        if fx == 0.0 {
+            return Ok(x);
+        }
+        if (fx < 0.0) == (fa < 0.0) {
+            (a, fa) = (x, fx);
+            if side == -1 {
+                fb *= 0.5;
+            }
+            side = -1;
+        } else {
+            (b, fb) = (x, fx);
+            if side == 1 {
+                fa *= 0.5;
+            }
+            side = 1;
+        }
+        if (b - a).abs() > 0.5 * width {
+            // Slow progress: bisect once.
+            let m = 0.5 * (a + b);
+            let fm = f(m)?;
+            if fm == 0.0 {
+                return Ok(m);
+            }
+            if (fm < 0.0) == (fa < 0.0) {
+                (a, fa) = (m, fm);
+            } else {
+                (b, fb) = (m, fm);
+            }
+            side = 0;
+        }
+    }
+    Ok(if fa.abs() <= fb.abs() { a } else { b })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{ParamValues, Preset, astroid_point};
+
+    #[test]
+    fn excess_vanishes_on_the_astroid_and_has_the_right_sign_off_it() {
+        for i in 0..64 {
+            let theta = -3.0 + 0.1 * i as f64;
+            let (lambda, psi) = astroid_point(theta);
+            let on = Coefficients::from_paper(-2.5, lambda, psi);
+            assert!(astroid_excess(&on).abs() < 1e-14, "θ = {theta}");
+            let inside = Coefficients::from_paper(-2.5, 0.9 * lambda, 0.9 * psi);
+            let outside = Coefficients::from_paper(-2.5, 1.1 * lambda, 1.1 * psi);
+            assert!(astroid_excess(&inside) < 0.0 && astroid_excess(&outside) > 0.0);
+            // The degenerate equilibrium is θ itself: V' = V'' = 0 there.
+            let phi = degenerate_phi(&on);
+            assert!((wrap_angle(phi - theta)).abs() < 1e-13, "θ = {theta}: φ* = {phi}");
+            assert!(on.potential_d1(phi).abs() < 1e-13 * on.scale());
+            assert!(on.potential_d2(phi).abs() < 1e-13 * on.scale());
+        }
+        // k_c = 0: outside (two equilibria), and V constant: zero.
+        assert!(astroid_excess(&Coefficients::from_paper(0.0, 0.0, 0.0)) == 0.0);
+        let tilted = Coefficients {
+            k_g: 1.0,
+            k_c: 0.0,
+            k_a: 2.0,
+        };
+        assert!(astroid_excess(&tilted) > 0.0);
+    }
+
+    #[test]
+    fn refine_root_reaches_the_last_bits() {
+        let f = |x: f64| Ok::<f64, ()>(x * x * x - 2.0);
+        let root = refine_root(&f, 0.0, -2.0, 10.0, 998.0);
+        assert_eq!(root.map(|r| (r - 2f64.cbrt()).abs() < 4e-16), Ok(true));
+    }
+
+    #[test]
+    fn sweeps_refuse_what_does_not_enter_the_motion_and_empty_intervals() {
+        let base = Preset::FigureEight.params();
+        assert_eq!(
+            ParamSweep::new(base, ParamField::M),
+            Err(SweepError::NotAMotionParameter(ParamField::M))
+        );
+        let sweep = ParamSweep::new(base, ParamField::Omega2).unwrap();
+        assert!(matches!(
+            sweep.transitions(40.0, 30.0),
+            Err(SweepError::EmptyInterval { .. })
+        ));
+        assert!(matches!(
+            sweep.transitions(30.0, 2e4),
+            Err(SweepError::Param(_))
+        ));
+        // a = 0 everywhere: one pitchfork in (30, 40), where λ = 1.
+        let p = Params::new(ParamValues {
+            a_m: 0.0,
+            ..base.values()
+        })
+        .unwrap();
+        let found = ParamSweep::new(p, ParamField::Omega2)
+            .unwrap()
+            .transitions(30.0, 40.0)
+            .unwrap();
+        let kinds: Vec<_> = found.iter().map(|t| t.kind).collect();
+        assert_eq!(kinds, [TransitionKind::Pitchfork]);
+    }
+}
