@@ -11,7 +11,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use gyrorotor::physics::integrators::{
     AdaptiveOptions, Dop853, ForceGradient4, Yoshida4, integrate_many_to,
 };
-use gyrorotor::physics::{Coefficients, PhasePortrait, Preset, State};
+use gyrorotor::physics::{Coefficients, ParamField, ParamSweep, PhasePortrait, Preset, State};
 
 fn coefficients() -> Coefficients {
     Coefficients::from_params(&Preset::FigureEight.params())
@@ -108,6 +108,25 @@ fn small(c: &mut Criterion) {
     });
     c.bench_function("period by quadrature (rotation)", |b| {
         b.iter(|| portrait.period_s(black_box(State::new(0.0, 20.0))))
+    });
+    // The bifurcation diagram of the tilted eight in ω2 over [0, 100] rad/s (issue 10: at most
+    // 1 ms for 400 values), and its transitions located exactly.
+    let sweep = ParamSweep::new(Preset::TiltedEight.params(), ParamField::Omega2).unwrap();
+    let values: Vec<f64> = (0..400).map(|i| 100.0 * f64::from(i) / 399.0).collect();
+    let mut diagram = Vec::with_capacity(values.len());
+    c.bench_function(
+        "bifurcation diagram: equilibria at 400 values of ω2",
+        |b| {
+            b.iter(|| {
+                sweep
+                    .equilibria_into(black_box(&values), &mut diagram)
+                    .unwrap();
+                diagram.len()
+            })
+        },
+    );
+    c.bench_function("bifurcation transitions in ω2 ∈ (0, 100)", |b| {
+        b.iter(|| sweep.transitions(black_box(0.0), 100.0).unwrap())
     });
     // One frame of the app: recompute the portrait and the separatrix curves (a slider moved)
     // and advance 50 trajectories by 1/60 s at dt = 1 ms (17 steps each).

@@ -90,9 +90,7 @@ pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<Str
     sweep
         .equilibria_into(&values, &mut equilibria)
         .map_err(|e| sweep_error(e.into()))?;
-    let transitions = sweep
-        .transitions(args.from, args.to)
-        .map_err(sweep_error)?;
+    let transitions = sweep.transitions(args.from, args.to).map_err(sweep_error)?;
     super::output::json(&BifurcationOut {
         param: field.name(),
         values,

@@ -429,7 +429,10 @@ mod tests {
             assert!(astroid_excess(&inside) < 0.0 && astroid_excess(&outside) > 0.0);
             // The degenerate equilibrium is θ itself: V' = V'' = 0 there.
             let phi = degenerate_phi(&on);
-            assert!((wrap_angle(phi - theta)).abs() < 1e-13, "θ = {theta}: φ* = {phi}");
+            assert!(
+                (wrap_angle(phi - theta)).abs() < 1e-13,
+                "θ = {theta}: φ* = {phi}"
+            );
             assert!(on.potential_d1(phi).abs() < 1e-13 * on.scale());
             assert!(on.potential_d2(phi).abs() < 1e-13 * on.scale());
         }
