@@ -332,9 +332,11 @@ proptest! {
         let mut first_count: Option<usize> = None;
         for (&p, e) in values.iter().zip(&eq) {
             let c = sweep.coefficients_at(p).unwrap();
-            // On the astroid to rounding (the ranges' ends touch a vertex) or V constant: the
-            // count is not defined there.
-            if astroid_excess(&c).abs() < 1e-9 || c.potential_is_constant() {
+            // Next to the astroid (the ranges' ends touch a vertex) or where V is constant the
+            // count is not defined: within δ of a pitchfork its three roots are √δ apart and V'
+            // between them is ~δ^{3/2}, below the root finder's rounding level (1e-13) for
+            // δ ≲ 1e-9, so they are one root there.
+            if astroid_excess(&c).abs() < 1e-7 || c.potential_is_constant() {
                 continue;
             }
             let above = found.partition_point(|t| t.value < p);
@@ -344,6 +346,12 @@ proptest! {
                 (None, None) => *first_count.get_or_insert(e.len()),
             };
             prop_assert_eq!(e.len(), expected, "{} = {} ({:?}): {:?}", field, p, c, found);
+            // Continued along the sweep, the same equilibria as found afresh.
+            let fresh = c.equilibria();
+            prop_assert_eq!(e.len(), fresh.len());
+            for (x, y) in e.iter().zip(fresh.iter()) {
+                prop_assert!((x.phi_rad - y.phi_rad).abs() < 1e-12 && x.kind == y.kind, "{:?} vs {:?}", e, fresh);
+            }
         }
         for t in &found {
             prop_assert!(t.value > from && t.value < to);

@@ -49,7 +49,8 @@ fn prints_the_diagram_and_the_pitchfork_of_the_figure_eight() {
         assert_eq!(eq.len(), expected.len(), "ω2 = {value}");
         for (e, x) in eq.iter().zip(expected.iter()) {
             assert_eq!(keys(e), ["kind", "phi"]);
-            assert_eq!(num(&e["phi"]), x.phi_rad);
+            // Continued along the sweep: the same roots to rounding.
+            assert!((num(&e["phi"]) - x.phi_rad).abs() < 1e-13, "{e} vs {x:?}");
             assert_eq!(e["kind"], x.kind.name());
         }
     }

@@ -19,6 +19,18 @@ pub enum EquilibriumKind {
 }
 
 impl EquilibriumKind {
+    /// The kind from V'' at an equilibrium of the normalised coefficients, whose scale is
+    /// `unit_scale` (degenerate within [`DEGENERATE_REL`]).
+    pub(crate) fn from_unit_v2(unit_v2: f64, unit_scale: f64) -> Self {
+        if unit_v2.abs() <= DEGENERATE_REL * unit_scale {
+            Self::Degenerate
+        } else if unit_v2 > 0.0 {
+            Self::Center
+        } else {
+            Self::Saddle
+        }
+    }
+
     /// Lower-case name, as in the CLI's JSON.
     pub fn name(self) -> &'static str {
         match self {
@@ -80,6 +92,13 @@ impl Equilibria {
     /// The i-th equilibrium.
     pub fn get(&self, i: usize) -> Option<Equilibrium> {
         self.as_slice().get(i).copied()
+    }
+    /// Appends one (at most four are kept; the caller keeps them sorted).
+    pub(crate) fn push(&mut self, e: Equilibrium) {
+        if let Some(slot) = self.items.get_mut(self.len) {
+            *slot = e;
+            self.len += 1;
+        }
     }
     /// Number of equilibria of one kind.
     pub fn count(&self, kind: EquilibriumKind) -> usize {
@@ -145,25 +164,20 @@ impl Coefficients {
         let unit_scale = unit.scale();
         let mut out = Equilibria::default();
         for &TrigRoot { phi_rad, .. } in unit.potential_d1_poly().roots().as_slice() {
-            let unit_v2 = unit.potential_d2(phi_rad);
-            let kind = if unit_v2.abs() <= DEGENERATE_REL * unit_scale {
-                EquilibriumKind::Degenerate
-            } else if unit_v2 > 0.0 {
-                EquilibriumKind::Center
-            } else {
-                EquilibriumKind::Saddle
-            };
-            if out.len < 4 {
-                out.items[out.len] = Equilibrium {
-                    phi_rad,
-                    kind,
-                    v2: self.potential_d2(phi_rad),
-                    energy: self.potential(phi_rad),
-                };
-                out.len += 1;
-            }
+            let kind = EquilibriumKind::from_unit_v2(unit.potential_d2(phi_rad), unit_scale);
+            out.push(self.equilibrium_at(phi_rad, kind));
         }
         out
+    }
+
+    /// The equilibrium at a root φ* of V' of known kind, with V'' and V there.
+    pub(crate) fn equilibrium_at(&self, phi_rad: f64, kind: EquilibriumKind) -> Equilibrium {
+        Equilibrium {
+            phi_rad,
+            kind,
+            v2: self.potential_d2(phi_rad),
+            energy: self.potential(phi_rad),
+        }
     }
 
     /// The separatrix energies: one per distinct saddle energy, ascending [1/s²].
