@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 
 use gyrorotor::physics::{
     Coefficients, ParamField, ParamSweep, ParamValues, Params, Preset, Transition, TransitionKind,
-    astroid_excess, lambda_fold,
+    astroid_excess, lambda_fold, wrap_angle,
 };
 use proptest::prelude::*;
 
@@ -47,7 +47,7 @@ fn assert_degenerate(sweep_base: Params, field: ParamField, t: &Transition) {
         "{t:?}: {c:?}"
     );
     assert!(
-        c.potential_d2(t.phi_rad).abs() < 1e-7 * scale,
+        c.potential_d2(t.phi_rad).abs() < 1e-11 * scale,
         "{t:?}: {c:?}"
     );
     let v3 = c.potential_d3(t.phi_rad).abs() / scale;
@@ -200,6 +200,18 @@ fn pitchfork_at_the_other_vertex_where_g_vanishes() {
         assert!((t.phi_rad.abs() - PI / 2.0).abs() < 1e-12, "{t:?}");
         assert_degenerate(base, ParamField::A, t);
     }
+    // At the vertex itself (ψ = 1 to rounding for every ω2) the family lies on the astroid:
+    // no sign of G, no transitions, however rounding falls.
+    let on_vertex = base.with(ParamField::A, found[1].value).unwrap();
+    assert!(transitions(on_vertex, ParamField::Omega2, -50.0, 50.0).is_empty());
+    let edge = params(ParamValues {
+        e_m: 1000.0,
+        r_m: 1e-6,
+        beta_deg: 90.0,
+        a_m: 1000.0, // ψ = 4 a e / (r² (2e/r)²) = a / e = 1
+        ..base.values()
+    });
+    assert!(transitions(edge, ParamField::Omega2, -1e-3, 1e-3).is_empty());
 }
 
 #[test]
@@ -349,14 +361,27 @@ proptest! {
             // Continued along the sweep, the same equilibria as found afresh.
             let fresh = c.equilibria();
             prop_assert_eq!(e.len(), fresh.len());
-            for (x, y) in e.iter().zip(fresh.iter()) {
-                prop_assert!((x.phi_rad - y.phi_rad).abs() < 1e-12 && x.kind == y.kind, "{:?} vs {:?}", e, fresh);
+            // (as points of the circle: a root next to π may be listed at either end).
+            for x in e.iter() {
+                prop_assert!(
+                    fresh.iter().any(|y| wrap_angle(x.phi_rad - y.phi_rad).abs() < 1e-12 && x.kind == y.kind),
+                    "{:?} vs {:?}", e, fresh
+                );
             }
         }
         for t in &found {
             prop_assert!(t.value > from && t.value < to);
             let c = sweep.coefficients_at(t.value).unwrap();
             prop_assert!(c.potential_d1(t.phi_rad).abs() < 1e-10 * c.scale(), "{t:?}: {c:?}");
+            // Located to a few units in the last place: G (negative where there are four
+            // equilibria) has the sides' signs 64 ulp either way (G's own rounding, ~1e-16,
+            // spans a few ulp of the parameter). (V''(φ*) itself need not be
+            // small: next to k_c = 0 with ω2 = 1e4 one ulp of β moves k_c by 1e-8 of itself.)
+            let ulps = 64.0 * f64::EPSILON * t.value.abs();
+            let side = |p: f64| astroid_excess(&sweep.coefficients_at(p.clamp(from, to)).unwrap());
+            let (below, above) = (side(t.value - ulps), side(t.value + ulps));
+            let agrees = |g: f64, count: usize| if count == 4 { g <= 0.0 } else { g >= 0.0 };
+            prop_assert!(agrees(below, t.count_below) && agrees(above, t.count_above), "{t:?}: G = {below:e}, {above:e}");
         }
     }
 }

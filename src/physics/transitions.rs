@@ -23,6 +23,22 @@ use super::{Coefficients, ParamError, ParamField, Params, wrap_angle};
 /// many nodes resolves intervals that span decades; see [`ParamSweep::transitions`]).
 pub const SCAN_NODES: usize = 2048;
 
+/// |G| at or below this is G's own rounding (three cube roots of numbers ≤ 1, ~1e-16): on the
+/// astroid to rounding, with no sign. A family that lies on the astroid to rounding (λ = 0,
+/// |ψ| = 1 for every ω2, say) has no transitions; a grid node that lands on one is skipped.
+pub const EXCESS_ROUNDING: f64 = 64.0 * f64::EPSILON;
+
+/// The sign of G beyond its rounding: 1, −1, or 0 (on the astroid to rounding).
+fn excess_sign(g: f64) -> f64 {
+    if g > EXCESS_ROUNDING {
+        1.0
+    } else if g < -EXCESS_ROUNDING {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
 /// |V'''(φ*)| at or below `PITCHFORK_REL · (|k_g| + |k_a| + |k_c|)` makes a transition a
 /// pitchfork. On the astroid V'''(φ*) = 3 k_c sin φ* cos φ*, which vanishes only at its four
 /// vertices (λ = ±1, ψ = 0 and λ = 0, ψ = ±1), the symmetric cases where one equilibrium splits
@@ -211,7 +227,7 @@ impl ParamSweep {
         let mut out = Vec::new();
         let mut last: Option<(f64, f64)> = None; // last node with G ≠ 0, and G there
         for (&p, &gp) in nodes.iter().zip(&g) {
-            if gp == 0.0 {
+            if gp.abs() <= EXCESS_ROUNDING {
                 continue;
             }
             if let Some((q, gq)) = last
@@ -302,8 +318,8 @@ impl ParamSweep {
         let mut found = Vec::new();
         for i in 1..nodes.len().saturating_sub(1) {
             let (ga, gb, gc) = (g[i - 1], g[i], g[i + 1]);
-            let sign = gb.signum();
-            if gb == 0.0 || ga.signum() != sign || gc.signum() != sign {
+            let sign = excess_sign(gb);
+            if sign == 0.0 || excess_sign(ga) != sign || excess_sign(gc) != sign {
                 continue;
             }
             if sign * gb < sign * ga && sign * gb <= sign * gc {
@@ -312,7 +328,7 @@ impl ParamSweep {
                     nodes[i - 1],
                     nodes[i + 1],
                 )?;
-                if gp <= 0.0 {
+                if gp < -EXCESS_ROUNDING {
                     found.push((p, sign * gp));
                 }
             }
@@ -384,8 +400,8 @@ fn newton_on_v1(unit: &Coefficients, start: f64) -> Option<f64> {
         let d1 = unit.k_g * s - unit.k_a * c - unit.k_c * s * c;
         let d2 = unit.k_g * c + unit.k_a * s - unit.k_c * (c - s) * (c + s);
         let step = d1 / d2;
-        if !(step.abs() <= 0.1) {
-            return None; // also a NaN step (V'' = 0)
+        if step.is_nan() || step.abs() > 0.1 {
+            return None; // a NaN step: V'' = 0
         }
         phi -= step;
         if step.abs() <= 4.0 * f64::EPSILON * (1.0 + phi.abs()) {
