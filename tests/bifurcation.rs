@@ -87,6 +87,30 @@ fn pitchfork_of_the_figure_eight_in_omega2() {
 }
 
 #[test]
+fn separatrix_energies_split_at_the_pitchfork() {
+    // a = 0: the saddle at π has E = +k_g throughout; past λ = 1 the new saddle at 0 adds
+    // E = −k_g (the figure eight nested in the outer loop, physics.md §4).
+    let base = Preset::FigureEight.params();
+    let sweep = ParamSweep::new(base, ParamField::Omega2).unwrap();
+    let values = [20.0, 30.0, 33.6, 33.7, 40.0, 60.0];
+    let mut energies = Vec::new();
+    sweep
+        .separatrix_energies_into(&values, &mut energies)
+        .unwrap();
+    for (&w, e) in values.iter().zip(&energies) {
+        let k_g = sweep.coefficients_at(w).unwrap().k_g;
+        let expected: &[f64] = if w < 33.66 { &[k_g] } else { &[-k_g, k_g] };
+        assert_eq!(e.as_slice().len(), expected.len(), "ω2 = {w}: {e:?}");
+        for (x, y) in e.as_slice().iter().zip(expected) {
+            assert!(
+                (x - y).abs() < 1e-12 * k_g,
+                "ω2 = {w}: {e:?} vs {expected:?}"
+            );
+        }
+    }
+}
+
+#[test]
 fn fold_of_the_tilted_eight_in_omega2_at_fixed_psi() {
     for a_m in [5e-4, -5e-4, 2e-3, 1e-7] {
         let base = params(ParamValues {
@@ -305,11 +329,35 @@ fn transitions_at_the_ends_are_outside_the_open_interval() {
     }
 }
 
+/// Discs like the presets' (e, r ~ cm, β about the k_c = 0 skew, a ~ mm, ω2 about the
+/// pitchfork): where folds and pitchforks are.
+fn typical_params() -> impl Strategy<Value = Params> {
+    (
+        0.005f64..0.08,
+        0.05f64..0.2,
+        prop_oneof![20.0f64..89.0, Just(60.0)],
+        prop_oneof![Just(0.0), -0.01f64..0.01, -1e-5f64..1e-5],
+        -80.0f64..80.0,
+        prop_oneof![Just(0.0), 0.0f64..20.0],
+    )
+        .prop_map(|(e_m, r_m, beta_deg, a_m, omega2_rad_per_s, g_m_per_s2)| {
+            params(ParamValues {
+                e_m,
+                r_m,
+                beta_deg,
+                a_m,
+                omega2_rad_per_s,
+                g_m_per_s2,
+                ..Preset::FigureEight.params().values()
+            })
+        })
+}
+
 /// The swept field and an interval about the base value: from 1e-6 to 1e4 wide on each side,
 /// clamped to the field's range.
 fn sweep_case() -> impl Strategy<Value = (Params, ParamField, f64, f64)> {
     (
-        common::params::any_params(),
+        prop_oneof![common::params::any_params(), typical_params()],
         0usize..6,
         -6.0f64..4.0,
         -6.0f64..4.0,

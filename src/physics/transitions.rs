@@ -15,7 +15,7 @@
 //! regula falsi to the last few bits, and φ* = atan2(−∛(k_a/k_c), ∛(k_g/k_c)) follows in closed
 //! form: a well-conditioned equivalent of a Newton solve on (φ, p).
 
-use super::equilibria::{Equilibria, EquilibriumKind};
+use super::equilibria::{Equilibria, EquilibriumKind, SeparatrixEnergies};
 use super::roots::ROUNDING_REL;
 use super::{Coefficients, ParamError, ParamField, Params, wrap_angle};
 
@@ -198,6 +198,26 @@ impl ParamSweep {
         for &value in values {
             let c = self.coefficients_at(value)?;
             out.push(continued_equilibria(&c, out.last()));
+        }
+        Ok(())
+    }
+
+    /// The separatrix energies (one per distinct saddle energy, ascending) [1/s²] at each
+    /// value, appended to `out` (cleared first), from the equilibria continued along the sweep
+    /// as in [`Self::equilibria_into`]. Fails on the first value outside the field's range.
+    pub fn separatrix_energies_into(
+        &self,
+        values: &[f64],
+        out: &mut Vec<SeparatrixEnergies>,
+    ) -> Result<(), ParamError> {
+        out.clear();
+        out.reserve(values.len());
+        let mut previous: Option<Equilibria> = None;
+        for &value in values {
+            let c = self.coefficients_at(value)?;
+            let eq = continued_equilibria(&c, previous.as_ref());
+            out.push(c.separatrix_energies(&eq));
+            previous = Some(eq);
         }
         Ok(())
     }
