@@ -15,8 +15,13 @@
 //! regula falsi to the last few bits, and φ* = atan2(−∛(k_a/k_c), ∛(k_g/k_c)) follows in closed
 //! form: a well-conditioned equivalent of a Newton solve on (φ, p).
 
-use super::equilibria::{Equilibria, EquilibriumKind, SeparatrixEnergies};
-use super::roots::ROUNDING_REL;
+mod continuation;
+mod scalar;
+
+use continuation::continued_equilibria;
+use scalar::{golden_min, refine_root};
+
+use super::equilibria::{Equilibria, SeparatrixEnergies};
 use super::{Coefficients, ParamError, ParamField, Params, wrap_angle};
 
 /// Nodes of the uniform scanning grid over the swept interval (a second, geometric grid of as
@@ -364,164 +369,6 @@ impl ParamSweep {
     }
 }
 
-/// The equilibria at `c` continued from `previous` (those at a nearby parameter value), or
-/// found afresh by [`Coefficients::equilibria`] where continuation cannot be trusted: the
-/// astroid's count differs or is undefined, a Newton step jumps more than 0.1 rad or does not
-/// settle in 12 steps, a root changes kind or becomes degenerate, or two roots merge.
-fn continued_equilibria(c: &Coefficients, previous: Option<&Equilibria>) -> Equilibria {
-    let fresh = || c.equilibria();
-    let Some(previous) = previous else {
-        return fresh();
-    };
-    let g = astroid_excess(c);
-    let expected = if g < 0.0 { 4 } else { 2 };
-    if g == 0.0 || previous.len() != expected {
-        return fresh();
-    }
-    let unit = c.normalised();
-    let unit_scale = unit.scale();
-    let mut found = [(0.0, EquilibriumKind::Degenerate); 4];
-    for (slot, e) in found.iter_mut().zip(previous.iter()) {
-        let Some(phi_rad) = newton_on_v1(&unit, e.phi_rad) else {
-            return fresh();
-        };
-        let kind = EquilibriumKind::from_unit_v2(unit.potential_d2(phi_rad), unit_scale);
-        if kind != e.kind || unit.potential_d1(phi_rad).abs() > ROUNDING_REL * unit_scale {
-            return fresh();
-        }
-        *slot = (wrap_angle(phi_rad), kind);
-    }
-    let found = &mut found[..expected];
-    found.sort_by(|x, y| x.0.total_cmp(&y.0));
-    let distinct = found
-        .windows(2)
-        .all(|w| w[1].0 - w[0].0 > MIN_SEPARATION_RAD)
-        && found[0].0 + std::f64::consts::TAU - found[expected - 1].0 > MIN_SEPARATION_RAD;
-    if !distinct {
-        return fresh();
-    }
-    let mut out = Equilibria::default();
-    for &(phi_rad, kind) in found.iter() {
-        out.push(c.equilibrium_at(phi_rad, kind));
-    }
-    out
-}
-
-/// Continued roots closer than this are taken as one found twice (distinct roots are never
-/// this close away from a fold, where continuation is not used).
-const MIN_SEPARATION_RAD: f64 = 1e-6;
-
-/// Newton's method on V' of normalised coefficients from `start`: the root, or `None` if a step
-/// exceeds 0.1 rad (the start is not in the root's basin) or it does not settle in 12 steps.
-fn newton_on_v1(unit: &Coefficients, start: f64) -> Option<f64> {
-    let mut phi = start;
-    for _ in 0..12 {
-        let (s, c) = super::trig::sin_cos(phi);
-        let d1 = unit.k_g * s - unit.k_a * c - unit.k_c * s * c;
-        let d2 = unit.k_g * c + unit.k_a * s - unit.k_c * (c - s) * (c + s);
-        let step = d1 / d2;
-        if step.is_nan() || step.abs() > 0.1 {
-            return None; // a NaN step: V'' = 0
-        }
-        phi -= step;
-        if step.abs() <= 4.0 * f64::EPSILON * (1.0 + phi.abs()) {
-            return Some(phi);
-        }
-    }
-    None
-}
-
-/// The minimum of f on [lo, hi] by golden-section search down to rounding (≤ 100 steps).
-fn golden_min<E>(
-    f: impl Fn(f64) -> Result<f64, E>,
-    mut lo: f64,
-    mut hi: f64,
-) -> Result<(f64, f64), E> {
-    const INV_PHI: f64 = 0.618_033_988_749_894_8;
-    let mut x1 = hi - INV_PHI * (hi - lo);
-    let mut x2 = lo + INV_PHI * (hi - lo);
-    let (mut f1, mut f2) = (f(x1)?, f(x2)?);
-    for _ in 0..100 {
-        if f1 < 0.0 || f2 < 0.0 || hi - lo <= 4.0 * f64::EPSILON * lo.abs().max(hi.abs()) {
-            break;
-        }
-        if f1 <= f2 {
-            hi = x2;
-            (x2, f2) = (x1, f1);
-            x1 = hi - INV_PHI * (hi - lo);
-            f1 = f(x1)?;
-        } else {
-            lo = x1;
-            (x1, f1) = (x2, f2);
-            x2 = lo + INV_PHI * (hi - lo);
-            f2 = f(x2)?;
-        }
-    }
-    Ok(if f1 <= f2 { (x1, f1) } else { (x2, f2) })
-}
-
-/// A root of f between a and b, where f(a) and f(b) are non-zero with opposite signs: the
-/// Illinois variant of regula falsi, with a bisection whenever a step fails to halve the
-/// bracket, until the bracket is a few units in the last place wide (≤ 200 steps).
-fn refine_root<E>(
-    f: &impl Fn(f64) -> Result<f64, E>,
-    mut a: f64,
-    mut fa: f64,
-    mut b: f64,
-    mut fb: f64,
-) -> Result<f64, E> {
-    let mut side = 0i8; // which end was kept last: for the Illinois halving
-    for _ in 0..200 {
-        let width = (b - a).abs();
-        if width <= 2.0 * f64::EPSILON * a.abs().max(b.abs()) || width == 0.0 {
-            break;
-        }
-        let falsi = (a * fb - b * fa) / (fb - fa);
-        let mid = 0.5 * (a + b);
-        let lo = a.min(b);
-        let hi = a.max(b);
-        let mut x = if falsi > lo && falsi < hi { falsi } else { mid };
-        if x == a || x == b {
-            x = mid;
-            if x == a || x == b {
-                break;
-            }
-        }
-        let fx = f(x)?;
-        if fx == 0.0 {
-            return Ok(x);
-        }
-        if (fx < 0.0) == (fa < 0.0) {
-            (a, fa) = (x, fx);
-            if side == -1 {
-                fb *= 0.5;
-            }
-            side = -1;
-        } else {
-            (b, fb) = (x, fx);
-            if side == 1 {
-                fa *= 0.5;
-            }
-            side = 1;
-        }
-        if (b - a).abs() > 0.5 * width {
-            // Slow progress: bisect once.
-            let m = 0.5 * (a + b);
-            let fm = f(m)?;
-            if fm == 0.0 {
-                return Ok(m);
-            }
-            if (fm < 0.0) == (fa < 0.0) {
-                (a, fa) = (m, fm);
-            } else {
-                (b, fb) = (m, fm);
-            }
-            side = 0;
-        }
-    }
-    Ok(if fa.abs() <= fb.abs() { a } else { b })
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -554,13 +401,6 @@ mod tests {
             k_a: 2.0,
         };
         assert!(astroid_excess(&tilted) > 0.0);
-    }
-
-    #[test]
-    fn refine_root_reaches_the_last_bits() {
-        let f = |x: f64| Ok::<f64, ()>(x * x * x - 2.0);
-        let root = refine_root(&f, 0.0, -2.0, 10.0, 998.0);
-        assert_eq!(root.map(|r| (r - 2f64.cbrt()).abs() < 4e-16), Ok(true));
     }
 
     #[test]
