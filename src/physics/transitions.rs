@@ -236,8 +236,15 @@ impl ParamSweep {
     /// vanish (where G has cusps: the astroid's vertices, k_c = 0); a local extremum of G on
     /// that grid that points towards zero is searched for a hidden pair of roots. Sign changes
     /// are then refined. An isolated value where V is constant (ω2 = 0 with g = 0) is not a
-    /// transition: the count is the same on both sides. A pair of transitions closer than the
-    /// grid and away from every cusp and grid extremum can still be missed.
+    /// transition: the count is the same on both sides.
+    ///
+    /// Why nothing is missed, however close two transitions are: every sweep moves (λ, ψ) along
+    /// a line (a: ψ ∝ a at fixed λ; g: λ ∝ g; ω2: λ ∝ 1/ω2² at fixed ψ) or a ray from the origin
+    /// (e, r, β: both ∝ t = 4 e sin β / (4 e² sin²β − r² cos²β), monotone in each), and
+    /// monotonically on each side of the nodes where k_g, k_a or k_c vanish. The astroid is
+    /// star-shaped and symmetric about both axes, so each such piece crosses it at most once
+    /// (at most twice for a line, on either side of the axis it crosses, which is a node): each
+    /// crossing is a sign change between nodes. The search for grid dips is a guard only.
     pub fn transitions(&self, from: f64, to: f64) -> Result<Vec<Transition>, SweepError> {
         self.params_at(from)?;
         self.params_at(to)?;
@@ -347,7 +354,9 @@ impl ParamSweep {
             if sign == 0.0 || excess_sign(ga) != sign || excess_sign(gc) != sign {
                 continue;
             }
-            if sign * gb < sign * ga && sign * gb <= sign * gc {
+            // A minimum of |G| on the grid, by more than rounding (flat noise is no dip).
+            let (da, dc) = (sign * (ga - gb), sign * (gc - gb));
+            if da > 0.0 && dc >= 0.0 && da.max(dc) > EXCESS_ROUNDING {
                 let (p, gp) = golden_min(
                     |x| self.coefficients_at(x).map(|c| sign * astroid_excess(&c)),
                     nodes[i - 1],
