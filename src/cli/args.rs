@@ -39,6 +39,8 @@ pub enum Command {
     /// The regime of the portrait (centres, saddles, sign of Ω², symmetry) over a grid of two
     /// parameters.
     Atlas(super::atlas::AtlasArgs),
+    /// Equilibria against one parameter, and every value where their number changes.
+    Bifurcation(super::bifurcation::BifurcationArgs),
 }
 
 /// What `snapshot` renders.

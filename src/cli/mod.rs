@@ -6,6 +6,7 @@
 mod app_snapshot;
 mod args;
 mod atlas;
+mod bifurcation;
 mod output;
 mod period_energy;
 mod snapshot;

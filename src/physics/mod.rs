@@ -14,6 +14,7 @@ pub mod quadrature;
 pub mod reactions;
 pub mod regime;
 pub mod roots;
+pub mod transitions;
 pub mod trig;
 mod trig_table;
 
@@ -29,3 +30,6 @@ pub use params::{
 pub use period_energy::{FamilyKind, OrbitFamily, PeriodSample};
 pub use reactions::{Reactions, bearing_reactions};
 pub use regime::{Regime, atlas, linspace, omega2_and_a_for};
+pub use transitions::{
+    ParamSweep, SweepError, Transition, TransitionKind, astroid_excess, degenerate_phi,
+};

@@ -190,6 +190,15 @@ impl TrigPoly2 {
                 break;
             }
         }
+        // A root within rounding of 0 or ±π (the symmetric portraits' roots) is taken there
+        // exactly where f is no larger: Newton's last step leaves residues such as 1e-81.
+        for exact in [0.0, PI, -PI] {
+            if (phi - exact).abs() <= 8.0 * f64::EPSILON * (1.0 + exact.abs())
+                && self.eval(exact).abs() <= self.eval(phi).abs()
+            {
+                phi = exact;
+            }
+        }
         (phi.is_finite() && self.eval(phi).abs() <= noise).then(|| wrap_angle(phi))
     }
 
