@@ -50,9 +50,10 @@ fn main() {
 }
 
 /// The views of the lower right panel, each measured in turn.
-const LOWER_VIEWS: [(&str, LowerView); 2] = [
+const LOWER_VIEWS: [(&str, LowerView); 3] = [
     ("V(φ)", LowerView::Potential),
     ("T(E)", LowerView::PeriodEnergy),
+    ("φ*(p)", LowerView::Bifurcation),
 ];
 
 fn measure(h: &mut Harness<'_, GyrorotorApp>, params: &Params, view_label: &str) {

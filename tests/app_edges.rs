@@ -8,7 +8,9 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_plot::PlotPoint;
 use gyrorotor::app::{GyrorotorApp, Settings};
-use gyrorotor::physics::{ParamField, ParamValues, Params, Preset, State, astroid_measure};
+use gyrorotor::physics::{
+    ParamField, ParamValues, Params, Preset, State, TransitionKind, astroid_measure,
+};
 use gyrorotor::sim::{DT_S, Intent};
 use gyrorotor::ui::LowerView;
 
@@ -231,4 +233,40 @@ fn integrated_libration_period(c: gyrorotor::physics::Coefficients, y0: State) -
         }
     }
     crossings[1] - crossings[0]
+}
+
+#[test]
+fn dragging_the_bifurcation_cursor_sets_omega2_and_the_portrait_follows() {
+    let mut h = harness(Settings::default());
+    h.state_mut().show_lower_view(LowerView::Bifurcation);
+    h.run_steps(3);
+    // The figure eight's pitchfork is marked, located exactly.
+    let transitions = h.state().bifurcation_view().transitions().to_vec();
+    let pitchfork = transitions
+        .iter()
+        .find(|t| t.kind == TransitionKind::Pitchfork)
+        .unwrap();
+    let p = Preset::FigureEight.params();
+    let (s, c) = p.beta_rad().sin_cos();
+    let (e, r) = (p.e_m(), p.r_m());
+    let analytic = (p.g_m_per_s2() * e * s / (e * e * s * s - r * r * c * c / 4.0)).sqrt();
+    assert!((pitchfork.value - analytic).abs() < 1e-9 * analytic);
+    // Drag the cursor from ω2 = 40 down to 20 (below the pitchfork): one centre, one saddle.
+    let transform = h.state().bifurcation_view().transform().unwrap();
+    let screen = |w: f64| transform.position_from_point(&PlotPoint::new(w, 1.0));
+    let (from, to) = (screen(40.0), screen(20.0));
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=8 {
+        h.hover_at(from + (to - from) * (k as f32 / 8.0));
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(2);
+    let sim = h.state().sim();
+    let omega2 = sim.params().omega2_rad_per_s();
+    assert!((omega2 - 20.0).abs() < 0.5, "ω2 = {omega2}");
+    assert_eq!(sim.portrait().equilibria.len(), 2);
+    // Only ω2 moved.
+    assert_eq!(sim.params().with(ParamField::Omega2, 40.0).unwrap(), p);
 }

@@ -204,6 +204,7 @@ impl GyrorotorApp {
             scene: s.scene_rect,
             lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
             period_energy: s.period_energy.transform().map(|t| *t.frame()),
+            bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
             sliders: params::MOTION_FIELDS
                 .into_iter()
                 .filter_map(|f| s.param_text.slider_rect(f).map(|r| (f.name(), r)))
@@ -305,6 +306,11 @@ impl GyrorotorApp {
     /// Shows the potential or the period–energy view in the lower right panel.
     pub fn show_lower_view(&mut self, lower: crate::ui::LowerView) {
         self.ui_state.lower_view = lower;
+    }
+
+    /// The bifurcation diagram (its transform and transitions of the last frame).
+    pub fn bifurcation_view(&self) -> &crate::ui::bifurcation::BifurcationView {
+        &self.ui_state.bifurcation
     }
 
     /// The period–energy view (its transform and curves of the last frame).
@@ -462,17 +468,28 @@ impl eframe::App for GyrorotorApp {
                     ui.selectable_value(&mut state.lower_view, LowerView::Potential, "V(φ)");
                     ui.selectable_value(&mut state.lower_view, LowerView::PeriodEnergy, "T(E)")
                         .on_hover_text("The period of every orbit family against its energy");
+                    ui.selectable_value(&mut state.lower_view, LowerView::Bifurcation, "φ*(p)")
+                        .on_hover_text(
+                            "The equilibria against one parameter: the bifurcation diagram",
+                        );
                 });
                 match state.lower_view {
                     LowerView::Potential => {
                         state.period_energy.hidden();
+                        state.bifurcation.hidden();
                         state.potential_rect = Some(potential::potential_ui(
                             ui, sim, view, state, &palette, intents,
                         ));
                     }
                     LowerView::PeriodEnergy => {
                         state.potential_rect = None;
+                        state.bifurcation.hidden();
                         state.period_energy.ui(ui, sim, &palette, intents);
+                    }
+                    LowerView::Bifurcation => {
+                        state.potential_rect = None;
+                        state.period_energy.hidden();
+                        state.bifurcation.ui(ui, sim, &palette, intents);
                     }
                 }
             });

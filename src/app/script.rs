@@ -146,6 +146,8 @@ pub struct Layout {
     pub lambda_psi: Option<egui::Rect>,
     /// The period–energy view's plotting area (where it is shown).
     pub period_energy: Option<egui::Rect>,
+    /// The bifurcation diagram's plotting area (where it is shown).
+    pub bifurcation: Option<egui::Rect>,
     /// The parameter sliders, by field name.
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
@@ -165,6 +167,8 @@ pub struct LayoutEntry {
     pub lambda_psi: Option<RectEntry>,
     /// The period–energy view's plotting area, where it is shown (a click starts an orbit).
     pub period_energy: Option<RectEntry>,
+    /// The bifurcation diagram's plotting area, where it is shown (a click sets the value).
+    pub bifurcation: Option<RectEntry>,
     /// The parameter sliders, by field name (`e`, `omega2`, …).
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
@@ -181,6 +185,7 @@ impl Layout {
             scene: f(self.scene),
             lambda_psi: f(self.lambda_psi),
             period_energy: f(self.period_energy),
+            bifurcation: f(self.bifurcation),
             sliders: self
                 .sliders
                 .iter()

@@ -1,6 +1,7 @@
 //! The panels of the app, one file each (`*_ui` functions). They read the sim and the physics
 //! and emit [`Intent`](crate::sim::Intent)s; they never change the simulation themselves.
 
+pub mod bifurcation;
 pub mod controls;
 pub mod help;
 pub mod lambda_psi;
@@ -81,6 +82,8 @@ pub struct UiState {
     pub lambda_psi: lambda_psi::LambdaPsiView,
     /// The period–energy view's own state (its curves for the current parameters).
     pub period_energy: period_energy::PeriodEnergyView,
+    /// The bifurcation diagram's own state (parameter swept, diagram).
+    pub bifurcation: bifurcation::BifurcationView,
     /// Which view the lower right panel shows.
     pub lower_view: LowerView,
 }
@@ -93,6 +96,8 @@ pub enum LowerView {
     Potential,
     /// The period–energy families T(E).
     PeriodEnergy,
+    /// The bifurcation diagram φ*(p).
+    Bifurcation,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.

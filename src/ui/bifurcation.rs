@@ -1,0 +1,255 @@
+//! The bifurcation diagram φ*(p): the equilibria against one parameter over its slider range,
+//! centres solid and saddles dashed, every transition (fold, pitchfork) marked with its value,
+//! and the current value as a cursor: a click or a drag sets the parameter exactly as its
+//! slider does. It follows the other sliders (recomputed when they move).
+
+use eframe::egui::{self, Color32};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text, VLine};
+
+use crate::physics::transitions::{ParamSweep, Transition};
+use crate::physics::{Equilibria, EquilibriumKind, ParamField, Params, linspace};
+use crate::sim::{Intent, Sim};
+
+use super::field_label;
+use super::params::{MOTION_FIELDS, slider_range};
+use super::theme::Palette;
+
+/// Parameter values across the slider range.
+const VALUES: usize = 400;
+/// Largest jump in φ* [rad] between neighbouring values that still continues a branch.
+const BRANCH_JUMP_RAD: f64 = 0.35;
+
+/// One continuous branch of equilibria of one kind: (p, φ*) points.
+#[derive(Clone, Debug)]
+struct Branch {
+    kind: EquilibriumKind,
+    points: Vec<[f64; 2]>,
+}
+
+/// The diagram for one parameter at fixed others.
+#[derive(Clone, Debug)]
+struct Diagram {
+    field: ParamField,
+    /// The other parameters it was computed for (the swept one set to its slider minimum).
+    others: Params,
+    branches: Vec<Branch>,
+    transitions: Vec<Transition>,
+}
+
+/// The view's own state: the parameter swept, the diagram, the last transform.
+#[derive(Clone, Debug)]
+pub struct BifurcationView {
+    /// The swept parameter (default ω2).
+    pub field: ParamField,
+    diagram: Option<Diagram>,
+    transform: Option<egui_plot::PlotTransform>,
+}
+
+impl Default for BifurcationView {
+    fn default() -> Self {
+        Self {
+            field: ParamField::Omega2,
+            diagram: None,
+            transform: None,
+        }
+    }
+}
+
+impl BifurcationView {
+    /// The last frame's transform (plot ↔ screen); `None` where not shown.
+    pub fn transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.transform
+    }
+
+    /// Marks the view as not shown this frame.
+    pub fn hidden(&mut self) {
+        self.transform = None;
+    }
+
+    /// The transitions of the current diagram (value, φ*, kind).
+    pub fn transitions(&self) -> &[Transition] {
+        self.diagram
+            .as_ref()
+            .map_or(&[], |d| d.transitions.as_slice())
+    }
+
+    fn update(&mut self, params: &Params) {
+        let (lo, _) = slider_range(self.field);
+        let Ok(others) = params.with(self.field, lo) else {
+            self.diagram = None;
+            return;
+        };
+        if self
+            .diagram
+            .as_ref()
+            .is_some_and(|d| d.field == self.field && d.others == others)
+        {
+            return;
+        }
+        self.diagram = diagram(others, self.field);
+    }
+
+    /// The view; pushes `SetParams` when the cursor is clicked or dragged.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        palette: &Palette,
+        intents: &mut Vec<Intent>,
+    ) {
+        let params = *sim.params();
+        ui.horizontal(|ui| {
+            ui.label("Equilibria φ* against");
+            egui::ComboBox::from_id_salt("bifurcation_param")
+                .selected_text(field_label(self.field))
+                .show_ui(ui, |ui| {
+                    for f in MOTION_FIELDS {
+                        ui.selectable_value(&mut self.field, f, field_label(f));
+                    }
+                });
+            ui.weak("click or drag: set it");
+        });
+        self.update(&params);
+        let field = self.field;
+        let current = params.get(field);
+        let (lo, hi) = slider_range(field);
+        let diagram = self.diagram.as_ref();
+        let weak = ui.visuals().weak_text_color();
+        let response = Plot::new("bifurcation")
+            .allow_drag(false)
+            .allow_boxed_zoom(false)
+            .x_axis_label(field_label(field))
+            .y_axis_label("φ* [rad]")
+            .default_x_bounds(lo, hi)
+            .default_y_bounds(-std::f64::consts::PI, std::f64::consts::PI)
+            .show(ui, |plot_ui| {
+                if let Some(d) = diagram {
+                    for b in &d.branches {
+                        let points: PlotPoints<'_> = b.points.iter().copied().collect();
+                        let line = Line::new(kind_name(b.kind), points).width(palette.line_width);
+                        plot_ui.line(match b.kind {
+                            EquilibriumKind::Center => line.color(palette.separatrix),
+                            EquilibriumKind::Saddle => line
+                                .color(palette.separatrix)
+                                .style(LineStyle::dashed_dense()),
+                            EquilibriumKind::Degenerate => line.color(palette.equilibrium),
+                        });
+                    }
+                    for t in &d.transitions {
+                        plot_ui.points(
+                            Points::new(t.kind.name(), vec![[t.value, t.phi_rad]])
+                                .shape(MarkerShape::Diamond)
+                                .radius(5.0)
+                                .filled(true)
+                                .color(palette.equilibrium),
+                        );
+                        plot_ui.text(Text::new(
+                            "transition",
+                            PlotPoint::new(t.value, t.phi_rad + 0.35),
+                            egui::RichText::new(format!("{} {:.6}", t.kind.name(), t.value))
+                                .small()
+                                .color(weak),
+                        ));
+                    }
+                }
+                plot_ui.vline(
+                    VLine::new("current value", current)
+                        .color(Color32::from_rgb(255, 170, 0))
+                        .width(1.5),
+                );
+            });
+        let transform = response.transform;
+        self.transform = Some(transform);
+        let r = &response.response;
+        if (r.clicked() || r.dragged())
+            && let Some(pos) = r.interact_pointer_pos()
+        {
+            let range = field.range();
+            let value = transform
+                .value_from_position(pos)
+                .x
+                .clamp(range.min, range.max);
+            if let Ok(p) = params.with(field, value) {
+                intents.push(Intent::SetParams(p));
+            }
+        }
+        if r.hovered()
+            && let Some(pos) = r.hover_pos()
+        {
+            let value = transform.value_from_position(pos).x;
+            if let Ok(p) = params.with(field, value) {
+                let regime = crate::physics::Regime::at(&p);
+                r.clone().on_hover_text(format!(
+                    "{} = {value:.4}: {} ({} centre(s), {} saddle(s))",
+                    field_label(field),
+                    regime.name(),
+                    regime.centers,
+                    regime.saddles
+                ));
+            }
+        }
+    }
+}
+
+/// The diagram over the slider range of `field`, the others as in `others`.
+fn diagram(others: Params, field: ParamField) -> Option<Diagram> {
+    let (lo, hi) = slider_range(field);
+    let sweep = ParamSweep::new(others, field).ok()?;
+    let values = linspace(lo, hi, VALUES);
+    let mut equilibria: Vec<Equilibria> = Vec::with_capacity(VALUES);
+    sweep.equilibria_into(&values, &mut equilibria).ok()?;
+    let transitions = sweep.transitions(lo, hi).unwrap_or_default();
+    Some(Diagram {
+        field,
+        others,
+        branches: branches(&values, &equilibria),
+        transitions,
+    })
+}
+
+/// Joins the equilibria at neighbouring values into branches: an equilibrium continues the
+/// branch of the one of the same kind nearest to it at the previous value, within
+/// [`BRANCH_JUMP_RAD`] (and not across the seam ±π); else it starts a branch.
+fn branches(values: &[f64], equilibria: &[Equilibria]) -> Vec<Branch> {
+    let mut done: Vec<Branch> = Vec::new();
+    let mut open: Vec<Branch> = Vec::new();
+    for (&p, eqs) in values.iter().zip(equilibria) {
+        let mut next: Vec<Branch> = Vec::new();
+        for e in eqs.iter() {
+            let nearest = open
+                .iter()
+                .enumerate()
+                .filter(|(_, b)| b.kind == e.kind)
+                .filter_map(|(i, b)| {
+                    let last = b.points.last()?;
+                    let jump = (last[1] - e.phi_rad).abs();
+                    (jump <= BRANCH_JUMP_RAD).then_some((i, jump))
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(i, _)| i);
+            match nearest {
+                Some(i) => {
+                    let mut b = open.swap_remove(i);
+                    b.points.push([p, e.phi_rad]);
+                    next.push(b);
+                }
+                None => next.push(Branch {
+                    kind: e.kind,
+                    points: vec![[p, e.phi_rad]],
+                }),
+            }
+        }
+        done.append(&mut open);
+        open = next;
+    }
+    done.append(&mut open);
+    done
+}
+
+fn kind_name(kind: EquilibriumKind) -> &'static str {
+    match kind {
+        EquilibriumKind::Center => "centres",
+        EquilibriumKind::Saddle => "saddles",
+        EquilibriumKind::Degenerate => "degenerate",
+    }
+}
