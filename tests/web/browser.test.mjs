@@ -253,6 +253,30 @@ test('a finger tap on the phase plane adds one trajectory; a finger drags a slid
   await context.close();
 });
 
+test('the (λ, ψ) map is reported by layout(), and a click outside the astroid leaves two equilibria', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page);
+  assert.equal((await state(page)).equilibria.length, 4, 'figure eight');
+  const l = await layout(page);
+  const map = l.lambda_psi;
+  assert.ok(map && map.width > 50 && map.height > 50, `layout().lambda_psi: ${JSON.stringify(map)}`);
+  // The other views: the potential is shown, T(E) and φ*(p) are tabs (not shown: null).
+  assert.ok(l.potential, 'potential shown');
+  assert.equal(l.period_energy, null);
+  assert.equal(l.bifurcation, null);
+  // Far right and above the middle: λ > 1, ψ > 0, outside the astroid.
+  await page.mouse.click(map.x + 0.93 * map.width, map.y + 0.3 * map.height);
+  await page.waitForFunction(() => window.gyrorotor.state().equilibria.length === 2, null, {
+    timeout: 10_000,
+  });
+  const s = await state(page);
+  assert.ok(s.params.a > 0, `a = ${s.params.a}`);
+  assert.ok(s.params.omega2 > 0 && s.params.omega2 < 40, `ω2 = ${s.params.omega2}`);
+  assert.equal(s.params.e, 0.04, 'the other parameters stay');
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('?preset=double-figure-eight gives two centres and two saddles', async () => {
   const { context, page, errors } = await newPage();
   await open(page, '?preset=double-figure-eight');
