@@ -270,3 +270,26 @@ fn dragging_the_bifurcation_cursor_sets_omega2_and_the_portrait_follows() {
     // Only ω2 moved.
     assert_eq!(sim.params().with(ParamField::Omega2, 40.0).unwrap(), p);
 }
+
+#[test]
+fn hovering_the_lambda_psi_map_names_the_portrait_there() {
+    let mut h = harness(Settings::default());
+    h.run_steps(3);
+    let transform = h.state().lambda_psi_transform().unwrap();
+    h.hover_at(transform.position_from_point(&PlotPoint::new(1.2, 0.5)));
+    h.run_steps(60);
+    assert!(
+        h.get_all_by_label_contains("one-sided separatrix, 2 equilibria")
+            .next()
+            .is_some()
+    );
+    h.hover_at(transform.position_from_point(&PlotPoint::new(0.3, -0.1)));
+    h.run_steps(60);
+    assert!(
+        h.get_all_by_label_contains("tilted eight, 4 equilibria")
+            .next()
+            .is_some()
+    );
+    // Hovering changes nothing.
+    assert_eq!(*h.state().sim().params(), Settings::default().params);
+}

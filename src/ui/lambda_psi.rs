@@ -8,7 +8,7 @@ use std::collections::VecDeque;
 use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
 
-use crate::physics::{Coefficients, ParamField, astroid_point, omega2_and_a_for};
+use crate::physics::{Coefficients, ParamField, Regime, astroid_point, omega2_and_a_for};
 use crate::sim::{Intent, Sim};
 
 /// Points of the trace kept (the last ones).
@@ -153,10 +153,34 @@ impl LambdaPsiView {
                 intents.push(Intent::SetParams(params));
             }
         }
-        if r.hovered() {
-            r.clone().on_hover_text(
-                "Drag the point (or click) to set ω2 and a (λ = k_g/k_c falls as 1/ω2², ψ = k_a/k_c grows with a); the other parameters stay",
-            );
+        if r.hovered()
+            && let Some(pos) = r.hover_pos()
+        {
+            // What the portrait would be there: the regime at the ω2 and a that reach it.
+            let p = to_plot(pos);
+            let base = *sim.params();
+            let there = omega2_and_a_for(&base, p.x, p.y)
+                .ok()
+                .and_then(|(omega2, a)| {
+                    base.with(ParamField::Omega2, omega2)
+                        .and_then(|q| q.with(ParamField::A, a))
+                        .ok()
+                });
+            let what = there.map_or_else(String::new, |q| {
+                let regime = Regime::at(&q);
+                format!(
+                    "\n(λ, ψ) = ({:.3}, {:.3}): {}, {} equilibria (ω2 = {:.3} rad/s, a = {:.5} m)",
+                    p.x,
+                    p.y,
+                    regime.name(),
+                    regime.equilibria(),
+                    q.omega2_rad_per_s(),
+                    q.a_m()
+                )
+            });
+            r.clone().on_hover_text(format!(
+                "Drag the point (or click) to set ω2 and a (λ = k_g/k_c falls as 1/ω2², ψ = k_a/k_c grows with a); the other parameters stay{what}"
+            ));
         }
     }
 }
