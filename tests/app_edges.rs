@@ -3,6 +3,9 @@
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
+mod common;
+
+use common::orbits::integrated_period;
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -203,36 +206,11 @@ fn a_click_on_t_of_e_starts_an_orbit_of_that_energy_and_period() {
     assert!(family.contains_energy(clicked_energy));
     // Its period by integration equals the plotted T(E) at that energy.
     let plotted = sim.portrait().period_s(start).unwrap();
-    let measured = integrated_libration_period(c, start);
+    let measured = integrated_period(c, start, false);
     assert!(
         (measured - plotted).abs() <= 1e-6 * plotted,
         "{measured} vs {plotted}"
     );
-}
-
-/// The period of a libration by DOP853 at tol 1e-12: the time between the first two
-/// upward crossings of φ' = 0 (the lower turning point), on the dense output.
-fn integrated_libration_period(c: gyrorotor::physics::Coefficients, y0: State) -> f64 {
-    use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853};
-    let mut s = Dop853::new(c, 0.0, y0, AdaptiveOptions::with_tolerance(1e-12)).unwrap();
-    let mut crossings = Vec::new();
-    while crossings.len() < 2 {
-        let (t0, v0) = (s.t_s(), s.state().dphi_rad_per_s);
-        s.step(f64::INFINITY).unwrap();
-        if v0 < 0.0 && s.state().dphi_rad_per_s >= 0.0 {
-            let (mut lo, mut hi) = (t0, s.t_s());
-            for _ in 0..100 {
-                let mid = 0.5 * (lo + hi);
-                if s.dense_state(mid).dphi_rad_per_s < 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            crossings.push(0.5 * (lo + hi));
-        }
-    }
-    crossings[1] - crossings[0]
 }
 
 #[test]

@@ -5,18 +5,8 @@
 
 mod common;
 
-use common::cli::{json, keys, num, run};
+use common::cli::{json, keys, num, refused};
 use gyrorotor::physics::{Coefficients, ParamField, Preset};
-
-/// The error line of a refused command (exit 2, nothing on stdout, one line).
-fn refused(args: &[&str]) -> String {
-    let out = run(args);
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    assert!(out.stdout.is_empty(), "{args:?}");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-    err
-}
 
 #[test]
 fn prints_the_diagram_and_the_pitchfork_of_the_figure_eight() {

@@ -6,17 +6,7 @@
 
 mod common;
 
-use common::cli::{json, num, run};
-
-/// The error line of a refused command (exit 2, nothing on stdout, one line).
-fn refused(args: &[&str]) -> String {
-    let out = run(args);
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    assert!(out.stdout.is_empty(), "{args:?}");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-    err
-}
+use common::cli::{json, num, refused, run};
 
 /// Every spelling of a number that Python's repr, JSON, C's %g or JavaScript print.
 const SPELLINGS: [(&str, f64); 9] = [

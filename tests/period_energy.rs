@@ -11,7 +11,7 @@ mod common;
 use std::f64::consts::{PI, TAU};
 
 use common::cli::{json, keys, num, run};
-use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853};
+use common::orbits::integrated_period;
 use gyrorotor::physics::{
     Coefficients, EquilibriumKind, FamilyKind, Orbit, OrbitFamily, ParamField, ParamValues, Params,
     PeriodSample, PhasePortrait, Preset, State, lambda_fold, wrap_angle,
@@ -155,48 +155,6 @@ fn every_sample_is_the_period_of_its_start_state_in_its_family() {
                 }
             }
         }
-    }
-}
-
-/// Finds the first time after `after` where g(state) crosses zero upwards, on the dense output.
-fn next_crossing(s: &mut Dop853, after: f64, g: &impl Fn(State) -> f64) -> f64 {
-    loop {
-        let t0 = s.t_s();
-        let g0 = g(s.state());
-        s.step(f64::INFINITY).unwrap();
-        let g1 = g(s.state());
-        if s.t_s() > after && g0 < 0.0 && g1 >= 0.0 {
-            let (mut lo, mut hi) = (t0, s.t_s());
-            for _ in 0..200 {
-                let mid = 0.5 * (lo + hi);
-                if mid <= lo || mid >= hi {
-                    break;
-                }
-                if g(s.dense_state(mid)) < 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            return 0.5 * (lo + hi);
-        }
-    }
-}
-
-/// The period measured by DOP853: for a rotation the time to advance 2π, for a libration the
-/// time between two upward zero crossings of φ'.
-fn integrated_period(c: Coefficients, y0: State, rotation: bool) -> f64 {
-    let mut s = Dop853::new(c, 0.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
-    if rotation {
-        let sign = y0.dphi_rad_per_s.signum();
-        let target = y0.phi_rad + sign * TAU;
-        let g = move |y: State| sign * (y.phi_rad - target);
-        next_crossing(&mut s, 0.0, &g)
-    } else {
-        let g = |y: State| y.dphi_rad_per_s;
-        let t1 = next_crossing(&mut s, 0.0, &g);
-        let t2 = next_crossing(&mut s, t1, &g);
-        t2 - t1
     }
 }
 

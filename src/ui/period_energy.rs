@@ -135,7 +135,7 @@ impl PeriodEnergyView {
                     let points: PlotPoints<'_> = d.points.iter().copied().collect();
                     plot_ui.line(
                         Line::new(family_name(&d.family), points)
-                            .color(family_color(k))
+                            .color(palette.trajectory(k))
                             .width(palette.line_width),
                     );
                     if let Some(t0) = d.family.small_oscillation_period_s {
@@ -207,16 +207,4 @@ fn family_name(f: &OrbitFamily) -> String {
         (FamilyKind::Rotation, _, Some(d)) if d < 0 => "rotation −".to_owned(),
         (FamilyKind::Rotation, _, _) => "rotation +".to_owned(),
     }
-}
-
-fn family_color(k: usize) -> Color32 {
-    const COLORS: [Color32; 6] = [
-        Color32::from_rgb(86, 180, 233),
-        Color32::from_rgb(230, 159, 0),
-        Color32::from_rgb(0, 158, 115),
-        Color32::from_rgb(204, 121, 167),
-        Color32::from_rgb(240, 228, 66),
-        Color32::from_rgb(213, 94, 0),
-    ];
-    COLORS[k % COLORS.len()]
 }
