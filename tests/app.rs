@@ -50,14 +50,8 @@ fn dragging_a_slider_changes_the_coefficients_shown() {
     let slider = h.get_by_role_and_label(egui::accesskit::Role::Slider, "ω2 [rad/s]");
     let rect = slider.rect();
     let start = rect.center();
-    h.drag_at(start);
+    common::drag(&mut h, start, start + egui::vec2(-60.0, 0.0), 10);
     h.run_steps(1);
-    for k in 1..=10 {
-        h.hover_at(start + egui::vec2(-6.0 * k as f32, 0.0));
-        h.run_steps(1);
-    }
-    h.drop_at(start + egui::vec2(-60.0, 0.0));
-    h.run_steps(3);
     let p = *h.state().sim().params();
     assert!(p.omega2_rad_per_s() < 40.0, "ω2 = {}", p.omega2_rad_per_s());
     let c = h.state().sim().portrait().coefficients;
@@ -118,14 +112,7 @@ fn dragging_an_initial_condition_moves_it() {
     let transform = h.state().phase_plane_transform().unwrap();
     let from = transform.position_from_point(&PlotPoint::new(1.0, 0.0));
     let to = transform.position_from_point(&PlotPoint::new(-1.5, 4.0));
-    h.drag_at(from);
-    h.run_steps(1);
-    for k in 1..=8 {
-        h.hover_at(from + (to - from) * (k as f32 / 8.0));
-        h.run_steps(1);
-    }
-    h.drop_at(to);
-    h.run_steps(2);
+    common::drag(&mut h, from, to, 8);
     let t = &h.state().sim().trajectories()[0];
     assert_eq!(h.state().sim().trajectories().len(), 1, "moved, not added");
     assert!(

@@ -88,15 +88,7 @@ fn playback_that_cannot_keep_up_slows_and_says_so() {
 fn drag_lambda_psi(h: &mut Harness<'_, GyrorotorApp>, from: [f64; 2], to: [f64; 2]) {
     let transform = h.state().lambda_psi_transform().unwrap();
     let screen = |p: [f64; 2]| transform.position_from_point(&PlotPoint::new(p[0], p[1]));
-    let (a, b) = (screen(from), screen(to));
-    h.drag_at(a);
-    h.run_steps(1);
-    for k in 1..=10 {
-        h.hover_at(a + (b - a) * (k as f32 / 10.0));
-        h.run_steps(1);
-    }
-    h.drop_at(b);
-    h.run_steps(2);
+    common::drag(h, screen(from), screen(to), 10);
 }
 
 #[test]
@@ -232,15 +224,7 @@ fn dragging_the_bifurcation_cursor_sets_omega2_and_the_portrait_follows() {
     // Drag the cursor from ω2 = 40 down to 20 (below the pitchfork): one centre, one saddle.
     let transform = h.state().bifurcation_view().transform().unwrap();
     let screen = |w: f64| transform.position_from_point(&PlotPoint::new(w, 1.0));
-    let (from, to) = (screen(40.0), screen(20.0));
-    h.drag_at(from);
-    h.run_steps(1);
-    for k in 1..=8 {
-        h.hover_at(from + (to - from) * (k as f32 / 8.0));
-        h.run_steps(1);
-    }
-    h.drop_at(to);
-    h.run_steps(2);
+    common::drag(&mut h, screen(40.0), screen(20.0), 8);
     let sim = h.state().sim();
     let omega2 = sim.params().omega2_rad_per_s();
     assert!((omega2 - 20.0).abs() < 0.5, "ω2 = {omega2}");

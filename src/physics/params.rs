@@ -130,13 +130,10 @@ impl ParamField {
     /// Checks a number for this field (a value that is already a number, such as JSON's):
     /// itself where finite and in range, else why not, in the words of [`Self::parse_value`].
     pub fn validate(self, value: f64) -> Result<f64, String> {
-        let Range { min, max } = self.range();
-        if !value.is_finite() {
-            Err(format!("not finite; {}", self.allowed()))
-        } else if (min..=max).contains(&value) {
-            Ok(value)
-        } else {
-            Err(format!("out of range; {}", self.allowed()))
+        match check(self, value) {
+            Ok(()) => Ok(value),
+            Err(_) if !value.is_finite() => Err(format!("not finite; {}", self.allowed())),
+            Err(_) => Err(format!("out of range; {}", self.allowed())),
         }
     }
 }

@@ -114,31 +114,20 @@ pub fn atlas_parallel(
     y: ParamField,
     ys: &[f64],
 ) -> Result<Vec<Regime>, ParamError> {
-    let threads = std::thread::available_parallelism()
-        .map(std::num::NonZeroUsize::get)
-        .unwrap_or(1)
-        .min(ys.len().max(1));
+    let threads = super::parallel::available_threads().min(ys.len().max(1));
     if threads <= 1 {
         return atlas(base, x, xs, y, ys);
     }
-    let rows_per_thread = ys.len().div_ceil(threads);
-    let parts: Vec<Result<Vec<Regime>, ParamError>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = ys
-            .chunks(rows_per_thread)
-            .map(|rows| scope.spawn(move || atlas(base, x, xs, y, rows)))
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| match h.join() {
-                Ok(part) => part,
-                // A thread panics only on a bug: let that panic surface here.
-                Err(payload) => std::panic::resume_unwind(payload),
-            })
-            .collect()
+    let parts = super::parallel::map_chunks(ys, ys.len().div_ceil(threads), |rows| {
+        atlas(base, x, xs, y, rows)
     });
     let mut out = Vec::with_capacity(xs.len() * ys.len());
     for part in parts {
-        out.extend(part?);
+        match part {
+            Ok(part) => out.extend(part?),
+            // A thread panics only on a bug: let that panic surface here.
+            Err(payload) => std::panic::resume_unwind(payload),
+        }
     }
     Ok(out)
 }

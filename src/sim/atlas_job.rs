@@ -143,25 +143,21 @@ fn compute(base: &Params, x: &AtlasAxis, y: &AtlasAxis, cells: &[u32]) -> Vec<Op
     #[cfg(not(target_arch = "wasm32"))]
     {
         // Below a few hundred cells a thread costs more than it saves.
-        let threads = std::thread::available_parallelism()
-            .map(std::num::NonZeroUsize::get)
-            .unwrap_or(1);
+        let threads = crate::physics::parallel::available_threads();
         if threads > 1 && cells.len() >= 512 {
-            let chunk = cells.len().div_ceil(threads);
-            return std::thread::scope(|scope| {
-                let handles: Vec<_> = cells
-                    .chunks(chunk)
-                    .map(|part| scope.spawn(move || part.iter().map(one).collect::<Vec<_>>()))
-                    .collect();
-                handles
-                    .into_iter()
-                    .flat_map(|h| match h.join() {
-                        Ok(part) => part,
-                        // A thread panics only on a bug: let that panic surface here.
-                        Err(payload) => std::panic::resume_unwind(payload),
-                    })
-                    .collect()
-            });
+            let parts = crate::physics::parallel::map_chunks(
+                cells,
+                cells.len().div_ceil(threads),
+                |part| part.iter().map(one).collect::<Vec<_>>(),
+            );
+            return parts
+                .into_iter()
+                .flat_map(|part| match part {
+                    Ok(part) => part,
+                    // A thread panics only on a bug: let that panic surface here.
+                    Err(payload) => std::panic::resume_unwind(payload),
+                })
+                .collect();
         }
     }
     cells.iter().map(one).collect()

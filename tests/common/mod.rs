@@ -6,6 +6,7 @@ pub mod cli;
 pub mod orbits;
 pub mod params;
 
+use eframe::egui;
 use egui_kittest::SnapshotOptions;
 
 /// Snapshot tolerance for every snapshot test, decided here only.
@@ -20,4 +21,22 @@ pub fn snapshot_options(width_px: u32, height_px: u32) -> SnapshotOptions {
     SnapshotOptions::new()
         .threshold(0.6)
         .max_failed_pixels(pixels / 1000)
+}
+
+/// A mouse drag from `from` to `to`: press, `steps` moves along the straight line (a frame
+/// each), release, and two frames for the app to take the drop.
+pub fn drag<S>(
+    h: &mut egui_kittest::Harness<'_, S>,
+    from: egui::Pos2,
+    to: egui::Pos2,
+    steps: usize,
+) {
+    h.drag_at(from);
+    h.run_steps(1);
+    for k in 1..=steps {
+        h.hover_at(from + (to - from) * (k as f32 / steps as f32));
+        h.run_steps(1);
+    }
+    h.drop_at(to);
+    h.run_steps(2);
 }

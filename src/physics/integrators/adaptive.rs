@@ -473,27 +473,14 @@ pub fn integrate_many_to_parallel(
     let threads = threads.clamp(1, starts.len().max(1));
     // Whole groups of LANES per thread, as evenly as possible.
     let per_thread = starts.len().div_ceil(threads).div_ceil(LANES) * LANES;
-    let parts: Vec<Result<Vec<State>, AdaptiveError>> = std::thread::scope(|scope| {
-        let handles: Vec<_> = starts
-            .chunks(per_thread.max(1))
-            .map(|part| {
-                scope.spawn(move || {
-                    let mut v = Vec::with_capacity(part.len());
-                    integrate_many_to(coefficients, part, t_end_s, options, &mut v).map(|()| v)
-                })
-            })
-            .collect();
-        handles
-            .into_iter()
-            .map(|h| {
-                h.join().unwrap_or(Err(AdaptiveError::InvalidOptions(
-                    "an integration thread panicked",
-                )))
-            })
-            .collect()
+    let parts = crate::physics::parallel::map_chunks(starts, per_thread, |part| {
+        let mut v = Vec::with_capacity(part.len());
+        integrate_many_to(coefficients, part, t_end_s, options, &mut v).map(|()| v)
     });
     for part in parts {
-        out.extend(part?);
+        out.extend(part.unwrap_or(Err(AdaptiveError::InvalidOptions(
+            "an integration thread panicked",
+        )))?);
     }
     Ok(())
 }
