@@ -16,7 +16,7 @@ use egui_kittest::Harness;
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::{ParamField, Params, Preset, State};
 use gyrorotor::sim::Intent;
-use gyrorotor::ui::LowerView;
+use gyrorotor::ui::layout::{Layout, NamedLayout, ViewKind};
 
 fn percentile(sorted: &[f64], q: f64) -> f64 {
     let i = ((sorted.len() - 1) as f64 * q).round() as usize;
@@ -42,19 +42,34 @@ fn main() {
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
     h.run_steps(30);
-    for (view_label, view) in LOWER_VIEWS {
-        h.state_mut().show_lower_view(view);
+    for (view_label, layout) in layouts() {
+        h.state_mut().set_layout(layout);
         h.run_steps(5);
         measure(&mut h, &params, view_label);
     }
 }
 
-/// The views of the lower right panel, each measured in turn.
-const LOWER_VIEWS: [(&str, LowerView); 3] = [
-    ("V(φ)", LowerView::Potential),
-    ("T(E)", LowerView::PeriodEnergy),
-    ("φ*(p)", LowerView::Bifurcation),
-];
+/// The layouts measured in turn: the standard one with each of its tabs open, then every
+/// view at once.
+fn layouts() -> [(&'static str, Layout); 5] {
+    let standard = NamedLayout::Standard.layout();
+    [
+        ("standard layout, V(φ)", standard.clone()),
+        (
+            "standard layout, T(E)",
+            standard.with_shown(ViewKind::PeriodEnergy),
+        ),
+        (
+            "standard layout, φ*(p)",
+            standard.with_shown(ViewKind::Bifurcation),
+        ),
+        (
+            "standard layout, atlas",
+            standard.with_shown(ViewKind::Atlas),
+        ),
+        ("layout \"all\": every view", NamedLayout::All.layout()),
+    ]
+}
 
 fn measure(h: &mut Harness<'_, GyrorotorApp>, params: &Params, view_label: &str) {
     for (label, dragging) in [("slider dragged", true), ("running, no drag", false)] {

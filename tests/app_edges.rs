@@ -15,7 +15,7 @@ use gyrorotor::physics::{
     ParamField, ParamValues, Params, Preset, State, TransitionKind, astroid_measure,
 };
 use gyrorotor::sim::{DT_S, Intent};
-use gyrorotor::ui::LowerView;
+use gyrorotor::ui::layout::ViewKind;
 
 fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
     Harness::builder()
@@ -160,7 +160,7 @@ fn a_click_on_t_of_e_starts_an_orbit_of_that_energy_and_period() {
         initial_conditions: vec![],
         ..Settings::default()
     });
-    h.state_mut().show_lower_view(LowerView::PeriodEnergy);
+    h.state_mut().show_view(ViewKind::PeriodEnergy);
     h.run_steps(3);
     // A point on the libration family about +0.784, halfway up its energy range.
     let (family, point) = {
@@ -208,7 +208,7 @@ fn a_click_on_t_of_e_starts_an_orbit_of_that_energy_and_period() {
 #[test]
 fn dragging_the_bifurcation_cursor_sets_omega2_and_the_portrait_follows() {
     let mut h = harness(Settings::default());
-    h.state_mut().show_lower_view(LowerView::Bifurcation);
+    h.state_mut().show_view(ViewKind::Bifurcation);
     h.run_steps(3);
     // The figure eight's pitchfork is marked, located exactly.
     let transitions = h.state().bifurcation_view().transitions().to_vec();

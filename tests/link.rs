@@ -13,6 +13,7 @@ use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::{Coefficients, EquilibriumKind, ParamField, PhasePortrait, Preset, State};
 use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
+use gyrorotor::ui::layout::{Layout, NamedLayout};
 use gyrorotor::ui::time_series::WINDOWS_S;
 use proptest::prelude::*;
 
@@ -547,7 +548,14 @@ proptest! {
         trail_s in 0.01f64..60.0,
         overlay in proptest::option::of(0usize..8),
         rate in 0usize..RATES.len(),
+        layout in 0usize..6,
     ) {
+        // Each named layout, an arrangement with shares and an open tab, and no view at all.
+        let layout = match layout {
+            k if k < NamedLayout::ALL.len() => NamedLayout::ALL[k].layout(),
+            4 => Layout::parse("v(h(scene*0.3,phase_plane*0.7)*0.8,tabs(potential,atlas!)*0.2)").unwrap(),
+            _ => Layout::none(),
+        };
         let settings = Settings {
             params: Preset::ALL[preset].params().with(ParamField::Omega2, omega2).unwrap(),
             initial_conditions: ics.iter().map(|&(p, d)| State::new(p, d)).collect(),
@@ -561,6 +569,7 @@ proptest! {
                 time_window_s: WINDOWS_S[window],
                 trail_s,
                 overlay: overlay.map(|k| ParamField::ALL[k]),
+                layout,
             },
             rate: RATES[rate],
         };

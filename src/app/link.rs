@@ -3,7 +3,8 @@
 //!
 //! `?preset=NAME&e=…&r=…&beta_deg=…&a=…&omega2=…&g=…&m=…&x0=…&ic=PHI0,DPHI0;PHI0,DPHI0`
 //! plus view options (`frame=rotating`, `unwrapped=1`, `field=1`, `contours=0`, `dphi=1`,
-//! `window=30`, `presentation=1`, `overlay=omega2`) and playback (`rate=2`, `paused=1`).
+//! `window=30`, `presentation=1`, `overlay=omega2`, `layout=lecture` or an arrangement such as
+//! `layout=h(scene,phase_plane)`) and playback (`rate=2`, `paused=1`).
 //!
 //! Reading is forgiving: every malformed value is ignored on its own with a warning naming the
 //! key and what is allowed, and the rest still applies; a link that sets neither parameters nor
@@ -19,6 +20,7 @@ use crate::physics::{
 };
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
+use crate::ui::layout::{Layout, allowed_layouts};
 use crate::ui::time_series::WINDOWS_S;
 
 use super::Settings;
@@ -197,6 +199,16 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
                     }
                 }
             }
+            "layout" => match Layout::parse(text) {
+                Ok(layout) => set(&mut view.layout, layout),
+                Err(why) => warnings.push_with(|| {
+                    format!(
+                        "layout={} ignored: {why}; {}",
+                        quote(text),
+                        allowed_layouts()
+                    )
+                }),
+            },
             _ => warnings.push_with(|| format!("{} ignored: unknown key", quote(key))),
         }
     }
@@ -324,6 +336,10 @@ pub fn to_query(state: &LinkState) -> String {
             "overlay={}",
             v.overlay.map_or("none", ParamField::name)
         ));
+    }
+    if v.layout != d.layout {
+        // The text form has no `&`, `=`, `#`, `%` or space: it goes into the query as it is.
+        parts.push(format!("layout={}", v.layout.to_text()));
     }
     if s.rate != 1.0 {
         parts.push(format!("rate={}", number(s.rate)));

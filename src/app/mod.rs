@@ -15,11 +15,11 @@ use eframe::egui;
 use crate::physics::{Coefficients, Params, PhasePortrait, Preset, State};
 use crate::scene::gpu_errors::ErrorLog;
 use crate::sim::{Intent, Sim, showcase_initial_conditions};
+use crate::ui::layout::{Layout, ViewKind};
 use crate::ui::scene_view::SceneGpu;
 use crate::ui::theme::{self, Palette};
-use crate::ui::{
-    LowerView, UiState, ViewOptions, controls, help, params, phase_plane, potential, time_series,
-};
+use crate::ui::views::{self, Views};
+use crate::ui::{ViewOptions, controls, help, params};
 
 /// Most characters of a GPU error shown in the notice line (wgpu's can run to paragraphs).
 const NOTICE_ERROR_CHARS: usize = 300;
@@ -83,7 +83,12 @@ pub enum Start {
 pub struct GyrorotorApp {
     sim: Sim,
     view: ViewOptions,
-    ui_state: UiState,
+    /// The tiled views and each one's own state.
+    views: Views,
+    /// Text being typed into the parameter fields, and the reason it was refused.
+    param_text: params::ParamEditor,
+    /// Whether the help overlay is open.
+    help_open: bool,
     pending: Vec<Intent>,
     notice: Option<String>,
     applied_presentation: Option<bool>,
@@ -110,7 +115,9 @@ impl GyrorotorApp {
         Self {
             sim,
             view: settings.view,
-            ui_state: UiState::default(),
+            views: Views::default(),
+            param_text: params::ParamEditor::default(),
+            help_open: false,
             pending: Vec::new(),
             notice,
             applied_presentation: None,
@@ -192,22 +199,33 @@ impl GyrorotorApp {
     pub fn apply_script(&mut self, command: &script::SetCommand) {
         let intents = command.intents(self.sim.params());
         self.pending.extend(intents);
+        if let Some(layout) = &command.layout {
+            self.view.layout = layout.clone();
+        }
     }
 
-    /// The panels' rectangles of the last frame, in egui points.
+    /// The views' rectangles of the last frame, in egui points, and the layout.
     pub fn layout(&self) -> script::Layout {
-        let s = &self.ui_state;
+        let s = &self.views.states;
         script::Layout {
-            phase_plane: s.phase_transform.map(|t| *t.frame()),
+            phase_plane: s.phase_plane.transform().map(|t| *t.frame()),
             potential: s.potential_rect,
             time_series: s.time_series_rect,
-            scene: s.scene_rect,
+            scene: s.scene.rect(),
             lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
             period_energy: s.period_energy.transform().map(|t| *t.frame()),
             bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
+            atlas: None,
+            tiles: self
+                .views
+                .shown()
+                .iter()
+                .map(|(kind, rect)| (kind.name(), *rect))
+                .collect(),
+            arrangement: self.view.layout.to_text(),
             sliders: params::MOTION_FIELDS
                 .into_iter()
-                .filter_map(|f| s.param_text.slider_rect(f).map(|r| (f.name(), r)))
+                .filter_map(|f| self.param_text.slider_rect(f).map(|r| (f.name(), r)))
                 .collect(),
         }
     }
@@ -295,32 +313,43 @@ impl GyrorotorApp {
 
     /// The phase plane's last transform between screen and plot coordinates.
     pub fn phase_plane_transform(&self) -> Option<egui_plot::PlotTransform> {
-        self.ui_state.phase_transform
+        self.views.states.phase_plane.transform()
     }
 
     /// The (λ, ψ) map's transform of the last frame (plot ↔ screen).
     pub fn lambda_psi_transform(&self) -> Option<egui_plot::PlotTransform> {
-        self.ui_state.lambda_psi.transform()
+        self.views.states.lambda_psi.transform()
     }
 
-    /// Shows the potential or the period–energy view in the lower right panel.
-    pub fn show_lower_view(&mut self, lower: crate::ui::LowerView) {
-        self.ui_state.lower_view = lower;
+    /// Brings `view` on screen from the next frame: its tab opened where it is in a tab
+    /// group, added beside the others where the layout lacks it.
+    pub fn show_view(&mut self, view: ViewKind) {
+        self.view.layout = self.view.layout.with_shown(view);
+    }
+
+    /// Sets the layout (applied from the next frame).
+    pub fn set_layout(&mut self, layout: Layout) {
+        self.view.layout = layout;
+    }
+
+    /// The views shown in the last frame, with their tiles' rectangles.
+    pub fn shown_views(&self) -> &[(ViewKind, egui::Rect)] {
+        self.views.shown()
     }
 
     /// The bifurcation diagram (its transform and transitions of the last frame).
     pub fn bifurcation_view(&self) -> &crate::ui::bifurcation::BifurcationView {
-        &self.ui_state.bifurcation
+        &self.views.states.bifurcation
     }
 
     /// The period–energy view (its transform and curves of the last frame).
     pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
-        &self.ui_state.period_energy
+        &self.views.states.period_energy
     }
 
     /// The (λ, ψ) map's trace, oldest first.
     pub fn ui_lambda_psi_trace(&self) -> Vec<[f64; 2]> {
-        self.ui_state.lambda_psi.trace().collect()
+        self.views.states.lambda_psi.trace().collect()
     }
 
     /// The notice line, if any (load failures, limits).
@@ -371,10 +400,10 @@ impl GyrorotorApp {
             self.view.presentation = !self.view.presentation;
         }
         if pressed(Key::F1) || pressed(Key::Questionmark) {
-            self.ui_state.help_open = !self.ui_state.help_open;
+            self.help_open = !self.help_open;
         }
         if pressed(Key::Escape) {
-            self.ui_state.help_open = false;
+            self.help_open = false;
         }
         let digits = [
             Key::Num1,
@@ -419,9 +448,9 @@ impl eframe::App for GyrorotorApp {
             self.applied_presentation = Some(self.view.presentation);
         }
         let palette = Palette::new(self.view.presentation);
+        self.views.begin_frame();
         let sim = &self.sim;
         let view = &mut self.view;
-        let state = &mut self.ui_state;
         let intents = &mut self.pending;
 
         let notice = self
@@ -440,81 +469,48 @@ impl eframe::App for GyrorotorApp {
             });
         }
         let mut copy_link = false;
+        egui::Panel::top("controls").show(ui, |ui| {
+            let now_s = ui.input(|i| i.time);
+            let link_control = controls::LinkControl {
+                available: self.link_base.is_some(),
+                just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
+            };
+            if controls::controls_ui(ui, sim, view, intents, link_control) {
+                copy_link = true;
+            }
+        });
         let width = ui.available_width();
+        let param_text = &mut self.param_text;
+        let states = &mut self.views.states;
         egui::Panel::left("parameters")
             .resizable(true)
             .default_size((0.21 * width).clamp(250.0, 340.0))
             .min_size(250.0)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    params::params_ui(ui, sim, &mut state.param_text, intents);
-                    state.lambda_psi.ui(ui, sim, intents);
-                });
-            });
-        egui::Panel::right("plots")
-            .resizable(true)
-            .default_size((0.4 * width).clamp(340.0, 680.0))
-            .min_size(320.0)
-            .show(ui, |ui| {
-                let phase_height = (ui.available_height() * 0.6).max(200.0);
-                let width = ui.available_width();
-                ui.allocate_ui(egui::vec2(width, phase_height), |ui| {
-                    ui.label("Phase plane (φ, φ')");
-                    let t = phase_plane::phase_plane_ui(ui, sim, view, state, &palette, intents);
-                    state.phase_transform = Some(t);
-                });
-                ui.separator();
-                ui.horizontal(|ui| {
-                    ui.selectable_value(&mut state.lower_view, LowerView::Potential, "V(φ)");
-                    ui.selectable_value(&mut state.lower_view, LowerView::PeriodEnergy, "T(E)")
-                        .on_hover_text("The period of every orbit family against its energy");
-                    ui.selectable_value(&mut state.lower_view, LowerView::Bifurcation, "φ*(p)")
-                        .on_hover_text(
-                            "The equilibria against one parameter: the bifurcation diagram",
-                        );
-                });
-                match state.lower_view {
-                    LowerView::Potential => {
-                        state.period_energy.hidden();
-                        state.bifurcation.hidden();
-                        state.potential_rect = Some(potential::potential_ui(
-                            ui, sim, view, state, &palette, intents,
-                        ));
+                    params::params_ui(ui, sim, param_text, intents);
+                    // The (λ, ψ) map lives here unless the layout gives it a tile.
+                    if !view.layout.contains(ViewKind::LambdaPsi) {
+                        states.lambda_psi.ui(ui, sim, intents, 170.0);
                     }
-                    LowerView::PeriodEnergy => {
-                        state.potential_rect = None;
-                        state.bifurcation.hidden();
-                        state.period_energy.ui(ui, sim, &palette, intents);
-                    }
-                    LowerView::Bifurcation => {
-                        state.potential_rect = None;
-                        state.period_energy.hidden();
-                        state.bifurcation.ui(ui, sim, &palette, intents);
-                    }
-                }
-            });
-        egui::Panel::bottom("time")
-            .resizable(true)
-            .default_size(250.0)
-            .min_size(150.0)
-            .show(ui, |ui| {
-                let now_s = ui.input(|i| i.time);
-                let link_control = controls::LinkControl {
-                    available: self.link_base.is_some(),
-                    just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
-                };
-                if controls::controls_ui(ui, sim, view, intents, link_control) {
-                    copy_link = true;
-                }
-                ui.separator();
-                state.time_series_rect =
-                    Some(time_series::time_series_ui(ui, sim, view, state, &palette));
+                });
             });
         let gpu = self.scene_gpu;
-        egui::CentralPanel::default().show(ui, |ui| {
-            crate::ui::scene_view::scene_ui(ui, sim, view, state, gpu);
-        });
-        help::help_ui(&ctx, &mut state.help_open);
+        egui::CentralPanel::default()
+            .frame(egui::Frame::central_panel(ui.style()).inner_margin(2))
+            .show(ui, |ui| {
+                self.views.ui(
+                    ui,
+                    views::Frame {
+                        sim,
+                        view,
+                        palette: &palette,
+                        intents,
+                        gpu,
+                    },
+                );
+            });
+        help::help_ui(&ctx, &mut self.help_open);
         if copy_link && let Some(url) = self.link() {
             ctx.copy_text(url);
             self.link_copied_at_s = Some(ctx.input(|i| i.time));

@@ -9,6 +9,7 @@ use crate::physics::{ParamField, Params, State};
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
 use crate::ui::ViewOptions;
+use crate::ui::layout::{Layout, allowed_layouts};
 
 use super::Settings;
 use super::link::{
@@ -183,7 +184,22 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
             d.overlay
         }),
     };
+    let layout = match view.get("layout") {
+        None => d.layout,
+        Some(v) => match v.as_str().map(Layout::parse) {
+            Some(Ok(layout)) => layout,
+            Some(Err(why)) => {
+                ignored(warnings, "view.layout", Some(v), &why);
+                d.layout
+            }
+            None => {
+                ignored(warnings, "view.layout", Some(v), &allowed_layouts());
+                d.layout
+            }
+        },
+    };
     ViewOptions {
+        layout,
         unwrapped,
         direction_field,
         contours,
@@ -209,7 +225,8 @@ mod tests {
     use super::*;
 
     /// The keys of [`ViewOptions`]' JSON that [`read_view`] reads.
-    const VIEW_KEYS: [&str; 9] = [
+    const VIEW_KEYS: [&str; 10] = [
+        "layout",
         "unwrapped",
         "direction_field",
         "contours",

@@ -148,6 +148,12 @@ pub struct Layout {
     pub period_energy: Option<egui::Rect>,
     /// The bifurcation diagram's plotting area (where it is shown).
     pub bifurcation: Option<egui::Rect>,
+    /// The regime atlas' plotting area (where it is shown).
+    pub atlas: Option<egui::Rect>,
+    /// Every view shown, by name, with its whole tile (tab bar excluded), in drawing order.
+    pub tiles: Vec<(&'static str, egui::Rect)>,
+    /// The layout in its text form (a named layout's name, or the arrangement).
+    pub arrangement: String,
     /// The parameter sliders, by field name.
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
@@ -169,6 +175,13 @@ pub struct LayoutEntry {
     pub period_energy: Option<RectEntry>,
     /// The bifurcation diagram's plotting area, where it is shown (a click sets the value).
     pub bifurcation: Option<RectEntry>,
+    /// The regime atlas' plotting area, where it is shown (a click sets both parameters).
+    pub atlas: Option<RectEntry>,
+    /// Every view shown, by name (`scene`, `phase_plane`, …), with its tile.
+    pub tiles: BTreeMap<&'static str, RectEntry>,
+    /// The layout: `standard`, `lecture`, `analysis`, `all`, or the arrangement
+    /// (`h(scene*0.6,phase_plane*0.4)`), as `layout=` in links.
+    pub layout: String,
     /// The parameter sliders, by field name (`e`, `omega2`, …).
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
@@ -186,6 +199,13 @@ impl Layout {
             lambda_psi: f(self.lambda_psi),
             period_energy: f(self.period_energy),
             bifurcation: f(self.bifurcation),
+            atlas: f(self.atlas),
+            tiles: self
+                .tiles
+                .iter()
+                .map(|&(k, r)| (k, RectEntry::from_rect(r, scale, dx, dy)))
+                .collect(),
+            layout: self.arrangement.clone(),
             sliders: self
                 .sliders
                 .iter()
@@ -209,10 +229,12 @@ pub struct SetCommand {
     pub add: Vec<State>,
     /// Play or pause.
     pub running: Option<bool>,
+    /// The layout of the views (a named layout or an arrangement, as `layout=` in links).
+    pub layout: Option<crate::ui::layout::Layout>,
 }
 
 /// The keys `set` accepts.
-pub const SET_KEYS: &str = "preset, params, trajectories, add, running";
+pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout";
 
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
@@ -282,6 +304,17 @@ impl SetCommand {
                         format!(
                             "set: running ignored: expected true or false, got {}",
                             quote_json(v)
+                        )
+                    }),
+                },
+                "layout" => match v.as_str().map(crate::ui::layout::Layout::parse) {
+                    Some(Ok(layout)) => cmd.layout = Some(layout),
+                    Some(Err(why)) => warnings
+                        .push_with(|| format!("set: layout {} ignored: {why}", quote_json(v))),
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: layout ignored: expected a string; {}",
+                            crate::ui::layout::allowed_layouts()
                         )
                     }),
                 },

@@ -12,16 +12,18 @@ use crate::physics::{Params, State};
 use crate::scene::gpu_errors::capture;
 use crate::scene::renderer::{headless_adapter, read_texture};
 use crate::sim::Intent;
+use crate::ui::layout::Layout;
 
 /// Frames run before the picture (layout settles, fonts load).
 const WARM_UP_FRAMES: usize = 4;
 
-/// Renders the app at `params`, with the first trajectory started at `start` (if given) and
+/// Renders the app in `layout` at `params`, with the first trajectory started at `start` (if given) and
 /// the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
 pub fn render_app(
     params: &Params,
     start: Option<State>,
     t_s: f64,
+    layout: &Layout,
     size_px: [u32; 2],
 ) -> Result<Vec<u8>, String> {
     let (instance, adapter, device, queue) = headless_adapter()?;
@@ -29,7 +31,7 @@ pub fn render_app(
     let gpu_device = device.clone();
     capture(&gpu_device, move || {
         render_on(
-            instance, adapter, device, queue, params, start, t_s, size_px,
+            instance, adapter, device, queue, params, start, t_s, layout, size_px,
         )
     })?
 }
@@ -44,6 +46,7 @@ fn render_on(
     params: &Params,
     start: Option<State>,
     t_s: f64,
+    layout: &Layout,
     size_px: [u32; 2],
 ) -> Result<Vec<u8>, String> {
     let format = wgpu::TextureFormat::Rgba8Unorm;
@@ -64,6 +67,7 @@ fn render_on(
     frame.wgpu_render_state = Some(render_state.clone());
 
     let mut settings = Settings::showcase(*params);
+    settings.view.layout = layout.clone();
     if let Some(s) = start {
         settings.initial_conditions.insert(0, s);
     }

@@ -76,6 +76,10 @@ pub struct SnapshotArgs {
     /// Time t [s]: the support has turned by ω2 t (app view: the simulation has run for t).
     #[arg(long, value_name = "S", default_value = "0", allow_hyphen_values = true, value_parser = parse_time)]
     pub t: f64,
+    /// App view: the layout of the views, a named layout (standard, lecture, analysis, all)
+    /// or an arrangement as in links (`h(scene,v(phase_plane,bifurcation))`).
+    #[arg(long, value_name = "LAYOUT", default_value = "standard", value_parser = parse_layout)]
+    pub layout: crate::ui::layout::Layout,
 }
 
 /// Parameter flags; a preset first, explicit flags override it.
@@ -303,6 +307,10 @@ fn parse_whole(s: &str, min: u64, max: u64, unit: &str) -> Result<u64, String> {
     }
     // Whole and within [min, max] ⊂ [0, 2^53]: exact.
     Ok(v as u64)
+}
+fn parse_layout(s: &str) -> Result<crate::ui::layout::Layout, String> {
+    crate::ui::layout::Layout::parse(s)
+        .map_err(|why| format!("{why}; {}", crate::ui::layout::allowed_layouts()))
 }
 fn parse_time(s: &str) -> Result<f64, String> {
     parse_in(s, 0.0, MAX_T_END_S, "s")

@@ -4,6 +4,7 @@
 use eframe::egui;
 
 use super::ViewOptions;
+use super::layout::{NamedLayout, ViewKind};
 use crate::sim::{DT_S, Intent, RATES, Sim};
 
 /// The integrator's step: "1 ms", or "21.3 µs (47 per ms)" where a tick is split.
@@ -31,6 +32,16 @@ pub struct LinkControl {
     pub available: bool,
     /// Whether a link was copied a moment ago (shown as "copied").
     pub just_copied: bool,
+}
+
+/// Each view, to open (beside the others) or close.
+fn views_menu_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
+    for kind in ViewKind::ALL {
+        let mut open = view.layout.contains(kind);
+        if ui.checkbox(&mut open, kind.title()).changed() {
+            view.layout = view.layout.toggled(kind);
+        }
+    }
 }
 
 /// The controls row. Returns whether "copy link" was clicked.
@@ -90,6 +101,21 @@ pub fn controls_ui(
         ui.checkbox(&mut view.contours, "contours");
         ui.checkbox(&mut view.direction_field, "direction field");
         ui.checkbox(&mut view.presentation, "presentation (P)");
+        ui.separator();
+        ui.label("layout");
+        for named in NamedLayout::ALL {
+            let current = view.layout.named() == Some(named);
+            if ui
+                .selectable_label(current, named.name())
+                .on_hover_text(named.description())
+                .clicked()
+            {
+                view.layout = named.layout();
+            }
+        }
+        ui.menu_button("views", |ui| views_menu_ui(ui, view))
+            .response
+            .on_hover_text("Open or close each view; drag a view by its tab to move or split");
         if link.available {
             ui.separator();
             copy_link = ui

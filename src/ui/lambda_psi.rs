@@ -40,6 +40,11 @@ impl LambdaPsiView {
         self.trace.iter().copied()
     }
 
+    /// Marks the view as not shown this frame.
+    pub fn hidden(&mut self) {
+        self.transform = None;
+    }
+
     /// Follows the current point: a move that did not come from this view's drag extends the
     /// trace; undefined (λ, ψ) clears it.
     fn follow(&mut self, point: Option<[f64; 2]>) {
@@ -68,14 +73,15 @@ impl LambdaPsiView {
         }
     }
 
-    /// The map, with the point draggable; pushes `SetParams` while it is dragged or clicked.
-    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>) {
+    /// The map, `height_pt` high, with the point draggable; pushes `SetParams` while it is
+    /// dragged or clicked.
+    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>, height_pt: f32) {
         let c = sim.portrait().coefficients;
         let point = lambda_psi(&c);
         self.follow(point);
         let weak = ui.visuals().weak_text_color();
         let response = Plot::new("lambda_psi")
-            .height(170.0)
+            .height(height_pt.max(120.0))
             .data_aspect(1.0)
             .allow_drag(false)
             .allow_zoom(false)

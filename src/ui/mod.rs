@@ -5,6 +5,7 @@ pub mod bifurcation;
 pub mod controls;
 pub mod help;
 pub mod lambda_psi;
+pub mod layout;
 pub mod params;
 pub mod period_energy;
 pub mod phase_plane;
@@ -12,6 +13,7 @@ pub mod potential;
 pub mod scene_view;
 pub mod theme;
 pub mod time_series;
+pub mod views;
 
 use crate::physics::ParamField;
 
@@ -37,6 +39,8 @@ pub struct ViewOptions {
     pub overlay: Option<ParamField>,
     /// 3D view in the rotating frame of the support (else the inertial frame).
     pub scene_rotating_frame: bool,
+    /// The arrangement of the views.
+    pub layout: layout::Layout,
 }
 
 impl Default for ViewOptions {
@@ -51,53 +55,9 @@ impl Default for ViewOptions {
             presentation: false,
             overlay: None,
             scene_rotating_frame: false,
+            layout: layout::Layout::default(),
         }
     }
-}
-
-/// Interaction state of the panels (not persisted).
-#[derive(Clone, Debug, Default)]
-pub struct UiState {
-    /// Index of the trajectory whose initial condition is being dragged.
-    pub dragging: Option<usize>,
-    /// The time under the cursor in the time series, shown in the other plots.
-    pub hover_t_s: Option<f64>,
-    /// Whether the help overlay is open.
-    pub help_open: bool,
-    /// Whether the phase plane fits itself to the portrait (until the user zooms).
-    pub phase_manual_bounds: bool,
-    /// Text being typed into the parameter fields, and the reason it was refused.
-    pub param_text: params::ParamEditor,
-    /// The phase plane's transform of the last frame (screen ↔ plot).
-    pub phase_transform: Option<egui_plot::PlotTransform>,
-    /// Screen rectangles of the last frame, for the layout query and tests.
-    pub potential_rect: Option<eframe::egui::Rect>,
-    /// The time series' rectangle.
-    pub time_series_rect: Option<eframe::egui::Rect>,
-    /// The area of the 3D scene.
-    pub scene_rect: Option<eframe::egui::Rect>,
-    /// The 3D camera's orbit offsets.
-    pub orbit: scene_view::Orbit,
-    /// The (λ, ψ) map's own state (trace, drag).
-    pub lambda_psi: lambda_psi::LambdaPsiView,
-    /// The period–energy view's own state (its curves for the current parameters).
-    pub period_energy: period_energy::PeriodEnergyView,
-    /// The bifurcation diagram's own state (parameter swept, diagram).
-    pub bifurcation: bifurcation::BifurcationView,
-    /// Which view the lower right panel shows.
-    pub lower_view: LowerView,
-}
-
-/// The views the lower right panel can show.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum LowerView {
-    /// The potential V(φ).
-    #[default]
-    Potential,
-    /// The period–energy families T(E).
-    PeriodEnergy,
-    /// The bifurcation diagram φ*(p).
-    Bifurcation,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.

@@ -1,14 +1,21 @@
 //! The phase plane (φ, φ'): exact energy contours, separatrices, equilibria, an optional
 //! direction field, and the user's trajectories. Click starts a trajectory, drag moves an
 //! initial condition, right-click removes the nearest trajectory.
+//!
+//! [`PhasePlaneView::ui`] sets up the plot, [`draw`] fills it, [`PhasePlaneView::interact`]
+//! turns the pointer into intents (the drag state machine lives there), and the status line
+//! names the state under the cursor.
 
 use std::f64::consts::{PI, TAU};
 
 use eframe::egui::{self, Color32, Pos2};
-use egui_plot::{Arrows, Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, Points};
+use egui_plot::{
+    Arrows, Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, PlotTransform, PlotUi,
+    Points,
+};
 
+use super::ViewOptions;
 use super::theme::Palette;
-use super::{UiState, ViewOptions};
 use crate::physics::{EquilibriumKind, Orbit, State, wrap_angle};
 use crate::sim::{Intent, Sim, Trajectory};
 
@@ -18,187 +25,251 @@ pub const GRAB_RADIUS: f32 = 10.0;
 /// Plot id, shared with the tests (they find the plot's rectangle through it).
 pub const PLOT_ID: &str = "phase_plane";
 
-/// The phase plane. Returns the plot's transform (screen ↔ plot coordinates).
-pub fn phase_plane_ui(
-    ui: &mut egui::Ui,
-    sim: &Sim,
-    view: &ViewOptions,
-    state: &mut UiState,
-    palette: &Palette,
-    intents: &mut Vec<Intent>,
-) -> egui_plot::PlotTransform {
-    let curves = sim.curves();
-    let extent = curves.dphi_extent_rad_per_s;
-    let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
-    let plot = Plot::new(PLOT_ID)
-        .allow_drag(false)
-        .allow_boxed_zoom(false)
-        .allow_double_click_reset(false)
-        .x_axis_label("φ [rad]")
-        .y_axis_label("φ' [rad/s]")
-        .height((ui.available_height() - status_height).max(120.0))
-        .show_crosshair(false);
-    let manual = state.phase_manual_bounds;
-    let unwrapped = view.unwrapped;
-    let response = plot.show(ui, |plot_ui| {
-        if !manual {
-            let (x0, x1) = if unwrapped {
-                unwrapped_x_range(sim)
-            } else {
-                (-PI, PI)
-            };
-            plot_ui.set_plot_bounds(PlotBounds::from_min_max([x0, -extent], [x1, extent]));
-        }
-        let bounds = plot_ui.plot_bounds();
-        let shifts = copies(&bounds, unwrapped);
-        if view.contours {
-            for branch in &curves.contours {
-                for &shift in &shifts {
-                    plot_ui.line(
-                        Line::new("", shifted(&branch.points, shift))
-                            .color(palette.contour)
-                            .width(1.0)
-                            .allow_hover(false),
-                    );
-                }
+/// The phase plane's own state.
+#[derive(Clone, Debug, Default)]
+pub struct PhasePlaneView {
+    /// Index of the trajectory whose initial condition is being dragged.
+    dragging: Option<usize>,
+    /// Whether the user zoomed or scrolled (else the plot fits itself to the portrait).
+    manual_bounds: bool,
+    /// The last frame's transform (screen ↔ plot); `None` where not shown.
+    transform: Option<PlotTransform>,
+}
+
+impl PhasePlaneView {
+    /// The last frame's transform between the plot (φ, φ') and the screen.
+    pub fn transform(&self) -> Option<PlotTransform> {
+        self.transform
+    }
+
+    /// Marks the view as not shown this frame.
+    pub fn hidden(&mut self) {
+        self.transform = None;
+    }
+
+    /// The plot with its status line; pushes what a click or drag asks for.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        view: &ViewOptions,
+        hover_t_s: Option<f64>,
+        palette: &Palette,
+        intents: &mut Vec<Intent>,
+    ) {
+        let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
+        let plot = Plot::new(PLOT_ID)
+            .allow_drag(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .x_axis_label("φ [rad]")
+            .y_axis_label("φ' [rad/s]")
+            .height((ui.available_height() - status_height).max(120.0))
+            .show_crosshair(false);
+        let fitted = (!self.manual_bounds).then(|| fitted_bounds(sim, view.unwrapped));
+        let response = plot.show(ui, |plot_ui| {
+            if let Some(bounds) = fitted {
+                plot_ui.set_plot_bounds(bounds);
+            }
+            draw(plot_ui, sim, view, hover_t_s, palette);
+        });
+        let transform = response.transform;
+        self.transform = Some(transform);
+        let mapping = Mapping {
+            transform,
+            unwrapped: view.unwrapped,
+        };
+        self.interact(ui, &response.response, &mapping, sim, intents);
+        let text = match response.response.hover_pos() {
+            Some(pos) => hover_text(sim, mapping.to_state(pos)),
+            None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
+        };
+        ui.label(egui::RichText::new(text).small());
+    }
+
+    /// The pointer on the plot: zoom hand-over, grabbing and dragging an initial condition,
+    /// a click that starts or selects a trajectory, a right-click that removes one.
+    fn interact(
+        &mut self,
+        ui: &egui::Ui,
+        r: &egui::Response,
+        mapping: &Mapping,
+        sim: &Sim,
+        intents: &mut Vec<Intent>,
+    ) {
+        // Zooming or scrolling hands the bounds to the user; a double click gives them back.
+        if r.hovered() {
+            let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta, i.zoom_delta()));
+            if scroll != egui::Vec2::ZERO || zoom != 1.0 {
+                self.manual_bounds = true;
             }
         }
-        for branch in &curves.separatrices {
-            for &shift in &shifts {
-                plot_ui.line(
-                    Line::new("separatrix", shifted(&branch.points, shift))
-                        .color(palette.separatrix)
-                        .width(palette.separatrix_width)
-                        .allow_hover(false),
-                );
-            }
+        if r.double_clicked() {
+            self.manual_bounds = false;
         }
-        if view.direction_field {
-            direction_field(plot_ui, sim, &bounds, palette);
-        }
-        equilibria_markers(plot_ui, sim, &shifts, palette);
-        for (i, t) in sim.trajectories().iter().enumerate() {
-            trajectory_items(
-                plot_ui,
-                t,
-                i == sim.selected().unwrap_or(usize::MAX),
-                view,
-                palette,
-            );
-        }
-        if let (Some(t_hover), Some(t)) = (state.hover_t_s, sim.selected_trajectory())
-            && let Some(h) = t
-                .history()
+        let nearest_initial = |pos: Pos2| -> Option<usize> {
+            sim.trajectories()
                 .iter()
-                .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
+                .enumerate()
+                .map(|(i, t)| (i, mapping.to_screen(t.initial).distance(pos)))
+                .filter(|&(_, d)| d <= GRAB_RADIUS)
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(i, _)| i)
+        };
+        // Grab by where the button went down (the drag only starts once the pointer has moved).
+        let press_origin = ui.input(|i| i.pointer.press_origin());
+        if r.drag_started_by(egui::PointerButton::Primary)
+            && let Some(pos) = press_origin.or(r.interact_pointer_pos())
         {
-            let x = if unwrapped {
-                h.phi_rad
-            } else {
-                wrap_angle(h.phi_rad)
-            };
-            plot_ui.points(
-                Points::new("cursor", vec![[x, h.dphi_rad_per_s]])
-                    .shape(MarkerShape::Diamond)
-                    .radius(palette.marker_radius + 2.0)
-                    .color(Color32::WHITE),
-            );
+            self.dragging = nearest_initial(pos);
+            if let Some(i) = self.dragging {
+                intents.push(Intent::Select(i));
+            }
         }
-    });
-    let transform = response.transform;
-    let r = &response.response;
-    let to_plot = |pos: Pos2| transform.value_from_position(pos);
-    let to_screen = |s: State| {
-        let x = if unwrapped {
+        if let (Some(i), Some(pos)) = (self.dragging, r.interact_pointer_pos())
+            && r.dragged()
+        {
+            intents.push(Intent::MoveInitial {
+                index: i,
+                to: mapping.to_state(pos),
+            });
+        }
+        if r.drag_stopped() {
+            self.dragging = None;
+        }
+        if r.clicked()
+            && let Some(pos) = r.interact_pointer_pos()
+        {
+            match nearest_initial(pos) {
+                Some(i) => intents.push(Intent::Select(i)),
+                None => intents.push(Intent::AddTrajectory(mapping.to_state(pos))),
+            }
+        }
+        // Right-click, or a long press on a touch screen, removes the nearest trajectory.
+        if (r.secondary_clicked() || r.long_touched())
+            && let Some(pos) = r.interact_pointer_pos()
+        {
+            // The nearest trajectory: by its initial condition or its current state.
+            let nearest = sim
+                .trajectories()
+                .iter()
+                .enumerate()
+                .map(|(i, t)| {
+                    let d = mapping
+                        .to_screen(t.initial)
+                        .distance(pos)
+                        .min(mapping.to_screen(t.state()).distance(pos));
+                    (i, d)
+                })
+                .min_by(|a, b| a.1.total_cmp(&b.1));
+            if let Some((i, _)) = nearest {
+                intents.push(Intent::Remove(i));
+            }
+        }
+    }
+}
+
+/// Screen ↔ state for the plot as drawn (φ wrapped into one turn unless unwrapped).
+struct Mapping {
+    transform: PlotTransform,
+    unwrapped: bool,
+}
+
+impl Mapping {
+    fn to_state(&self, pos: Pos2) -> State {
+        let p = self.transform.value_from_position(pos);
+        State::new(p.x, p.y)
+    }
+
+    fn to_screen(&self, s: State) -> Pos2 {
+        let x = if self.unwrapped {
             s.phi_rad
         } else {
             wrap_angle(s.phi_rad)
         };
-        transform.position_from_point(&PlotPoint::new(x, s.dphi_rad_per_s))
+        self.transform
+            .position_from_point(&PlotPoint::new(x, s.dphi_rad_per_s))
+    }
+}
+
+/// The bounds that fit the portrait: one turn (or every trajectory's φ, unwrapped) by the
+/// curves' φ' extent.
+fn fitted_bounds(sim: &Sim, unwrapped: bool) -> PlotBounds {
+    let extent = sim.curves().dphi_extent_rad_per_s;
+    let (x0, x1) = if unwrapped {
+        unwrapped_x_range(sim)
+    } else {
+        (-PI, PI)
     };
-    // Zooming or scrolling hands the bounds to the user; a double click gives them back.
-    if r.hovered() {
-        let (scroll, zoom) = ui.input(|i| (i.smooth_scroll_delta, i.zoom_delta()));
-        if scroll != egui::Vec2::ZERO || zoom != 1.0 {
-            state.phase_manual_bounds = true;
-        }
-    }
-    if r.double_clicked() {
-        state.phase_manual_bounds = false;
-    }
-    let nearest_initial = |pos: Pos2| -> Option<usize> {
-        sim.trajectories()
-            .iter()
-            .enumerate()
-            .map(|(i, t)| (i, to_screen(t.initial).distance(pos)))
-            .filter(|&(_, d)| d <= GRAB_RADIUS)
-            .min_by(|a, b| a.1.total_cmp(&b.1))
-            .map(|(i, _)| i)
-    };
-    // Grab by where the button went down (the drag only starts once the pointer has moved).
-    let press_origin = ui.input(|i| i.pointer.press_origin());
-    if r.drag_started_by(egui::PointerButton::Primary)
-        && let Some(pos) = press_origin.or(r.interact_pointer_pos())
-    {
-        state.dragging = nearest_initial(pos);
-        if let Some(i) = state.dragging {
-            intents.push(Intent::Select(i));
-        }
-    }
-    if let (Some(i), Some(pos)) = (state.dragging, r.interact_pointer_pos())
-        && r.dragged()
-    {
-        let p = to_plot(pos);
-        intents.push(Intent::MoveInitial {
-            index: i,
-            to: State::new(p.x, p.y),
-        });
-    }
-    if r.drag_stopped() {
-        state.dragging = None;
-    }
-    if r.clicked()
-        && let Some(pos) = r.interact_pointer_pos()
-    {
-        match nearest_initial(pos) {
-            Some(i) => intents.push(Intent::Select(i)),
-            None => {
-                let p = to_plot(pos);
-                intents.push(Intent::AddTrajectory(State::new(p.x, p.y)));
+    PlotBounds::from_min_max([x0, -extent], [x1, extent])
+}
+
+/// Everything the plot shows: contours, separatrices, the direction field, equilibria,
+/// trajectories and the time series' cursor on the selected one.
+fn draw(
+    plot_ui: &mut PlotUi<'_>,
+    sim: &Sim,
+    view: &ViewOptions,
+    hover_t_s: Option<f64>,
+    palette: &Palette,
+) {
+    let curves = sim.curves();
+    let unwrapped = view.unwrapped;
+    let bounds = plot_ui.plot_bounds();
+    let shifts = copies(&bounds, unwrapped);
+    if view.contours {
+        for branch in &curves.contours {
+            for &shift in &shifts {
+                plot_ui.line(
+                    Line::new("", shifted(&branch.points, shift))
+                        .color(palette.contour)
+                        .width(1.0)
+                        .allow_hover(false),
+                );
             }
         }
     }
-    // Right-click, or a long press on a touch screen, removes the nearest trajectory.
-    if (r.secondary_clicked() || r.long_touched())
-        && let Some(pos) = r.interact_pointer_pos()
-    {
-        // The nearest trajectory: by its initial condition or its current state.
-        let nearest = sim
-            .trajectories()
-            .iter()
-            .enumerate()
-            .map(|(i, t)| {
-                let d = to_screen(t.initial)
-                    .distance(pos)
-                    .min(to_screen(t.state()).distance(pos));
-                (i, d)
-            })
-            .min_by(|a, b| a.1.total_cmp(&b.1));
-        if let Some((i, _)) = nearest {
-            intents.push(Intent::Remove(i));
+    for branch in &curves.separatrices {
+        for &shift in &shifts {
+            plot_ui.line(
+                Line::new("separatrix", shifted(&branch.points, shift))
+                    .color(palette.separatrix)
+                    .width(palette.separatrix_width)
+                    .allow_hover(false),
+            );
         }
     }
-    // Status line: the state under the cursor.
-    let hovered = r.hover_pos().map(|pos| {
-        let p = to_plot(pos);
-        State::new(p.x, p.y)
-    });
-    let text = match hovered {
-        Some(s) => hover_text(sim, s),
-        None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
-    };
-    ui.label(egui::RichText::new(text).small());
-    transform
+    if view.direction_field {
+        direction_field(plot_ui, sim, &bounds, palette);
+    }
+    equilibria_markers(plot_ui, sim, &shifts, palette);
+    for (i, t) in sim.trajectories().iter().enumerate() {
+        trajectory_items(
+            plot_ui,
+            t,
+            i == sim.selected().unwrap_or(usize::MAX),
+            view,
+            palette,
+        );
+    }
+    if let (Some(t_hover), Some(t)) = (hover_t_s, sim.selected_trajectory())
+        && let Some(h) = t
+            .history()
+            .iter()
+            .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
+    {
+        let x = if unwrapped {
+            h.phi_rad
+        } else {
+            wrap_angle(h.phi_rad)
+        };
+        plot_ui.points(
+            Points::new("cursor", vec![[x, h.dphi_rad_per_s]])
+                .shape(MarkerShape::Diamond)
+                .radius(palette.marker_radius + 2.0)
+                .color(Color32::WHITE),
+        );
+    }
 }
 
 /// φ, φ', E and the orbit type at a state.
@@ -260,12 +331,7 @@ fn shifted(points: &[[f64; 2]], shift: f64) -> PlotPoints<'static> {
     points.iter().map(|p| [p[0] + shift, p[1]]).collect()
 }
 
-fn equilibria_markers(
-    plot_ui: &mut egui_plot::PlotUi<'_>,
-    sim: &Sim,
-    shifts: &[f64],
-    palette: &Palette,
-) {
+fn equilibria_markers(plot_ui: &mut PlotUi<'_>, sim: &Sim, shifts: &[f64], palette: &Palette) {
     for (kind, shape, filled) in [
         (EquilibriumKind::Center, MarkerShape::Circle, false),
         (EquilibriumKind::Saddle, MarkerShape::Cross, true),
@@ -294,7 +360,7 @@ fn equilibria_markers(
 }
 
 fn trajectory_items(
-    plot_ui: &mut egui_plot::PlotUi<'_>,
+    plot_ui: &mut PlotUi<'_>,
     t: &Trajectory,
     selected: bool,
     view: &ViewOptions,
@@ -365,12 +431,7 @@ fn trajectory_items(
     );
 }
 
-fn direction_field(
-    plot_ui: &mut egui_plot::PlotUi<'_>,
-    sim: &Sim,
-    bounds: &PlotBounds,
-    palette: &Palette,
-) {
+fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, palette: &Palette) {
     let c = sim.portrait().coefficients;
     let (nx, ny) = (25, 17);
     let (x0, y0) = (bounds.min()[0], bounds.min()[1]);

@@ -9,7 +9,7 @@ use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
 
 use super::params::slider_range;
 use super::theme::Palette;
-use super::{UiState, ViewOptions, field_label};
+use super::{ViewOptions, field_label};
 use crate::physics::{Coefficients, EquilibriumKind, ParamField, State, wrap_angle};
 use crate::sim::{Intent, Sim};
 
@@ -23,12 +23,13 @@ pub fn overlay_values(field: ParamField) -> [f64; 5] {
     std::array::from_fn(|k| lo + (hi - lo) * (k as f64 + 0.5) / 5.0)
 }
 
-/// The potential panel.
+/// The potential panel (`hover_t_s`: the time series' cursor, marked on the selected
+/// trajectory). Returns the plot's rectangle.
 pub fn potential_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
     view: &mut ViewOptions,
-    state: &UiState,
+    hover_t_s: Option<f64>,
     palette: &Palette,
     intents: &mut Vec<Intent>,
 ) -> egui::Rect {
@@ -116,7 +117,7 @@ pub fn potential_ui(
                     .radius(palette.marker_radius + 2.5)
                     .color(color),
             );
-            if let Some(t_hover) = state.hover_t_s
+            if let Some(t_hover) = hover_t_s
                 && let Some(h) = t
                     .history()
                     .iter()

@@ -4,7 +4,7 @@
 use eframe::egui;
 use eframe::egui_wgpu;
 
-use super::{UiState, ViewOptions};
+use super::ViewOptions;
 use crate::physics::State;
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
@@ -44,16 +44,42 @@ pub enum SceneGpu {
     Failed,
 }
 
-/// The 3D view in the remaining central area, where `gpu` allows.
-pub fn scene_ui(
+/// The 3D view's own state: the camera's orbit offsets and where it was drawn.
+#[derive(Clone, Debug, Default)]
+pub struct SceneView {
+    /// The orbit camera's offsets.
+    pub orbit: Orbit,
+    rect: Option<egui::Rect>,
+}
+
+impl SceneView {
+    /// The area of the last frame; `None` where not shown.
+    pub fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+
+    /// Marks the view as not shown this frame.
+    pub fn hidden(&mut self) {
+        self.rect = None;
+    }
+
+    /// The 3D view in the whole of `ui`, where `gpu` allows.
+    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, view: &mut ViewOptions, gpu: SceneGpu) {
+        let rect = ui.available_rect_before_wrap();
+        self.rect = Some(rect);
+        scene_ui(ui, rect, sim, view, &mut self.orbit, gpu);
+    }
+}
+
+/// The 3D view in `rect`, where `gpu` allows.
+fn scene_ui(
     ui: &mut egui::Ui,
+    rect: egui::Rect,
     sim: &Sim,
     view: &mut ViewOptions,
-    state: &mut UiState,
+    orbit: &mut Orbit,
     gpu: SceneGpu,
 ) {
-    let rect = ui.available_rect_before_wrap();
-    state.scene_rect = Some(rect);
     let why_not = match gpu {
         SceneGpu::Ready => None,
         SceneGpu::Absent => {
@@ -70,16 +96,16 @@ pub fn scene_ui(
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
     if response.dragged() {
         let d = response.drag_delta();
-        state.orbit.yaw_rad -= 0.01 * d.x;
-        state.orbit.pitch_rad = (state.orbit.pitch_rad + 0.01 * d.y).clamp(-1.2, 1.1);
+        orbit.yaw_rad -= 0.01 * d.x;
+        orbit.pitch_rad = (orbit.pitch_rad + 0.01 * d.y).clamp(-1.2, 1.1);
     }
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         let pinch = ui.input(|i| i.zoom_delta());
-        state.orbit.zoom = (state.orbit.zoom * (-0.002 * scroll).exp() / pinch).clamp(0.2, 5.0);
+        orbit.zoom = (orbit.zoom * (-0.002 * scroll).exp() / pinch).clamp(0.2, 5.0);
     }
     if response.double_clicked() {
-        state.orbit = Orbit::default();
+        *orbit = Orbit::default();
     }
     let p = *sim.params();
     let (y, t_s) = sim
@@ -92,9 +118,9 @@ pub fn scene_ui(
     };
     let pose = scene_pose(&p, y, phi2);
     let mut camera = Camera::for_scene(&p, &pose);
-    camera.yaw_rad += f64::from(state.orbit.yaw_rad);
-    camera.pitch_rad = (camera.pitch_rad + f64::from(state.orbit.pitch_rad)).clamp(-1.45, 1.45);
-    camera.distance_m *= f64::from(state.orbit.zoom);
+    camera.yaw_rad += f64::from(orbit.yaw_rad);
+    camera.pitch_rad = (camera.pitch_rad + f64::from(orbit.pitch_rad)).clamp(-1.45, 1.45);
+    camera.distance_m *= f64::from(orbit.zoom);
     let ppp = ui.ctx().pixels_per_point();
     let size_px = [
         (rect.width() * ppp).round().max(1.0) as u32,
@@ -122,7 +148,7 @@ pub fn scene_ui(
                 "follow the support (rotating frame)",
             );
             if ui.small_button("reset camera").clicked() {
-                state.orbit = Orbit::default();
+                *orbit = Orbit::default();
             }
         });
     });

@@ -4,8 +4,8 @@
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints, VLine};
 
+use super::ViewOptions;
 use super::theme::Palette;
-use super::{UiState, ViewOptions};
 use crate::sim::Sim;
 
 /// Plot id.
@@ -14,16 +14,16 @@ pub const PLOT_ID: &str = "time_series";
 /// Window widths offered [s].
 pub const WINDOWS_S: [f64; 4] = [5.0, 10.0, 30.0, 60.0];
 
-/// The time-series panel.
+/// The time-series panel, with the cursor at `hover_t_s` (last frame's). Returns the plot's
+/// rectangle and the time under the pointer now (for the other views' cursors).
 pub fn time_series_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
     view: &mut ViewOptions,
-    state: &mut UiState,
+    hover_t_s: Option<f64>,
     palette: &Palette,
-) -> egui::Rect {
+) -> (egui::Rect, Option<f64>) {
     ui.horizontal(|ui| {
-        ui.label("Elongation φ(t)");
         ui.checkbox(&mut view.show_dphi, "φ'(t)");
         ui.label("window");
         for w in WINDOWS_S {
@@ -79,14 +79,14 @@ pub fn time_series_ui(
                     ));
                 }
             }
-            if let Some(t) = state.hover_t_s {
+            if let Some(t) = hover_t_s {
                 plot_ui.vline(VLine::new("", t).color(egui::Color32::WHITE).width(1.0));
             }
         });
     let r = &response.response;
-    state.hover_t_s = r
+    let hovered_t_s = r
         .hover_pos()
         .map(|pos| response.transform.value_from_position(pos).x)
         .filter(|t| *t >= 0.0 && *t <= now);
-    r.rect
+    (r.rect, hovered_t_s)
 }

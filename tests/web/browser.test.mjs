@@ -277,6 +277,62 @@ test('the (λ, ψ) map is reported by layout(), and a click outside the astroid 
   await context.close();
 });
 
+test('?layout=analysis shows the bifurcation diagram and T(E); a click in the diagram sets ω2', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?layout=analysis');
+  const l = await layout(page);
+  assert.equal(l.layout, 'analysis');
+  assert.deepEqual(Object.keys(l.tiles).sort(), ['bifurcation', 'period_energy', 'phase_plane']);
+  for (const view of ['bifurcation', 'period_energy', 'phase_plane']) {
+    const r = l[view];
+    assert.ok(r && r.width > 100 && r.height > 100, `layout().${view}: ${JSON.stringify(r)}`);
+  }
+  assert.equal(l.scene, null, 'no 3D view in this layout');
+  // A click a fifth of the way across the diagram: ω2 there (its range starts at 0).
+  const d = l.bifurcation;
+  const before = (await state(page)).params.omega2;
+  await page.mouse.click(d.x + 0.2 * d.width, d.y + 0.5 * d.height);
+  await page.waitForFunction((w) => window.gyrorotor.state().params.omega2 !== w, before, { timeout: 10_000 });
+  const s = await state(page);
+  assert.ok(s.params.omega2 > 0 && s.params.omega2 < before, `ω2 ${before} → ${s.params.omega2}`);
+  assert.equal(s.equilibria.length, 2, 'below the pitchfork: one centre, one saddle');
+  assert.match(s.link, /layout=analysis/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('?layout=all renders the four parameter-space views; frame rate with and without the atlas filling', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?layout=all', 5);
+  const l = await layout(page);
+  for (const view of ['bifurcation', 'lambda_psi', 'atlas', 'period_energy', 'phase_plane', 'potential', 'time_series', 'scene']) {
+    const r = l[view];
+    assert.ok(r && r.width > 50 && r.height > 50, `layout().${view}: ${JSON.stringify(r)}`);
+  }
+  assert.equal(Object.keys(l.tiles).length, 8);
+  // The atlas fills progressively; a changed a (not on an axis? it is: ω2 × a) or e restarts it.
+  const rate = async (ms) => {
+    const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+    await page.waitForTimeout(ms);
+    const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+    return (1000 * (f1 - f0)) / (t1 - t0);
+  };
+  await page.evaluate(() => window.gyrorotor.set({ params: { e: 0.035 } }));
+  await page.waitForFunction(() => window.gyrorotor.state().params.e === 0.035, null, { timeout: 10_000 });
+  const filling = await rate(2000);
+  const progress = await page.evaluate(() => window.gyrorotor.state().atlas_progress);
+  await page.waitForFunction(() => window.gyrorotor.state().atlas_progress === 1, null, { timeout: 120_000 });
+  const filled = await rate(2000);
+  console.log(
+    `frame rate, layout "all" at ${viewport.width}×${viewport.height} (SwiftShader): ` +
+      `${filling.toFixed(1)} frames/s while the atlas fills (at ${(100 * progress).toFixed(0)} %), ` +
+      `${filled.toFixed(1)} frames/s once it is complete`,
+  );
+  assert.ok(filling > 0 && filled > 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('?preset=double-figure-eight gives two centres and two saddles', async () => {
   const { context, page, errors } = await newPage();
   await open(page, '?preset=double-figure-eight');

@@ -1,0 +1,258 @@
+//! The views in their tiles: each view's own state, the live `egui_tiles` tree the user drags,
+//! splits and resizes, and the behaviour that draws each view in its tile. The tree follows
+//! [`ViewOptions::layout`] (a link, a named layout, a restart) and writes the user's changes
+//! back to it, so that the layout persists and travels in links.
+
+use eframe::egui;
+use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
+
+use super::bifurcation::BifurcationView;
+use super::lambda_psi::LambdaPsiView;
+use super::layout::{Layout, ViewKind};
+use super::period_energy::PeriodEnergyView;
+use super::phase_plane::PhasePlaneView;
+use super::scene_view::{SceneGpu, SceneView};
+use super::theme::Palette;
+use super::{ViewOptions, potential, time_series};
+use crate::sim::{Intent, Sim};
+
+/// Each view's own state (what it keeps between frames, and where it was drawn).
+#[derive(Clone, Debug, Default)]
+pub struct ViewStates {
+    /// The phase plane.
+    pub phase_plane: PhasePlaneView,
+    /// The potential's plot rectangle of the last frame.
+    pub potential_rect: Option<egui::Rect>,
+    /// The time series' plot rectangle of the last frame.
+    pub time_series_rect: Option<egui::Rect>,
+    /// The 3D view.
+    pub scene: SceneView,
+    /// The (λ, ψ) map.
+    pub lambda_psi: LambdaPsiView,
+    /// The period–energy view.
+    pub period_energy: PeriodEnergyView,
+    /// The bifurcation diagram.
+    pub bifurcation: BifurcationView,
+    /// The time under the cursor in the time series, marked in the phase plane and V(φ): the
+    /// one link between views that is not the simulation's state.
+    pub hover_t_s: Option<f64>,
+}
+
+impl ViewStates {
+    /// Forgets where the views were drawn (each one drawn this frame records it again).
+    pub fn hide_all(&mut self) {
+        self.phase_plane.hidden();
+        self.potential_rect = None;
+        self.time_series_rect = None;
+        self.scene.hidden();
+        self.lambda_psi.hidden();
+        self.period_energy.hidden();
+        self.bifurcation.hidden();
+    }
+}
+
+/// The tiled views.
+pub struct Views {
+    /// Each view's state.
+    pub states: ViewStates,
+    tree: Tree<ViewKind>,
+    /// The layout `tree` was made from or last read as.
+    tree_layout: Layout,
+    /// The rectangle of each view shown in the last frame, in drawing order.
+    shown: Vec<(ViewKind, egui::Rect)>,
+}
+
+impl Default for Views {
+    fn default() -> Self {
+        let layout = Layout::default();
+        Self {
+            states: ViewStates::default(),
+            tree: layout.to_tree(tree_id()),
+            tree_layout: layout,
+            shown: Vec::new(),
+        }
+    }
+}
+
+fn tree_id() -> egui::Id {
+    egui::Id::unique("gyrorotor_views")
+}
+
+/// What the views need from the app for one frame.
+pub struct Frame<'a> {
+    /// The simulation (read only).
+    pub sim: &'a Sim,
+    /// The view options (the layout among them).
+    pub view: &'a mut ViewOptions,
+    /// Colours and widths.
+    pub palette: &'a Palette,
+    /// Where the views put what they ask for.
+    pub intents: &'a mut Vec<Intent>,
+    /// Whether the 3D view can draw.
+    pub gpu: SceneGpu,
+}
+
+impl Views {
+    /// Starts a frame: no view is shown until it is drawn (call before any panel draws).
+    pub fn begin_frame(&mut self) {
+        self.states.hide_all();
+        self.shown.clear();
+    }
+
+    /// The views in the layout of `frame.view`, filling `ui`; the user's drags, splits,
+    /// resizes and closed tabs are written back to `frame.view.layout`.
+    pub fn ui(&mut self, ui: &mut egui::Ui, frame: Frame<'_>) {
+        if frame.view.layout != self.tree_layout {
+            self.tree = frame.view.layout.to_tree(tree_id());
+            self.tree_layout = frame.view.layout.clone();
+        }
+        self.shown.clear();
+        if self.tree.is_empty() {
+            ui.centered_and_justified(|ui| {
+                ui.weak("No views: open one from the Views menu, or pick a layout.");
+            });
+            return;
+        }
+        let Frame {
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+        } = frame;
+        let mut behavior = Behavior {
+            states: &mut self.states,
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+            shown: &mut self.shown,
+        };
+        self.tree.ui(&mut behavior, ui);
+        let now = Layout::from_tree(&self.tree);
+        if now != self.tree_layout {
+            self.tree_layout = now.clone();
+            behavior.view.layout = now;
+        }
+    }
+
+    /// Where each view shown in the last frame was, in drawing order.
+    pub fn shown(&self) -> &[(ViewKind, egui::Rect)] {
+        &self.shown
+    }
+
+    /// Whether `view` was drawn in the last frame.
+    pub fn is_shown(&self, view: ViewKind) -> bool {
+        self.shown.iter().any(|(v, _)| *v == view)
+    }
+}
+
+struct Behavior<'a, 'f> {
+    states: &'a mut ViewStates,
+    sim: &'f Sim,
+    view: &'f mut ViewOptions,
+    palette: &'f Palette,
+    intents: &'f mut Vec<Intent>,
+    gpu: SceneGpu,
+    shown: &'a mut Vec<(ViewKind, egui::Rect)>,
+}
+
+impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
+    fn pane_ui(&mut self, ui: &mut egui::Ui, _tile_id: TileId, kind: &mut ViewKind) -> UiResponse {
+        self.shown.push((*kind, ui.max_rect()));
+        let (sim, palette) = (self.sim, self.palette);
+        let s = &mut *self.states;
+        // A margin inside the tile, as the panels had.
+        egui::Frame::new()
+            .inner_margin(egui::Margin::same(4))
+            .show(ui, |ui| match kind {
+                ViewKind::Scene => s.scene.ui(ui, sim, self.view, self.gpu),
+                ViewKind::PhasePlane => {
+                    s.phase_plane
+                        .ui(ui, sim, self.view, s.hover_t_s, palette, self.intents);
+                }
+                ViewKind::Potential => {
+                    s.potential_rect = Some(potential::potential_ui(
+                        ui,
+                        sim,
+                        self.view,
+                        s.hover_t_s,
+                        palette,
+                        self.intents,
+                    ));
+                }
+                ViewKind::TimeSeries => {
+                    let (rect, hover_t_s) =
+                        time_series::time_series_ui(ui, sim, self.view, s.hover_t_s, palette);
+                    s.time_series_rect = Some(rect);
+                    s.hover_t_s = hover_t_s;
+                }
+                ViewKind::PeriodEnergy => s.period_energy.ui(ui, sim, palette, self.intents),
+                ViewKind::Bifurcation => s.bifurcation.ui(ui, sim, palette, self.intents),
+                ViewKind::Atlas => {
+                    ui.weak("The regime atlas is not built yet.");
+                }
+                ViewKind::LambdaPsi => {
+                    let height = ui.available_height();
+                    s.lambda_psi.ui(ui, sim, self.intents, height);
+                }
+            });
+        UiResponse::None
+    }
+
+    fn tab_title_for_pane(&mut self, kind: &ViewKind) -> egui::WidgetText {
+        kind.title().into()
+    }
+
+    fn tab_title_for_tile(&mut self, tiles: &Tiles<ViewKind>, tile_id: TileId) -> egui::WidgetText {
+        match tiles.get(tile_id) {
+            Some(egui_tiles::Tile::Pane(kind)) => kind.title().into(),
+            // A split dragged into a tab group: named by its views.
+            Some(egui_tiles::Tile::Container(c)) => {
+                let titles: Vec<&str> = c
+                    .children()
+                    .filter_map(|id| match tiles.get(*id) {
+                        Some(egui_tiles::Tile::Pane(k)) => Some(k.title()),
+                        _ => None,
+                    })
+                    .collect();
+                if titles.is_empty() {
+                    "views".into()
+                } else {
+                    titles.join(" · ").into()
+                }
+            }
+            None => "".into(),
+        }
+    }
+
+    fn is_tab_closable(&self, _tiles: &Tiles<ViewKind>, _tile_id: TileId) -> bool {
+        true
+    }
+
+    fn simplification_options(&self) -> SimplificationOptions {
+        SimplificationOptions {
+            // Every view has a tab: its title, and the handle to drag it by.
+            all_panes_must_have_tabs: true,
+            ..SimplificationOptions::default()
+        }
+    }
+
+    fn tab_bar_height(&self, style: &egui::Style) -> f32 {
+        // Room for the tab's text at the current (possibly presentation) size.
+        let text = style
+            .text_styles
+            .get(&egui::TextStyle::Button)
+            .map_or(14.0, |f| f.size);
+        (text + 10.0).max(22.0)
+    }
+
+    fn gap_width(&self, _style: &egui::Style) -> f32 {
+        3.0
+    }
+
+    fn min_size(&self) -> f32 {
+        60.0
+    }
+}
