@@ -255,3 +255,60 @@ fn hovering_the_lambda_psi_map_names_the_portrait_there() {
     // Hovering changes nothing.
     assert_eq!(*h.state().sim().params(), Settings::default().params);
 }
+
+#[test]
+fn the_bifurcation_view_shows_the_separatrix_energies_against_the_parameter() {
+    let mut h = harness(Settings::default());
+    h.state_mut().show_view(ViewKind::Bifurcation);
+    h.run_steps(3);
+    assert!(h.state().bifurcation_view().energies_transform().is_none());
+    h.get_by_label("E_sep(p)").click();
+    h.run_steps(3);
+    let view = h.state().bifurcation_view();
+    assert!(view.energies_transform().is_some(), "the strip is shown");
+    let curves = view.separatrix_energy_curves().to_vec();
+    // The figure eight's ω2 sweep: one saddle below the pitchfork, two above, at different
+    // energies (the saddles at 0 and π): three polylines.
+    assert_eq!(
+        curves.len(),
+        3,
+        "{:?}",
+        curves.iter().map(Vec::len).collect::<Vec<_>>()
+    );
+    let base = Preset::FigureEight.params();
+    let mut checked = 0;
+    for curve in &curves {
+        for point in curve.iter().step_by(25) {
+            let p = base.with(ParamField::Omega2, point[0]).unwrap();
+            let portrait = gyrorotor::physics::PhasePortrait::new(
+                gyrorotor::physics::Coefficients::from_params(&p),
+            );
+            let exact = portrait.separatrix_energies.as_slice();
+            let scale = portrait.coefficients.scale();
+            assert!(
+                exact.iter().any(|e| (e - point[1]).abs() <= 1e-9 * scale),
+                "ω2 = {}: E_sep {} not among {exact:?}",
+                point[0],
+                point[1]
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked >= 16, "{checked}");
+    // A click in the strip sets ω2, as in the diagram above it.
+    let t = h.state().bifurcation_view().energies_transform().unwrap();
+    let pos = t.position_from_point(&PlotPoint::new(20.0, t.bounds().center().y));
+    h.hover_at(pos);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button: egui::PointerButton::Primary,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    h.run_steps(2);
+    let omega2 = h.state().sim().params().omega2_rad_per_s();
+    assert!((omega2 - 20.0).abs() < 0.5, "ω2 = {omega2}");
+}

@@ -34,6 +34,9 @@ struct Diagram {
     others: Params,
     branches: Vec<Branch>,
     transitions: Vec<Transition>,
+    /// The separatrix energies against p: polylines (p, E) [1/s²], the lower and (where
+    /// there are two saddle energies) the upper one, broken where their number changes.
+    separatrix_energies: Vec<Vec<[f64; 2]>>,
 }
 
 /// The view's own state: the parameter swept, the diagram, the last transform.
@@ -41,16 +44,21 @@ struct Diagram {
 pub struct BifurcationView {
     /// The swept parameter (default ω2).
     pub field: ParamField,
+    /// Whether the separatrix energies against p are shown under the diagram.
+    pub show_separatrix_energies: bool,
     diagram: Option<Diagram>,
     transform: Option<egui_plot::PlotTransform>,
+    energies_transform: Option<egui_plot::PlotTransform>,
 }
 
 impl Default for BifurcationView {
     fn default() -> Self {
         Self {
             field: ParamField::Omega2,
+            show_separatrix_energies: false,
             diagram: None,
             transform: None,
+            energies_transform: None,
         }
     }
 }
@@ -64,6 +72,19 @@ impl BifurcationView {
     /// Marks the view as not shown this frame.
     pub fn hidden(&mut self) {
         self.transform = None;
+        self.energies_transform = None;
+    }
+
+    /// The separatrix-energy plot's transform of the last frame (p ↔ E), where it is shown.
+    pub fn energies_transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.energies_transform
+    }
+
+    /// The separatrix energies against p of the current diagram: polylines of (p, E) [1/s²].
+    pub fn separatrix_energy_curves(&self) -> &[Vec<[f64; 2]>] {
+        self.diagram
+            .as_ref()
+            .map_or(&[], |d| d.separatrix_energies.as_slice())
     }
 
     /// The transitions of the current diagram (value, φ*, kind).
@@ -107,6 +128,8 @@ impl BifurcationView {
                         ui.selectable_value(&mut self.field, f, field_label(f));
                     }
                 });
+            ui.checkbox(&mut self.show_separatrix_energies, "E_sep(p)")
+                .on_hover_text("The separatrix energies against the parameter, under the diagram");
             ui.weak("click or drag: set it");
         });
         self.update(&params);
@@ -115,7 +138,16 @@ impl BifurcationView {
         let (lo, hi) = slider_range(field);
         let diagram = self.diagram.as_ref();
         let weak = ui.visuals().weak_text_color();
+        let link = egui::Id::unique("bifurcation_p");
+        let energies_height = if self.show_separatrix_energies {
+            (0.38 * ui.available_height()).max(80.0)
+        } else {
+            0.0
+        };
         let response = Plot::new("bifurcation")
+            .height((ui.available_height() - energies_height).max(120.0))
+            .link_axis(link, [true, false])
+            .link_cursor(link, [true, false])
             .allow_drag(false)
             .allow_boxed_zoom(false)
             .x_axis_label(field_label(field))
@@ -160,7 +192,62 @@ impl BifurcationView {
             });
         let transform = response.transform;
         self.transform = Some(transform);
-        let r = &response.response;
+        self.interact(&response.response, transform, &params, intents);
+        if self.show_separatrix_energies {
+            let curves = self
+                .diagram
+                .as_ref()
+                .map_or(&[][..], |d| d.separatrix_energies.as_slice());
+            let current_energies = sim.portrait().separatrix_energies.as_slice();
+            let energies = Plot::new("bifurcation_separatrix_energies")
+                .height(energies_height)
+                .link_axis(link, [true, false])
+                .link_cursor(link, [true, false])
+                .allow_drag(false)
+                .allow_boxed_zoom(false)
+                .x_axis_label(field_label(field))
+                .y_axis_label("E_sep [1/s²]")
+                .default_x_bounds(lo, hi)
+                .show(ui, |plot_ui| {
+                    for curve in curves {
+                        let points: PlotPoints<'_> = curve.iter().copied().collect();
+                        plot_ui.line(
+                            Line::new("separatrix energy", points)
+                                .color(palette.separatrix)
+                                .width(palette.line_width),
+                        );
+                    }
+                    let now: Vec<[f64; 2]> =
+                        current_energies.iter().map(|&e| [current, e]).collect();
+                    if !now.is_empty() {
+                        plot_ui.points(
+                            Points::new("now", now)
+                                .shape(MarkerShape::Circle)
+                                .radius(4.0)
+                                .filled(true)
+                                .color(Color32::from_rgb(255, 170, 0)),
+                        );
+                    }
+                    plot_ui.vline(
+                        VLine::new("current value", current)
+                            .color(Color32::from_rgb(255, 170, 0))
+                            .width(1.5),
+                    );
+                });
+            self.energies_transform = Some(energies.transform);
+            self.interact(&energies.response, energies.transform, &params, intents);
+        }
+    }
+
+    /// A click or drag sets the parameter at the pointer; hovering names the portrait there.
+    fn interact(
+        &self,
+        r: &egui::Response,
+        transform: egui_plot::PlotTransform,
+        params: &Params,
+        intents: &mut Vec<Intent>,
+    ) {
+        let field = self.field;
         if (r.clicked() || r.dragged())
             && let Some(pos) = r.interact_pointer_pos()
         {
@@ -199,12 +286,39 @@ fn diagram(others: Params, field: ParamField) -> Option<Diagram> {
     let mut equilibria: Vec<Equilibria> = Vec::with_capacity(VALUES);
     sweep.equilibria_into(&values, &mut equilibria).ok()?;
     let transitions = sweep.transitions(lo, hi).unwrap_or_default();
+    let mut energies: Vec<(f64, Vec<f64>)> = Vec::with_capacity(VALUES);
+    for (&p, eq) in values.iter().zip(&equilibria) {
+        let c = sweep.coefficients_at(p).ok()?;
+        energies.push((p, c.separatrix_energies(eq).as_slice().to_vec()));
+    }
     Some(Diagram {
         field,
         others,
         branches: branches(&values, &equilibria),
         transitions,
+        separatrix_energies: energy_curves(&energies),
     })
+}
+
+/// Polylines of the lower and upper separatrix energy against p, each broken where the
+/// number of distinct saddle energies changes (a saddle born or gone, or two meeting).
+fn energy_curves(energies: &[(f64, Vec<f64>)]) -> Vec<Vec<[f64; 2]>> {
+    let mut done: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut open: Vec<Vec<[f64; 2]>> = Vec::new();
+    let mut open_count = 0;
+    for (p, e) in energies {
+        if e.len() != open_count {
+            done.append(&mut open);
+            open = vec![Vec::new(); e.len()];
+            open_count = e.len();
+        }
+        for (curve, &energy) in open.iter_mut().zip(e) {
+            curve.push([*p, energy]);
+        }
+    }
+    done.append(&mut open);
+    done.retain(|c| !c.is_empty());
+    done
 }
 
 /// Joins the equilibria at neighbouring values into branches: an equilibrium continues the
