@@ -41,6 +41,8 @@ pub enum Command {
     Atlas(super::atlas::AtlasArgs),
     /// Equilibria against one parameter, and every value where their number changes.
     Bifurcation(super::bifurcation::BifurcationArgs),
+    /// A plot view as an SVG figure (FILE.svg), or its data (FILE.csv), without a window.
+    Figure(super::figure::FigureArgs),
 }
 
 /// What `snapshot` renders.

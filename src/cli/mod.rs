@@ -7,6 +7,7 @@ mod app_snapshot;
 mod args;
 mod atlas;
 mod bifurcation;
+mod figure;
 mod output;
 mod period_energy;
 mod snapshot;
@@ -19,6 +20,7 @@ use clap::Parser;
 use clap::error::ErrorKind;
 
 pub use args::{Cli, Command, Format, Method, ParamArgs};
+pub use figure::{FigureArgs, InitialConditions, MAX_FIGURE_T_S, run_for};
 
 /// What the command line asks for, once parsed and computed.
 #[derive(Debug)]

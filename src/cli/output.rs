@@ -88,6 +88,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Atlas(args) => super::atlas::atlas(params, args),
         Command::PeriodEnergy(args) => super::period_energy::period_energy(coefficients, args),
         Command::Bifurcation(args) => super::bifurcation::bifurcation(params, args),
+        Command::Figure(args) => super::figure::figure(params, args),
     }
 }
 

@@ -21,22 +21,28 @@ const BRANCH_JUMP_RAD: f64 = 0.35;
 
 /// One continuous branch of equilibria of one kind: (p, φ*) points.
 #[derive(Clone, Debug)]
-struct Branch {
-    kind: EquilibriumKind,
-    points: Vec<[f64; 2]>,
+pub struct Branch {
+    /// Centre, saddle or degenerate, all along the branch.
+    pub kind: EquilibriumKind,
+    /// (p in the parameter's unit, φ* [rad]), p ascending.
+    pub points: Vec<[f64; 2]>,
 }
 
-/// The diagram for one parameter at fixed others.
+/// The diagram for one parameter at fixed others (the view's, and the SVG figure's:
+/// `crate::figure`).
 #[derive(Clone, Debug)]
-struct Diagram {
-    field: ParamField,
+pub struct Diagram {
+    /// The swept parameter.
+    pub field: ParamField,
     /// The other parameters it was computed for (the swept one set to its slider minimum).
-    others: Params,
-    branches: Vec<Branch>,
-    transitions: Vec<Transition>,
+    pub others: Params,
+    /// The equilibria joined into branches.
+    pub branches: Vec<Branch>,
+    /// Every change in the number of equilibria over the slider range, located exactly.
+    pub transitions: Vec<Transition>,
     /// The separatrix energies against p: polylines (p, E) [1/s²], the lower and (where
     /// there are two saddle energies) the upper one, broken where their number changes.
-    separatrix_energies: Vec<Vec<[f64; 2]>>,
+    pub separatrix_energies: Vec<Vec<[f64; 2]>>,
 }
 
 /// The view's own state: the parameter swept, the diagram, the last transform.
@@ -278,8 +284,9 @@ impl BifurcationView {
     }
 }
 
-/// The diagram over the slider range of `field`, the others as in `others`.
-fn diagram(others: Params, field: ParamField) -> Option<Diagram> {
+/// The diagram over the slider range of `field`, the others as in `others` (`None` where
+/// `field` does not enter the motion or a value is out of range).
+pub fn diagram(others: Params, field: ParamField) -> Option<Diagram> {
     let (lo, hi) = slider_range(field);
     let sweep = ParamSweep::new(others, field).ok()?;
     let values = linspace(lo, hi, VALUES);

@@ -14,7 +14,7 @@ use crate::sim::{Intent, Sim};
 use super::theme::Palette;
 
 /// Samples per family drawn once the parameters rest.
-const SAMPLES_PER_FAMILY: usize = 48;
+pub const SAMPLES_PER_FAMILY: usize = 48;
 /// Samples per family while the parameters change from frame to frame (a slider being
 /// dragged): a coarser curve, refined on the first frame they rest.
 const SAMPLES_WHILE_CHANGING: usize = 12;
@@ -71,35 +71,9 @@ impl PeriodEnergyView {
         self.coarse = samples < SAMPLES_PER_FAMILY;
         self.computed_for = Some(portrait.coefficients);
         self.separatrix_energies = portrait.separatrix_energies.as_slice().to_vec();
-        let families = portrait.orbit_families();
-        // Rotations are shown up to as far above the top as the wells are deep.
-        let bottom = families
-            .iter()
-            .filter(|f| f.kind == FamilyKind::Libration)
-            .map(|f| f.energy_min)
-            .fold(f64::INFINITY, f64::min);
-        let top = families
-            .iter()
-            .filter(|f| f.kind == FamilyKind::Rotation)
-            .map(|f| f.energy_min)
-            .fold(f64::NEG_INFINITY, f64::max);
-        let depth = if bottom.is_finite() && top.is_finite() {
-            (top - bottom).max(0.0)
-        } else {
-            portrait.coefficients.scale()
-        };
-        let shown_max = top + 1.5 * depth.max(f64::MIN_POSITIVE);
-        self.families = families
+        self.families = family_curves(portrait, samples)
             .into_iter()
-            .map(|family| {
-                let points = portrait
-                    .period_energy_samples(&family, samples)
-                    .into_iter()
-                    .filter(|s| family.kind == FamilyKind::Libration || s.energy <= shown_max)
-                    .map(|s| [s.energy, s.period_s])
-                    .collect();
-                DrawnFamily { family, points }
-            })
+            .map(|(family, points)| DrawnFamily { family, points })
             .collect();
     }
 
@@ -188,6 +162,45 @@ impl PeriodEnergyView {
     }
 }
 
+/// Every orbit family of the portrait with `samples` (E [1/s²], T [s]) points, as the view
+/// draws them (and the SVG figure, `crate::figure`): rotations only up to as far above the
+/// top of V as the wells are deep.
+pub fn family_curves(
+    portrait: &PhasePortrait,
+    samples: usize,
+) -> Vec<(OrbitFamily, Vec<[f64; 2]>)> {
+    let families = portrait.orbit_families();
+    // Rotations are shown up to as far above the top as the wells are deep.
+    let bottom = families
+        .iter()
+        .filter(|f| f.kind == FamilyKind::Libration)
+        .map(|f| f.energy_min)
+        .fold(f64::INFINITY, f64::min);
+    let top = families
+        .iter()
+        .filter(|f| f.kind == FamilyKind::Rotation)
+        .map(|f| f.energy_min)
+        .fold(f64::NEG_INFINITY, f64::max);
+    let depth = if bottom.is_finite() && top.is_finite() {
+        (top - bottom).max(0.0)
+    } else {
+        portrait.coefficients.scale()
+    };
+    let shown_max = top + 1.5 * depth.max(f64::MIN_POSITIVE);
+    families
+        .into_iter()
+        .map(|family| {
+            let points = portrait
+                .period_energy_samples(&family, samples)
+                .into_iter()
+                .filter(|s| family.kind == FamilyKind::Libration || s.energy <= shown_max)
+                .map(|s| [s.energy, s.period_s])
+                .collect();
+            (family, points)
+        })
+        .collect()
+}
+
 /// Distance [px] from p to the segment a–b.
 fn segment_distance(p: Pos2, a: Pos2, b: Pos2) -> f32 {
     let ab = b - a;
@@ -200,7 +213,7 @@ fn segment_distance(p: Pos2, a: Pos2, b: Pos2) -> f32 {
 }
 
 /// A legend name: "libration about +0.784", "libration round the eight", "rotation +".
-fn family_name(f: &OrbitFamily) -> String {
+pub fn family_name(f: &OrbitFamily) -> String {
     match (f.kind, f.center_phi_rad, f.direction) {
         (FamilyKind::Libration, Some(c), _) => format!("libration about {c:+.3}"),
         (FamilyKind::Libration, None, _) => "libration round the eight".to_owned(),

@@ -1,0 +1,306 @@
+//! `gyrorotor figure`: a plot view as an SVG figure, or its data as CSV, without a window
+//! (`crate::figure`, the code the app's export uses).
+//!
+//! The trajectories start at `--ic` (default: the parameters' showcase trajectories) and run
+//! for `--t` seconds in the app's live simulation (`sim::Sim`, in its fixed ticks), so the
+//! figure shows what the app shows after that time. The file replaces `--out` only once it
+//! is complete ([`crate::atomic_file`]): on any failure the old file is untouched.
+
+use std::io::Write as _;
+use std::path::PathBuf;
+
+use clap::Args;
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::parse_motion_param;
+use crate::atomic_file::AtomicFile;
+use crate::figure::{self, DataKind, FigureOptions, FigureView, MAX_SIZE_PX, MIN_SIZE_PX};
+use crate::physics::{ParamField, Params, PhasePortrait, State, parse_in_range};
+use crate::sim::clock::MAX_STEPS_PER_FRAME;
+use crate::sim::{DT_S, Intent, MAX_TRAJECTORIES, Sim, showcase_initial_conditions};
+
+/// Longest simulated time of `figure` [s] (the kept history is the last 60 s).
+pub const MAX_FIGURE_T_S: f64 = 1000.0;
+/// Largest |φ0|, |φ'0| of an initial condition (as links take them) [rad, rad/s].
+const MAX_IC_ABS: f64 = 1.0e6;
+
+/// `figure`'s arguments.
+#[derive(Debug, Args)]
+pub struct FigureArgs {
+    /// The view: phase-plane, potential, time-series, bifurcation or period-energy.
+    #[arg(value_name = "VIEW", value_parser = parse_view)]
+    pub view: FigureView,
+    /// Output file: FILE.svg (the figure) or FILE.csv (its data: see --data).
+    #[arg(long, value_name = "FILE")]
+    pub out: PathBuf,
+    /// Width of the figure [px = SVG user units], in [240, 8192].
+    #[arg(long, value_name = "PX", default_value = "800", allow_hyphen_values = true, value_parser = parse_size)]
+    pub width: u32,
+    /// Height of the figure [px = SVG user units], in [240, 8192].
+    #[arg(long, value_name = "PX", default_value = "600", allow_hyphen_values = true, value_parser = parse_size)]
+    pub height: u32,
+    /// The trajectories' starts, `PHI0,DPHI0;PHI0,DPHI0;…` [rad, rad/s] (`""`: none; at most
+    /// 100). Default: the parameters' showcase trajectories.
+    #[arg(long, value_name = "PHI0,DPHI0;…", allow_hyphen_values = true, value_parser = parse_ics)]
+    pub ic: Option<InitialConditions>,
+    /// How long the trajectories run [s], in [0, 1000] (the app keeps the last 60 s).
+    #[arg(long, value_name = "S", default_value = "10", allow_hyphen_values = true, value_parser = parse_t)]
+    pub t: f64,
+    /// The selected trajectory (from 0): the one φ(t) shows, drawn thicker in the phase
+    /// plane, whose energy the potential marks; in a CSV of the trajectories, the only one.
+    #[arg(long, value_name = "N")]
+    pub trajectory: Option<usize>,
+    /// bifurcation: the parameter swept over its slider range (e, r, beta_deg, a, omega2, g;
+    /// default omega2).
+    #[arg(long, value_name = "NAME", value_parser = parse_motion_param)]
+    pub param: Option<ParamField>,
+    /// potential: V for five values of this parameter over its slider range (e, r,
+    /// beta_deg, a, omega2, g).
+    #[arg(long, value_name = "NAME", value_parser = parse_motion_param)]
+    pub overlay: Option<ParamField>,
+    /// time-series: φ'(t) too.
+    #[arg(long)]
+    pub dphi: bool,
+    /// CSV only: `trajectories` (index,t_s,phi_rad,dphi_rad_per_s,energy per kept sample) or
+    /// `equilibria` (phi_rad,kind,v2,energy). Default: trajectories for phase-plane and
+    /// time-series, equilibria for the other views.
+    #[arg(long, value_name = "KIND", value_parser = parse_data)]
+    pub data: Option<DataKind>,
+}
+
+/// Initial conditions as `--ic` gives them.
+#[derive(Clone, Debug, PartialEq)]
+pub struct InitialConditions(pub Vec<State>);
+
+/// What `figure` prints (one JSON line).
+#[derive(Serialize)]
+struct FigureOut {
+    /// The file written, as given (lossily where the path is not UTF-8).
+    out: String,
+    /// The view's name.
+    view: &'static str,
+    /// `svg` or `csv`.
+    format: &'static str,
+    /// CSV only: `trajectories` or `equilibria`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    data: Option<&'static str>,
+    /// Size of the file written [bytes].
+    bytes: usize,
+}
+
+/// The file's kind, from the name's extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Svg,
+    Csv,
+}
+
+/// Makes the figure or the data, writes it atomically, prints one JSON line.
+pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, UsageError> {
+    let out = &args.out;
+    let bad_out = |why: String| {
+        UsageError(format!(
+            "error: invalid value '{}' for '--out <FILE>': {why}",
+            out.display()
+        ))
+    };
+    let extension = out
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    let format = match extension.as_deref() {
+        Some("svg") => Format::Svg,
+        Some("csv") => Format::Csv,
+        Some("png") => {
+            return Err(bad_out(
+                "PNG of the plot views is not made yet; write FILE.svg (the figure) or \
+                 FILE.csv (its data)"
+                    .into(),
+            ));
+        }
+        _ => {
+            return Err(bad_out(
+                "the file name must end in .svg (the figure) or .csv (its data)".into(),
+            ));
+        }
+    };
+    let view = args.view;
+    let only = |flag: &str, given: bool, applies: bool, to: &str| {
+        if given && !applies {
+            Err(UsageError(format!(
+                "error: unexpected argument '{flag}' for view {}: it applies to {to} only",
+                view.name()
+            )))
+        } else {
+            Ok(())
+        }
+    };
+    only(
+        "--param",
+        args.param.is_some(),
+        view == FigureView::Bifurcation,
+        "bifurcation",
+    )?;
+    only(
+        "--overlay",
+        args.overlay.is_some(),
+        view == FigureView::Potential,
+        "potential",
+    )?;
+    only(
+        "--dphi",
+        args.dphi,
+        view == FigureView::TimeSeries,
+        "time-series",
+    )?;
+    only(
+        "--data",
+        args.data.is_some(),
+        format == Format::Csv,
+        "a .csv --out",
+    )?;
+    let portrait = PhasePortrait::new(crate::physics::Coefficients::from_params(params));
+    let starts = match &args.ic {
+        Some(InitialConditions(ics)) => ics.clone(),
+        None => showcase_initial_conditions(&portrait),
+    };
+    if let Some(n) = args.trajectory
+        && n >= starts.len()
+    {
+        let allowed = match starts.len() {
+            0 => "there is no trajectory".to_owned(),
+            k => format!("allowed range is [0, {}] ({k} trajectories)", k - 1),
+        };
+        return Err(UsageError(format!(
+            "error: invalid value '{n}' for '--trajectory <N>': out of range; {allowed}"
+        )));
+    }
+    if view == FigureView::TimeSeries && format == Format::Svg && starts.is_empty() {
+        return Err(UsageError(
+            "error: invalid value '' for '--ic <PHI0,DPHI0;…>': time-series needs a trajectory"
+                .into(),
+        ));
+    }
+    // The place is checked before any work (an unwritable directory is bad input): the
+    // temporary file beside the target, removed again if anything below fails.
+    let mut file =
+        AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
+    let mut sim = Sim::new(*params, &starts);
+    if let Some(n) = args.trajectory {
+        sim.apply(Intent::Select(n));
+    }
+    run_for(&mut sim, args.t);
+    let data = match format {
+        Format::Csv => Some(args.data.unwrap_or(view.default_data())),
+        Format::Svg => None,
+    };
+    let text = match data {
+        Some(DataKind::Trajectories) => figure::trajectories_csv(&sim, args.trajectory),
+        Some(DataKind::Equilibria) => figure::equilibria_csv(sim.portrait()),
+        None => {
+            let options = FigureOptions {
+                width_px: args.width,
+                height_px: args.height,
+                overlay: args.overlay,
+                bifurcation_field: args.param.unwrap_or(ParamField::Omega2),
+                show_dphi: args.dphi,
+                ..FigureOptions::default()
+            };
+            figure::svg(view, &sim, &options)
+                .map_err(|e| UsageError(format!("error: cannot make the figure: {e}")))?
+                .svg
+        }
+    };
+    file.write_all(text.as_bytes())
+        .and_then(|()| file.commit())
+        .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
+    let mut line = serde_json::to_string(&FigureOut {
+        out: out.to_string_lossy().into_owned(),
+        view: view.name(),
+        format: match format {
+            Format::Svg => "svg",
+            Format::Csv => "csv",
+        },
+        data: data.map(DataKind::name),
+        bytes: text.len(),
+    })
+    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    line.push('\n');
+    Ok(line)
+}
+
+/// Runs the live simulation for `t_s` seconds: ⌊t_s / DT_S⌉ ticks, in frames as the app
+/// takes them (each within its frame budget; the motion does not depend on the frames).
+pub fn run_for(sim: &mut Sim, t_s: f64) {
+    if sim.trajectories().is_empty() {
+        return;
+    }
+    // t_s ≤ MAX_FIGURE_T_S: at most 10⁶ ticks, exact.
+    let ticks = (t_s / DT_S).round() as u64;
+    let mut done = 0;
+    while done < ticks {
+        let ask = (ticks - done).min(MAX_STEPS_PER_FRAME);
+        done += sim.advance(ask as f64 * DT_S);
+    }
+}
+
+fn parse_view(s: &str) -> Result<FigureView, String> {
+    FigureView::from_name(s.trim())
+        .ok_or_else(|| format!("unknown view; allowed: {}", FigureView::names()))
+}
+
+fn parse_data(s: &str) -> Result<DataKind, String> {
+    DataKind::from_name(s.trim()).ok_or_else(|| {
+        let names = DataKind::ALL.map(DataKind::name).join(", ");
+        format!("unknown data; allowed: {names}")
+    })
+}
+
+fn parse_size(s: &str) -> Result<u32, String> {
+    let what = format!("allowed range is whole numbers in [{MIN_SIZE_PX}, {MAX_SIZE_PX}] px");
+    let v =
+        parse_in_range(s, f64::from(MIN_SIZE_PX), f64::from(MAX_SIZE_PX), "px").map_err(|e| {
+            e.split(';')
+                .next()
+                .map_or(what.clone(), |why| format!("{why}; {what}"))
+        })?;
+    if v.fract() != 0.0 {
+        return Err(format!("not a whole number; {what}"));
+    }
+    // Whole and within [MIN_SIZE_PX, MAX_SIZE_PX]: exact.
+    Ok(v as u32)
+}
+
+fn parse_t(s: &str) -> Result<f64, String> {
+    parse_in_range(s, 0.0, MAX_FIGURE_T_S, "s")
+}
+
+/// `PHI0,DPHI0;PHI0,DPHI0;…`: each number finite within ±1e6; an empty text is none.
+fn parse_ics(s: &str) -> Result<InitialConditions, String> {
+    let text = s.trim();
+    if text.is_empty() {
+        return Ok(InitialConditions(Vec::new()));
+    }
+    let mut out = Vec::new();
+    for (k, part) in text.split(';').enumerate() {
+        let Some((phi, dphi)) = part.split_once(',') else {
+            return Err(format!(
+                "trajectory {k}: '{}' is not PHI0,DPHI0",
+                part.trim()
+            ));
+        };
+        let phi = parse_in_range(phi.trim(), -MAX_IC_ABS, MAX_IC_ABS, "rad")
+            .map_err(|e| format!("trajectory {k}: φ0 {e}"))?;
+        let dphi = parse_in_range(dphi.trim(), -MAX_IC_ABS, MAX_IC_ABS, "rad/s")
+            .map_err(|e| format!("trajectory {k}: φ'0 {e}"))?;
+        out.push(State::new(phi, dphi));
+    }
+    if out.len() > MAX_TRAJECTORIES {
+        return Err(format!(
+            "{} trajectories; at most {MAX_TRAJECTORIES} are allowed",
+            out.len()
+        ));
+    }
+    Ok(InitialConditions(out))
+}

@@ -1,0 +1,315 @@
+//! What every figure shares: the SVG document with a white background, the title, the chart
+//! with its axes and labels, the caption under it, the colours and the plot mapping.
+
+use plotters::coord::Shift;
+use plotters::coord::types::RangedCoordf64;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::{Figure, FigureError, FigureOptions};
+use crate::physics::{Coefficients, Params};
+
+/// The chart every view draws on: linear axes in f64, SVG backend.
+pub(super) type Chart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// What drawing returns (plotters' error for the SVG backend).
+pub(super) type DrawResult = Result<(), DrawingAreaErrorKind<std::io::Error>>;
+
+/// What a view's drawing returns: where the legend of its labelled series goes (`None`: no
+/// legend).
+pub(super) type ViewResult =
+    Result<Option<SeriesLabelPosition>, DrawingAreaErrorKind<std::io::Error>>;
+
+/// plotters' SVG backend writes whole units: the figure is drawn in units of 1/`SCALE` px
+/// (a 800 × 600 px figure on a 8000 × 6000 canvas, in a `<g transform="scale(0.1)">` under the
+/// root, whose user units are px), so curves are placed to 0.1 px, not rounded to whole pixels.
+pub(super) const SCALE: u32 = 10;
+
+/// A stroke width of `px` px, in drawing units.
+pub(super) fn width(px: f64) -> u32 {
+    // px ≤ a few: exact enough and in range.
+    (px * f64::from(SCALE)).round() as u32
+}
+
+/// A length of `px` px, in drawing units.
+pub(super) fn len(px: f64) -> i32 {
+    (px * f64::from(SCALE)).round() as i32
+}
+
+/// A font size given to plotters for text of `px` px (plotters writes `font-size` as the size
+/// given / 1.24), in drawing units.
+fn font(px: f64) -> f64 {
+    px * 1.24 * f64::from(SCALE)
+}
+
+/// Font family of every text: generic, so the reader's sans-serif is used.
+pub(super) const FONT: FontFamily<'static> = FontFamily::SansSerif;
+/// Font sizes [px].
+const TITLE_FONT_PX: f64 = 18.0;
+const AXIS_DESC_FONT_PX: f64 = 15.0;
+const TICK_FONT_PX: f64 = 13.0;
+const CAPTION_FONT_PX: f64 = 13.0;
+/// Legend and in-plot labels [px].
+const LABEL_FONT_PX: f64 = 12.0;
+/// Height of one caption line [px].
+const CAPTION_LINE_PX: f64 = 18.0;
+/// Space under the chart for the caption's three lines [px].
+const CAPTION_HEIGHT_PX: f64 = 3.0 * CAPTION_LINE_PX + 16.0;
+
+/// The style of the in-plot labels (transition values), in drawing units.
+pub(super) fn label_style() -> TextStyle<'static> {
+    TextStyle::from((FONT, font(LABEL_FONT_PX)).into_font())
+}
+
+/// Contours: light grey.
+pub(super) const CONTOUR: RGBColor = RGBColor(170, 170, 170);
+/// Separatrices and the bifurcation diagram's branches: the app's orange.
+pub(super) const SEPARATRIX: RGBColor = RGBColor(230, 120, 0);
+/// Equilibrium markers and transitions: near-black (the app's light grey, on white).
+pub(super) const EQUILIBRIUM: RGBColor = RGBColor(20, 20, 20);
+/// V(φ): the app's blue.
+pub(super) const POTENTIAL: RGBColor = RGBColor(31, 119, 180);
+/// The current parameter value and the selected energy: the app's amber.
+pub(super) const CURRENT: RGBColor = RGBColor(255, 170, 0);
+
+/// The app's trajectory colours (`ui::theme`, outside presentation mode; a test checks that
+/// the two agree).
+const TRAJECTORY_COLORS: [(u8, u8, u8); 10] = [
+    (31, 119, 180),
+    (214, 39, 40),
+    (44, 160, 44),
+    (148, 103, 189),
+    (255, 127, 14),
+    (23, 190, 207),
+    (227, 119, 194),
+    (140, 86, 75),
+    (188, 189, 34),
+    (127, 127, 127),
+];
+
+/// The colour (r, g, b) of colour slot `i` of a trajectory, as the app draws it.
+pub fn trajectory_color_rgb(i: usize) -> (u8, u8, u8) {
+    TRAJECTORY_COLORS[i % TRAJECTORY_COLORS.len()]
+}
+
+/// The colour of colour slot `i`, for plotters.
+pub(super) fn trajectory_color(i: usize) -> RGBColor {
+    let (r, g, b) = trajectory_color_rgb(i);
+    RGBColor(r, g, b)
+}
+
+/// Linear map from plot coordinates to SVG user units over the plot area, as plotters maps
+/// them (to within the whole unit it rounds to).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PlotMapping {
+    /// The plot's x range (lower, upper), in the x axis' unit.
+    pub x_range: (f64, f64),
+    /// The plot's y range (lower, upper), in the y axis' unit.
+    pub y_range: (f64, f64),
+    /// SVG x [px] of the lower and upper end of the x range.
+    pub x_px: (f64, f64),
+    /// SVG y [px] of the lower and upper end of the y range (the upper end is higher up,
+    /// so smaller).
+    pub y_px: (f64, f64),
+}
+
+impl PlotMapping {
+    /// Where the plot point (x, y) lies in the SVG [px].
+    pub fn to_px(&self, x: f64, y: f64) -> (f64, f64) {
+        let lerp =
+            |v: f64, (a, b): (f64, f64), (pa, pb): (f64, f64)| pa + (v - a) / (b - a) * (pb - pa);
+        (
+            lerp(x, self.x_range, self.x_px),
+            lerp(y, self.y_range, self.y_px),
+        )
+    }
+}
+
+/// The plot's title, axis descriptions and ranges.
+pub(super) struct Axes<'t> {
+    pub title: &'t str,
+    pub x_desc: &'t str,
+    pub y_desc: &'t str,
+    pub x_range: (f64, f64),
+    pub y_range: (f64, f64),
+}
+
+/// A range with room around it: `frac` of its width on each side; a range of no width (or
+/// not finite) becomes one of width 2 round its value (or [−1, 1]).
+pub(super) fn padded((lo, hi): (f64, f64), frac: f64) -> (f64, f64) {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return (-1.0, 1.0);
+    }
+    let width = hi - lo;
+    if width <= 1e-12 * lo.abs().max(hi.abs()) || width <= f64::MIN_POSITIVE {
+        let mid = 0.5 * (lo + hi);
+        let half = (0.1 * mid.abs()).max(1.0);
+        return (mid - half, mid + half);
+    }
+    (lo - frac * width, hi + frac * width)
+}
+
+/// The smallest and largest of some values (infinite where there are none).
+pub(super) fn bounds(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
+    values
+        .into_iter()
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        })
+}
+
+/// The caption's three lines: the equation of motion, the parameters with units, and the
+/// coefficients. Parameters in their shortest round-trip form; coefficients to six
+/// significant digits.
+pub fn caption_lines(params: &Params) -> [String; 3] {
+    let c = Coefficients::from_params(params);
+    [
+        "φ'' = −k_g sin φ + k_a cos φ + k_c sin φ cos φ".to_owned(),
+        format!(
+            "e = {} m, r = {} m, β = {}°, a = {} m, ω2 = {} rad/s, g = {} m/s²",
+            params.e_m(),
+            params.r_m(),
+            params.beta_deg(),
+            params.a_m(),
+            params.omega2_rad_per_s(),
+            params.g_m_per_s2()
+        ),
+        format!(
+            "k_g = {} 1/s², k_c = {} 1/s², k_a = {} 1/s²",
+            significant(c.k_g),
+            significant(c.k_c),
+            significant(c.k_a)
+        ),
+    ]
+}
+
+/// `x` to six significant digits, plainly between 1e-3 and 1e6, else in exponent form.
+fn significant(x: f64) -> String {
+    if x == 0.0 {
+        return "0".to_owned();
+    }
+    let magnitude = x.abs().log10().floor();
+    if (-3.0..6.0).contains(&magnitude) {
+        // 0 ≤ decimals ≤ 8.
+        let decimals = (5.0 - magnitude).max(0.0) as usize;
+        format!("{x:.decimals$}")
+    } else {
+        format!("{x:.5e}")
+    }
+}
+
+/// Draws a figure: background, caption, title, axes, then `draw` on the chart and the legend
+/// where it asks for one; returns the SVG and the plot mapping.
+pub(super) fn render(
+    params: &Params,
+    options: &FigureOptions,
+    axes: &Axes<'_>,
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> ViewResult,
+) -> Result<Figure, FigureError> {
+    let (w, h) = (options.width_px, options.height_px);
+    let mut canvas = String::new();
+    let mapping = {
+        let size = (w * SCALE, h * SCALE);
+        let root = SVGBackend::with_string(&mut canvas, size).into_drawing_area();
+        let mapping = draw_all(&root, params, axes, draw).map_err(draw_error)?;
+        root.present().map_err(draw_error)?;
+        mapping
+    };
+    let svg = in_px(&canvas, (w, h))?;
+    Ok(Figure { svg, mapping })
+}
+
+/// The canvas plotters wrote (in drawing units) as a document of `size` px: its root element
+/// replaced by one with the size in px, its content in a group scaled by 1/[`SCALE`].
+fn in_px(canvas: &str, (w, h): (u32, u32)) -> Result<String, FigureError> {
+    let malformed = || FigureError::Draw("the SVG backend wrote no <svg> element".into());
+    let start = canvas.find("<svg").ok_or_else(malformed)?;
+    let open_end = start + canvas[start..].find('>').ok_or_else(malformed)?;
+    let close = canvas.rfind("</svg>").ok_or_else(malformed)?;
+    if close < open_end {
+        return Err(malformed());
+    }
+    let content = canvas[open_end + 1..close].trim_matches('\n');
+    Ok(format!(
+        "<svg width=\"{w}\" height=\"{h}\" viewBox=\"0 0 {w} {h}\" \
+         xmlns=\"http://www.w3.org/2000/svg\">\n<g transform=\"scale({})\">\n{content}\n</g>\n</svg>\n",
+        1.0 / f64::from(SCALE)
+    ))
+}
+
+fn draw_all(
+    root: &DrawingArea<SVGBackend<'_>, Shift>,
+    params: &Params,
+    axes: &Axes<'_>,
+    draw: impl FnOnce(&mut Chart<'_, '_>) -> ViewResult,
+) -> Result<PlotMapping, DrawingAreaErrorKind<std::io::Error>> {
+    root.fill(&WHITE)?;
+    let (_, height) = root.dim_in_pixel();
+    let caption_height = u32::try_from(len(CAPTION_HEIGHT_PX)).unwrap_or(0);
+    let (top, bottom) = root.split_vertically(height.saturating_sub(caption_height));
+    let style = TextStyle::from((FONT, font(CAPTION_FONT_PX)).into_font())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Top));
+    for (k, line) in caption_lines(params).iter().enumerate() {
+        let y = len(6.0 + CAPTION_LINE_PX * k as f64);
+        bottom.draw_text(line, &style, (len(16.0), y))?;
+    }
+    let (x0, x1) = axes.x_range;
+    let (y0, y1) = axes.y_range;
+    let mut chart = ChartBuilder::on(&top)
+        .caption(axes.title, (FONT, font(TITLE_FONT_PX)))
+        .margin(len(14.0))
+        .x_label_area_size(len(44.0))
+        .y_label_area_size(len(66.0))
+        .build_cartesian_2d(x0..x1, y0..y1)?;
+    chart
+        .configure_mesh()
+        .x_desc(axes.x_desc)
+        .y_desc(axes.y_desc)
+        .axis_desc_style((FONT, font(AXIS_DESC_FONT_PX)))
+        .label_style((FONT, font(TICK_FONT_PX)))
+        .set_all_tick_mark_size(len(5.0))
+        .bold_line_style(RGBColor(225, 225, 225).stroke_width(width(0.8)))
+        .light_line_style(RGBColor(245, 245, 245).stroke_width(width(0.8)))
+        .axis_style(BLACK.stroke_width(width(1.0)))
+        .draw()?;
+    if let Some(position) = draw(&mut chart)? {
+        chart
+            .configure_series_labels()
+            .position(position)
+            .margin(len(8.0))
+            .legend_area_size(len(28.0))
+            .background_style(WHITE.mix(0.85))
+            .border_style(RGBColor(160, 160, 160).stroke_width(width(0.8)))
+            .label_font((FONT, font(LABEL_FONT_PX)))
+            .draw()?;
+    }
+    let (px0, py0) = chart.backend_coord(&(x0, y0));
+    let (px1, py1) = chart.backend_coord(&(x1, y1));
+    let unit = f64::from(SCALE);
+    Ok(PlotMapping {
+        x_range: axes.x_range,
+        y_range: axes.y_range,
+        x_px: (f64::from(px0) / unit, f64::from(px1) / unit),
+        y_px: (f64::from(py0) / unit, f64::from(py1) / unit),
+    })
+}
+
+fn draw_error(e: DrawingAreaErrorKind<std::io::Error>) -> FigureError {
+    FigureError::Draw(e.to_string())
+}
+
+/// The legend's sample of a line in `color`, `stroke_px` px wide.
+pub(super) fn legend_line(
+    color: RGBColor,
+    stroke_px: f64,
+) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
+    move |(x, y)| {
+        PathElement::new(
+            vec![(x, y), (x + len(20.0), y)],
+            color.stroke_width(width(stroke_px)),
+        )
+    }
+}

@@ -1,0 +1,819 @@
+//! Figures and data of the plot views (issue 11, first part): the SVG figures parse as XML and
+//! carry their text (axis names with units, the equation, the parameter values), the phase
+//! plane draws every trajectory and marks the equilibria where the physics puts them, the
+//! CSV holds every kept sample with its exact energy, and `gyrorotor figure` writes files
+//! atomically and refuses bad input with one line naming the flag.
+
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
+mod common;
+
+use std::f64::consts::PI;
+use std::path::{Path, PathBuf};
+
+use common::cli::{json, keys, num, refused, run};
+use gyrorotor::figure::{
+    self, EQUILIBRIA_HEADER, FigureOptions, FigureView, TRAJECTORIES_HEADER, caption_lines,
+    trajectory_color_rgb,
+};
+use gyrorotor::physics::{
+    Coefficients, EquilibriumKind, ParamField, ParamValues, Params, PhasePortrait, Preset, State,
+};
+use gyrorotor::sim::{Sim, showcase_initial_conditions};
+
+/// The colour of equilibrium markers and transitions in the SVG.
+const EQUILIBRIUM_COLOR: &str = "#141414";
+
+/// The simulation `gyrorotor figure` makes by default: the showcase trajectories after `t_s`.
+fn sim_at(params: Params, t_s: f64) -> Sim {
+    let ics = showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(&params)));
+    let mut sim = Sim::new(params, &ics);
+    gyrorotor::cli::run_for(&mut sim, t_s);
+    sim
+}
+
+fn hex((r, g, b): (u8, u8, u8)) -> String {
+    format!("#{r:02X}{g:02X}{b:02X}")
+}
+
+/// The text of every `<text>` element, trimmed.
+fn texts(doc: &roxmltree::Document<'_>) -> Vec<String> {
+    doc.descendants()
+        .filter(|n| n.has_tag_name("text"))
+        .map(|n| n.text().unwrap_or("").trim().to_owned())
+        .collect()
+}
+
+/// The drawing's scale: the root's user units (px) per unit of the scaled group it draws in.
+fn drawing_scale(doc: &roxmltree::Document<'_>) -> f64 {
+    let g = doc
+        .root_element()
+        .children()
+        .find(|n| n.has_tag_name("g"))
+        .expect("a group under the root");
+    let t = g.attribute("transform").unwrap();
+    t.trim_start_matches("scale(")
+        .trim_end_matches(')')
+        .parse()
+        .unwrap()
+}
+
+fn attr(n: &roxmltree::Node<'_, '_>, name: &str) -> f64 {
+    n.attribute(name).unwrap().parse().unwrap()
+}
+
+/// Every view's SVG parses, has the asked size in px, and carries the title, the axis names
+/// with units, the equation, the parameters and the coefficients as text.
+#[test]
+fn every_view_is_xml_with_its_text() {
+    let params = Preset::TiltedEight.params();
+    let sim = sim_at(params, 2.0);
+    let caption = caption_lines(&params);
+    assert_eq!(caption[0], "φ'' = −k_g sin φ + k_a cos φ + k_c sin φ cos φ");
+    for (flag, value, unit) in [
+        ("e", params.e_m(), "m"),
+        ("r", params.r_m(), "m"),
+        ("β", params.beta_deg(), "°"),
+        ("a", params.a_m(), "m"),
+        ("ω2", params.omega2_rad_per_s(), "rad/s"),
+        ("g", params.g_m_per_s2(), "m/s²"),
+    ] {
+        let sep = if unit == "°" { "" } else { " " };
+        let shown = format!("{flag} = {value}{sep}{unit}");
+        assert!(caption[1].contains(&shown), "{shown} in {}", caption[1]);
+    }
+    for k in ["k_g = ", "k_c = ", "k_a = "] {
+        assert!(caption[2].contains(k), "{}", caption[2]);
+    }
+    let c = Coefficients::from_params(&params);
+    assert!(
+        caption[2].contains(&format!("k_g = {:.4}", c.k_g)),
+        "{}",
+        caption[2]
+    );
+    let axes: [(FigureView, &[&str]); 5] = [
+        (FigureView::PhasePlane, &["φ [rad]", "φ' [rad/s]"]),
+        (FigureView::Potential, &["φ [rad]", "V(φ) [1/s²]"]),
+        (FigureView::TimeSeries, &["t [s]", "φ [rad]"]),
+        (FigureView::Bifurcation, &["ω2 [rad/s]", "φ* [rad]"]),
+        (FigureView::PeriodEnergy, &["E [1/s²]", "T [s]"]),
+    ];
+    let options = FigureOptions {
+        width_px: 640,
+        height_px: 480,
+        ..FigureOptions::default()
+    };
+    for (view, names) in axes {
+        let fig = figure::svg(view, &sim, &options).unwrap();
+        let doc = roxmltree::Document::parse(&fig.svg).unwrap_or_else(|e| panic!("{view:?}: {e}"));
+        let root = doc.root_element();
+        assert_eq!(root.tag_name().name(), "svg");
+        assert_eq!(root.attribute("width"), Some("640"), "{view:?}");
+        assert_eq!(root.attribute("height"), Some("480"), "{view:?}");
+        assert_eq!(root.attribute("viewBox"), Some("0 0 640 480"), "{view:?}");
+        let t = texts(&doc);
+        for name in names {
+            assert!(
+                t.iter().any(|s| s == name),
+                "{view:?}: axis {name} in {t:?}"
+            );
+        }
+        for line in &caption {
+            assert!(t.contains(line), "{view:?}: caption line {line} in {t:?}");
+        }
+        // Text is text, in a generic family, never paths.
+        for n in doc.descendants().filter(|n| n.has_tag_name("text")) {
+            assert_eq!(n.attribute("font-family"), Some("sans-serif"));
+        }
+        assert!(
+            !doc.descendants().any(|n| n.has_tag_name("path")),
+            "{view:?}"
+        );
+        assert!(
+            !fig.svg.contains("NaN") && !fig.svg.contains("inf"),
+            "{view:?}"
+        );
+    }
+}
+
+/// The phase plane draws each trajectory (at least one polyline in its colour, over its kept
+/// history) and marks each equilibrium at (φ*, 0) through the plot's mapping: centres ○,
+/// saddles × (one at −π also at +π).
+#[test]
+fn the_phase_plane_draws_the_trajectories_and_marks_the_equilibria() {
+    for preset in [
+        Preset::FigureEight,
+        Preset::TiltedEight,
+        Preset::DoubleFigureEight,
+    ] {
+        let sim = sim_at(preset.params(), 10.0);
+        let fig = figure::svg(FigureView::PhasePlane, &sim, &FigureOptions::default()).unwrap();
+        let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+        let k = drawing_scale(&doc);
+        let m = fig.mapping;
+        assert_eq!(m.x_range, (-PI, PI));
+        let polylines: Vec<_> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("polyline"))
+            .collect();
+        let trajectories = sim.trajectories();
+        assert!(trajectories.len() >= 3, "{preset:?}");
+        let mut drawn = 0;
+        for t in trajectories {
+            let color = hex(trajectory_color_rgb(t.color_index));
+            let mine: Vec<_> = polylines
+                .iter()
+                .filter(|n| n.attribute("stroke") == Some(color.as_str()))
+                .collect();
+            assert!(!mine.is_empty(), "{preset:?}: trajectory in {color}");
+            drawn += mine.len();
+            // Every kept sample is a vertex (polylines of one point aside).
+            let vertices: usize = mine
+                .iter()
+                .map(|n| n.attribute("points").unwrap().split_whitespace().count())
+                .sum();
+            assert!(
+                vertices + mine.len() >= t.history().len() && vertices <= t.history().len(),
+                "{preset:?}: {vertices} vertices for {} samples",
+                t.history().len()
+            );
+        }
+        assert!(drawn >= trajectories.len());
+        // Centres: unfilled circles in the markers' colour, one per centre, at (φ*, 0).
+        let eq = &sim.portrait().equilibria;
+        let circles: Vec<(f64, f64)> = doc
+            .descendants()
+            .filter(|n| {
+                n.has_tag_name("circle")
+                    && n.attribute("fill") == Some("none")
+                    && n.attribute("stroke") == Some(EQUILIBRIUM_COLOR)
+            })
+            .map(|n| (attr(&n, "cx") * k, attr(&n, "cy") * k))
+            .collect();
+        // An equilibrium at −π is drawn at +π too (as the app does).
+        let with_copy = |mut at: Vec<f64>| {
+            if at.iter().any(|&p| (p + PI).abs() < 1e-9) {
+                at.push(PI);
+            }
+            at
+        };
+        let centres = with_copy(eq.centers().map(|e| e.phi_rad).collect());
+        assert_eq!(circles.len(), centres.len(), "{preset:?}");
+        for phi in &centres {
+            let (x, y) = m.to_px(*phi, 0.0);
+            assert!(
+                circles
+                    .iter()
+                    .any(|&(cx, cy)| (cx - x).abs() <= 0.2 && (cy - y).abs() <= 0.2),
+                "{preset:?}: centre at φ = {phi} ({x}, {y}) not in {circles:?}"
+            );
+        }
+        // Saddles: crosses (two lines each) centred at (φ*, 0).
+        let lines: Vec<[f64; 4]> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("line") && n.attribute("stroke") == Some(EQUILIBRIUM_COLOR))
+            .map(|n| {
+                [
+                    attr(&n, "x1") * k,
+                    attr(&n, "y1") * k,
+                    attr(&n, "x2") * k,
+                    attr(&n, "y2") * k,
+                ]
+            })
+            .collect();
+        let saddles = with_copy(eq.saddles().map(|e| e.phi_rad).collect());
+        assert_eq!(lines.len(), 2 * saddles.len(), "{preset:?}");
+        for phi in &saddles {
+            let (x, y) = m.to_px(*phi, 0.0);
+            let crossing = lines
+                .iter()
+                .filter(|l| {
+                    let (mx, my) = (0.5 * (l[0] + l[2]), 0.5 * (l[1] + l[3]));
+                    (mx - x).abs() <= 0.2 && (my - y).abs() <= 0.2
+                })
+                .count();
+            assert_eq!(crossing, 2, "{preset:?}: saddle at φ = {phi}");
+        }
+        // The mapping is the plot's: the whole turn spans the plot area's width.
+        let (x0, _) = m.to_px(-PI, 0.0);
+        let (x1, _) = m.to_px(PI, 0.0);
+        assert!(x0 > 40.0 && x1 < 800.0 && x1 - x0 > 600.0, "{x0}..{x1}");
+    }
+}
+
+/// The app and the figure draw trajectories in the same colours.
+#[test]
+fn trajectory_colours_are_the_app_s() {
+    let palette = gyrorotor::ui::theme::Palette::new(false);
+    for i in 0..25 {
+        let c = palette.trajectory(i);
+        assert_eq!(trajectory_color_rgb(i), (c.r(), c.g(), c.b()), "slot {i}");
+    }
+}
+
+/// The trajectories' CSV: one row per kept sample of each trajectory, numbers that read back
+/// to the very doubles of the history, each energy E of that state.
+#[test]
+fn the_trajectories_csv_has_every_kept_sample_with_its_energy() {
+    let params = Preset::FigureEight.params();
+    let mut sim = Sim::new(
+        params,
+        &[
+            State::new(0.5, 0.0),
+            State::new(2.5, 1.25),
+            State::new(-1e-7, 1e-300),
+            State::new(0.0, 18.0),
+        ],
+    );
+    gyrorotor::cli::run_for(&mut sim, 70.0);
+    let c = sim.portrait().coefficients;
+    let text = figure::trajectories_csv(&sim, None);
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(TRAJECTORIES_HEADER));
+    let rows: Vec<Vec<&str>> = lines.map(|l| l.split(',').collect()).collect();
+    let total: usize = sim.trajectories().iter().map(|t| t.history().len()).sum();
+    assert_eq!(rows.len(), total);
+    let mut rows = rows.into_iter();
+    for (i, t) in sim.trajectories().iter().enumerate() {
+        // 70 s run, 60 s kept: the bounded history, every 10 ms.
+        assert_eq!(t.history().len(), 6000, "trajectory {i}");
+        for h in t.history() {
+            let row = rows.next().unwrap();
+            assert_eq!(row.len(), 5);
+            assert_eq!(row[0].parse::<usize>().unwrap(), i);
+            let t_s: f64 = row[1].parse().unwrap();
+            let phi: f64 = row[2].parse().unwrap();
+            let dphi: f64 = row[3].parse().unwrap();
+            let energy: f64 = row[4].parse().unwrap();
+            assert_eq!(t_s.to_bits(), h.t_s.to_bits());
+            assert_eq!(phi.to_bits(), h.phi_rad.to_bits());
+            assert_eq!(dphi.to_bits(), h.dphi_rad_per_s.to_bits());
+            let exact = c.energy(State::new(phi, dphi));
+            assert!(
+                (energy - exact).abs() <= 1e-12 * exact.abs().max(f64::MIN_POSITIVE),
+                "{energy} vs {exact}"
+            );
+        }
+    }
+    // One trajectory alone (the selected one, in the app).
+    let one = figure::trajectories_csv(&sim, Some(1));
+    assert_eq!(
+        one.lines().count(),
+        1 + sim.trajectories()[1].history().len()
+    );
+    assert!(one.lines().skip(1).all(|l| l.starts_with("1,")));
+}
+
+/// The equilibria's CSV is the portrait's equilibria, exactly.
+#[test]
+fn the_equilibria_csv_is_the_portrait_s() {
+    for preset in Preset::ALL {
+        let portrait = PhasePortrait::new(Coefficients::from_params(&preset.params()));
+        let text = figure::equilibria_csv(&portrait);
+        let mut lines = text.lines();
+        assert_eq!(lines.next(), Some(EQUILIBRIA_HEADER));
+        let rows: Vec<&str> = lines.collect();
+        assert_eq!(rows.len(), portrait.equilibria.len(), "{preset:?}");
+        for (row, e) in rows.iter().zip(portrait.equilibria.iter()) {
+            let f: Vec<&str> = row.split(',').collect();
+            assert_eq!(f[0].parse::<f64>().unwrap().to_bits(), e.phi_rad.to_bits());
+            assert_eq!(f[1], e.kind.name());
+            assert_eq!(f[2].parse::<f64>().unwrap().to_bits(), e.v2.to_bits());
+            assert_eq!(f[3].parse::<f64>().unwrap().to_bits(), e.energy.to_bits());
+        }
+    }
+}
+
+/// The bifurcation diagram labels every transition over the slider range with its exact
+/// value, and marks it ◆; the overlay family of V is labelled; T(E) marks each centre's
+/// small-oscillation period.
+#[test]
+fn the_other_views_show_their_transitions_overlays_and_limits() {
+    let params = Preset::FigureEight.params();
+    let sim = sim_at(params, 0.0);
+    let fig = figure::svg(FigureView::Bifurcation, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let sweep = gyrorotor::physics::ParamSweep::new(params, ParamField::Omega2).unwrap();
+    let transitions = sweep.transitions(0.0, 80.0).unwrap();
+    assert_eq!(transitions.len(), 1, "the pitchfork");
+    let t = texts(&doc);
+    for tr in &transitions {
+        let label = format!("{} {:.6}", tr.kind.name(), tr.value);
+        assert!(t.contains(&label), "{label} in {t:?}");
+    }
+    let diamonds = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polygon") && n.attribute("fill") == Some(EQUILIBRIUM_COLOR))
+        .count();
+    assert_eq!(diamonds, transitions.len());
+    // Another parameter, as --param asks.
+    let by_e = FigureOptions {
+        bifurcation_field: ParamField::E,
+        ..FigureOptions::default()
+    };
+    let fig = figure::svg(FigureView::Bifurcation, &sim, &by_e).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    assert!(texts(&doc).iter().any(|s| s == "e [m]"));
+    assert_eq!(fig.mapping.x_range, (0.0, 0.2));
+
+    let overlay = FigureOptions {
+        overlay: Some(ParamField::E),
+        ..FigureOptions::default()
+    };
+    let fig = figure::svg(FigureView::Potential, &sim, &overlay).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let t = texts(&doc);
+    for value in gyrorotor::ui::potential::overlay_values(ParamField::E) {
+        let label = format!("e [m] = {value:.4}");
+        assert!(t.contains(&label), "{label} in {t:?}");
+    }
+
+    let fig = figure::svg(FigureView::PeriodEnergy, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let k = drawing_scale(&doc);
+    let limits: Vec<(f64, f64)> = doc
+        .descendants()
+        .filter(|n| {
+            n.has_tag_name("circle")
+                && n.attribute("fill") == Some("none")
+                && n.attribute("stroke") == Some(EQUILIBRIUM_COLOR)
+        })
+        .map(|n| (attr(&n, "cx") * k, attr(&n, "cy") * k))
+        .collect();
+    let portrait = sim.portrait();
+    let centres: Vec<_> = portrait.equilibria.centers().collect();
+    // One per centre, and one more as the legend's sample.
+    assert_eq!(limits.len(), centres.len() + 1);
+    for c in centres {
+        let t0 = PhasePortrait::small_oscillation_period_s(c.v2).unwrap();
+        let (x, y) = fig.mapping.to_px(c.energy, t0);
+        assert!(
+            limits
+                .iter()
+                .any(|&(cx, cy)| (cx - x).abs() <= 0.2 && (cy - y).abs() <= 0.2),
+            "2π/√V'' of the centre at {} ({x}, {y}) not in {limits:?}",
+            c.phi_rad
+        );
+    }
+}
+
+/// Every view draws for every preset and at the edges: V constant, stiff, a tiny disc; bad
+/// sizes and φ(t) without a trajectory are refused.
+#[test]
+fn every_view_draws_at_the_edges_and_refuses_what_it_cannot() {
+    let base = Preset::FigureEight.params().values();
+    let mut all: Vec<Params> = Preset::ALL.iter().map(|p| p.params()).collect();
+    for v in [
+        ParamValues {
+            e_m: 0.0,
+            beta_deg: 90.0,
+            ..base
+        },
+        ParamValues {
+            omega2_rad_per_s: 1e4,
+            beta_deg: 90.0,
+            ..base
+        },
+        ParamValues {
+            r_m: 1e-6,
+            e_m: 1e-6,
+            ..base
+        },
+    ] {
+        all.push(Params::new(v).unwrap());
+    }
+    for params in all {
+        let sim = sim_at(params, 0.5);
+        for view in FigureView::ALL {
+            let fig = figure::svg(view, &sim, &FigureOptions::default())
+                .unwrap_or_else(|e| panic!("{view:?} at {params:?}: {e}"));
+            roxmltree::Document::parse(&fig.svg).unwrap();
+            assert!(!fig.svg.contains("NaN"), "{view:?} at {params:?}");
+        }
+    }
+    let sim = Sim::new(Preset::FigureEight.params(), &[]);
+    assert_eq!(
+        figure::svg(FigureView::TimeSeries, &sim, &FigureOptions::default()),
+        Err(figure::FigureError::NoTrajectory)
+    );
+    figure::svg(FigureView::PhasePlane, &sim, &FigureOptions::default()).unwrap();
+    let tiny = FigureOptions {
+        width_px: 100,
+        ..FigureOptions::default()
+    };
+    assert!(matches!(
+        figure::svg(FigureView::PhasePlane, &sim, &tiny),
+        Err(figure::FigureError::Size { .. })
+    ));
+}
+
+/// The figure module is at the level of the views: no egui, no app, no GPU.
+#[test]
+fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/figure");
+    let mut n = 0;
+    for entry in std::fs::read_dir(dir).unwrap() {
+        let path = entry.unwrap().path();
+        let text = std::fs::read_to_string(&path).unwrap();
+        for banned in [
+            "egui",
+            "eframe",
+            "wgpu",
+            "crate::app",
+            "crate::scene",
+            "crate::cli",
+        ] {
+            for line in text.lines() {
+                let code = line.split("//").next().unwrap_or("");
+                assert!(!code.contains(banned), "{}: {line}", path.display());
+            }
+        }
+        n += 1;
+    }
+    assert!(n >= 7);
+}
+
+// --- the command line ---
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-figure-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+fn entries(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    names.sort();
+    names
+}
+
+#[test]
+fn the_cli_writes_each_view_and_says_so() {
+    let dir = scratch("views");
+    for view in FigureView::ALL {
+        let out = dir.join(format!("{}.svg", view.name()));
+        let out_s = out.to_str().unwrap();
+        let v = json(&["figure", view.name(), "--out", out_s, "--t", "1"]);
+        assert_eq!(keys(&v), ["bytes", "format", "out", "view"]);
+        assert_eq!(v["out"], out_s);
+        assert_eq!(v["view"], view.name());
+        assert_eq!(v["format"], "svg");
+        let text = std::fs::read_to_string(&out).unwrap();
+        assert_eq!(num(&v["bytes"]) as usize, text.len());
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        assert_eq!(doc.root_element().attribute("width"), Some("800"));
+        assert_eq!(doc.root_element().attribute("height"), Some("600"));
+    }
+    // --width/--height, --param, --overlay, --dphi, and the parameter flags.
+    let out = dir.join("b.svg");
+    let out_s = out.to_str().unwrap();
+    json(&[
+        "figure",
+        "bifurcation",
+        "--param",
+        "a",
+        "--preset",
+        "tilted-eight",
+        "--width",
+        "1200",
+        "--height",
+        "500",
+        "--out",
+        out_s,
+    ]);
+    let text = std::fs::read_to_string(&out).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    assert_eq!(
+        doc.root_element().attribute("viewBox"),
+        Some("0 0 1200 500")
+    );
+    let t = texts(&doc);
+    assert!(t.iter().any(|s| s == "a [m]"), "{t:?}");
+    let caption = caption_lines(&Preset::TiltedEight.params());
+    assert!(t.contains(&caption[1]), "{t:?}");
+    json(&["figure", "potential", "--overlay", "omega2", "--out", out_s]);
+    json(&[
+        "figure",
+        "time-series",
+        "--dphi",
+        "--trajectory",
+        "1",
+        "--out",
+        out_s,
+    ]);
+    let text = std::fs::read_to_string(&out).unwrap();
+    assert!(text.contains("Elongation φ(t) of trajectory 1"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_cli_csv_is_the_live_simulation_s() {
+    let dir = scratch("csv");
+    let out = dir.join("t.csv");
+    let out_s = out.to_str().unwrap();
+    let v = json(&[
+        "figure",
+        "phase-plane",
+        "--ic",
+        "0.5,0;2.5,1.25",
+        "--t",
+        "1",
+        "--out",
+        out_s,
+    ]);
+    assert_eq!(keys(&v), ["bytes", "data", "format", "out", "view"]);
+    assert_eq!(v["data"], "trajectories");
+    let text = std::fs::read_to_string(&out).unwrap();
+    // 1 s: the start and a sample every 10 ms, for each of the two.
+    assert_eq!(text.lines().count(), 1 + 2 * 101);
+    let mut sim = Sim::new(
+        Preset::FigureEight.params(),
+        &[State::new(0.5, 0.0), State::new(2.5, 1.25)],
+    );
+    gyrorotor::cli::run_for(&mut sim, 1.0);
+    assert_eq!(text, figure::trajectories_csv(&sim, None));
+    // The selected trajectory alone; the equilibria by default for the potential and by --data.
+    json(&[
+        "figure",
+        "time-series",
+        "--ic",
+        "0.5,0;2.5,1.25",
+        "--t",
+        "1",
+        "--trajectory",
+        "1",
+        "--out",
+        out_s,
+    ]);
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        figure::trajectories_csv(&sim, Some(1))
+    );
+    let portrait = PhasePortrait::new(Coefficients::from_params(&Preset::FigureEight.params()));
+    for args in [
+        &["figure", "potential", "--out", out_s][..],
+        &[
+            "figure",
+            "phase-plane",
+            "--data",
+            "equilibria",
+            "--out",
+            out_s,
+        ][..],
+    ] {
+        let v = json(args);
+        assert_eq!(v["data"], "equilibria");
+        assert_eq!(
+            std::fs::read_to_string(&out).unwrap(),
+            figure::equilibria_csv(&portrait)
+        );
+    }
+    // No trajectory: a header alone.
+    json(&["figure", "phase-plane", "--ic", "", "--out", out_s]);
+    assert_eq!(
+        std::fs::read_to_string(&out).unwrap(),
+        format!("{TRAJECTORIES_HEADER}\n")
+    );
+    let kinds: Vec<EquilibriumKind> = portrait.equilibria.iter().map(|e| e.kind).collect();
+    assert_eq!(kinds.len(), 4);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_cli_refuses_bad_input_naming_the_flag() {
+    let dir = scratch("refused");
+    let svg = dir.join("f.svg");
+    let svg_s = svg.to_str().unwrap();
+    let cases: Vec<(Vec<String>, &[&str])> = vec![
+        (
+            vec!["phase-plain".into(), "--out".into(), svg_s.into()],
+            &["<VIEW>", "phase-plane, potential"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--width".into(),
+                "10".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--width", "[240, 8192]"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--height".into(),
+                "600.5".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--height", "whole"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--out".into(),
+                dir.join("f.png").to_str().unwrap().into(),
+            ],
+            &["--out", "PNG"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--out".into(),
+                dir.join("f.txt").to_str().unwrap().into(),
+            ],
+            &["--out", ".svg", ".csv"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--out".into(),
+                dir.join("no-such-dir/f.svg").to_str().unwrap().into(),
+            ],
+            &["--out", "cannot write"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--ic".into(),
+                "1,x".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--ic", "allowed range"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--ic".into(),
+                "1".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--ic", "PHI0,DPHI0"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--t".into(),
+                "-1".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--t", "allowed range"],
+        ),
+        (
+            vec![
+                "time-series".into(),
+                "--ic".into(),
+                "".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--ic", "trajectory"],
+        ),
+        (
+            vec![
+                "time-series".into(),
+                "--trajectory".into(),
+                "9".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--trajectory", "allowed range"],
+        ),
+        (
+            vec![
+                "bifurcation".into(),
+                "--param".into(),
+                "m".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--param", "omega2"],
+        ),
+        (
+            vec![
+                "potential".into(),
+                "--param".into(),
+                "e".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--param", "bifurcation"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--data".into(),
+                "equilibria".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--data", ".csv"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--data".into(),
+                "x".into(),
+                "--out".into(),
+                dir.join("f.csv").to_str().unwrap().into(),
+            ],
+            &["--data", "trajectories, equilibria"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--e".into(),
+                "-1".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--e", "allowed range"],
+        ),
+    ];
+    for (args, words) in cases {
+        let mut argv = vec!["figure"];
+        argv.extend(args.iter().map(String::as_str));
+        let err = refused(&argv);
+        for w in words {
+            assert!(err.contains(w), "{argv:?}: {w} in {err}");
+        }
+    }
+    assert!(entries(&dir).is_empty(), "{:?}", entries(&dir));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// An existing file survives a refused command and a failed write, and no temporary file is
+/// left beside it.
+#[test]
+fn a_failed_figure_leaves_the_existing_file_untouched() {
+    let dir = scratch("atomic");
+    let target = dir.join("kept.svg");
+    std::fs::write(&target, b"old figure").unwrap();
+    let target_s = target.to_str().unwrap();
+    refused(&["figure", "phase-plane", "--width", "1", "--out", target_s]);
+    refused(&["figure", "time-series", "--ic", "", "--out", target_s]);
+    assert_eq!(std::fs::read(&target).unwrap(), b"old figure");
+    // A directory where the file should go: everything is written, the rename fails.
+    let blocked = dir.join("blocked.svg");
+    std::fs::create_dir(&blocked).unwrap();
+    std::fs::write(blocked.join("inside"), b"kept").unwrap();
+    let err = refused(&["figure", "phase-plane", "--out", blocked.to_str().unwrap()]);
+    assert!(err.contains("--out"), "{err}");
+    assert_eq!(std::fs::read(blocked.join("inside")).unwrap(), b"kept");
+    assert_eq!(entries(&dir), ["blocked.svg", "kept.svg"]);
+    // And a good run replaces the file whole.
+    let out = run(&["figure", "phase-plane", "--out", target_s]);
+    assert!(out.status.success());
+    let text = std::fs::read_to_string(&target).unwrap();
+    roxmltree::Document::parse(&text).unwrap();
+    assert_eq!(entries(&dir), ["blocked.svg", "kept.svg"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
