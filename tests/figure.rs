@@ -161,10 +161,25 @@ fn the_phase_plane_draws_the_trajectories_and_marks_the_equilibria() {
         let mut drawn = 0;
         for t in trajectories {
             let color = hex(trajectory_color_rgb(t.color_index));
+            // Its history's polylines: 1.5 px wide (2.5 px selected) in its colour; its
+            // start's □ is one of 1.2 px.
             let mine: Vec<_> = polylines
                 .iter()
                 .filter(|n| n.attribute("stroke") == Some(color.as_str()))
+                .filter(|n| {
+                    let w = attr(n, "stroke-width") * k;
+                    (w - 1.5).abs() < 1e-9 || (w - 2.5).abs() < 1e-9
+                })
                 .collect();
+            let squares = polylines
+                .iter()
+                .filter(|n| n.attribute("stroke") == Some(color.as_str()))
+                .filter(|n| (attr(n, "stroke-width") * k - 1.2).abs() < 1e-9)
+                .count();
+            assert_eq!(
+                squares, 1,
+                "{preset:?}: the start of the trajectory in {color}"
+            );
             assert!(!mine.is_empty(), "{preset:?}: trajectory in {color}");
             drawn += mine.len();
             // Every kept sample is a vertex (polylines of one point aside).
@@ -338,8 +353,18 @@ fn the_other_views_show_their_transitions_overlays_and_limits() {
     assert_eq!(transitions.len(), 1, "the pitchfork");
     let t = texts(&doc);
     for tr in &transitions {
-        let label = format!("{} {:.6}", tr.kind.name(), tr.value);
-        assert!(t.contains(&label), "{label} in {t:?}");
+        // "pitchfork 33.65652": the kind and the value to 7 significant digits.
+        let prefix = format!("{} ", tr.kind.name());
+        let labelled: Vec<f64> = t
+            .iter()
+            .filter_map(|s| s.strip_prefix(&prefix)?.parse().ok())
+            .collect();
+        assert!(
+            labelled
+                .iter()
+                .any(|v| (v - tr.value).abs() <= 5e-7 * tr.value.abs()),
+            "{tr:?} in {t:?}"
+        );
     }
     let diamonds = doc
         .descendants()

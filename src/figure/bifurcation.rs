@@ -1,6 +1,6 @@
 //! The bifurcation diagram φ*(p) over one parameter's slider range, the app's own diagram
 //! (`ui::bifurcation::diagram`): centres solid, saddles dashed, every transition (fold,
-//! pitchfork) marked ◆ and labelled with its value, and the current value as a line.
+//! pitchfork) marked ◆ and labelled with its kind and value (7 significant digits), and the current value as a line.
 
 use std::f64::consts::PI;
 
@@ -8,7 +8,8 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::chart::{
-    Axes, CURRENT, EQUILIBRIUM, SEPARATRIX, label_style, legend_line, len, render, width,
+    Axes, CURRENT, EQUILIBRIUM, SEPARATRIX, label_style, legend_line, len, render, significant,
+    width,
 };
 use super::{Figure, FigureError, FigureOptions};
 use crate::physics::{EquilibriumKind, ParamField};
@@ -92,7 +93,7 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
                 EmptyElement::at(at) + Polygon::new(diamond, EQUILIBRIUM.filled()),
             ))?;
             chart.draw_series(std::iter::once(Text::new(
-                format!("{} {:.6}", t.kind.name(), t.value),
+                format!("{} {}", t.kind.name(), significant(t.value, 7)),
                 (t.value, t.phi_rad + 0.15),
                 text_style,
             )))?;

@@ -178,25 +178,28 @@ pub fn caption_lines(params: &Params) -> [String; 3] {
         ),
         format!(
             "k_g = {} 1/s², k_c = {} 1/s², k_a = {} 1/s²",
-            significant(c.k_g),
-            significant(c.k_c),
-            significant(c.k_a)
+            significant(c.k_g, 6),
+            significant(c.k_c, 6),
+            significant(c.k_a, 6)
         ),
     ]
 }
 
-/// `x` to six significant digits, plainly between 1e-3 and 1e6, else in exponent form.
-fn significant(x: f64) -> String {
-    if x == 0.0 {
-        return "0".to_owned();
+/// `x` to `digits` (1 to 17) significant digits, plainly for magnitudes from 1e-3 to below
+/// 1e6, else in exponent form.
+pub(super) fn significant(x: f64, digits: usize) -> String {
+    let digits = digits.clamp(1, 17);
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
     }
     let magnitude = x.abs().log10().floor();
     if (-3.0..6.0).contains(&magnitude) {
-        // 0 ≤ decimals ≤ 8.
-        let decimals = (5.0 - magnitude).max(0.0) as usize;
+        // Within [0, digits + 2]: the cast is exact.
+        let decimals = (digits as f64 - 1.0 - magnitude).max(0.0) as usize;
         format!("{x:.decimals$}")
     } else {
-        format!("{x:.5e}")
+        let decimals = digits - 1;
+        format!("{x:.decimals$e}")
     }
 }
 
@@ -282,7 +285,8 @@ fn draw_all(
             .margin(len(8.0))
             .legend_area_size(len(28.0))
             .background_style(WHITE.mix(0.85))
-            .border_style(RGBColor(160, 160, 160).stroke_width(width(0.8)))
+            // No border: plotters writes no stroke width for it (it would be 1/SCALE px).
+            .border_style(TRANSPARENT)
             .label_font((FONT, font(LABEL_FONT_PX)))
             .draw()?;
     }

@@ -66,13 +66,13 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
                 len(4.0),
                 color.filled(),
             )))?;
+            // The start □ as a closed polyline (plotters writes no stroke width for an
+            // unfilled rectangle).
             let start = (wrap_angle(t.initial.phi_rad), t.initial.dphi_rad_per_s);
+            let h = len(4.0);
+            let square = vec![(-h, -h), (h, -h), (h, h), (-h, h), (-h, -h)];
             chart.draw_series(std::iter::once(
-                EmptyElement::at(start)
-                    + Rectangle::new(
-                        [(-len(4.0), -len(4.0)), (len(4.0), len(4.0))],
-                        color.stroke_width(width(1.0)),
-                    ),
+                EmptyElement::at(start) + PathElement::new(square, color.stroke_width(width(1.2))),
             ))?;
         }
         Ok(None)
