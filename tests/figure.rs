@@ -256,6 +256,38 @@ fn the_phase_plane_draws_the_trajectories_and_marks_the_equilibria() {
     }
 }
 
+/// Without contours the phase plane keeps its separatrices; file names name preset and view.
+#[test]
+fn contours_can_be_left_out_and_files_have_default_names() {
+    let sim = sim_at(Preset::FigureEight.params(), 1.0);
+    let count = |options: &FigureOptions, stroke: &str| {
+        let fig = figure::svg(FigureView::PhasePlane, &sim, options).unwrap();
+        let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+        doc.descendants()
+            .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke))
+            .count()
+    };
+    let (contour, separatrix) = ("#AAAAAA", "#E67800");
+    let with = FigureOptions::default();
+    let without = FigureOptions {
+        show_contours: false,
+        ..FigureOptions::default()
+    };
+    assert_eq!(count(&with, contour), sim.curves().contours.len());
+    assert!(count(&with, contour) > 10);
+    assert_eq!(count(&without, contour), 0);
+    assert_eq!(count(&without, separatrix), sim.curves().separatrices.len());
+    assert_eq!(
+        figure::default_file_name(sim.params(), FigureView::PhasePlane.file_stem(), "svg"),
+        "gyrorotor-figure-eight-phase.svg"
+    );
+    let custom = sim.params().with(ParamField::A, 0.001).unwrap();
+    assert_eq!(
+        figure::default_file_name(&custom, figure::DataKind::Trajectories.name(), "csv"),
+        "gyrorotor-custom-trajectories.csv"
+    );
+}
+
 /// The app and the figure draw trajectories in the same colours.
 #[test]
 fn trajectory_colours_are_the_app_s() {

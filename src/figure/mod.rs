@@ -20,7 +20,7 @@ mod time_series;
 
 use std::fmt;
 
-use crate::physics::ParamField;
+use crate::physics::{ParamField, Params, Preset};
 use crate::sim::Sim;
 
 pub use chart::{PlotMapping, caption_lines, trajectory_color_rgb};
@@ -82,6 +82,18 @@ impl FigureView {
         Self::ALL.map(Self::name).join(", ")
     }
 
+    /// The view's part of a file name (`phase`, `potential`, `elongation`, `bifurcation`,
+    /// `period`): see [`default_file_name`].
+    pub fn file_stem(self) -> &'static str {
+        match self {
+            Self::PhasePlane => "phase",
+            Self::Potential => "potential",
+            Self::TimeSeries => "elongation",
+            Self::Bifurcation => "bifurcation",
+            Self::PeriodEnergy => "period",
+        }
+    }
+
     /// The data a CSV of this view holds by default: the trajectories for the phase plane
     /// and φ(t), the equilibria for the others.
     pub fn default_data(self) -> DataKind {
@@ -110,6 +122,8 @@ pub struct FigureOptions {
     pub time_window_s: Option<f64>,
     /// φ(t): φ'(t) too.
     pub show_dphi: bool,
+    /// Phase plane: the energy contours (the separatrices are always drawn).
+    pub show_contours: bool,
 }
 
 impl Default for FigureOptions {
@@ -122,6 +136,7 @@ impl Default for FigureOptions {
             trail_s: None,
             time_window_s: None,
             show_dphi: false,
+            show_contours: true,
         }
     }
 }
@@ -177,6 +192,18 @@ impl fmt::Display for FigureError {
 }
 
 impl std::error::Error for FigureError {}
+
+/// A default name for a file of `stem` (a view's [`FigureView::file_stem`] or a
+/// [`DataKind::name`]) at `params`: `gyrorotor-PRESET-STEM.EXTENSION`, with the preset's name
+/// where the parameters are exactly a preset's, else `custom`
+/// (`gyrorotor-figure-eight-phase.svg`, `gyrorotor-custom-trajectories.csv`).
+pub fn default_file_name(params: &Params, stem: &str, extension: &str) -> String {
+    let preset = Preset::ALL
+        .into_iter()
+        .find(|p| p.params() == *params)
+        .map_or("custom", Preset::name);
+    format!("gyrorotor-{preset}-{stem}.{extension}")
+}
 
 /// The SVG figure of `view` for the simulation as it stands (its parameters, portrait,
 /// trajectories' kept histories and selection), as the app draws that view.

@@ -43,7 +43,9 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
     };
     render(sim.params(), options, &axes, |chart| {
         let curves = sim.curves();
-        branches(chart, &curves.contours, CONTOUR.stroke_width(width(0.8)))?;
+        if options.show_contours {
+            branches(chart, &curves.contours, CONTOUR.stroke_width(width(0.8)))?;
+        }
         branches(
             chart,
             &curves.separatrices,
