@@ -11,7 +11,7 @@ use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::{Closure, JsValue};
 
 use crate::app::script::{Layout, ScriptState, SetCommand};
-use crate::app::{GyrorotorApp, SETTINGS_KEY};
+use crate::app::{GyrorotorApp, LECTURE_KEY, SETTINGS_KEY};
 
 /// Id of the canvas in `index.html`.
 pub const CANVAS_ID: &str = "gyrorotor_canvas";
@@ -277,6 +277,8 @@ pub fn start() {
                     let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
                     let (mut app, warnings) =
                         GyrorotorApp::from_storage_and_query(stored.as_deref(), &query);
+                    let lecture = cc.storage.and_then(|s| s.get_string(LECTURE_KEY));
+                    app.restore_lecture(lecture.as_deref());
                     app.attach(cc);
                     app.set_link_base(base);
                     {

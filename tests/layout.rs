@@ -51,7 +51,11 @@ fn each_named_layout_reads_back_by_name_and_survives_the_live_tree() {
         assert_eq!(Layout::from_tree(&tree), layout, "{}", named.name());
     }
     // "all" holds every view; "lecture" the 3D view and the portrait only.
-    assert_eq!(NamedLayout::All.layout().views().len(), ViewKind::ALL.len());
+    assert_eq!(
+        NamedLayout::All.layout().views().len(),
+        ViewKind::ALL.len() - 1,
+        "every view but the bookmarks"
+    );
     assert_eq!(
         NamedLayout::Lecture.layout().views(),
         vec![ViewKind::Scene, ViewKind::PhasePlane]
@@ -295,7 +299,7 @@ fn a_named_layout_shows_its_views_and_only_those() {
     assert!(h.state().lambda_psi_transform().is_some());
     h.state_mut().set_layout(NamedLayout::All.layout());
     h.run_steps(3);
-    assert_eq!(kinds(&h).len(), ViewKind::ALL.len());
+    assert_eq!(kinds(&h).len(), ViewKind::ALL.len() - 1);
     // Every tile has room: none smaller than 150 × 150 points at 1600 × 1000.
     for (kind, rect) in shown(&h) {
         assert!(

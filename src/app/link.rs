@@ -48,6 +48,18 @@ fn is_physics_key(key: &str) -> bool {
     matches!(key, "preset" | "beta_rad" | "ic") || ParamField::ALL.iter().any(|f| f.name() == key)
 }
 
+/// The value of `lecture=` in a query string (the last one), percent-decoded: a lecture
+/// travels beside the state and is read by [`super::lecture::Lecture::from_link_value`].
+pub fn lecture_value(query: &str) -> Option<String> {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    query
+        .split('&')
+        .filter_map(|part| part.split_once('='))
+        .filter(|(key, _)| percent_decode(key) == "lecture")
+        .map(|(_, value)| percent_decode(value))
+        .next_back()
+}
+
 /// Reads a query string (with or without the leading `?`) over `base` (the saved session).
 ///
 /// - Parameters and trajectories: a link that sets any of them (an accepted `preset`, field,
@@ -166,6 +178,8 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         let text = text.as_str();
         match key {
             k if is_physics_key(k) => {}
+            // Read by `lecture_value`, beside the state.
+            "lecture" => {}
             "frame" => match text {
                 "rotating" => set(&mut view.scene_rotating_frame, true),
                 "inertial" => set(&mut view.scene_rotating_frame, false),

@@ -3,6 +3,7 @@
 //! [`link`] writes and reads the state as a query string; [`script`] is the data of the
 //! page's scripting interface.
 
+pub mod lecture;
 pub mod link;
 mod saved;
 pub mod script;
@@ -34,6 +35,8 @@ fn shortened(text: &str, max_chars: usize) -> String {
 
 /// Storage key of the persisted settings (JSON).
 pub const SETTINGS_KEY: &str = "gyrorotor.settings";
+/// Storage key of the lecture (its JSON file).
+pub const LECTURE_KEY: &str = "gyrorotor.lecture";
 
 /// What is saved across restarts: parameters, initial conditions, view options, playback
 /// rate. (Panel sizes are saved by egui itself.) Live state and GPU objects are not.
@@ -105,6 +108,51 @@ pub struct GyrorotorApp {
     link_copied_at_s: Option<f64>,
     /// The query string of the state, made again only when the state changes.
     query: link::QueryCache,
+    /// The lecture: the bookmarks to step through.
+    lecture: lecture::Lecture,
+    /// The bookmark last gone to.
+    bookmark: Option<usize>,
+    /// The parameters on their way to a bookmark's.
+    morph: Option<Morph>,
+}
+
+/// How long the parameters take to reach a bookmark's [s].
+pub const MORPH_S: f64 = 0.5;
+
+/// The parameters moving smoothly from one state to a bookmark's.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Morph {
+    from: Params,
+    to: Params,
+    /// egui time when it started [s]; set by the first frame after it was asked for.
+    start_s: Option<f64>,
+}
+
+impl Morph {
+    /// The parameters at egui time `now_s`, and whether they have arrived.
+    fn at(&mut self, now_s: f64) -> (Params, bool) {
+        let start_s = *self.start_s.get_or_insert(now_s);
+        let t = ((now_s - start_s) / MORPH_S).clamp(0.0, 1.0);
+        if t >= 1.0 {
+            return (self.to, true);
+        }
+        // Smoothstep: no jump in the rate at either end.
+        let s = t * t * (3.0 - 2.0 * t);
+        let (a, b) = (self.from.values(), self.to.values());
+        let mix = |x: f64, y: f64| x + (y - x) * s;
+        let values = crate::physics::ParamValues {
+            e_m: mix(a.e_m, b.e_m),
+            r_m: mix(a.r_m, b.r_m),
+            beta_deg: mix(a.beta_deg, b.beta_deg),
+            a_m: mix(a.a_m, b.a_m),
+            omega2_rad_per_s: mix(a.omega2_rad_per_s, b.omega2_rad_per_s),
+            g_m_per_s2: mix(a.g_m_per_s2, b.g_m_per_s2),
+            m_kg: mix(a.m_kg, b.m_kg),
+            x0_m: mix(a.x0_m, b.x0_m),
+        };
+        // Each range is an interval, so a mix of two valid values is valid.
+        (Params::new(values).unwrap_or(self.to), false)
+    }
 }
 
 impl GyrorotorApp {
@@ -127,6 +175,9 @@ impl GyrorotorApp {
             link_base: None,
             link_copied_at_s: None,
             query: link::QueryCache::default(),
+            lecture: lecture::Lecture::default(),
+            bookmark: None,
+            morph: None,
         }
     }
 
@@ -155,8 +206,36 @@ impl GyrorotorApp {
     /// too (also shown in the notice line).
     pub fn from_storage_and_query(stored: Option<&str>, query: &str) -> (Self, warnings::Warnings) {
         let (saved, notice) = settings_from_storage(stored);
-        let (state, warnings) = link::parse_query(query, &saved);
-        (Self::from_link(state, &warnings, notice), warnings)
+        let (state, mut warnings) = link::parse_query(query, &saved);
+        let lecture = link::lecture_value(query).map(|v| lecture::Lecture::from_link_value(&v));
+        if let Some(Err(why)) = &lecture {
+            warnings.push(format!("lecture ignored: {why}"));
+        }
+        let mut app = Self::from_link(state, &warnings, notice);
+        if let Some(Ok(lecture)) = lecture {
+            app.set_lecture(lecture, true);
+        }
+        (app, warnings)
+    }
+
+    /// Restores the saved lecture (its JSON file, as [`Self::save`] stores it); one that
+    /// cannot be read is left out and the notice line says why (the settings are kept).
+    pub fn restore_lecture(&mut self, stored: Option<&str>) {
+        let Some(text) = stored else { return };
+        match lecture::Lecture::from_json(text) {
+            Ok(lecture) => {
+                if self.lecture.bookmarks.is_empty() {
+                    self.lecture = lecture;
+                }
+            }
+            Err(why) => {
+                let line = format!("The saved lecture could not be read: {why}.");
+                self.notice = Some(match self.notice.take() {
+                    Some(n) => format!("{n} {line}"),
+                    None => line,
+                });
+            }
+        }
     }
 
     /// Shows "copy link", making links from this address (no query string).
@@ -287,6 +366,8 @@ impl GyrorotorApp {
             }
         };
         let mut app = Self::from_settings(settings, notice);
+        let lecture = cc.storage.and_then(|s| s.get_string(LECTURE_KEY));
+        app.restore_lecture(lecture.as_deref());
         app.attach(cc);
         app
     }
@@ -352,6 +433,135 @@ impl GyrorotorApp {
         self.views.states.lambda_psi.trace().collect()
     }
 
+    /// The lecture being given (or prepared).
+    pub fn lecture(&self) -> &lecture::Lecture {
+        &self.lecture
+    }
+
+    /// The bookmark last gone to.
+    pub fn current_bookmark(&self) -> Option<usize> {
+        self.bookmark
+    }
+
+    /// Whether the parameters are still on their way to a bookmark's.
+    pub fn is_morphing(&self) -> bool {
+        self.morph.is_some()
+    }
+
+    /// Replaces the lecture (and goes to its first bookmark where `open_first`).
+    pub fn set_lecture(&mut self, lecture: lecture::Lecture, open_first: bool) {
+        self.lecture = lecture;
+        self.bookmark = None;
+        if open_first && !self.lecture.bookmarks.is_empty() {
+            self.go_to_bookmark(0);
+        }
+    }
+
+    /// Saves the current state as a bookmark after the current one (or at the end).
+    pub fn save_bookmark(&mut self, name: &str) {
+        let at = self
+            .bookmark
+            .map_or(self.lecture.bookmarks.len(), |i| i + 1)
+            .min(self.lecture.bookmarks.len());
+        let bookmark = lecture::Bookmark::of(name, "", &self.link_state());
+        self.lecture.bookmarks.insert(at, bookmark);
+        self.bookmark = Some(at);
+    }
+
+    /// Goes to bookmark `index`: its view options, layout, rate and trajectories at once, its
+    /// parameters smoothly over [`MORPH_S`] (they arrive exactly). Warnings of a bookmark
+    /// that could not be read whole go to the notice line.
+    pub fn go_to_bookmark(&mut self, index: usize) {
+        let Some(bookmark) = self.lecture.bookmarks.get(index) else {
+            return;
+        };
+        let (state, warnings) = bookmark.link_state(&Settings::default());
+        if !warnings.is_empty() {
+            self.notice = Some(format!(
+                "Bookmark \"{}\": {}.",
+                bookmark.name,
+                warnings.joined()
+            ));
+        }
+        let target = state.settings;
+        // The presentation mode is the lecturer's display, not part of the state.
+        let presentation = self.view.presentation;
+        self.view = ViewOptions {
+            presentation,
+            ..target.view
+        };
+        self.pending.push(Intent::SetRate(target.rate));
+        self.pending.push(Intent::Clear);
+        self.pending.extend(
+            target
+                .initial_conditions
+                .iter()
+                .copied()
+                .map(Intent::AddTrajectory),
+        );
+        if !target.initial_conditions.is_empty() {
+            self.pending.push(Intent::Select(0));
+        }
+        self.pending.push(Intent::SetRunning(state.running));
+        let from = *self.sim.params();
+        self.morph = (from != target.params).then_some(Morph {
+            from,
+            to: target.params,
+            start_s: None,
+        });
+        self.bookmark = Some(index);
+    }
+
+    /// Goes to the next (or previous) bookmark, if there is one.
+    pub fn step_bookmark(&mut self, forward: bool) {
+        let n = self.lecture.bookmarks.len();
+        if n == 0 {
+            return;
+        }
+        let next = match (self.bookmark, forward) {
+            (None, _) => 0,
+            (Some(i), true) => (i + 1).min(n - 1),
+            (Some(i), false) => i.saturating_sub(1),
+        };
+        if Some(next) != self.bookmark || self.bookmark.is_none() {
+            self.go_to_bookmark(next);
+        }
+    }
+
+    fn apply_bookmark_action(&mut self, action: crate::ui::bookmarks::BookmarkAction) {
+        use crate::ui::bookmarks::BookmarkAction as A;
+        let n = self.lecture.bookmarks.len();
+        match action {
+            A::Open(i) => self.go_to_bookmark(i),
+            A::SaveCurrent(name) => self.save_bookmark(&name),
+            A::Rename(i, name) => {
+                if let Some(b) = self.lecture.bookmarks.get_mut(i) {
+                    b.name = name;
+                }
+            }
+            A::MoveUp(i) if i > 0 && i < n => {
+                self.lecture.bookmarks.swap(i - 1, i);
+                self.bookmark = self.bookmark.map(|b| match b {
+                    b if b == i => i - 1,
+                    b if b == i - 1 => i,
+                    b => b,
+                });
+            }
+            A::MoveUp(_) => {}
+            A::Delete(i) if i < n => {
+                self.lecture.bookmarks.remove(i);
+                self.bookmark = match self.bookmark {
+                    Some(b) if b == i => None,
+                    Some(b) if b > i => Some(b - 1),
+                    other => other,
+                };
+            }
+            A::Delete(_) => {}
+            A::LoadBuiltIn => self.set_lecture(lecture::Lecture::paper(), true),
+            A::ClearAll => self.set_lecture(lecture::Lecture::default(), false),
+        }
+    }
+
     /// The notice line, if any (load failures, limits).
     pub fn notice(&self) -> Option<&str> {
         self.notice.as_deref().or(self.sim.notice())
@@ -399,6 +609,13 @@ impl GyrorotorApp {
         if pressed(Key::P) {
             self.view.presentation = !self.view.presentation;
         }
+        // Presentation clickers send PageDown/PageUp (some the arrow keys).
+        if pressed(Key::PageDown) || pressed(Key::ArrowRight) || pressed(Key::ArrowDown) {
+            self.step_bookmark(true);
+        }
+        if pressed(Key::PageUp) || pressed(Key::ArrowLeft) || pressed(Key::ArrowUp) {
+            self.step_bookmark(false);
+        }
         if pressed(Key::F1) || pressed(Key::Questionmark) {
             self.help_open = !self.help_open;
         }
@@ -425,6 +642,16 @@ impl eframe::App for GyrorotorApp {
     fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
         self.check_gpu_errors();
         self.shortcuts(ctx);
+        if let Some(morph) = &mut self.morph {
+            let now_s = ctx.input(|i| i.time);
+            let (params, arrived) = morph.at(now_s);
+            self.pending.push(Intent::SetParams(params));
+            if arrived {
+                self.morph = None;
+            } else {
+                ctx.request_repaint();
+            }
+        }
         for intent in self.pending.drain(..) {
             self.sim.apply(intent);
         }
@@ -495,6 +722,61 @@ impl eframe::App for GyrorotorApp {
                     }
                 });
             });
+        // In presentation mode with a lecture: the caption and the arrows under the views.
+        let mut step: Option<bool> = None;
+        if view.presentation && !self.lecture.bookmarks.is_empty() {
+            let n = self.lecture.bookmarks.len();
+            let current = self.bookmark;
+            let caption =
+                current
+                    .and_then(|i| self.lecture.bookmarks.get(i))
+                    .map_or(String::new(), |b| {
+                        if b.caption.is_empty() {
+                            b.name.clone()
+                        } else {
+                            format!("{}: {}", b.name, b.caption)
+                        }
+                    });
+            egui::Panel::bottom("lecture").show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    if ui
+                        .add_enabled(
+                            current.is_some_and(|i| i > 0),
+                            egui::Button::new("< previous"),
+                        )
+                        .on_hover_text("PageUp")
+                        .clicked()
+                    {
+                        step = Some(false);
+                    }
+                    ui.label(format!(
+                        "{} / {n}",
+                        current.map_or("–".to_owned(), |i| (i + 1).to_string())
+                    ));
+                    if ui
+                        .add_enabled(
+                            current.is_none_or(|i| i + 1 < n),
+                            egui::Button::new("next >"),
+                        )
+                        .on_hover_text("PageDown")
+                        .clicked()
+                    {
+                        step = Some(true);
+                    }
+                    ui.label(egui::RichText::new(caption).strong());
+                });
+            });
+        }
+        let entries: Vec<crate::ui::bookmarks::BookmarkEntry> = self
+            .lecture
+            .bookmarks
+            .iter()
+            .map(|b| crate::ui::bookmarks::BookmarkEntry {
+                name: b.name.clone(),
+                caption: b.caption.clone(),
+            })
+            .collect();
+        let mut actions = Vec::new();
         let gpu = self.scene_gpu;
         egui::CentralPanel::default()
             .frame(egui::Frame::central_panel(ui.style()).inner_margin(2))
@@ -507,9 +789,21 @@ impl eframe::App for GyrorotorApp {
                         palette: &palette,
                         intents,
                         gpu,
+                        bookmarks: views::BookmarksFrame {
+                            title: &self.lecture.title,
+                            entries: &entries,
+                            current: self.bookmark,
+                            actions: &mut actions,
+                        },
                     },
                 );
             });
+        for action in actions {
+            self.apply_bookmark_action(action);
+        }
+        if let Some(forward) = step {
+            self.step_bookmark(forward);
+        }
         help::help_ui(&ctx, &mut self.help_open);
         if copy_link && let Some(url) = self.link() {
             ctx.copy_text(url);
@@ -523,6 +817,7 @@ impl eframe::App for GyrorotorApp {
             Ok(json) => storage.set_string(SETTINGS_KEY, json),
             Err(e) => self.notice = Some(format!("Could not save the settings: {e}")),
         }
+        storage.set_string(LECTURE_KEY, self.lecture.to_json());
     }
 }
 

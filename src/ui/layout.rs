@@ -31,11 +31,13 @@ pub enum ViewKind {
     Atlas,
     /// The (λ, ψ) map with the astroid.
     LambdaPsi,
+    /// The lecture's bookmarks.
+    Bookmarks,
 }
 
 impl ViewKind {
     /// Every view, in the order the Views menu lists them.
-    pub const ALL: [Self; 8] = [
+    pub const ALL: [Self; 9] = [
         Self::Scene,
         Self::PhasePlane,
         Self::Potential,
@@ -44,6 +46,7 @@ impl ViewKind {
         Self::Bifurcation,
         Self::Atlas,
         Self::LambdaPsi,
+        Self::Bookmarks,
     ];
 
     /// The name in layouts, links and `layout()` (snake case).
@@ -57,6 +60,7 @@ impl ViewKind {
             Self::Bifurcation => "bifurcation",
             Self::Atlas => "atlas",
             Self::LambdaPsi => "lambda_psi",
+            Self::Bookmarks => "bookmarks",
         }
     }
 
@@ -76,6 +80,7 @@ impl ViewKind {
             Self::Bifurcation => "Bifurcation φ*(p)",
             Self::Atlas => "Regime atlas",
             Self::LambdaPsi => "(λ, ψ) map",
+            Self::Bookmarks => "Bookmarks",
         }
     }
 }
@@ -169,7 +174,7 @@ pub enum NamedLayout {
     Lecture,
     /// The portrait beside the bifurcation diagram over T(E).
     Analysis,
-    /// Every view at once.
+    /// Every view of the system at once (the bookmarks apart).
     All,
 }
 

@@ -2,6 +2,7 @@
 //! and emit [`Intent`](crate::sim::Intent)s; they never change the simulation themselves.
 
 pub mod bifurcation;
+pub mod bookmarks;
 pub mod controls;
 pub mod help;
 pub mod lambda_psi;

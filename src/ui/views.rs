@@ -7,6 +7,7 @@ use eframe::egui;
 use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 
 use super::bifurcation::BifurcationView;
+use super::bookmarks::{BookmarkAction, BookmarkEntry, BookmarksView};
 use super::lambda_psi::LambdaPsiView;
 use super::layout::{Layout, ViewKind};
 use super::period_energy::PeriodEnergyView;
@@ -33,6 +34,8 @@ pub struct ViewStates {
     pub period_energy: PeriodEnergyView,
     /// The bifurcation diagram.
     pub bifurcation: BifurcationView,
+    /// The bookmarks list.
+    pub bookmarks: BookmarksView,
     /// The time under the cursor in the time series, marked in the phase plane and V(φ): the
     /// one link between views that is not the simulation's state.
     pub hover_t_s: Option<f64>,
@@ -90,6 +93,20 @@ pub struct Frame<'a> {
     pub intents: &'a mut Vec<Intent>,
     /// Whether the 3D view can draw.
     pub gpu: SceneGpu,
+    /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
+    pub bookmarks: BookmarksFrame<'a>,
+}
+
+/// What the bookmarks view shows and where its requests go.
+pub struct BookmarksFrame<'a> {
+    /// The lecture's title.
+    pub title: &'a str,
+    /// The bookmarks.
+    pub entries: &'a [BookmarkEntry],
+    /// The bookmark last gone to.
+    pub current: Option<usize>,
+    /// What the user asked for.
+    pub actions: &'a mut Vec<BookmarkAction>,
 }
 
 impl Views {
@@ -119,6 +136,7 @@ impl Views {
             palette,
             intents,
             gpu,
+            bookmarks,
         } = frame;
         let mut behavior = Behavior {
             states: &mut self.states,
@@ -127,6 +145,7 @@ impl Views {
             palette,
             intents,
             gpu,
+            bookmarks,
             shown: &mut self.shown,
         };
         self.tree.ui(&mut behavior, ui);
@@ -155,6 +174,7 @@ struct Behavior<'a, 'f> {
     palette: &'f Palette,
     intents: &'f mut Vec<Intent>,
     gpu: SceneGpu,
+    bookmarks: BookmarksFrame<'f>,
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
 }
 
@@ -192,6 +212,10 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 ViewKind::Bifurcation => s.bifurcation.ui(ui, sim, palette, self.intents),
                 ViewKind::Atlas => {
                     ui.weak("The regime atlas is not built yet.");
+                }
+                ViewKind::Bookmarks => {
+                    let b = &mut self.bookmarks;
+                    s.bookmarks.ui(ui, b.title, b.entries, b.current, b.actions);
                 }
                 ViewKind::LambdaPsi => {
                     let height = ui.available_height();

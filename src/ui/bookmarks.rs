@@ -1,0 +1,136 @@
+//! The bookmarks view: the lecture's states in order, to open, rename, reorder or delete, and
+//! the current state saved under a name. It shows what the app gives it and returns what the
+//! user asked for; the app owns the lecture.
+
+use eframe::egui;
+
+/// What the list shows of one bookmark.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BookmarkEntry {
+    /// Its name.
+    pub name: String,
+    /// Its caption.
+    pub caption: String,
+}
+
+/// What the user asked the bookmarks view for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BookmarkAction {
+    /// Go to this bookmark.
+    Open(usize),
+    /// Save the current state as a new bookmark (after the current one) with this name.
+    SaveCurrent(String),
+    /// Give a bookmark a new name.
+    Rename(usize, String),
+    /// Move a bookmark one place up (towards the start).
+    MoveUp(usize),
+    /// Delete a bookmark.
+    Delete(usize),
+    /// Replace the lecture by the built-in one.
+    LoadBuiltIn,
+    /// Remove every bookmark.
+    ClearAll,
+}
+
+/// The view's own state: the name being typed for a new bookmark, the row being renamed.
+#[derive(Clone, Debug, Default)]
+pub struct BookmarksView {
+    new_name: String,
+    renaming: Option<(usize, String)>,
+}
+
+impl BookmarksView {
+    /// The list; pushes what the user asks for onto `actions`.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        title: &str,
+        entries: &[BookmarkEntry],
+        current: Option<usize>,
+        actions: &mut Vec<BookmarkAction>,
+    ) {
+        ui.horizontal(|ui| {
+            ui.strong(if title.is_empty() { "Lecture" } else { title });
+            ui.weak(format!(
+                "{} bookmarks · PageDown/PageUp or the arrow keys step",
+                entries.len()
+            ));
+        });
+        ui.horizontal(|ui| {
+            let field = ui.add(
+                egui::TextEdit::singleline(&mut self.new_name)
+                    .hint_text("name of this state")
+                    .desired_width(180.0),
+            );
+            let enter = field.lost_focus() && ui.input(|i| i.key_pressed(egui::Key::Enter));
+            if ui.button("save current state").clicked() || enter {
+                let name = match self.new_name.trim() {
+                    "" => format!("state {}", entries.len() + 1),
+                    name => name.to_owned(),
+                };
+                actions.push(BookmarkAction::SaveCurrent(name));
+                self.new_name.clear();
+            }
+            if ui
+                .button("the paper in ten states")
+                .on_hover_text("Replace the bookmarks by the built-in lecture")
+                .clicked()
+            {
+                actions.push(BookmarkAction::LoadBuiltIn);
+            }
+            if !entries.is_empty() && ui.button("clear").clicked() {
+                actions.push(BookmarkAction::ClearAll);
+            }
+        });
+        ui.separator();
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for (i, entry) in entries.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    let renaming = self.renaming.as_mut().filter(|(k, _)| *k == i);
+                    if let Some((_, text)) = renaming {
+                        let edit = ui.text_edit_singleline(text);
+                        if edit.lost_focus() {
+                            let name = text.trim().to_owned();
+                            if !name.is_empty() {
+                                actions.push(BookmarkAction::Rename(i, name));
+                            }
+                            self.renaming = None;
+                        }
+                    } else {
+                        let label = format!("{}. {}", i + 1, entry.name);
+                        let open = ui
+                            .selectable_label(current == Some(i), label)
+                            .on_hover_text(&entry.caption);
+                        if open.clicked() {
+                            actions.push(BookmarkAction::Open(i));
+                        }
+                        if open.double_clicked() {
+                            self.renaming = Some((i, entry.name.clone()));
+                        }
+                    }
+                    if ui
+                        .add_enabled(i > 0, egui::Button::new("up").small())
+                        .clicked()
+                    {
+                        actions.push(BookmarkAction::MoveUp(i));
+                    }
+                    if ui
+                        .add_enabled(i + 1 < entries.len(), egui::Button::new("down").small())
+                        .clicked()
+                    {
+                        actions.push(BookmarkAction::MoveUp(i + 1));
+                    }
+                    if ui.small_button("rename").clicked() {
+                        self.renaming = Some((i, entry.name.clone()));
+                    }
+                    if ui.small_button("delete").clicked() {
+                        actions.push(BookmarkAction::Delete(i));
+                    }
+                });
+            }
+            if entries.is_empty() {
+                ui.weak("No bookmarks yet: save the current state, or load the built-in lecture.");
+            }
+        });
+    }
+}
