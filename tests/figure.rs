@@ -712,11 +712,43 @@ fn the_cli_refuses_bad_input_naming_the_flag() {
         ),
         (
             vec![
+                "scene".into(),
+                "--out".into(),
+                dir.join("f.svg").to_str().unwrap().into(),
+            ],
+            &["--out", "PNG only"],
+        ),
+        (
+            vec![
                 "phase-plane".into(),
+                "--scale".into(),
+                "2".into(),
+                "--out".into(),
+                svg_s.into(),
+            ],
+            &["--scale", ".png"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--scale".into(),
+                "1.5".into(),
                 "--out".into(),
                 dir.join("f.png").to_str().unwrap().into(),
             ],
-            &["--out", "PNG"],
+            &["--scale", "whole"],
+        ),
+        (
+            vec![
+                "phase-plane".into(),
+                "--width".into(),
+                "4000".into(),
+                "--scale".into(),
+                "4".into(),
+                "--out".into(),
+                dir.join("f.png").to_str().unwrap().into(),
+            ],
+            &["--scale", "8192"],
         ),
         (
             vec![
@@ -724,7 +756,7 @@ fn the_cli_refuses_bad_input_naming_the_flag() {
                 "--out".into(),
                 dir.join("f.txt").to_str().unwrap().into(),
             ],
-            &["--out", ".svg", ".csv"],
+            &["--out", ".svg", ".png", ".csv"],
         ),
         (
             vec![
@@ -872,5 +904,75 @@ fn a_failed_figure_leaves_the_existing_file_untouched() {
     let text = std::fs::read_to_string(&target).unwrap();
     roxmltree::Document::parse(&text).unwrap();
     assert_eq!(entries(&dir), ["blocked.svg", "kept.svg"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The PNG's size and how many of its pixels differ from the most common colour.
+fn png_stats(path: &Path) -> ((u32, u32), usize) {
+    let bytes = std::fs::read(path).unwrap();
+    let (w, h, pixels) = png_rgba(&bytes);
+    let mut counts = std::collections::HashMap::new();
+    for p in pixels.chunks(4) {
+        *counts.entry([p[0], p[1], p[2]]).or_insert(0usize) += 1;
+    }
+    let most = counts.values().copied().max().unwrap_or(0);
+    ((w, h), (w * h) as usize - most)
+}
+
+/// A PNG's size and RGBA pixels.
+fn png_rgba(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
+    use image::ImageDecoder as _;
+    let d = image::codecs::png::PngDecoder::new(std::io::Cursor::new(bytes)).unwrap();
+    let (w, h) = d.dimensions();
+    let mut buf = vec![0u8; d.total_bytes() as usize];
+    let color = d.color_type();
+    d.read_image(&mut buf).unwrap();
+    let rgba = match color {
+        image::ColorType::Rgba8 => buf,
+        image::ColorType::Rgb8 => buf
+            .chunks(3)
+            .flat_map(|p| [p[0], p[1], p[2], 255])
+            .collect(),
+        other => panic!("unexpected PNG colour type {other:?}"),
+    };
+    (w, h, rgba)
+}
+
+#[test]
+fn a_png_at_scale_2_has_twice_the_pixels_each_way_and_shows_the_view() {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-figure-png-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    for view in ["phase-plane", "bifurcation", "scene"] {
+        let one = dir.join(format!("{view}-1.png"));
+        let two = dir.join(format!("{view}-2.png"));
+        for (path, scale) in [(&one, "1"), (&two, "2")] {
+            let out = json(&[
+                "figure",
+                view,
+                "--width",
+                "400",
+                "--height",
+                "300",
+                "--scale",
+                scale,
+                "--out",
+                path.to_str().unwrap(),
+            ]);
+            assert_eq!(out["format"], "png");
+            assert_eq!(
+                num(&out["bytes"]) as u64,
+                std::fs::metadata(path).unwrap().len()
+            );
+        }
+        let ((w1, h1), busy1) = png_stats(&one);
+        let ((w2, h2), busy2) = png_stats(&two);
+        assert_eq!((w1, h1), (400, 300), "{view}");
+        assert_eq!((w2, h2), (800, 600), "{view}: (width·K) × (height·K)");
+        // Not blank: a good part of the picture is not the background.
+        assert!(busy1 > 400 * 300 / 20, "{view}: {busy1} busy pixels");
+        // The same layout drawn finer: about four times the busy pixels.
+        let ratio = busy2 as f64 / busy1 as f64;
+        assert!((2.5..6.0).contains(&ratio), "{view}: ratio {ratio}");
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -114,6 +114,9 @@ pub struct GyrorotorApp {
     bookmark: Option<usize>,
     /// The parameters on their way to a bookmark's.
     morph: Option<Morph>,
+    /// Whether the window's controls, parameters and notices are drawn (else the views
+    /// alone, as a figure).
+    chrome: bool,
 }
 
 /// How long the parameters take to reach a bookmark's [s].
@@ -178,6 +181,7 @@ impl GyrorotorApp {
             lecture: lecture::Lecture::default(),
             bookmark: None,
             morph: None,
+            chrome: true,
         }
     }
 
@@ -418,6 +422,11 @@ impl GyrorotorApp {
         self.views.shown()
     }
 
+    /// Sets the parameter the bifurcation diagram sweeps.
+    pub fn set_bifurcation_field(&mut self, field: crate::physics::ParamField) {
+        self.views.states.bifurcation.field = field;
+    }
+
     /// The bifurcation diagram (its transform and transitions of the last frame).
     pub fn bifurcation_view(&self) -> &crate::ui::bifurcation::BifurcationView {
         &self.views.states.bifurcation
@@ -446,6 +455,12 @@ impl GyrorotorApp {
     /// Whether the parameters are still on their way to a bookmark's.
     pub fn is_morphing(&self) -> bool {
         self.morph.is_some()
+    }
+
+    /// Draws the window's controls, parameters panel and notices (`true`, the default), or
+    /// the views alone (a figure: `gyrorotor figure`, exports).
+    pub fn set_chrome(&mut self, chrome: bool) {
+        self.chrome = chrome;
     }
 
     /// Replaces the lecture (and goes to its first bookmark where `open_first`).
@@ -684,7 +699,8 @@ impl eframe::App for GyrorotorApp {
             .notice
             .clone()
             .or_else(|| sim.notice().map(str::to_owned));
-        if let Some(text) = notice {
+        let chrome = self.chrome;
+        if let Some(text) = notice.filter(|_| chrome) {
             egui::Panel::top("notice").show(ui, |ui| {
                 ui.horizontal(|ui| {
                     ui.colored_label(ui.visuals().warn_fg_color, text);
@@ -696,35 +712,39 @@ impl eframe::App for GyrorotorApp {
             });
         }
         let mut copy_link = false;
-        egui::Panel::top("controls").show(ui, |ui| {
-            let now_s = ui.input(|i| i.time);
-            let link_control = controls::LinkControl {
-                available: self.link_base.is_some(),
-                just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
-            };
-            if controls::controls_ui(ui, sim, view, intents, link_control) {
-                copy_link = true;
-            }
-        });
+        if chrome {
+            egui::Panel::top("controls").show(ui, |ui| {
+                let now_s = ui.input(|i| i.time);
+                let link_control = controls::LinkControl {
+                    available: self.link_base.is_some(),
+                    just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
+                };
+                if controls::controls_ui(ui, sim, view, intents, link_control) {
+                    copy_link = true;
+                }
+            });
+        }
         let width = ui.available_width();
         let param_text = &mut self.param_text;
         let states = &mut self.views.states;
-        egui::Panel::left("parameters")
-            .resizable(true)
-            .default_size((0.21 * width).clamp(250.0, 340.0))
-            .min_size(250.0)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    params::params_ui(ui, sim, param_text, intents);
-                    // The (λ, ψ) map lives here unless the layout gives it a tile.
-                    if !view.layout.contains(ViewKind::LambdaPsi) {
-                        states.lambda_psi.ui(ui, sim, intents, 170.0);
-                    }
+        if chrome {
+            egui::Panel::left("parameters")
+                .resizable(true)
+                .default_size((0.21 * width).clamp(250.0, 340.0))
+                .min_size(250.0)
+                .show(ui, |ui| {
+                    egui::ScrollArea::vertical().show(ui, |ui| {
+                        params::params_ui(ui, sim, param_text, intents);
+                        // The (λ, ψ) map lives here unless the layout gives it a tile.
+                        if !view.layout.contains(ViewKind::LambdaPsi) {
+                            states.lambda_psi.ui(ui, sim, intents, 170.0);
+                        }
+                    });
                 });
-            });
+        }
         // In presentation mode with a lecture: the caption and the arrows under the views.
         let mut step: Option<bool> = None;
-        if view.presentation && !self.lecture.bookmarks.is_empty() {
+        if chrome && view.presentation && !self.lecture.bookmarks.is_empty() {
             let n = self.lecture.bookmarks.len();
             let current = self.bookmark;
             let caption =

@@ -17,8 +17,35 @@ use crate::ui::layout::Layout;
 /// Frames run before the picture (layout settles, fonts load).
 const WARM_UP_FRAMES: usize = 4;
 
-/// Renders the app in `layout` at `params`, with the first trajectory started at `start` (if given) and
-/// the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
+/// What to render of the app.
+#[derive(Clone, Debug, PartialEq)]
+pub struct AppPicture {
+    /// The state: parameters, trajectories' starts, view options (the layout among them).
+    pub settings: Settings,
+    /// The selected trajectory (default the first).
+    pub selected: Option<usize>,
+    /// The bifurcation diagram's parameter (default ω2).
+    pub bifurcation_field: Option<crate::physics::ParamField>,
+    /// How long the simulation has run [s] (then paused).
+    pub t_s: f64,
+    /// The whole window (controls, parameters) or the views alone (a figure).
+    pub chrome: bool,
+    /// The size laid out [points].
+    pub size_pt: [u32; 2],
+    /// Pixels per point: the picture has `size_pt · scale` pixels, the layout of `size_pt`
+    /// drawn `scale` times finer.
+    pub scale: u32,
+}
+
+impl AppPicture {
+    /// The picture's size [px].
+    pub fn size_px(&self) -> [u32; 2] {
+        [self.size_pt[0] * self.scale, self.size_pt[1] * self.scale]
+    }
+}
+
+/// Renders the app in `layout` at `params`, with the first trajectory started at `start` (if
+/// given) and the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
 pub fn render_app(
     params: &Params,
     start: Option<State>,
@@ -26,29 +53,41 @@ pub fn render_app(
     layout: &Layout,
     size_px: [u32; 2],
 ) -> Result<Vec<u8>, String> {
+    let mut settings = Settings::showcase(*params);
+    settings.view.layout = layout.clone();
+    if let Some(s) = start {
+        settings.initial_conditions.insert(0, s);
+    }
+    render(&AppPicture {
+        settings,
+        selected: None,
+        bifurcation_field: None,
+        t_s,
+        chrome: true,
+        size_pt: size_px,
+        scale: 1,
+    })
+}
+
+/// Renders what `picture` asks for. Returns RGBA rows of [`AppPicture::size_px`].
+pub fn render(picture: &AppPicture) -> Result<Vec<u8>, String> {
     let (instance, adapter, device, queue) = headless_adapter()?;
     // Every GPU error of the render ends as one line (not wgpu's default panic).
     let gpu_device = device.clone();
     capture(&gpu_device, move || {
-        render_on(
-            instance, adapter, device, queue, params, start, t_s, layout, size_px,
-        )
+        render_on(instance, adapter, device, queue, picture)
     })?
 }
 
-/// [`render_app`] on the given device.
-#[allow(clippy::too_many_arguments)] // the device quadruple, then render_app's own arguments
+/// [`render`] on the given device.
 fn render_on(
     instance: wgpu::Instance,
     adapter: wgpu::Adapter,
     device: wgpu::Device,
     queue: wgpu::Queue,
-    params: &Params,
-    start: Option<State>,
-    t_s: f64,
-    layout: &Layout,
-    size_px: [u32; 2],
+    picture: &AppPicture,
 ) -> Result<Vec<u8>, String> {
+    let size_px = picture.size_px();
     let format = wgpu::TextureFormat::Rgba8Unorm;
     let renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
     let render_state = egui_wgpu::RenderState {
@@ -66,22 +105,27 @@ fn render_on(
     let mut frame = eframe::Frame::_new_kittest();
     frame.wgpu_render_state = Some(render_state.clone());
 
-    let mut settings = Settings::showcase(*params);
-    settings.view.layout = layout.clone();
-    if let Some(s) = start {
-        settings.initial_conditions.insert(0, s);
-    }
-    let mut app = GyrorotorApp::from_settings(settings, None);
+    let mut app = GyrorotorApp::from_settings(picture.settings.clone(), None);
+    app.set_chrome(picture.chrome);
     app.attach(&cc);
+    if let Some(i) = picture.selected {
+        app.push_intent(Intent::Select(i));
+    }
+    if let Some(field) = picture.bifurcation_field {
+        app.set_bifurcation_field(field);
+    }
     app.push_intent(Intent::SetRunning(false));
     // Advance in whole steps while paused: the Step intent is 10 ms.
-    let steps = (t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;
+    let steps =
+        (picture.t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;
     for _ in 0..steps {
         app.push_intent(Intent::Step);
     }
+    let scale = picture.scale as f32;
+    ctx.set_pixels_per_point(scale);
     let screen = egui::Rect::from_min_size(
         egui::Pos2::ZERO,
-        egui::vec2(size_px[0] as f32, size_px[1] as f32),
+        egui::vec2(picture.size_pt[0] as f32, picture.size_pt[1] as f32),
     );
     let mut output = egui::FullOutput::default();
     for _ in 0..WARM_UP_FRAMES {

@@ -13,12 +13,16 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
+use super::app_snapshot::{self, AppPicture};
 use super::args::parse_motion_param;
+use crate::app::Settings;
 use crate::atomic_file::AtomicFile;
 use crate::figure::{self, DataKind, FigureOptions, FigureView, MAX_SIZE_PX, MIN_SIZE_PX};
 use crate::physics::{ParamField, Params, PhasePortrait, State, parse_in_range};
 use crate::sim::clock::MAX_STEPS_PER_FRAME;
 use crate::sim::{DT_S, Intent, MAX_TRAJECTORIES, Sim, showcase_initial_conditions};
+use crate::ui::ViewOptions;
+use crate::ui::layout::{Layout, ViewKind};
 
 /// Longest simulated time of `figure` [s] (the kept history is the last 60 s).
 pub const MAX_FIGURE_T_S: f64 = 1000.0;
@@ -28,10 +32,17 @@ const MAX_IC_ABS: f64 = 1.0e6;
 /// `figure`'s arguments.
 #[derive(Debug, Args)]
 pub struct FigureArgs {
-    /// The view: phase-plane, potential, time-series, bifurcation or period-energy.
+    /// The view: phase-plane, potential, time-series, bifurcation, period-energy (SVG, PNG
+    /// or CSV), scene (the 3D view) or app (the whole window) (PNG only).
     #[arg(value_name = "VIEW", value_parser = parse_view)]
-    pub view: FigureView,
-    /// Output file: FILE.svg (the figure) or FILE.csv (its data: see --data).
+    pub view: CliView,
+    /// PNG only: pixels per point, a whole number in [1, 8]: the picture has
+    /// (width·K) × (height·K) pixels, the layout of a width × height figure drawn K times
+    /// finer (as the app's export at K×).
+    #[arg(long, value_name = "K", default_value = "1", allow_hyphen_values = true, value_parser = parse_scale)]
+    pub scale: u32,
+    /// Output file: FILE.svg (the figure), FILE.png (the app's pixels) or FILE.csv (its
+    /// data: see --data).
     #[arg(long, value_name = "FILE")]
     pub out: PathBuf,
     /// Width of the figure [px = SVG user units], in [240, 8192].
@@ -69,6 +80,42 @@ pub struct FigureArgs {
     pub data: Option<DataKind>,
 }
 
+/// A view `figure` makes: a plot view (SVG, PNG, CSV), or the 3D view or the whole app
+/// (PNG).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CliView {
+    /// A plot view.
+    Plot(FigureView),
+    /// The 3D view alone.
+    Scene,
+    /// The whole window.
+    App,
+}
+
+impl CliView {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Plot(v) => v.name(),
+            Self::Scene => "scene",
+            Self::App => "app",
+        }
+    }
+
+    /// The app's layout that shows this view (the whole window: the standard layout).
+    fn layout(self) -> Layout {
+        let kind = match self {
+            Self::Plot(FigureView::PhasePlane) => ViewKind::PhasePlane,
+            Self::Plot(FigureView::Potential) => ViewKind::Potential,
+            Self::Plot(FigureView::TimeSeries) => ViewKind::TimeSeries,
+            Self::Plot(FigureView::Bifurcation) => ViewKind::Bifurcation,
+            Self::Plot(FigureView::PeriodEnergy) => ViewKind::PeriodEnergy,
+            Self::Scene => ViewKind::Scene,
+            Self::App => return Layout::default(),
+        };
+        Layout::view(kind)
+    }
+}
+
 /// Initial conditions as `--ic` gives them.
 #[derive(Clone, Debug, PartialEq)]
 pub struct InitialConditions(pub Vec<State>);
@@ -80,8 +127,14 @@ struct FigureOut {
     out: String,
     /// The view's name.
     view: &'static str,
-    /// `svg` or `csv`.
+    /// `svg`, `png` or `csv`.
     format: &'static str,
+    /// PNG only: its size [px].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    width_px: Option<u32>,
+    /// PNG only: its height [px].
+    #[serde(skip_serializing_if = "Option::is_none")]
+    height_px: Option<u32>,
     /// CSV only: `trajectories` or `equilibria`.
     #[serde(skip_serializing_if = "Option::is_none")]
     data: Option<&'static str>,
@@ -93,6 +146,7 @@ struct FigureOut {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Format {
     Svg,
+    Png,
     Csv,
 }
 
@@ -112,25 +166,46 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     let format = match extension.as_deref() {
         Some("svg") => Format::Svg,
         Some("csv") => Format::Csv,
-        Some("png") => {
+        Some("png") => Format::Png,
+        _ => {
             return Err(bad_out(
-                "PNG of the plot views is not made yet; write FILE.svg (the figure) or \
-                 FILE.csv (its data)"
+                "the file name must end in .svg (the figure), .png (its pixels) or .csv (its data)"
                     .into(),
             ));
         }
-        _ => {
-            return Err(bad_out(
-                "the file name must end in .svg (the figure) or .csv (its data)".into(),
-            ));
+    };
+    let cli_view = args.view;
+    let view = match (cli_view, format) {
+        (CliView::Plot(v), _) => v,
+        (_, Format::Png) => FigureView::PhasePlane,
+        (other, _) => {
+            return Err(bad_out(format!(
+                "the view {} is made as a PNG only (FILE.png)",
+                other.name()
+            )));
         }
     };
-    let view = args.view;
+    let plot = matches!(cli_view, CliView::Plot(_));
+    if args.scale != 1 && format != Format::Png {
+        return Err(UsageError(format!(
+            "error: invalid value '{}' for '--scale <K>': applies to a .png --out only",
+            args.scale
+        )));
+    }
+    for (flag, size) in [("--width", args.width), ("--height", args.height)] {
+        if format == Format::Png && u64::from(size) * u64::from(args.scale) > u64::from(MAX_SIZE_PX)
+        {
+            return Err(UsageError(format!(
+                "error: invalid value '{}' for '--scale <K>': {flag} {size} × {} is more than {MAX_SIZE_PX} px",
+                args.scale, args.scale
+            )));
+        }
+    }
     let only = |flag: &str, given: bool, applies: bool, to: &str| {
         if given && !applies {
             Err(UsageError(format!(
                 "error: unexpected argument '{flag}' for view {}: it applies to {to} only",
-                view.name()
+                cli_view.name()
             )))
         } else {
             Ok(())
@@ -139,19 +214,19 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     only(
         "--param",
         args.param.is_some(),
-        view == FigureView::Bifurcation,
+        plot && view == FigureView::Bifurcation,
         "bifurcation",
     )?;
     only(
         "--overlay",
         args.overlay.is_some(),
-        view == FigureView::Potential,
+        plot && view == FigureView::Potential,
         "potential",
     )?;
     only(
         "--dphi",
         args.dphi,
-        view == FigureView::TimeSeries,
+        plot && view == FigureView::TimeSeries,
         "time-series",
     )?;
     only(
@@ -176,7 +251,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
             "error: invalid value '{n}' for '--trajectory <N>': out of range; {allowed}"
         )));
     }
-    if view == FigureView::TimeSeries && format == Format::Svg && starts.is_empty() {
+    if plot && view == FigureView::TimeSeries && format != Format::Csv && starts.is_empty() {
         return Err(UsageError(
             "error: invalid value '' for '--ic <PHI0,DPHI0;…>': time-series needs a trajectory"
                 .into(),
@@ -186,6 +261,54 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     // temporary file beside the target, removed again if anything below fails.
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
+    if format == Format::Png {
+        let picture = AppPicture {
+            settings: Settings {
+                params: *params,
+                initial_conditions: starts,
+                view: ViewOptions {
+                    overlay: args.overlay,
+                    show_dphi: args.dphi,
+                    layout: cli_view.layout(),
+                    ..ViewOptions::default()
+                },
+                rate: 1.0,
+            },
+            selected: args.trajectory,
+            bifurcation_field: args.param,
+            t_s: args.t,
+            chrome: cli_view == CliView::App,
+            size_pt: [args.width, args.height],
+            scale: args.scale,
+        };
+        let [w, h] = picture.size_px();
+        let pixels = app_snapshot::render(&picture).map_err(|e| {
+            UsageError(format!(
+                "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
+            ))
+        })?;
+        let image = image::RgbaImage::from_raw(w, h, pixels)
+            .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
+        let mut png = Vec::new();
+        image
+            .write_with_encoder(image::codecs::png::PngEncoder::new(&mut png))
+            .map_err(|e| bad_out(format!("cannot encode the PNG ({e})")))?;
+        file.write_all(&png)
+            .and_then(|()| file.commit())
+            .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
+        let mut line = serde_json::to_string(&FigureOut {
+            out: out.to_string_lossy().into_owned(),
+            view: cli_view.name(),
+            format: "png",
+            width_px: Some(w),
+            height_px: Some(h),
+            data: None,
+            bytes: png.len(),
+        })
+        .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+        line.push('\n');
+        return Ok(line);
+    }
     let mut sim = Sim::new(*params, &starts);
     if let Some(n) = args.trajectory {
         sim.apply(Intent::Select(n));
@@ -193,7 +316,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     run_for(&mut sim, args.t);
     let data = match format {
         Format::Csv => Some(args.data.unwrap_or(view.default_data())),
-        Format::Svg => None,
+        Format::Svg | Format::Png => None,
     };
     let text = match data {
         Some(DataKind::Trajectories) => figure::trajectories_csv(&sim, args.trajectory),
@@ -220,8 +343,11 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         view: view.name(),
         format: match format {
             Format::Svg => "svg",
+            Format::Png => "png",
             Format::Csv => "csv",
         },
+        width_px: None,
+        height_px: None,
         data: data.map(DataKind::name),
         bytes: text.len(),
     })
@@ -245,9 +371,23 @@ pub fn run_for(sim: &mut Sim, t_s: f64) {
     }
 }
 
-fn parse_view(s: &str) -> Result<FigureView, String> {
-    FigureView::from_name(s.trim())
-        .ok_or_else(|| format!("unknown view; allowed: {}", FigureView::names()))
+fn parse_view(s: &str) -> Result<CliView, String> {
+    match s.trim() {
+        "scene" => Ok(CliView::Scene),
+        "app" => Ok(CliView::App),
+        name => FigureView::from_name(name)
+            .map(CliView::Plot)
+            .ok_or_else(|| format!("unknown view; allowed: {}, scene, app", FigureView::names())),
+    }
+}
+
+fn parse_scale(s: &str) -> Result<u32, String> {
+    let k = parse_in_range(s, 1.0, 8.0, "")?;
+    if k.fract() == 0.0 {
+        Ok(k as u32)
+    } else {
+        Err("not a whole number; allowed: 1, 2, … 8".into())
+    }
 }
 
 fn parse_data(s: &str) -> Result<DataKind, String> {
