@@ -5,6 +5,8 @@
 
 pub mod lecture;
 pub mod link;
+#[cfg(not(target_arch = "wasm32"))]
+pub mod offscreen;
 mod saved;
 pub mod script;
 pub mod warnings;

@@ -13,9 +13,9 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::app_snapshot::{self, AppPicture};
 use super::args::parse_motion_param;
 use crate::app::Settings;
+use crate::app::offscreen::{self, AppPicture};
 use crate::atomic_file::AtomicFile;
 use crate::figure::{self, DataKind, FigureOptions, FigureView, MAX_SIZE_PX, MIN_SIZE_PX};
 use crate::physics::{ParamField, Params, PhasePortrait, State, parse_in_range};
@@ -282,7 +282,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
             scale: args.scale,
         };
         let [w, h] = picture.size_px();
-        let pixels = app_snapshot::render(&picture).map_err(|e| {
+        let pixels = offscreen::render(&picture).map_err(|e| {
             UsageError(format!(
                 "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
             ))

@@ -3,7 +3,6 @@
 //! Every error is one line on stderr naming the flag and the allowed range, with exit status
 //! 2 and nothing on stdout (all computation happens before the first byte is written).
 
-mod app_snapshot;
 mod args;
 mod atlas;
 mod bifurcation;

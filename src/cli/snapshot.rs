@@ -59,7 +59,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     let pixels = match args.view {
         View::App => {
             let start = (args.phi.is_some() || args.dphi.is_some()).then_some(state);
-            super::app_snapshot::render_app(params, start, args.t, &args.layout, [w, h])
+            crate::app::offscreen::render_app(params, start, args.t, &args.layout, [w, h])
                 .map_err(no_gpu)?
         }
         View::Scene => render_scene(params, state, args.t, [w, h]).map_err(no_gpu)?,

@@ -1,5 +1,6 @@
-//! `gyrorotor snapshot --view app`: the whole UI rendered headless, by egui's own wgpu
-//! renderer with the 3D scene's paint callback — the same draw path as the window.
+//! The app rendered offscreen (natively), by egui's own wgpu renderer with the 3D scene's
+//! paint callback — the same draw path as the window: `gyrorotor snapshot --view app`,
+//! `gyrorotor figure … --out FILE.png` and the app's PNG export.
 
 use std::sync::Arc;
 
@@ -7,7 +8,7 @@ use eframe::egui;
 use eframe::egui_wgpu;
 use eframe::wgpu;
 
-use crate::app::{GyrorotorApp, Settings};
+use super::{GyrorotorApp, Settings};
 use crate::physics::{Params, State};
 use crate::scene::gpu_errors::capture;
 use crate::scene::renderer::{headless_adapter, read_texture};
