@@ -3,6 +3,11 @@
 //! equilibria, separatrices, contours and potential are all recomputed and every trajectory
 //! restarts). Prints the median and the 95th percentile over 600 frames.
 //!
+//! With the regime atlas shown (over ω2 × a), the ω2 drag only moves its point; it is also
+//! measured while a slider it does not show (e) is dragged, when every frame starts a new
+//! atlas and spends its time budget on it, and while it fills from scratch (frames until it
+//! is complete, and their median).
+//!
 //! The frames run through egui_kittest's harness (no renderer), which also builds the
 //! accessibility tree each frame: the figures are an upper bound of the app's own cost.
 //! Run: `cargo bench --bench app_frame`.
@@ -45,25 +50,60 @@ fn main() {
     for (view_label, view) in LOWER_VIEWS {
         h.state_mut().show_lower_view(view);
         h.run_steps(5);
-        measure(&mut h, &params, view_label);
+        measure(&mut h, &params, view_label, ParamField::Omega2);
     }
+    // The atlas again: another slider dragged (e: every frame a new atlas), then filling.
+    measure(&mut h, &params, "atlas, e dragged", ParamField::E);
+    h.state_mut().push_intent(Intent::SetParams(params));
+    h.step();
+    let p = params.with(ParamField::E, 0.05).unwrap();
+    h.state_mut().push_intent(Intent::SetParams(p));
+    let (mut times, t0) = (Vec::new(), Instant::now());
+    while !h.state().atlas_view().is_complete() && times.len() < 10_000 {
+        let t = Instant::now();
+        h.step();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    let total_s = t0.elapsed().as_secs_f64();
+    times.sort_by(f64::total_cmp);
+    println!(
+        "atlas filling from scratch (257 × 257 cells and their transition curves, budget {:.1} ms a frame): {} frames, {total_s:.3} s, frame median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
+        1e3 * h.state().atlas_view().frame_budget_s(),
+        times.len(),
+        percentile(&times, 0.5),
+        percentile(&times, 0.95),
+        times[times.len() - 1]
+    );
 }
 
 /// The views of the lower right panel, each measured in turn.
-const LOWER_VIEWS: [(&str, LowerView); 3] = [
+const LOWER_VIEWS: [(&str, LowerView); 4] = [
     ("V(φ)", LowerView::Potential),
     ("T(E)", LowerView::PeriodEnergy),
     ("φ*(p)", LowerView::Bifurcation),
+    ("atlas", LowerView::Atlas),
 ];
 
-fn measure(h: &mut Harness<'_, GyrorotorApp>, params: &Params, view_label: &str) {
+/// Frames while `field` is dragged (a slow sweep about its value in `params`), then while the
+/// sim runs with nothing dragged.
+fn measure(
+    h: &mut Harness<'_, GyrorotorApp>,
+    params: &Params,
+    view_label: &str,
+    field: ParamField,
+) {
     for (label, dragging) in [("slider dragged", true), ("running, no drag", false)] {
         let mut times = Vec::with_capacity(600);
         for frame in 0..600 {
             if dragging {
-                // A slow sweep of ω2 through the pitchfork and back, as a lecturer's drag.
-                let omega2 = 30.0 + 15.0 * (frame as f64 * 0.02).sin();
-                let p = params.with(ParamField::Omega2, omega2).unwrap();
+                // A slow sweep of ω2 through the pitchfork and back, as a lecturer's drag (e:
+                // from 3 to 5 cm about the preset's 4).
+                let wave = (frame as f64 * 0.02).sin();
+                let value = match field {
+                    ParamField::Omega2 => 30.0 + 15.0 * wave,
+                    _ => params.get(field) * (1.0 + 0.25 * wave),
+                };
+                let p = params.with(field, value).unwrap();
                 h.state_mut().push_intent(Intent::SetParams(p));
             }
             let t0 = Instant::now();

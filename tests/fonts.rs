@@ -70,10 +70,17 @@ fn every_character_the_app_shows_is_in_its_fonts() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut chars = BTreeSet::new();
     let mut files = 0;
-    for dir in ["ui", "app", "scene", "sim", "physics"] {
-        for entry in fs::read_dir(root.join(dir)).unwrap() {
+    // Each layer's folder and the folders under it (a view's own modules, say).
+    let mut dirs: Vec<_> = ["ui", "app", "scene", "sim", "physics"]
+        .into_iter()
+        .map(|d| root.join(d))
+        .collect();
+    while let Some(dir) = dirs.pop() {
+        for entry in fs::read_dir(dir).unwrap() {
             let path = entry.unwrap().path();
-            if path.extension().is_some_and(|e| e == "rs") {
+            if path.is_dir() {
+                dirs.push(path);
+            } else if path.extension().is_some_and(|e| e == "rs") {
                 literal_chars(&fs::read_to_string(&path).unwrap(), &mut chars);
                 files += 1;
             }

@@ -313,6 +313,16 @@ impl GyrorotorApp {
         &self.ui_state.bifurcation
     }
 
+    /// The regime atlas (its axes, cells, picture, curves and transform of the last frame).
+    pub fn atlas_view(&self) -> &crate::ui::atlas::AtlasView {
+        &self.ui_state.atlas
+    }
+
+    /// The regime atlas, to set its axes or its time budget per frame (tests, benchmarks).
+    pub fn atlas_view_mut(&mut self) -> &mut crate::ui::atlas::AtlasView {
+        &mut self.ui_state.atlas
+    }
+
     /// The period–energy view (its transform and curves of the last frame).
     pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
         &self.ui_state.period_energy
@@ -472,7 +482,12 @@ impl eframe::App for GyrorotorApp {
                         .on_hover_text(
                             "The equilibria against one parameter: the bifurcation diagram",
                         );
+                    ui.selectable_value(&mut state.lower_view, LowerView::Atlas, "atlas")
+                        .on_hover_text("The regime of the portrait over two parameters");
                 });
+                if state.lower_view != LowerView::Atlas {
+                    state.atlas.hidden();
+                }
                 match state.lower_view {
                     LowerView::Potential => {
                         state.period_energy.hidden();
@@ -490,6 +505,12 @@ impl eframe::App for GyrorotorApp {
                         state.potential_rect = None;
                         state.period_energy.hidden();
                         state.bifurcation.ui(ui, sim, &palette, intents);
+                    }
+                    LowerView::Atlas => {
+                        state.potential_rect = None;
+                        state.period_energy.hidden();
+                        state.bifurcation.hidden();
+                        state.atlas.ui(ui, sim, &palette, intents);
                     }
                 }
             });

@@ -246,13 +246,28 @@ impl ParamSweep {
     /// (at most twice for a line, on either side of the axis it crosses, which is a node): each
     /// crossing is a sign change between nodes. The search for grid dips is a guard only.
     pub fn transitions(&self, from: f64, to: f64) -> Result<Vec<Transition>, SweepError> {
+        self.transitions_scanned(from, to, SCAN_NODES)
+    }
+
+    /// [`Self::transitions`] with `scan_nodes` uniform nodes (and half as many geometric ones
+    /// on each side of zero) instead of [`SCAN_NODES`]: for the many sweeps of a regime
+    /// atlas' transition curves, where a 2048-node scan per grid line would cost ~0.4 ms. The
+    /// argument of [`Self::transitions`] holds for any grid that has the cusp values as nodes
+    /// (each monotone piece crosses the astroid at most once, so a crossing is a sign change
+    /// between its nodes); the dense scan is a safety margin. At least 8 nodes are used.
+    pub fn transitions_scanned(
+        &self,
+        from: f64,
+        to: f64,
+        scan_nodes: usize,
+    ) -> Result<Vec<Transition>, SweepError> {
         self.params_at(from)?;
         self.params_at(to)?;
         if from.partial_cmp(&to) != Some(std::cmp::Ordering::Less) {
             return Err(SweepError::EmptyInterval { from, to });
         }
         let excess = |p: f64| self.coefficients_at(p).map(|c| astroid_excess(&c));
-        let mut nodes = self.scan_nodes(from, to);
+        let mut nodes = self.scan_nodes(from, to, scan_nodes.max(8));
         let mut g: Vec<f64> = nodes.iter().map(|&p| excess(p)).collect::<Result<_, _>>()?;
         self.add_hidden_roots(&mut nodes, &mut g)?;
 
@@ -295,13 +310,14 @@ impl ParamSweep {
         })
     }
 
-    /// The scanning grid over [from, to], sorted, without duplicates (see `transitions`).
-    fn scan_nodes(&self, from: f64, to: f64) -> Vec<f64> {
-        let mut nodes = Vec::with_capacity(2 * SCAN_NODES + 8);
-        let cells = (SCAN_NODES - 1) as f64;
-        for i in 0..SCAN_NODES {
+    /// The scanning grid over [from, to] (`scan_nodes` ≥ 2 uniform nodes, geometric ones,
+    /// the cusp values), sorted, without duplicates (see `transitions`).
+    fn scan_nodes(&self, from: f64, to: f64, scan_nodes: usize) -> Vec<f64> {
+        let mut nodes = Vec::with_capacity(2 * scan_nodes + 8);
+        let cells = (scan_nodes - 1) as f64;
+        for i in 0..scan_nodes {
             let t = i as f64 / cells;
-            nodes.push(if i + 1 == SCAN_NODES {
+            nodes.push(if i + 1 == scan_nodes {
                 to
             } else {
                 from + (to - from) * t
@@ -314,7 +330,7 @@ impl ParamSweep {
             let lo = lo.max(floor);
             if hi > 10.0 * lo && lo > 0.0 {
                 let ratio = (hi / lo).ln();
-                let half = SCAN_NODES / 2;
+                let half = scan_nodes / 2;
                 for i in 0..=half {
                     nodes.push(sign * lo * (ratio * i as f64 / half as f64).exp());
                 }

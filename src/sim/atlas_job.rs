@@ -112,6 +112,43 @@ impl AtlasJob {
             .flatten()
     }
 
+    /// How many cells are computed (the first ones of the coarse-to-fine order).
+    pub fn cells_done(&self) -> usize {
+        self.done
+    }
+
+    /// The cells computed since the first `from` (in the order they were computed), each with
+    /// the square of cells it stands for in [`Self::display`] until finer ones arrive: painting
+    /// each block in turn over an empty picture gives `display` everywhere, so a view can keep
+    /// its picture up to date by painting only what is new.
+    pub fn blocks_since(&self, from: usize) -> impl Iterator<Item = DisplayBlock> + '_ {
+        let nx = self.x.values.len();
+        let top = top_stride(nx, self.y.values.len());
+        self.order[from.min(self.done)..self.done]
+            .iter()
+            .filter_map(move |&index| {
+                let index = index as usize;
+                let (i, j) = (index % nx, index / nx);
+                let regime = self.cells[index]?;
+                // The level a cell is computed at: the largest stride (up to the top one) that
+                // divides both of its indices. The first cell stands for the whole grid until
+                // the others of the top level arrive (2 · top ≥ nx, ny).
+                let mut stride = 1;
+                while stride < top && i % (2 * stride) == 0 && j % (2 * stride) == 0 {
+                    stride *= 2;
+                }
+                if index == 0 {
+                    stride = 2 * top;
+                }
+                Some(DisplayBlock {
+                    i,
+                    j,
+                    stride,
+                    regime,
+                })
+            })
+    }
+
     /// What to show at cell (i, j) while the atlas fills in: the cell itself where computed,
     /// else the nearest coarser cell below and to the left that is (the coarse picture first).
     pub fn display(&self, i: usize, j: usize) -> Option<Regime> {
@@ -126,6 +163,30 @@ impl AtlasJob {
         }
         None
     }
+}
+
+/// A computed cell and the square of cells it stands for while the atlas fills in: cells
+/// (i..i + stride) × (j..j + stride), cut at the grid's edge.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DisplayBlock {
+    /// The cell's index along x.
+    pub i: usize,
+    /// The cell's index along y.
+    pub j: usize,
+    /// The side of the square [cells]: the stride of the level it was computed at.
+    pub stride: usize,
+    /// The cell's regime.
+    pub regime: Regime,
+}
+
+/// The coarsest stride of an nx × ny grid: the largest power of two below max(nx, ny) (1 for
+/// a grid of one cell along both axes).
+fn top_stride(nx: usize, ny: usize) -> usize {
+    let mut stride = 1;
+    while stride * 2 < nx.max(ny) {
+        stride *= 2;
+    }
+    stride
 }
 
 /// Regimes of the listed cells (`None` where a value is out of range, which the axes rule out).
@@ -166,10 +227,7 @@ fn compute(base: &Params, x: &AtlasAxis, y: &AtlasAxis, cells: &[u32]) -> Vec<Op
 /// Every cell index of an nx × ny grid once, coarse to fine: first the cells on every
 /// 2^k-th row and column for the largest k, then those new at each halving of the stride.
 fn coarse_to_fine(nx: usize, ny: usize) -> Vec<u32> {
-    let mut stride = 1;
-    while stride * 2 < nx.max(ny) {
-        stride *= 2;
-    }
+    let mut stride = top_stride(nx, ny);
     let mut order = Vec::with_capacity(nx * ny);
     let mut coarser: Option<usize> = None;
     loop {
@@ -213,5 +271,38 @@ mod tests {
         }
         // 8×8: the first four are the corners of the stride-4 lattice.
         assert_eq!(&coarse_to_fine(8, 8)[..4], &[0, 4, 32, 36]);
+    }
+
+    #[test]
+    fn painting_the_new_blocks_gives_the_display_at_every_stage() {
+        let base = crate::physics::Preset::TiltedEight.params();
+        for (nx, ny) in [(17, 17), (9, 5), (3, 12)] {
+            let x = AtlasAxis::new(ParamField::Omega2, 0.0, 80.0, nx).unwrap();
+            let y = AtlasAxis::new(ParamField::A, -0.01, 0.01, ny).unwrap();
+            let mut job = AtlasJob::new(base, x, y);
+            let mut picture: Vec<Option<Regime>> = vec![None; nx * ny];
+            let mut painted = 0;
+            for slice in [1, 2, 3, 7, 20, 1000] {
+                job.work(slice);
+                for b in job.blocks_since(painted) {
+                    for j in b.j..(b.j + b.stride).min(ny) {
+                        for i in b.i..(b.i + b.stride).min(nx) {
+                            picture[j * nx + i] = Some(b.regime);
+                        }
+                    }
+                }
+                painted = job.cells_done();
+                for j in 0..ny {
+                    for i in 0..nx {
+                        assert_eq!(
+                            picture[j * nx + i],
+                            job.display(i, j),
+                            "{nx}×{ny} after {painted}: ({i}, {j})"
+                        );
+                    }
+                }
+            }
+            assert!(job.is_complete());
+        }
     }
 }

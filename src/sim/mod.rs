@@ -5,14 +5,16 @@ pub mod atlas_job;
 pub mod clock;
 pub mod portrait;
 pub mod trajectory;
+pub mod transition_curves;
 
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
-pub use atlas_job::{AtlasAxis, AtlasJob};
+pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
+pub use transition_curves::{TransitionCurve, TransitionCurvesJob};
 
 /// Most trajectories at once.
 pub const MAX_TRAJECTORIES: usize = 100;

@@ -1,6 +1,7 @@
 //! The panels of the app, one file each (`*_ui` functions). They read the sim and the physics
 //! and emit [`Intent`](crate::sim::Intent)s; they never change the simulation themselves.
 
+pub mod atlas;
 pub mod bifurcation;
 pub mod controls;
 pub mod help;
@@ -84,6 +85,8 @@ pub struct UiState {
     pub period_energy: period_energy::PeriodEnergyView,
     /// The bifurcation diagram's own state (parameter swept, diagram).
     pub bifurcation: bifurcation::BifurcationView,
+    /// The regime atlas' own state (axes, the atlas being filled, its picture).
+    pub atlas: atlas::AtlasView,
     /// Which view the lower right panel shows.
     pub lower_view: LowerView,
 }
@@ -98,6 +101,8 @@ pub enum LowerView {
     PeriodEnergy,
     /// The bifurcation diagram φ*(p).
     Bifurcation,
+    /// The regime atlas over two parameters.
+    Atlas,
 }
 
 /// Labels of the parameter fields, with units, as shown on the sliders.

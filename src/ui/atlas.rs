@@ -1,0 +1,673 @@
+//! The regime atlas: a map over two parameters (default ω2 × a, over their slider ranges; the
+//! others as they are), each cell coloured by its portrait (numbers of centres and saddles,
+//! sign of Ω², the symmetric cases), with the transition curves on top (folds solid,
+//! pitchforks dashed, located exactly: `sim::transition_curves`), a legend naming the
+//! colours, and the current point: a click or a drag sets both parameters, as their sliders
+//! do. It never blocks a frame: the cells and the curves are computed coarse to fine within a
+//! time budget per frame (`sim::AtlasJob`), the old picture kept until the new one is coarse
+//! but whole. It is computed again when another parameter changes, not when the two shown do
+//! (the point just moves).
+
+use eframe::egui::{self, Color32};
+use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotImage, PlotPoint, PlotPoints, Points};
+
+use crate::physics::transitions::TransitionKind;
+use crate::physics::{ParamField, Params, Regime};
+use crate::sim::{AtlasAxis, AtlasJob, Intent, Sim, TransitionCurve, TransitionCurvesJob};
+
+use super::field_label;
+use super::params::{MOTION_FIELDS, slider_range};
+use super::theme::Palette;
+
+mod legend;
+
+pub use legend::{regime_color, regime_label};
+
+/// Cells along each axis: 2⁸ + 1, so that the middle of a symmetric range (a = 0, where the
+/// pitchfork is perfect) is a grid value and every coarse level ends on the last cell.
+pub const CELLS_PER_AXIS: usize = 257;
+
+/// Time the atlas may take in one frame [s] (natively; the slice is shared among the cores).
+#[cfg(not(target_arch = "wasm32"))]
+pub const FRAME_BUDGET_S: f64 = 0.004;
+/// Time the atlas may take in one frame [s] (on the web, one core, frames of ~30 ms).
+#[cfg(target_arch = "wasm32")]
+pub const FRAME_BUDGET_S: f64 = 0.002;
+
+/// Share of the budget the curves get while the cells are not complete either.
+const CURVES_SHARE: f64 = 0.4;
+/// The new picture replaces the old one once this many cells are computed (the stride-16
+/// lattice of 257 × 257: a coarse but whole picture).
+const COARSE_CELLS: usize = 17 * 17;
+/// The new curves replace the old ones once joined on a lattice this fine (or finer) [cells].
+const COARSE_CURVE_STRIDE: usize = 16;
+/// Most cells and grid lines in one slice of work, and the first slice's sizes (before any
+/// throughput is measured).
+const MAX_SLICE: usize = 1 << 16;
+const FIRST_CELLS: usize = 64;
+const FIRST_LINES: usize = 4;
+
+/// What an atlas is computed for: the axes and every other parameter (the shown two, and m
+/// and x0, which do not enter the motion, set to fixed values).
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Key {
+    x: ParamField,
+    y: ParamField,
+    base: Params,
+}
+
+impl Key {
+    fn new(x: ParamField, y: ParamField, params: &Params) -> Option<Self> {
+        let mut base = *params;
+        for field in [x, y, ParamField::M, ParamField::X0] {
+            base = base.with(field, slider_range(field).0).ok()?;
+        }
+        Some(Self { x, y, base })
+    }
+}
+
+/// One atlas being filled in or filled: its jobs and its picture.
+#[derive(Clone)]
+struct Layer {
+    key: Key,
+    /// Its number among the atlases started (for the texture's stamp).
+    number: u64,
+    cells: AtlasJob,
+    curves: TransitionCurvesJob,
+    /// The picture as `cells.display` gives it, row-major from the top row (texture order).
+    pixels: Vec<Color32>,
+    /// Cells of `cells` already painted into `pixels`.
+    painted: usize,
+    /// Regime classes seen (bit per class of `legend`).
+    seen: u32,
+}
+
+impl Layer {
+    fn new(key: Key, number: u64) -> Option<Self> {
+        let axis = |field: ParamField| {
+            let (lo, hi) = slider_range(field);
+            AtlasAxis::new(field, lo, hi, CELLS_PER_AXIS).ok()
+        };
+        let (x, y) = (axis(key.x)?, axis(key.y)?);
+        let n = x.values.len() * y.values.len();
+        Some(Self {
+            key,
+            number,
+            curves: TransitionCurvesJob::new(key.base, x.clone(), y.clone()),
+            cells: AtlasJob::new(key.base, x, y),
+            pixels: vec![Color32::TRANSPARENT; n],
+            painted: 0,
+            seen: 0,
+        })
+    }
+
+    /// Paints the cells computed since the last call.
+    fn paint(&mut self) {
+        let (nx, ny) = (self.cells.x().values.len(), self.cells.y().values.len());
+        for b in self.cells.blocks_since(self.painted) {
+            let color = regime_color(&b.regime);
+            self.seen |= 1 << legend::class(&b.regime);
+            for j in b.j..(b.j + b.stride).min(ny) {
+                let row = (ny - 1 - j) * nx;
+                self.pixels[row + b.i..row + (b.i + b.stride).min(nx)].fill(color);
+            }
+        }
+        self.painted = self.cells.cells_done();
+    }
+
+    fn picture_ready(&self) -> bool {
+        self.cells.is_complete() || self.cells.cells_done() >= COARSE_CELLS
+    }
+
+    fn curves_ready(&self) -> bool {
+        self.curves.is_complete()
+            || self
+                .curves
+                .joined_stride()
+                .is_some_and(|s| s <= COARSE_CURVE_STRIDE)
+    }
+
+    fn is_complete(&self) -> bool {
+        self.cells.is_complete() && self.curves.is_complete()
+    }
+}
+
+/// Measured speed of the work [items/s], to size each slice to the time left.
+#[derive(Clone, Copy, Debug)]
+struct Throughput {
+    per_s: Option<f64>,
+}
+
+impl Throughput {
+    fn slice(&self, time_s: f64, first: usize) -> usize {
+        match self.per_s {
+            // f64 → usize saturates; at least one item, so that work always advances.
+            Some(rate) => ((rate * time_s) as usize).clamp(1, MAX_SLICE),
+            None => first,
+        }
+    }
+
+    fn measured(&mut self, items: usize, elapsed_s: f64) {
+        if items == 0 || elapsed_s <= 0.0 {
+            return;
+        }
+        let rate = items as f64 / elapsed_s;
+        // Smoothed: one slow slice (a thread start, a page fault) does not halve the next.
+        self.per_s = Some(self.per_s.map_or(rate, |r| 0.5 * (r + rate)));
+    }
+}
+
+/// The view's own state: the axes, the atlas being filled and the one shown, the texture.
+#[derive(Clone)]
+pub struct AtlasView {
+    /// The parameter along x (default ω2).
+    pub x_field: ParamField,
+    /// The parameter along y (default a; another than x).
+    pub y_field: ParamField,
+    budget_s: f64,
+    layer: Option<Layer>,
+    /// The previous atlas, shown until `layer` is coarse but whole (same axes only).
+    previous: Option<Layer>,
+    texture: Option<egui::TextureHandle>,
+    /// What the texture holds: (layer number, cells painted).
+    uploaded: Option<(u64, usize)>,
+    layers_started: u64,
+    cells_rate: Throughput,
+    lines_rate: Throughput,
+    last_work_s: f64,
+    transform: Option<egui_plot::PlotTransform>,
+}
+
+impl Default for AtlasView {
+    fn default() -> Self {
+        Self {
+            x_field: ParamField::Omega2,
+            y_field: ParamField::A,
+            budget_s: FRAME_BUDGET_S,
+            layer: None,
+            previous: None,
+            texture: None,
+            uploaded: None,
+            layers_started: 0,
+            cells_rate: Throughput { per_s: None },
+            lines_rate: Throughput { per_s: None },
+            last_work_s: 0.0,
+            transform: None,
+        }
+    }
+}
+
+impl std::fmt::Debug for AtlasView {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("AtlasView")
+            .field("x_field", &self.x_field)
+            .field("y_field", &self.y_field)
+            .field("progress", &self.progress())
+            .field("layers_started", &self.layers_started)
+            .finish_non_exhaustive()
+    }
+}
+
+impl AtlasView {
+    /// The last frame's transform (plot ↔ screen); `None` where not shown.
+    pub fn transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.transform
+    }
+
+    /// Marks the view as not shown this frame (it does no work while hidden).
+    pub fn hidden(&mut self) {
+        self.transform = None;
+    }
+
+    /// The time the atlas may take per frame [s] ([`FRAME_BUDGET_S`] unless set).
+    pub fn frame_budget_s(&self) -> f64 {
+        self.budget_s
+    }
+
+    /// Sets the time the atlas may take per frame [s] (at least 0.1 ms).
+    pub fn set_frame_budget_s(&mut self, budget_s: f64) {
+        self.budget_s = budget_s.max(1e-4);
+    }
+
+    /// The time the atlas took in the last frame it was shown [s].
+    pub fn last_work_s(&self) -> f64 {
+        self.last_work_s
+    }
+
+    /// How many atlases were started (one per change of the axes or of another parameter).
+    pub fn atlases_started(&self) -> u64 {
+        self.layers_started
+    }
+
+    /// Whether the current atlas, cells and curves, is complete.
+    pub fn is_complete(&self) -> bool {
+        self.layer.as_ref().is_some_and(Layer::is_complete)
+    }
+
+    /// The fraction of the current atlas computed (cells and curves together), in [0, 1].
+    pub fn progress(&self) -> f64 {
+        self.layer.as_ref().map_or(0.0, |l| {
+            let cells = l.cells.x().values.len() * l.cells.y().values.len();
+            let lines = l.cells.x().values.len() + l.cells.y().values.len();
+            let w = cells as f64 / (cells + 30 * lines) as f64; // a line costs ~30 cells
+            w * l.cells.progress() + (1.0 - w) * l.curves.progress()
+        })
+    }
+
+    /// The current atlas' axes (x, y): the parameters and their grid values.
+    pub fn axes(&self) -> Option<(&AtlasAxis, &AtlasAxis)> {
+        self.layer.as_ref().map(|l| (l.cells.x(), l.cells.y()))
+    }
+
+    /// The parameters the current atlas is computed for (the shown two, m and x0 at their
+    /// slider minimum).
+    pub fn base(&self) -> Option<&Params> {
+        self.layer.as_ref().map(|l| &l.key.base)
+    }
+
+    /// The regime computed at cell (i along x, j along y) of the current atlas, if it is.
+    pub fn cell(&self, i: usize, j: usize) -> Option<Regime> {
+        self.layer.as_ref()?.cells.cell(i, j)
+    }
+
+    /// The colour the current atlas' picture has at cell (i, j) (transparent where nothing is
+    /// computed yet).
+    pub fn picture_color(&self, i: usize, j: usize) -> Option<Color32> {
+        let l = self.layer.as_ref()?;
+        let (nx, ny) = (l.cells.x().values.len(), l.cells.y().values.len());
+        (i < nx && j < ny).then(|| l.pixels[(ny - 1 - j) * nx + i])
+    }
+
+    /// The transition curves of the current atlas (as far as joined).
+    pub fn curves(&self) -> &[TransitionCurve] {
+        self.layer.as_ref().map_or(&[], |l| l.curves.curves())
+    }
+
+    /// Pitchfork points of the current atlas where fold curves meet.
+    pub fn pitchforks(&self) -> &[[f64; 2]] {
+        self.layer.as_ref().map_or(&[], |l| l.curves.pitchforks())
+    }
+
+    /// Starts a new atlas where the axes or the other parameters changed; keeps the old one to
+    /// show while the new one is coarse where only the other parameters did.
+    fn update(&mut self, params: &Params) {
+        if self.x_field == self.y_field {
+            // Keep the two distinct (a combo box just set y to x, or x to y).
+            self.y_field = MOTION_FIELDS
+                .into_iter()
+                .find(|&f| f != self.x_field)
+                .unwrap_or(ParamField::A);
+        }
+        let Some(key) = Key::new(self.x_field, self.y_field, params) else {
+            self.layer = None;
+            return;
+        };
+        if self.layer.as_ref().is_some_and(|l| l.key == key) {
+            return;
+        }
+        let old = self.layer.take();
+        // The old picture is worth keeping only over the same axes; the one shown now (the
+        // older one, where the newest was not ready yet) stays.
+        let keep = |l: &Layer| l.key.x == key.x && l.key.y == key.y;
+        let old_shown = old.filter(|l| l.picture_ready() && l.curves_ready());
+        match old_shown {
+            Some(l) if keep(&l) => self.previous = Some(l),
+            Some(_) => self.previous = None,
+            None => {
+                if !self.previous.as_ref().is_some_and(keep) {
+                    self.previous = None;
+                }
+            }
+        }
+        self.layers_started += 1;
+        self.layer = Layer::new(key, self.layers_started);
+    }
+
+    /// Computes cells and curves for at most the frame budget, painting what arrives.
+    fn work(&mut self) {
+        let Some(layer) = self.layer.as_mut() else {
+            return;
+        };
+        let since_start_s = stopwatch();
+        let budget_s = self.budget_s;
+        let mut curves_s = 0.0;
+        loop {
+            let elapsed_s = since_start_s();
+            if elapsed_s >= budget_s || layer.is_complete() {
+                break;
+            }
+            let curves_turn = !layer.curves.is_complete()
+                && (layer.cells.is_complete() || curves_s < CURVES_SHARE * budget_s);
+            let since_t0_s = stopwatch();
+            if curves_turn {
+                let time_s = if layer.cells.is_complete() {
+                    budget_s - elapsed_s
+                } else {
+                    CURVES_SHARE * budget_s - curves_s
+                };
+                let n = layer
+                    .curves
+                    .work(self.lines_rate.slice(time_s, FIRST_LINES));
+                let dt = since_t0_s();
+                curves_s += dt;
+                self.lines_rate.measured(n, dt);
+            } else {
+                let n = layer
+                    .cells
+                    .work(self.cells_rate.slice(budget_s - elapsed_s, FIRST_CELLS));
+                layer.paint();
+                self.cells_rate.measured(n, since_t0_s());
+            }
+        }
+        self.last_work_s = since_start_s();
+        if layer.picture_ready() && layer.curves_ready() {
+            self.previous = None;
+        }
+    }
+
+    /// The atlas whose picture and curves are shown: the newest once coarse but whole, the
+    /// previous one until then.
+    fn shown(&self) -> Option<&Layer> {
+        match (&self.layer, &self.previous) {
+            (Some(l), _) if l.picture_ready() && l.curves_ready() => Some(l),
+            (_, Some(p)) => Some(p),
+            (l, None) => l.as_ref(),
+        }
+    }
+
+    /// Uploads the shown picture where it changed.
+    fn upload(&mut self, ctx: &egui::Context) {
+        let Some(layer) = self.shown() else {
+            return;
+        };
+        let stamp = (layer.number, layer.painted);
+        if self.uploaded == Some(stamp) && self.texture.is_some() {
+            return;
+        }
+        let size = [layer.cells.x().values.len(), layer.cells.y().values.len()];
+        let image = egui::ColorImage::new(size, layer.pixels.clone());
+        match self.texture.as_mut() {
+            Some(t) => t.set(image, egui::TextureOptions::NEAREST),
+            None => {
+                self.texture =
+                    Some(ctx.load_texture("regime_atlas", image, egui::TextureOptions::NEAREST));
+            }
+        }
+        self.uploaded = Some(stamp);
+    }
+
+    /// The view; pushes `SetParams` when the map is clicked or dragged.
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        palette: &Palette,
+        intents: &mut Vec<Intent>,
+    ) {
+        let params = *sim.params();
+        self.controls_ui(ui);
+        self.update(&params);
+        self.work();
+        self.upload(ui.ctx());
+        if !self.is_complete() {
+            ui.ctx().request_repaint();
+        }
+        let response = self.plot_ui(ui, &params, palette);
+        self.transform = Some(response.transform);
+        self.interact(&response.response, response.transform, &params, intents);
+        self.legend_ui(ui);
+    }
+
+    /// The axis choices and the progress.
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            ui.label("Regimes over");
+            for (salt, field) in [
+                ("atlas_x", &mut self.x_field),
+                ("atlas_y", &mut self.y_field),
+            ] {
+                egui::ComboBox::from_id_salt(salt)
+                    .selected_text(field_label(*field))
+                    .show_ui(ui, |ui| {
+                        for f in MOTION_FIELDS {
+                            ui.selectable_value(field, f, field_label(f));
+                        }
+                    });
+            }
+            if let Some(l) = &self.layer
+                && !l.is_complete()
+            {
+                ui.weak(format!("computing {:.0} %", 100.0 * self.progress()));
+            } else {
+                ui.weak("click or drag: set both");
+            }
+        });
+    }
+
+    /// The picture, the curves and the current point.
+    fn plot_ui(
+        &self,
+        ui: &mut egui::Ui,
+        params: &Params,
+        palette: &Palette,
+    ) -> egui_plot::PlotResponse<()> {
+        let (x_field, y_field) = (self.x_field, self.y_field);
+        let (x_lo, x_hi) = slider_range(x_field);
+        let (y_lo, y_hi) = slider_range(y_field);
+        // The picture's extent: half a cell beyond each end.
+        let half_cell = |lo: f64, hi: f64| 0.5 * (hi - lo) / (CELLS_PER_AXIS - 1) as f64;
+        let (hx, hy) = (half_cell(x_lo, x_hi), half_cell(y_lo, y_hi));
+        let shown = self.shown();
+        let texture = self.texture.as_ref().map(egui::TextureHandle::id);
+        let legend_height = 3.0 * ui.text_style_height(&egui::TextStyle::Body);
+        Plot::new("regime_atlas")
+            .height((ui.available_height() - legend_height).max(120.0))
+            .allow_drag(false)
+            .allow_zoom(false)
+            .allow_scroll(false)
+            .allow_boxed_zoom(false)
+            .allow_double_click_reset(false)
+            .x_axis_label(field_label(x_field))
+            .y_axis_label(field_label(y_field))
+            .default_x_bounds(x_lo - hx, x_hi + hx)
+            .default_y_bounds(y_lo - hy, y_hi + hy)
+            .show(ui, |plot_ui| {
+                if let (Some(layer), Some(id)) = (shown, texture)
+                    && layer.key.x == x_field
+                    && layer.key.y == y_field
+                {
+                    plot_ui.image(picture_item(layer.cells.x(), layer.cells.y(), id));
+                    for item in curve_items(layer.curves.curves(), palette) {
+                        plot_ui.line(item);
+                    }
+                    let marks = layer.curves.pitchforks().to_vec();
+                    if !marks.is_empty() {
+                        plot_ui.points(
+                            Points::new("pitchfork", marks)
+                                .shape(MarkerShape::Diamond)
+                                .filled(true)
+                                .radius(5.0)
+                                .color(Color32::WHITE),
+                        );
+                    }
+                }
+                for line in symmetric_lines(x_field, y_field) {
+                    plot_ui.line(line);
+                }
+                let current = [
+                    params.get(x_field).clamp(x_lo, x_hi),
+                    params.get(y_field).clamp(y_lo, y_hi),
+                ];
+                plot_ui.points(
+                    Points::new("current point outline", vec![current])
+                        .shape(MarkerShape::Circle)
+                        .filled(true)
+                        .radius(7.5)
+                        .color(Color32::BLACK),
+                );
+                plot_ui.points(
+                    Points::new("current point", vec![current])
+                        .shape(MarkerShape::Circle)
+                        .filled(true)
+                        .radius(5.5)
+                        .color(Color32::WHITE),
+                );
+            })
+    }
+
+    /// A click or a drag sets both parameters (clamped to their slider ranges); hovering
+    /// names the portrait at the cell under the pointer.
+    fn interact(
+        &self,
+        r: &egui::Response,
+        transform: egui_plot::PlotTransform,
+        params: &Params,
+        intents: &mut Vec<Intent>,
+    ) {
+        let (x_field, y_field) = (self.x_field, self.y_field);
+        if (r.clicked() || r.dragged())
+            && let Some(pos) = r.interact_pointer_pos()
+        {
+            let v = transform.value_from_position(pos);
+            let (x_lo, x_hi) = slider_range(x_field);
+            let (y_lo, y_hi) = slider_range(y_field);
+            if let Ok(p) = params
+                .with(x_field, v.x.clamp(x_lo, x_hi))
+                .and_then(|p| p.with(y_field, v.y.clamp(y_lo, y_hi)))
+                && p != *params
+            {
+                intents.push(Intent::SetParams(p));
+            }
+        }
+        if r.hovered()
+            && let Some(pos) = r.hover_pos()
+            && let Some((x, y)) = self.axes()
+        {
+            let v = transform.value_from_position(pos);
+            let (xv, yv) = (nearest(&x.values, v.x), nearest(&y.values, v.y));
+            if let Ok(p) = params.with(x_field, xv).and_then(|p| p.with(y_field, yv)) {
+                r.clone().on_hover_text(hover_text(&p, x_field, y_field));
+            }
+        }
+    }
+
+    /// The colours of the regimes seen in the shown atlas, and the lines' styles.
+    fn legend_ui(&self, ui: &mut egui::Ui) {
+        let seen = self.shown().map_or(0, |l| l.seen);
+        let symmetric = !symmetric_lines(self.x_field, self.y_field).is_empty();
+        ui.horizontal_wrapped(|ui| legend::classes_ui(ui, seen, symmetric));
+    }
+}
+
+/// A clock started now: the seconds since, on wasm32 too (web-time: performance.now() in the
+/// browser; natively it is std's `Instant`, which the wasm32 ban on that type need not cover).
+#[allow(clippy::disallowed_types)]
+fn stopwatch() -> impl Fn() -> f64 {
+    let start = web_time::Instant::now();
+    move || start.elapsed().as_secs_f64()
+}
+
+/// What the hover says at a cell: the two values, the regime and its equilibria.
+pub fn hover_text(p: &Params, x_field: ParamField, y_field: ParamField) -> String {
+    let regime = Regime::at(p);
+    let omega_sq = match regime.omega_sq_sign {
+        1 => "Ω² > 0",
+        -1 => "Ω² < 0",
+        _ => "Ω² = 0",
+    };
+    format!(
+        "{} = {}, {} = {}: {}, {} equilibria ({} centre(s), {} saddle(s)), {omega_sq}",
+        field_label(x_field),
+        value_text(p.get(x_field)),
+        field_label(y_field),
+        value_text(p.get(y_field)),
+        regime.name(),
+        regime.equilibria(),
+        regime.centers,
+        regime.saddles,
+    )
+}
+
+/// A value with five significant digits (at least none after the point).
+fn value_text(v: f64) -> String {
+    let magnitude = if v == 0.0 {
+        0
+    } else {
+        // |log10| of a finite value is below 400: the cast cannot truncate.
+        v.abs().log10().floor() as i32
+    };
+    let decimals = (4 - magnitude).clamp(0, 9) as usize;
+    format!("{:.decimals$}", v + 0.0)
+}
+
+/// The grid value nearest to `v` (ascending values).
+fn nearest(values: &[f64], v: f64) -> f64 {
+    let k = values.partition_point(|&w| w < v);
+    let below = k.checked_sub(1).and_then(|i| values.get(i));
+    match (below, values.get(k)) {
+        (Some(&a), Some(&b)) => {
+            if v - a <= b - v {
+                a
+            } else {
+                b
+            }
+        }
+        (Some(&a), None) => a,
+        (None, Some(&b)) => b,
+        (None, None) => v,
+    }
+}
+
+/// The picture as a plot item: one texel per cell, centred on the cell's grid values (so the
+/// picture reaches half a cell beyond the ranges).
+fn picture_item(x: &AtlasAxis, y: &AtlasAxis, id: egui::TextureId) -> PlotImage {
+    let extent = |a: &AtlasAxis| -> (f64, f64) {
+        let (lo, hi) = (a.values[0], a.values[a.values.len() - 1]);
+        let cell = (hi - lo) / (a.values.len() - 1).max(1) as f64;
+        (0.5 * (lo + hi), (hi - lo) + cell)
+    };
+    let ((cx, w), (cy, h)) = (extent(x), extent(y));
+    // Plot sizes are f32 in egui_plot; the ranges are far inside its precision.
+    PlotImage::new("regimes", id, PlotPoint::new(cx, cy), [w as f32, h as f32])
+}
+
+/// The transition curves as lines: folds solid, pitchforks dashed.
+fn curve_items<'a>(curves: &'a [TransitionCurve], palette: &Palette) -> Vec<Line<'a>> {
+    curves
+        .iter()
+        .map(|c| {
+            let owned: PlotPoints<'_> = c.points.iter().copied().collect();
+            let line = Line::new(c.kind.name(), owned).width(palette.line_width + 0.5);
+            match c.kind {
+                TransitionKind::Fold => line.color(Color32::from_gray(15)),
+                TransitionKind::Pitchfork => {
+                    line.color(Color32::WHITE).style(LineStyle::dashed_dense())
+                }
+            }
+        })
+        .collect()
+}
+
+/// The lines where the portrait is symmetric, where an axis crosses zero inside its range
+/// (a = 0: k_a = 0, a perfect pitchfork; only a's slider range has 0 inside), dotted.
+fn symmetric_lines(x_field: ParamField, y_field: ParamField) -> Vec<Line<'static>> {
+    let (x_lo, x_hi) = slider_range(x_field);
+    let (y_lo, y_hi) = slider_range(y_field);
+    let mut out = Vec::new();
+    if x_field == ParamField::A && x_lo < 0.0 && x_hi > 0.0 {
+        let points: PlotPoints<'_> = vec![[0.0, y_lo], [0.0, y_hi]].into();
+        out.push(symmetric_line(points));
+    }
+    if y_field == ParamField::A && y_lo < 0.0 && y_hi > 0.0 {
+        let points: PlotPoints<'_> = vec![[x_lo, 0.0], [x_hi, 0.0]].into();
+        out.push(symmetric_line(points));
+    }
+    out
+}
+
+fn symmetric_line(points: PlotPoints<'static>) -> Line<'static> {
+    Line::new("a = 0: symmetric", points)
+        .color(Color32::from_gray(200))
+        .width(1.0)
+        .style(LineStyle::dotted_dense())
+}
