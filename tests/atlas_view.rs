@@ -8,6 +8,7 @@
 
 mod common;
 
+use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 use egui_plot::PlotPoint;
@@ -307,4 +308,64 @@ fn the_atlas_follows_values_typed_outside_the_slider_range() {
             .with(ParamField::X0, -0.2)
             .unwrap()
     );
+}
+
+#[test]
+fn zooming_computes_the_atlas_over_the_part_shown_and_a_double_click_goes_back() {
+    let params = Preset::TiltedEight.params();
+    let mut h = harness(params);
+    h.run_steps(8);
+    let transform = h.state().atlas_view().transform().unwrap();
+    // Zoom about (60 rad/s, 0) by 8×: the wedge of the astroid fills the view.
+    h.hover_at(transform.position_from_point(&PlotPoint::new(60.0, 0.0)));
+    h.run_steps(1);
+    h.event(egui::Event::Zoom(8.0));
+    h.run_steps(2);
+    fill(&mut h);
+    let view = h.state().atlas_view();
+    let (x, y) = view.axes().unwrap();
+    let (x_span, y_span) = (x.values[256] - x.values[0], y.values[256] - y.values[0]);
+    assert!(x_span < 15.0 && y_span < 0.03, "{x_span} × {y_span}");
+    assert!(x.values[0] < 60.0 && 60.0 < x.values[256]);
+    // Still physics, cell by cell (and the fold still on the astroid).
+    let (four, two) = assert_cells_are_physics(&h, &params);
+    assert!(
+        four > 5000 && two > 5000,
+        "{four} cells with 4, {two} with 2"
+    );
+    let view = h.state().atlas_view();
+    let folds = view
+        .curves()
+        .iter()
+        .filter(|c| c.kind == TransitionKind::Fold);
+    for &[omega2, a] in folds.flat_map(|c| c.points.iter()) {
+        let p = params
+            .with(ParamField::Omega2, omega2)
+            .unwrap()
+            .with(ParamField::A, a)
+            .unwrap();
+        let c = Coefficients::from_params(&p);
+        let m = astroid_measure(c.lambda().unwrap(), c.psi().unwrap());
+        assert!((m - 1.0).abs() < 1e-9, "ω2 = {omega2}, a = {a}: {m}");
+    }
+    // Zooming set no parameter.
+    assert_eq!(*h.state().sim().params(), params);
+    // A double click: the slider ranges again.
+    let transform = h.state().atlas_view().transform().unwrap();
+    let centre = transform.frame().center();
+    h.event(egui::Event::PointerMoved(centre));
+    for _ in 0..2 {
+        for pressed in [true, false] {
+            h.event(egui::Event::PointerButton {
+                pos: centre,
+                button: egui::PointerButton::Primary,
+                pressed,
+                modifiers: egui::Modifiers::NONE,
+            });
+        }
+    }
+    h.run_steps(3);
+    let (x, y) = h.state().atlas_view().axes().unwrap();
+    assert_eq!((x.values[0], x.values[256]), (0.0, 80.0));
+    assert_eq!((y.values[0], y.values[256]), (-0.1, 0.1));
 }

@@ -3,7 +3,9 @@
 //! sign of Ω², the symmetric cases), with the transition curves on top (folds solid,
 //! pitchforks dashed, located exactly: `sim::transition_curves`), a legend naming the
 //! colours, and the current point: a click or a drag sets both parameters, as their sliders
-//! do. It never blocks a frame: the cells and the curves are computed coarse to fine within a
+//! do; ctrl + scroll (or a box drawn with the right button) zooms into the slider ranges and
+//! the atlas is computed again over the part shown, a double click goes back. It never blocks
+//! a frame: the cells and the curves are computed coarse to fine within a
 //! time budget per frame (`sim::AtlasJob`), the old picture kept until the new one is coarse
 //! but whole. It is computed again when another parameter changes, not when the two shown do
 //! (the point just moves).
@@ -47,23 +49,31 @@ const MAX_SLICE: usize = 1 << 16;
 const FIRST_CELLS: usize = 64;
 const FIRST_LINES: usize = 4;
 
-/// What an atlas is computed for: the axes and every other parameter (the shown two, and m
-/// and x0, which do not enter the motion, set to fixed values).
+/// What an atlas is computed for: the axes, their ranges, and every other parameter (the
+/// shown two, and m and x0, which do not enter the motion, set to fixed values).
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Key {
     x: ParamField,
     y: ParamField,
+    /// [from, to] along x and along y (the slider ranges, or the part of them zoomed to).
+    ranges: [[f64; 2]; 2],
     base: Params,
 }
 
 impl Key {
-    fn new(x: ParamField, y: ParamField, params: &Params) -> Option<Self> {
+    fn new(x: ParamField, y: ParamField, ranges: [[f64; 2]; 2], params: &Params) -> Option<Self> {
         let mut base = *params;
         for field in [x, y, ParamField::M, ParamField::X0] {
             base = base.with(field, slider_range(field).0).ok()?;
         }
-        Some(Self { x, y, base })
+        Some(Self { x, y, ranges, base })
     }
+}
+
+/// A field's slider range as [from, to].
+fn slider_span(field: ParamField) -> [f64; 2] {
+    let (lo, hi) = slider_range(field);
+    [lo, hi]
 }
 
 /// One atlas being filled in or filled: its jobs and its picture.
@@ -84,11 +94,10 @@ struct Layer {
 
 impl Layer {
     fn new(key: Key, number: u64) -> Option<Self> {
-        let axis = |field: ParamField| {
-            let (lo, hi) = slider_range(field);
+        let axis = |field: ParamField, [lo, hi]: [f64; 2]| {
             AtlasAxis::new(field, lo, hi, CELLS_PER_AXIS).ok()
         };
-        let (x, y) = (axis(key.x)?, axis(key.y)?);
+        let (x, y) = (axis(key.x, key.ranges[0])?, axis(key.y, key.ranges[1])?);
         let n = x.values.len() * y.values.len();
         Some(Self {
             key,
@@ -168,6 +177,8 @@ pub struct AtlasView {
     layer: Option<Layer>,
     /// The previous atlas, shown until `layer` is coarse but whole (same axes only).
     previous: Option<Layer>,
+    /// The ranges zoomed to, for these axes (x, y); `None`: the slider ranges.
+    zoomed: Option<(ParamField, ParamField, [[f64; 2]; 2])>,
     texture: Option<egui::TextureHandle>,
     /// What the texture holds: (layer number, cells painted).
     uploaded: Option<(u64, usize)>,
@@ -186,6 +197,7 @@ impl Default for AtlasView {
             budget_s: FRAME_BUDGET_S,
             layer: None,
             previous: None,
+            zoomed: None,
             texture: None,
             uploaded: None,
             layers_started: 0,
@@ -298,7 +310,11 @@ impl AtlasView {
                 .find(|&f| f != self.x_field)
                 .unwrap_or(ParamField::A);
         }
-        let Some(key) = Key::new(self.x_field, self.y_field, params) else {
+        let ranges = match self.zoomed {
+            Some((x, y, ranges)) if (x, y) == (self.x_field, self.y_field) => ranges,
+            _ => [slider_span(self.x_field), slider_span(self.y_field)],
+        };
+        let Some(key) = Key::new(self.x_field, self.y_field, ranges, params) else {
             self.layer = None;
             return;
         };
@@ -414,8 +430,27 @@ impl AtlasView {
         }
         let response = self.plot_ui(ui, &params, palette);
         self.transform = Some(response.transform);
+        self.follow_bounds(response.transform.bounds());
         self.interact(&response.response, response.transform, &params, intents);
         self.legend_ui(ui);
+    }
+
+    /// The part of the slider ranges the plot shows (zoomed with ctrl + scroll or a box drawn
+    /// with the right button; a double click goes back): the next atlas covers that.
+    fn follow_bounds(&mut self, bounds: &egui_plot::PlotBounds) {
+        let visible = |[lo, hi]: [f64; 2], min: f64, max: f64| -> Option<[f64; 2]> {
+            let (from, to) = (min.max(lo), max.min(hi));
+            // Not narrower than a millionth of the slider range (nor empty).
+            (to - from > 1e-6 * (hi - lo)).then_some([from, to])
+        };
+        let (x, y) = (self.x_field, self.y_field);
+        let (min, max) = (bounds.min(), bounds.max());
+        if let (Some(xr), Some(yr)) = (
+            visible(slider_span(x), min[0], max[0]),
+            visible(slider_span(y), min[1], max[1]),
+        ) {
+            self.zoomed = Some((x, y, [xr, yr]));
+        }
     }
 
     /// The axis choices and the progress.
@@ -439,7 +474,7 @@ impl AtlasView {
             {
                 ui.weak(format!("computing {:.0} %", 100.0 * self.progress()));
             } else {
-                ui.weak("click or drag: set both");
+                ui.weak("click or drag: set both; ctrl + scroll zooms");
             }
         });
     }
@@ -454,19 +489,17 @@ impl AtlasView {
         let (x_field, y_field) = (self.x_field, self.y_field);
         let (x_lo, x_hi) = slider_range(x_field);
         let (y_lo, y_hi) = slider_range(y_field);
-        // The picture's extent: half a cell beyond each end.
+        // The default view: the picture over the slider ranges, half a cell beyond each end.
         let half_cell = |lo: f64, hi: f64| 0.5 * (hi - lo) / (CELLS_PER_AXIS - 1) as f64;
         let (hx, hy) = (half_cell(x_lo, x_hi), half_cell(y_lo, y_hi));
         let shown = self.shown();
         let texture = self.texture.as_ref().map(egui::TextureHandle::id);
         let legend_height = 3.0 * ui.text_style_height(&egui::TextStyle::Body);
-        Plot::new("regime_atlas")
+        // One plot memory per pair of axes: each keeps its own zoom.
+        Plot::new(("regime_atlas", x_field, y_field))
             .height((ui.available_height() - legend_height).max(120.0))
-            .allow_drag(false)
-            .allow_zoom(false)
+            .allow_drag(false) // a drag sets the parameters
             .allow_scroll(false)
-            .allow_boxed_zoom(false)
-            .allow_double_click_reset(false)
             .x_axis_label(field_label(x_field))
             .y_axis_label(field_label(y_field))
             .default_x_bounds(x_lo - hx, x_hi + hx)
@@ -525,7 +558,8 @@ impl AtlasView {
         intents: &mut Vec<Intent>,
     ) {
         let (x_field, y_field) = (self.x_field, self.y_field);
-        if (r.clicked() || r.dragged())
+        // (A drag with the secondary button draws a zoom box instead.)
+        if (r.clicked() || r.dragged_by(egui::PointerButton::Primary))
             && let Some(pos) = r.interact_pointer_pos()
         {
             let v = transform.value_from_position(pos);
