@@ -205,6 +205,7 @@ impl GyrorotorApp {
             lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
             period_energy: s.period_energy.transform().map(|t| *t.frame()),
             bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
+            atlas: s.atlas.transform().map(|t| *t.frame()),
             sliders: params::MOTION_FIELDS
                 .into_iter()
                 .filter_map(|f| s.param_text.slider_rect(f).map(|r| (f.name(), r)))

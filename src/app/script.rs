@@ -148,6 +148,8 @@ pub struct Layout {
     pub period_energy: Option<egui::Rect>,
     /// The bifurcation diagram's plotting area (where it is shown).
     pub bifurcation: Option<egui::Rect>,
+    /// The regime atlas' plotting area (where it is shown).
+    pub atlas: Option<egui::Rect>,
     /// The parameter sliders, by field name.
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
@@ -169,6 +171,8 @@ pub struct LayoutEntry {
     pub period_energy: Option<RectEntry>,
     /// The bifurcation diagram's plotting area, where it is shown (a click sets the value).
     pub bifurcation: Option<RectEntry>,
+    /// The regime atlas' plotting area, where it is shown (a click sets both its parameters).
+    pub atlas: Option<RectEntry>,
     /// The parameter sliders, by field name (`e`, `omega2`, …).
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
@@ -186,6 +190,7 @@ impl Layout {
             lambda_psi: f(self.lambda_psi),
             period_energy: f(self.period_energy),
             bifurcation: f(self.bifurcation),
+            atlas: f(self.atlas),
             sliders: self
                 .sliders
                 .iter()

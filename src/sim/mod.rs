@@ -2,6 +2,7 @@
 //! clock, selection. Pure Rust, no UI: the ui layer reads it and sends [`Intent`]s.
 
 pub mod atlas_job;
+pub mod atlas_work;
 pub mod clock;
 pub mod portrait;
 pub mod trajectory;

@@ -11,17 +11,21 @@
 //! (the point just moves).
 
 use eframe::egui::{self, Color32};
-use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotImage, PlotPoint, PlotPoints, Points};
+use egui_plot::{MarkerShape, Plot, Points};
 
-use crate::physics::transitions::TransitionKind;
 use crate::physics::{ParamField, Params, Regime};
-use crate::sim::{AtlasAxis, AtlasJob, Intent, Sim, TransitionCurve, TransitionCurvesJob};
+use crate::sim::atlas_work::{AtlasWork, WorkRates};
+use crate::sim::{AtlasAxis, Intent, Sim, TransitionCurve};
 
 use super::field_label;
 use super::params::{MOTION_FIELDS, slider_range};
 use super::theme::Palette;
 
+mod items;
 mod legend;
+
+pub use items::hover_text;
+use items::{curve_items, nearest, picture_item, symmetric_lines};
 
 pub use legend::{regime_color, regime_label};
 
@@ -35,19 +39,6 @@ pub const FRAME_BUDGET_S: f64 = 0.004;
 /// Time the atlas may take in one frame [s] (on the web, one core, frames of ~30 ms).
 #[cfg(target_arch = "wasm32")]
 pub const FRAME_BUDGET_S: f64 = 0.002;
-
-/// Share of the budget the curves get while the cells are not complete either.
-const CURVES_SHARE: f64 = 0.4;
-/// The new picture replaces the old one once this many cells are computed (the stride-16
-/// lattice of 257 × 257: a coarse but whole picture).
-const COARSE_CELLS: usize = 17 * 17;
-/// The new curves replace the old ones once joined on a lattice this fine (or finer) [cells].
-const COARSE_CURVE_STRIDE: usize = 16;
-/// Most cells and grid lines in one slice of work, and the first slice's sizes (before any
-/// throughput is measured).
-const MAX_SLICE: usize = 1 << 16;
-const FIRST_CELLS: usize = 64;
-const FIRST_LINES: usize = 4;
 
 /// What an atlas is computed for: the axes, their ranges, and every other parameter (the
 /// shown two, and m and x0, which do not enter the motion, set to fixed values).
@@ -82,9 +73,8 @@ struct Layer {
     key: Key,
     /// Its number among the atlases started (for the texture's stamp).
     number: u64,
-    cells: AtlasJob,
-    curves: TransitionCurvesJob,
-    /// The picture as `cells.display` gives it, row-major from the top row (texture order).
+    work: AtlasWork,
+    /// The picture as `AtlasJob::display` gives it, row-major from the top row (texture order).
     pixels: Vec<Color32>,
     /// Cells of `cells` already painted into `pixels`.
     painted: usize,
@@ -102,8 +92,7 @@ impl Layer {
         Some(Self {
             key,
             number,
-            curves: TransitionCurvesJob::new(key.base, x.clone(), y.clone()),
-            cells: AtlasJob::new(key.base, x, y),
+            work: AtlasWork::new(key.base, x, y),
             pixels: vec![Color32::TRANSPARENT; n],
             painted: 0,
             seen: 0,
@@ -112,8 +101,11 @@ impl Layer {
 
     /// Paints the cells computed since the last call.
     fn paint(&mut self) {
-        let (nx, ny) = (self.cells.x().values.len(), self.cells.y().values.len());
-        for b in self.cells.blocks_since(self.painted) {
+        let (nx, ny) = (
+            self.work.cells().x().values.len(),
+            self.work.cells().y().values.len(),
+        );
+        for b in self.work.cells().blocks_since(self.painted) {
             let color = regime_color(&b.regime);
             self.seen |= 1 << legend::class(&b.regime);
             for j in b.j..(b.j + b.stride).min(ny) {
@@ -121,48 +113,7 @@ impl Layer {
                 self.pixels[row + b.i..row + (b.i + b.stride).min(nx)].fill(color);
             }
         }
-        self.painted = self.cells.cells_done();
-    }
-
-    fn picture_ready(&self) -> bool {
-        self.cells.is_complete() || self.cells.cells_done() >= COARSE_CELLS
-    }
-
-    fn curves_ready(&self) -> bool {
-        self.curves.is_complete()
-            || self
-                .curves
-                .joined_stride()
-                .is_some_and(|s| s <= COARSE_CURVE_STRIDE)
-    }
-
-    fn is_complete(&self) -> bool {
-        self.cells.is_complete() && self.curves.is_complete()
-    }
-}
-
-/// Measured speed of the work [items/s], to size each slice to the time left.
-#[derive(Clone, Copy, Debug)]
-struct Throughput {
-    per_s: Option<f64>,
-}
-
-impl Throughput {
-    fn slice(&self, time_s: f64, first: usize) -> usize {
-        match self.per_s {
-            // f64 → usize saturates; at least one item, so that work always advances.
-            Some(rate) => ((rate * time_s) as usize).clamp(1, MAX_SLICE),
-            None => first,
-        }
-    }
-
-    fn measured(&mut self, items: usize, elapsed_s: f64) {
-        if items == 0 || elapsed_s <= 0.0 {
-            return;
-        }
-        let rate = items as f64 / elapsed_s;
-        // Smoothed: one slow slice (a thread start, a page fault) does not halve the next.
-        self.per_s = Some(self.per_s.map_or(rate, |r| 0.5 * (r + rate)));
+        self.painted = self.work.cells().cells_done();
     }
 }
 
@@ -183,8 +134,7 @@ pub struct AtlasView {
     /// What the texture holds: (layer number, cells painted).
     uploaded: Option<(u64, usize)>,
     layers_started: u64,
-    cells_rate: Throughput,
-    lines_rate: Throughput,
+    rates: WorkRates,
     last_work_s: f64,
     transform: Option<egui_plot::PlotTransform>,
 }
@@ -201,8 +151,7 @@ impl Default for AtlasView {
             texture: None,
             uploaded: None,
             layers_started: 0,
-            cells_rate: Throughput { per_s: None },
-            lines_rate: Throughput { per_s: None },
+            rates: WorkRates::default(),
             last_work_s: 0.0,
             transform: None,
         }
@@ -253,22 +202,19 @@ impl AtlasView {
 
     /// Whether the current atlas, cells and curves, is complete.
     pub fn is_complete(&self) -> bool {
-        self.layer.as_ref().is_some_and(Layer::is_complete)
+        self.layer.as_ref().is_some_and(|l| l.work.is_complete())
     }
 
     /// The fraction of the current atlas computed (cells and curves together), in [0, 1].
     pub fn progress(&self) -> f64 {
-        self.layer.as_ref().map_or(0.0, |l| {
-            let cells = l.cells.x().values.len() * l.cells.y().values.len();
-            let lines = l.cells.x().values.len() + l.cells.y().values.len();
-            let w = cells as f64 / (cells + 30 * lines) as f64; // a line costs ~30 cells
-            w * l.cells.progress() + (1.0 - w) * l.curves.progress()
-        })
+        self.layer.as_ref().map_or(0.0, |l| l.work.progress())
     }
 
     /// The current atlas' axes (x, y): the parameters and their grid values.
     pub fn axes(&self) -> Option<(&AtlasAxis, &AtlasAxis)> {
-        self.layer.as_ref().map(|l| (l.cells.x(), l.cells.y()))
+        self.layer
+            .as_ref()
+            .map(|l| (l.work.cells().x(), l.work.cells().y()))
     }
 
     /// The parameters the current atlas is computed for (the shown two, m and x0 at their
@@ -279,32 +225,39 @@ impl AtlasView {
 
     /// The regime computed at cell (i along x, j along y) of the current atlas, if it is.
     pub fn cell(&self, i: usize, j: usize) -> Option<Regime> {
-        self.layer.as_ref()?.cells.cell(i, j)
+        self.layer.as_ref()?.work.cells().cell(i, j)
     }
 
     /// The colour the current atlas' picture has at cell (i, j) (transparent where nothing is
     /// computed yet).
     pub fn picture_color(&self, i: usize, j: usize) -> Option<Color32> {
         let l = self.layer.as_ref()?;
-        let (nx, ny) = (l.cells.x().values.len(), l.cells.y().values.len());
+        let (nx, ny) = (
+            l.work.cells().x().values.len(),
+            l.work.cells().y().values.len(),
+        );
         (i < nx && j < ny).then(|| l.pixels[(ny - 1 - j) * nx + i])
     }
 
     /// The transition curves of the current atlas (as far as joined).
     pub fn curves(&self) -> &[TransitionCurve] {
-        self.layer.as_ref().map_or(&[], |l| l.curves.curves())
+        self.layer
+            .as_ref()
+            .map_or(&[], |l| l.work.curves().curves())
     }
 
     /// Pitchfork points of the current atlas where fold curves meet.
     pub fn pitchforks(&self) -> &[[f64; 2]] {
-        self.layer.as_ref().map_or(&[], |l| l.curves.pitchforks())
+        self.layer
+            .as_ref()
+            .map_or(&[], |l| l.work.curves().pitchforks())
     }
 
     /// Starts a new atlas where the axes or the other parameters changed; keeps the old one to
     /// show while the new one is coarse where only the other parameters did.
     fn update(&mut self, params: &Params) {
         if self.x_field == self.y_field {
-            // Keep the two distinct (a combo box just set y to x, or x to y).
+            // Keep the two distinct (where a caller set them equal).
             self.y_field = MOTION_FIELDS
                 .into_iter()
                 .find(|&f| f != self.x_field)
@@ -325,7 +278,7 @@ impl AtlasView {
         // The old picture is worth keeping only over the same axes; the one shown now (the
         // older one, where the newest was not ready yet) stays.
         let keep = |l: &Layer| l.key.x == key.x && l.key.y == key.y;
-        let old_shown = old.filter(|l| l.picture_ready() && l.curves_ready());
+        let old_shown = old.filter(|l| l.work.picture_ready() && l.work.curves_ready());
         match old_shown {
             Some(l) if keep(&l) => self.previous = Some(l),
             Some(_) => self.previous = None,
@@ -339,44 +292,14 @@ impl AtlasView {
         self.layer = Layer::new(key, self.layers_started);
     }
 
-    /// Computes cells and curves for at most the frame budget, painting what arrives.
+    /// Computes cells and curves for at most the frame budget, and paints what arrived.
     fn work(&mut self) {
         let Some(layer) = self.layer.as_mut() else {
             return;
         };
-        let since_start_s = stopwatch();
-        let budget_s = self.budget_s;
-        let mut curves_s = 0.0;
-        loop {
-            let elapsed_s = since_start_s();
-            if elapsed_s >= budget_s || layer.is_complete() {
-                break;
-            }
-            let curves_turn = !layer.curves.is_complete()
-                && (layer.cells.is_complete() || curves_s < CURVES_SHARE * budget_s);
-            let since_t0_s = stopwatch();
-            if curves_turn {
-                let time_s = if layer.cells.is_complete() {
-                    budget_s - elapsed_s
-                } else {
-                    CURVES_SHARE * budget_s - curves_s
-                };
-                let n = layer
-                    .curves
-                    .work(self.lines_rate.slice(time_s, FIRST_LINES));
-                let dt = since_t0_s();
-                curves_s += dt;
-                self.lines_rate.measured(n, dt);
-            } else {
-                let n = layer
-                    .cells
-                    .work(self.cells_rate.slice(budget_s - elapsed_s, FIRST_CELLS));
-                layer.paint();
-                self.cells_rate.measured(n, since_t0_s());
-            }
-        }
-        self.last_work_s = since_start_s();
-        if layer.picture_ready() && layer.curves_ready() {
+        self.last_work_s = layer.work.work_for(self.budget_s, &mut self.rates);
+        layer.paint();
+        if layer.work.picture_ready() && layer.work.curves_ready() {
             self.previous = None;
         }
     }
@@ -385,7 +308,7 @@ impl AtlasView {
     /// previous one until then.
     fn shown(&self) -> Option<&Layer> {
         match (&self.layer, &self.previous) {
-            (Some(l), _) if l.picture_ready() && l.curves_ready() => Some(l),
+            (Some(l), _) if l.work.picture_ready() && l.work.curves_ready() => Some(l),
             (_, Some(p)) => Some(p),
             (l, None) => l.as_ref(),
         }
@@ -400,7 +323,10 @@ impl AtlasView {
         if self.uploaded == Some(stamp) && self.texture.is_some() {
             return;
         }
-        let size = [layer.cells.x().values.len(), layer.cells.y().values.len()];
+        let size = [
+            layer.work.cells().x().values.len(),
+            layer.work.cells().y().values.len(),
+        ];
         let image = egui::ColorImage::new(size, layer.pixels.clone());
         match self.texture.as_mut() {
             Some(t) => t.set(image, egui::TextureOptions::NEAREST),
@@ -455,6 +381,7 @@ impl AtlasView {
 
     /// The axis choices and the progress.
     fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        let before = (self.x_field, self.y_field);
         ui.horizontal(|ui| {
             ui.label("Regimes over");
             for (salt, field) in [
@@ -470,13 +397,21 @@ impl AtlasView {
                     });
             }
             if let Some(l) = &self.layer
-                && !l.is_complete()
+                && !l.work.is_complete()
             {
                 ui.weak(format!("computing {:.0} %", 100.0 * self.progress()));
             } else {
                 ui.weak("click or drag: set both; ctrl + scroll zooms");
             }
         });
+        // One axis set to the other's parameter: they swap.
+        if self.x_field == self.y_field {
+            if self.x_field == before.0 {
+                self.x_field = before.1;
+            } else {
+                self.y_field = before.0;
+            }
+        }
     }
 
     /// The picture, the curves and the current point.
@@ -509,11 +444,15 @@ impl AtlasView {
                     && layer.key.x == x_field
                     && layer.key.y == y_field
                 {
-                    plot_ui.image(picture_item(layer.cells.x(), layer.cells.y(), id));
-                    for item in curve_items(layer.curves.curves(), palette) {
+                    plot_ui.image(picture_item(
+                        layer.work.cells().x(),
+                        layer.work.cells().y(),
+                        id,
+                    ));
+                    for item in curve_items(layer.work.curves().curves(), palette) {
                         plot_ui.line(item);
                     }
-                    let marks = layer.curves.pitchforks().to_vec();
+                    let marks = layer.work.curves().pitchforks().to_vec();
                     if !marks.is_empty() {
                         plot_ui.points(
                             Points::new("pitchfork", marks)
@@ -591,117 +530,4 @@ impl AtlasView {
         let symmetric = !symmetric_lines(self.x_field, self.y_field).is_empty();
         ui.horizontal_wrapped(|ui| legend::classes_ui(ui, seen, symmetric));
     }
-}
-
-/// A clock started now: the seconds since, on wasm32 too (web-time: performance.now() in the
-/// browser; natively it is std's `Instant`, which the wasm32 ban on that type need not cover).
-#[allow(clippy::disallowed_types)]
-fn stopwatch() -> impl Fn() -> f64 {
-    let start = web_time::Instant::now();
-    move || start.elapsed().as_secs_f64()
-}
-
-/// What the hover says at a cell: the two values, the regime and its equilibria.
-pub fn hover_text(p: &Params, x_field: ParamField, y_field: ParamField) -> String {
-    let regime = Regime::at(p);
-    let omega_sq = match regime.omega_sq_sign {
-        1 => "Ω² > 0",
-        -1 => "Ω² < 0",
-        _ => "Ω² = 0",
-    };
-    format!(
-        "{} = {}, {} = {}: {}, {} equilibria ({} centre(s), {} saddle(s)), {omega_sq}",
-        field_label(x_field),
-        value_text(p.get(x_field)),
-        field_label(y_field),
-        value_text(p.get(y_field)),
-        regime.name(),
-        regime.equilibria(),
-        regime.centers,
-        regime.saddles,
-    )
-}
-
-/// A value with five significant digits (at least none after the point).
-fn value_text(v: f64) -> String {
-    let magnitude = if v == 0.0 {
-        0
-    } else {
-        // |log10| of a finite value is below 400: the cast cannot truncate.
-        v.abs().log10().floor() as i32
-    };
-    let decimals = (4 - magnitude).clamp(0, 9) as usize;
-    format!("{:.decimals$}", v + 0.0)
-}
-
-/// The grid value nearest to `v` (ascending values).
-fn nearest(values: &[f64], v: f64) -> f64 {
-    let k = values.partition_point(|&w| w < v);
-    let below = k.checked_sub(1).and_then(|i| values.get(i));
-    match (below, values.get(k)) {
-        (Some(&a), Some(&b)) => {
-            if v - a <= b - v {
-                a
-            } else {
-                b
-            }
-        }
-        (Some(&a), None) => a,
-        (None, Some(&b)) => b,
-        (None, None) => v,
-    }
-}
-
-/// The picture as a plot item: one texel per cell, centred on the cell's grid values (so the
-/// picture reaches half a cell beyond the ranges).
-fn picture_item(x: &AtlasAxis, y: &AtlasAxis, id: egui::TextureId) -> PlotImage {
-    let extent = |a: &AtlasAxis| -> (f64, f64) {
-        let (lo, hi) = (a.values[0], a.values[a.values.len() - 1]);
-        let cell = (hi - lo) / (a.values.len() - 1).max(1) as f64;
-        (0.5 * (lo + hi), (hi - lo) + cell)
-    };
-    let ((cx, w), (cy, h)) = (extent(x), extent(y));
-    // Plot sizes are f32 in egui_plot; the ranges are far inside its precision.
-    PlotImage::new("regimes", id, PlotPoint::new(cx, cy), [w as f32, h as f32])
-}
-
-/// The transition curves as lines: folds solid, pitchforks dashed.
-fn curve_items<'a>(curves: &'a [TransitionCurve], palette: &Palette) -> Vec<Line<'a>> {
-    curves
-        .iter()
-        .map(|c| {
-            let owned: PlotPoints<'_> = c.points.iter().copied().collect();
-            let line = Line::new(c.kind.name(), owned).width(palette.line_width + 0.5);
-            match c.kind {
-                TransitionKind::Fold => line.color(Color32::from_gray(15)),
-                TransitionKind::Pitchfork => {
-                    line.color(Color32::WHITE).style(LineStyle::dashed_dense())
-                }
-            }
-        })
-        .collect()
-}
-
-/// The lines where the portrait is symmetric, where an axis crosses zero inside its range
-/// (a = 0: k_a = 0, a perfect pitchfork; only a's slider range has 0 inside), dotted.
-fn symmetric_lines(x_field: ParamField, y_field: ParamField) -> Vec<Line<'static>> {
-    let (x_lo, x_hi) = slider_range(x_field);
-    let (y_lo, y_hi) = slider_range(y_field);
-    let mut out = Vec::new();
-    if x_field == ParamField::A && x_lo < 0.0 && x_hi > 0.0 {
-        let points: PlotPoints<'_> = vec![[0.0, y_lo], [0.0, y_hi]].into();
-        out.push(symmetric_line(points));
-    }
-    if y_field == ParamField::A && y_lo < 0.0 && y_hi > 0.0 {
-        let points: PlotPoints<'_> = vec![[x_lo, 0.0], [x_hi, 0.0]].into();
-        out.push(symmetric_line(points));
-    }
-    out
-}
-
-fn symmetric_line(points: PlotPoints<'static>) -> Line<'static> {
-    Line::new("a = 0: symmetric", points)
-        .color(Color32::from_gray(200))
-        .width(1.0)
-        .style(LineStyle::dotted_dense())
 }

@@ -260,10 +260,11 @@ test('the (λ, ψ) map is reported by layout(), and a click outside the astroid 
   const l = await layout(page);
   const map = l.lambda_psi;
   assert.ok(map && map.width > 50 && map.height > 50, `layout().lambda_psi: ${JSON.stringify(map)}`);
-  // The other views: the potential is shown, T(E) and φ*(p) are tabs (not shown: null).
+  // The other views: the potential is shown, T(E), φ*(p) and the atlas are tabs (not shown: null).
   assert.ok(l.potential, 'potential shown');
   assert.equal(l.period_energy, null);
   assert.equal(l.bifurcation, null);
+  assert.equal(l.atlas, null);
   // Far right and above the middle: λ > 1, ψ > 0, outside the astroid.
   await page.mouse.click(map.x + 0.93 * map.width, map.y + 0.3 * map.height);
   await page.waitForFunction(() => window.gyrorotor.state().equilibria.length === 2, null, {
