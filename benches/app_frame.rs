@@ -53,26 +53,31 @@ fn main() {
         measure(&mut h, &params, view_label, ParamField::Omega2);
     }
     // The atlas again: another slider dragged (e: every frame a new atlas), then filling.
-    measure(&mut h, &params, "atlas, e dragged", ParamField::E);
+    measure(&mut h, &params, "atlas", ParamField::E);
     h.state_mut().push_intent(Intent::SetParams(params));
     h.step();
     let p = params.with(ParamField::E, 0.05).unwrap();
     h.state_mut().push_intent(Intent::SetParams(p));
-    let (mut times, t0) = (Vec::new(), Instant::now());
+    let (mut times, mut work, t0) = (Vec::new(), Vec::new(), Instant::now());
     while !h.state().atlas_view().is_complete() && times.len() < 10_000 {
         let t = Instant::now();
         h.step();
         times.push(t.elapsed().as_secs_f64() * 1e3);
+        work.push(h.state().atlas_view().last_work_s() * 1e3);
     }
     let total_s = t0.elapsed().as_secs_f64();
+    let work_s: f64 = work.iter().sum::<f64>() * 1e-3;
     times.sort_by(f64::total_cmp);
+    work.sort_by(f64::total_cmp);
     println!(
-        "atlas filling from scratch (257 × 257 cells and their transition curves, budget {:.1} ms a frame): {} frames, {total_s:.3} s, frame median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
+        "atlas filling from scratch (257 × 257 cells and their transition curves, budget {:.1} ms a frame): {} frames, {total_s:.3} s ({work_s:.3} s of atlas work), frame median {:.3} ms, p95 {:.3} ms, max {:.3} ms; atlas work a frame median {:.3} ms, max {:.3} ms",
         1e3 * h.state().atlas_view().frame_budget_s(),
         times.len(),
         percentile(&times, 0.5),
         percentile(&times, 0.95),
-        times[times.len() - 1]
+        times[times.len() - 1],
+        percentile(&work, 0.5),
+        work[work.len() - 1]
     );
 }
 
@@ -92,8 +97,10 @@ fn measure(
     view_label: &str,
     field: ParamField,
 ) {
-    for (label, dragging) in [("slider dragged", true), ("running, no drag", false)] {
+    let dragged = format!("{} dragged", field.name());
+    for (label, dragging) in [(dragged.as_str(), true), ("running, no drag", false)] {
         let mut times = Vec::with_capacity(600);
+        let mut atlas_work = Vec::with_capacity(600);
         for frame in 0..600 {
             if dragging {
                 // A slow sweep of ω2 through the pitchfork and back, as a lecturer's drag (e:
@@ -109,11 +116,24 @@ fn measure(
             let t0 = Instant::now();
             h.step();
             times.push(t0.elapsed().as_secs_f64() * 1e3);
+            let atlas = h.state().atlas_view();
+            if atlas.transform().is_some() {
+                atlas_work.push(atlas.last_work_s() * 1e3);
+            }
         }
         assert_eq!(h.state().sim().trajectories().len(), 50);
         times.sort_by(f64::total_cmp);
+        atlas_work.sort_by(f64::total_cmp);
+        let atlas = if atlas_work.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " (atlas work median {:.3} ms)",
+                percentile(&atlas_work, 0.5)
+            )
+        };
         println!(
-            "app frame ({label}, {view_label} shown), 1600×1000, 50 trajectories: median {:.3} ms, p95 {:.3} ms, max {:.3} ms",
+            "app frame ({label}, {view_label} shown), 1600×1000, 50 trajectories: median {:.3} ms, p95 {:.3} ms, max {:.3} ms{atlas}",
             percentile(&times, 0.5),
             percentile(&times, 0.95),
             times[times.len() - 1]

@@ -78,6 +78,8 @@ struct Layer {
     pixels: Vec<Color32>,
     /// Cells of `cells` already painted into `pixels`.
     painted: usize,
+    /// The texture rows painted since the last upload (first, last).
+    dirty_rows: Option<(usize, usize)>,
     /// Regime classes seen (bit per class of `legend`).
     seen: u32,
 }
@@ -95,6 +97,7 @@ impl Layer {
             work: AtlasWork::new(key.base, x, y),
             pixels: vec![Color32::TRANSPARENT; n],
             painted: 0,
+            dirty_rows: None,
             seen: 0,
         })
     }
@@ -108,10 +111,16 @@ impl Layer {
         for b in self.work.cells().blocks_since(self.painted) {
             let color = regime_color(&b.regime);
             self.seen |= 1 << legend::class(&b.regime);
-            for j in b.j..(b.j + b.stride).min(ny) {
+            let top = (b.j + b.stride).min(ny); // rows b.j..top, texture rows ny - top..ny - b.j
+            for j in b.j..top {
                 let row = (ny - 1 - j) * nx;
                 self.pixels[row + b.i..row + (b.i + b.stride).min(nx)].fill(color);
             }
+            let (first, last) = (ny - top, ny - 1 - b.j);
+            self.dirty_rows = Some(match self.dirty_rows {
+                Some((a, z)) => (a.min(first), z.max(last)),
+                None => (first, last),
+            });
         }
         self.painted = self.work.cells().cells_done();
     }
@@ -131,8 +140,8 @@ pub struct AtlasView {
     /// The ranges zoomed to, for these axes (x, y); `None`: the slider ranges.
     zoomed: Option<(ParamField, ParamField, [[f64; 2]; 2])>,
     texture: Option<egui::TextureHandle>,
-    /// What the texture holds: (layer number, cells painted).
-    uploaded: Option<(u64, usize)>,
+    /// The number of the layer the texture holds.
+    uploaded: Option<u64>,
     layers_started: u64,
     rates: WorkRates,
     last_work_s: f64,
@@ -314,28 +323,43 @@ impl AtlasView {
         }
     }
 
-    /// Uploads the shown picture where it changed.
+    /// Uploads the shown picture where it changed: whole for a new atlas, else the rows
+    /// painted since (a few per frame while the fine levels arrive).
     fn upload(&mut self, ctx: &egui::Context) {
-        let Some(layer) = self.shown() else {
+        let newest_shown = self.layer.as_ref().is_some_and(|l| {
+            (l.work.picture_ready() && l.work.curves_ready()) || self.previous.is_none()
+        });
+        let layer = if newest_shown {
+            self.layer.as_mut()
+        } else {
+            self.previous.as_mut()
+        };
+        let Some(layer) = layer else {
             return;
         };
-        let stamp = (layer.number, layer.painted);
-        if self.uploaded == Some(stamp) && self.texture.is_some() {
-            return;
-        }
-        let size = [
-            layer.work.cells().x().values.len(),
-            layer.work.cells().y().values.len(),
-        ];
-        let image = egui::ColorImage::new(size, layer.pixels.clone());
-        match self.texture.as_mut() {
-            Some(t) => t.set(image, egui::TextureOptions::NEAREST),
-            None => {
-                self.texture =
-                    Some(ctx.load_texture("regime_atlas", image, egui::TextureOptions::NEAREST));
+        let options = egui::TextureOptions::NEAREST;
+        let nx = layer.work.cells().x().values.len();
+        let ny = layer.work.cells().y().values.len();
+        match (self.texture.as_mut(), layer.dirty_rows) {
+            (Some(t), Some((first, last))) if self.uploaded == Some(layer.number) => {
+                let rows = layer.pixels[first * nx..(last + 1) * nx].to_vec();
+                t.set_partial(
+                    [0, first],
+                    egui::ColorImage::new([nx, last + 1 - first], rows),
+                    options,
+                );
+            }
+            (Some(_), None) if self.uploaded == Some(layer.number) => {}
+            (texture, _) => {
+                let image = egui::ColorImage::new([nx, ny], layer.pixels.clone());
+                match texture {
+                    Some(t) => t.set(image, options),
+                    None => self.texture = Some(ctx.load_texture("regime_atlas", image, options)),
+                }
+                self.uploaded = Some(layer.number);
             }
         }
-        self.uploaded = Some(stamp);
+        layer.dirty_rows = None;
     }
 
     /// The view; pushes `SetParams` when the map is clicked or dragged.
