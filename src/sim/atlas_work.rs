@@ -16,6 +16,10 @@ pub const COARSE_CELLS: usize = 17 * 17;
 pub const COARSE_CURVE_STRIDE: usize = 16;
 /// Most cells or grid lines in one slice.
 const MAX_SLICE: usize = 1 << 16;
+/// Most slices in one call: normally a few fill the budget; this bounds a call where the clock
+/// is coarse (browsers may round performance.now() to 0.1 ms or more, so that a small slice
+/// reads as taking no time).
+const MAX_SLICES_PER_CALL: usize = 16;
 /// The first slices (before any throughput is measured): cells, lines.
 const FIRST_CELLS: usize = 64;
 const FIRST_LINES: usize = 4;
@@ -113,13 +117,14 @@ impl AtlasWork {
         w * self.cells.progress() + (1.0 - w) * self.curves.progress()
     }
 
-    /// Computes for at most about `budget_s` (one slice may run over by its own error):
+    /// Computes for at most about `budget_s` (one slice may run over by its own error; at
+    /// most a fixed number of slices):
     /// the curves first (up to [`CURVES_SHARE`] of it while cells remain), then cells; the
     /// slices sized by `rates`, which it updates. Returns the time it took [s].
     pub fn work_for(&mut self, budget_s: f64, rates: &mut WorkRates) -> f64 {
         let since_start_s = stopwatch();
         let mut curves_s = 0.0;
-        loop {
+        for _ in 0..MAX_SLICES_PER_CALL {
             let elapsed_s = since_start_s();
             if elapsed_s >= budget_s || self.is_complete() {
                 break;
