@@ -300,7 +300,7 @@ impl GyrorotorApp {
             lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
             period_energy: s.period_energy.transform().map(|t| *t.frame()),
             bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
-            atlas: None,
+            atlas: s.atlas.transform().map(|t| *t.frame()),
             tiles: self
                 .views
                 .shown()
@@ -432,6 +432,16 @@ impl GyrorotorApp {
     /// The bifurcation diagram (its transform and transitions of the last frame).
     pub fn bifurcation_view(&self) -> &crate::ui::bifurcation::BifurcationView {
         &self.views.states.bifurcation
+    }
+
+    /// The regime atlas (its axes, cells, picture, curves and transform of the last frame).
+    pub fn atlas_view(&self) -> &crate::ui::atlas::AtlasView {
+        &self.views.states.atlas
+    }
+
+    /// The regime atlas, to set its axes or its time budget per frame (tests, benchmarks).
+    pub fn atlas_view_mut(&mut self) -> &mut crate::ui::atlas::AtlasView {
+        &mut self.views.states.atlas
     }
 
     /// The period–energy view (its transform and curves of the last frame).

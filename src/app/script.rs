@@ -62,12 +62,17 @@ pub struct ScriptState {
     pub frame: u64,
     /// The query string of the current state (what the address bar shows).
     pub link: String,
+    /// How much of the regime atlas is computed, in [0, 1], where the atlas is shown (else
+    /// null).
+    pub atlas_progress: Option<f64>,
 }
 
 impl ScriptState {
     /// The app's state now (the link is made again only where the state changed).
     pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
         let link = app.query().to_owned();
+        let atlas = app.atlas_view();
+        let atlas_progress = atlas.transform().map(|_| atlas.progress());
         let sim = app.sim();
         let coefficients = sim.portrait().coefficients;
         Self {
@@ -102,6 +107,7 @@ impl ScriptState {
             warnings: warnings.to_vec(),
             frame,
             link,
+            atlas_progress,
         }
     }
 }

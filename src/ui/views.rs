@@ -6,6 +6,7 @@
 use eframe::egui;
 use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 
+use super::atlas::AtlasView;
 use super::bifurcation::BifurcationView;
 use super::bookmarks::{BookmarkAction, BookmarkEntry, BookmarksView};
 use super::lambda_psi::LambdaPsiView;
@@ -36,6 +37,8 @@ pub struct ViewStates {
     pub bifurcation: BifurcationView,
     /// The bookmarks list.
     pub bookmarks: BookmarksView,
+    /// The regime atlas.
+    pub atlas: AtlasView,
     /// The time under the cursor in the time series, marked in the phase plane and V(φ): the
     /// one link between views that is not the simulation's state.
     pub hover_t_s: Option<f64>,
@@ -51,6 +54,7 @@ impl ViewStates {
         self.lambda_psi.hidden();
         self.period_energy.hidden();
         self.bifurcation.hidden();
+        self.atlas.hidden();
     }
 }
 
@@ -210,9 +214,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 }
                 ViewKind::PeriodEnergy => s.period_energy.ui(ui, sim, palette, self.intents),
                 ViewKind::Bifurcation => s.bifurcation.ui(ui, sim, palette, self.intents),
-                ViewKind::Atlas => {
-                    ui.weak("The regime atlas is not built yet.");
-                }
+                ViewKind::Atlas => s.atlas.ui(ui, sim, palette, self.intents),
                 ViewKind::Bookmarks => {
                     let b = &mut self.bookmarks;
                     s.bookmarks.ui(ui, b.title, b.entries, b.current, b.actions);
