@@ -7,6 +7,7 @@
 pub mod app;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod atomic_file;
+pub mod frame_timing;
 pub mod physics;
 pub mod scene;
 pub mod sim;

@@ -1,6 +1,6 @@
 //! The WebAssembly front end: starts the same app on the page's canvas, restores the state
 //! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
-//! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`; see the README), and replaces
+//! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`; see the README), and replaces
 //! the loading message with a readable one when the app cannot start or stops on a panic.
 
 use std::cell::RefCell;
@@ -12,6 +12,7 @@ use wasm_bindgen::prelude::{Closure, JsValue};
 
 use crate::app::script::{Layout, ScriptState, SetCommand};
 use crate::app::{GyrorotorApp, SETTINGS_KEY};
+use crate::frame_timing::FrameTimings;
 
 /// Id of the canvas in `index.html`.
 pub const CANVAS_ID: &str = "gyrorotor_canvas";
@@ -38,6 +39,8 @@ struct Shared {
     warnings: Vec<String>,
     /// To wake the app when a script calls `set()`.
     ctx: Option<egui::Context>,
+    /// Where the frames' time went since the last `timing()`.
+    timings: FrameTimings,
 }
 
 type SharedRef = Rc<RefCell<Shared>>;
@@ -56,6 +59,13 @@ struct WebApp {
     /// The query string last written to the address bar, and when [egui time, s].
     written_query: Option<String>,
     written_at_s: f64,
+    /// When this frame's `logic` began [ms, `performance.now()`].
+    frame_start_ms: Option<f64>,
+}
+
+/// `performance.now()` [ms], where the page has it.
+fn now_ms() -> Option<f64> {
+    Some(web_sys::window()?.performance()?.now())
 }
 
 impl WebApp {
@@ -94,6 +104,7 @@ impl WebApp {
 
 impl eframe::App for WebApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
+        self.frame_start_ms = now_ms();
         let commands = std::mem::take(&mut self.shared.borrow_mut().commands);
         for command in &commands {
             self.app.apply_script(command);
@@ -117,10 +128,22 @@ impl eframe::App for WebApp {
         shared.state = Some(state);
         shared.layout = self.app.layout();
         shared.css_px_per_point = f64::from(ctx.zoom_factor());
+        if let (Some(start_ms), Some(end_ms)) = (self.frame_start_ms.take(), now_ms()) {
+            let previous_cpu_ms = frame.info().cpu_usage.map(|s| 1e3 * f64::from(s));
+            shared
+                .timings
+                .record(start_ms, end_ms - start_ms, previous_cpu_ms);
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         self.app.save(storage);
+    }
+
+    /// The panels' colour: on the web the panels leave their background to this clear
+    /// ([`crate::ui::theme::panel_frame`]).
+    fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
+        visuals.panel_fill.to_normalized_gamma_f32()
     }
 }
 
@@ -175,7 +198,8 @@ fn json_to_js(json: &str) -> JsValue {
     js_sys::JSON::parse(json).unwrap_or(JsValue::NULL)
 }
 
-/// Defines `window.gyrorotor` with `state()`, `layout()` and `set(partial_state)`.
+/// Defines `window.gyrorotor` with `state()`, `layout()`, `set(partial_state)` and `timing()`
+/// (the means of [`crate::frame_timing::TimingSummary`] since the previous call).
 fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsValue> {
     let api = js_sys::Object::new();
 
@@ -220,6 +244,13 @@ fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsVal
     });
     js_sys::Reflect::set(&api, &"set".into(), &set.into_js_value())?;
 
+    let s = Rc::clone(shared);
+    let timing = Closure::<dyn Fn() -> JsValue>::new(move || {
+        let summary = s.borrow_mut().timings.take_summary();
+        serde_json::to_string(&summary).map_or(JsValue::NULL, |json| json_to_js(&json))
+    });
+    js_sys::Reflect::set(&api, &"timing".into(), &timing.into_js_value())?;
+
     js_sys::Reflect::set(window, &"gyrorotor".into(), &api)?;
     Ok(())
 }
@@ -233,6 +264,17 @@ fn canvas_page_offset() -> Option<(f64, f64)> {
         rect.left() + window.scroll_x().unwrap_or(0.0),
         rect.top() + window.scroll_y().unwrap_or(0.0),
     ))
+}
+
+/// eframe's web options, chosen for a software rasterizer (SwiftShader, a weak laptop), where
+/// every fragment costs CPU time: no dithering in egui's shader (it adds per-pixel noise
+/// against banding in gradients, which the app does not draw: its flat colours come out the
+/// same, to within one 8-bit level).
+fn web_options() -> eframe::WebOptions {
+    eframe::WebOptions {
+        dithering: false,
+        ..eframe::WebOptions::default()
+    }
 }
 
 /// Starts the app on the page's canvas (called by the wasm binary's `main`).
@@ -272,7 +314,7 @@ pub fn start() {
         let result = runner
             .start(
                 canvas,
-                eframe::WebOptions::default(),
+                web_options(),
                 Box::new(move |cc| {
                     let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
                     let (mut app, warnings) =
@@ -290,6 +332,7 @@ pub fn start() {
                         frames: 0,
                         written_query: None,
                         written_at_s: f64::NEG_INFINITY,
+                        frame_start_ms: None,
                     }))
                 }),
             )

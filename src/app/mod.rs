@@ -429,19 +429,22 @@ impl eframe::App for GyrorotorApp {
             .clone()
             .or_else(|| sim.notice().map(str::to_owned));
         if let Some(text) = notice {
-            egui::Panel::top("notice").show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.colored_label(ui.visuals().warn_fg_color, text);
-                    if ui.small_button("dismiss").clicked() {
-                        self.notice = None;
-                        intents.push(Intent::DismissNotice);
-                    }
+            egui::Panel::top("notice")
+                .frame(theme::panel_frame(ui.style()))
+                .show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        ui.colored_label(ui.visuals().warn_fg_color, text);
+                        if ui.small_button("dismiss").clicked() {
+                            self.notice = None;
+                            intents.push(Intent::DismissNotice);
+                        }
+                    });
                 });
-            });
         }
         let mut copy_link = false;
         let width = ui.available_width();
         egui::Panel::left("parameters")
+            .frame(theme::panel_frame(ui.style()))
             .resizable(true)
             .default_size((0.21 * width).clamp(250.0, 340.0))
             .min_size(250.0)
@@ -452,6 +455,7 @@ impl eframe::App for GyrorotorApp {
                 });
             });
         egui::Panel::right("plots")
+            .frame(theme::panel_frame(ui.style()))
             .resizable(true)
             .default_size((0.4 * width).clamp(340.0, 680.0))
             .min_size(320.0)
@@ -494,6 +498,7 @@ impl eframe::App for GyrorotorApp {
                 }
             });
         egui::Panel::bottom("time")
+            .frame(theme::panel_frame(ui.style()))
             .resizable(true)
             .default_size(250.0)
             .min_size(150.0)
@@ -511,9 +516,11 @@ impl eframe::App for GyrorotorApp {
                     Some(time_series::time_series_ui(ui, sim, view, state, &palette));
             });
         let gpu = self.scene_gpu;
-        egui::CentralPanel::default().show(ui, |ui| {
-            crate::ui::scene_view::scene_ui(ui, sim, view, state, gpu);
-        });
+        egui::CentralPanel::default()
+            .frame(theme::central_frame(ui.style()))
+            .show(ui, |ui| {
+                crate::ui::scene_view::scene_ui(ui, sim, view, state, gpu);
+            });
         help::help_ui(&ctx, &mut state.help_open);
         if copy_link && let Some(url) = self.link() {
             ctx.copy_text(url);

@@ -1,7 +1,7 @@
 //! The wgpu renderer of the scene. It draws into its own colour + depth target (egui's render
 //! pass has no depth attachment), so one path serves the window, the browser and headless
 //! renders; the app composites the colour target into egui's pass. WebGL2 limits: uniform
-//! buffers only (no storage buffers, no compute), 256-byte dynamic offsets, 4× MSAA.
+//! buffers only (no storage buffers, no compute), 256-byte dynamic offsets, 4× MSAA or none.
 
 use std::collections::HashMap;
 
@@ -184,8 +184,9 @@ struct Target {
     /// The resolved (single-sample) colour: composited, read back.
     color: wgpu::Texture,
     color_view: wgpu::TextureView,
-    /// The multisampled colour the pass draws into.
-    msaa_view: wgpu::TextureView,
+    /// The multisampled colour the pass draws into (none without multisampling: the pass
+    /// then draws into `color` itself).
+    msaa_view: Option<wgpu::TextureView>,
     depth_view: wgpu::TextureView,
     size: [u32; 2],
 }
@@ -202,11 +203,20 @@ pub struct SceneRenderer {
     target: Option<Target>,
     /// Bumped whenever the target is recreated (views into it must be rebuilt).
     target_generation: u64,
+    /// Samples per pixel of the colour and depth targets (1: no multisampling).
+    samples: u32,
 }
 
 impl SceneRenderer {
-    /// Creates the pipeline, buffers and the fixed meshes.
+    /// Creates the pipeline, buffers and the fixed meshes, multisampled [`SAMPLES`]×.
     pub fn new(device: &wgpu::Device) -> Self {
+        Self::with_samples(device, SAMPLES)
+    }
+
+    /// Creates the pipeline, buffers and the fixed meshes, with `samples` per pixel (1 or 4:
+    /// the counts every backend, WebGL2 included, supports for these formats).
+    pub fn with_samples(device: &wgpu::Device, samples: u32) -> Self {
+        let samples = if samples >= 4 { 4 } else { 1 };
         let shader = device.create_shader_module(wgpu::ShaderModuleDescriptor {
             label: Some("scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../assets/scene.wgsl").into()),
@@ -258,7 +268,7 @@ impl SceneRenderer {
                 bias: Default::default(),
             }),
             multisample: wgpu::MultisampleState {
-                count: SAMPLES,
+                count: samples,
                 ..Default::default()
             },
             fragment: Some(wgpu::FragmentState {
@@ -320,7 +330,13 @@ impl SceneRenderer {
             disc_radius_m: f32::NAN,
             target: None,
             target_generation: 0,
+            samples,
         }
+    }
+
+    /// Samples per pixel (1: no multisampling).
+    pub fn samples(&self) -> u32 {
+        self.samples
     }
 
     fn ensure_target(&mut self, device: &wgpu::Device, size: [u32; 2]) {
@@ -352,22 +368,24 @@ impl SceneRenderer {
             1,
             "scene colour",
         );
-        let msaa = texture(
-            COLOR_FORMAT,
-            wgpu::TextureUsages::RENDER_ATTACHMENT,
-            SAMPLES,
-            "scene colour (MSAA)",
-        );
+        let msaa = (self.samples > 1).then(|| {
+            texture(
+                COLOR_FORMAT,
+                wgpu::TextureUsages::RENDER_ATTACHMENT,
+                self.samples,
+                "scene colour (MSAA)",
+            )
+        });
         let depth = texture(
             DEPTH_FORMAT,
             wgpu::TextureUsages::RENDER_ATTACHMENT,
-            SAMPLES,
+            self.samples,
             "scene depth",
         );
         self.target_generation += 1;
         self.target = Some(Target {
             color_view: color.create_view(&Default::default()),
-            msaa_view: msaa.create_view(&Default::default()),
+            msaa_view: msaa.map(|m| m.create_view(&Default::default())),
             depth_view: depth.create_view(&Default::default()),
             color,
             size,
@@ -425,13 +443,24 @@ impl SceneRenderer {
         let [r, g, b, a] = frame.clear;
         let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
             label: Some("scene"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &target.msaa_view,
-                depth_slice: None,
-                resolve_target: Some(&target.color_view),
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Discard,
+            color_attachments: &[Some(match &target.msaa_view {
+                Some(msaa_view) => wgpu::RenderPassColorAttachment {
+                    view: msaa_view,
+                    depth_slice: None,
+                    resolve_target: Some(&target.color_view),
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                        store: wgpu::StoreOp::Discard,
+                    },
+                },
+                None => wgpu::RenderPassColorAttachment {
+                    view: &target.color_view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                        store: wgpu::StoreOp::Store,
+                    },
                 },
             })],
             depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {

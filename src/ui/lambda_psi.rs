@@ -8,6 +8,7 @@ use std::collections::VecDeque;
 use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
 
+use super::plot_background::ShowWithBackground as _;
 use crate::physics::{Coefficients, ParamField, Regime, astroid_point, omega2_and_a_for};
 use crate::sim::{Intent, Sim};
 
@@ -85,7 +86,7 @@ impl LambdaPsiView {
             .y_axis_label("ψ")
             .default_x_bounds(-LAMBDA_EXTENT, LAMBDA_EXTENT)
             .default_y_bounds(-PSI_EXTENT, PSI_EXTENT)
-            .show(ui, |plot_ui| {
+            .show_with_background(ui, |plot_ui| {
                 for item in astroid_items() {
                     plot_ui.line(item);
                 }

@@ -8,6 +8,8 @@ pub mod lambda_psi;
 pub mod params;
 pub mod period_energy;
 pub mod phase_plane;
+pub mod plot_background;
+pub mod plot_cache;
 pub mod potential;
 pub mod scene_view;
 pub mod theme;

@@ -7,10 +7,12 @@ use std::f64::consts::{PI, TAU};
 use eframe::egui::{self, Color32, Pos2};
 use egui_plot::{Arrows, Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, Points};
 
+use super::plot_background::ShowWithBackground as _;
+use super::plot_cache::StaticLines;
 use super::theme::Palette;
 use super::{UiState, ViewOptions};
 use crate::physics::{EquilibriumKind, Orbit, State, wrap_angle};
-use crate::sim::{Intent, Sim, Trajectory};
+use crate::sim::{Intent, PortraitCurves, Sim, Trajectory};
 
 /// How close [points] the pointer must be to an initial condition to grab it.
 pub const GRAB_RADIUS: f32 = 10.0;
@@ -40,7 +42,7 @@ pub fn phase_plane_ui(
         .show_crosshair(false);
     let manual = state.phase_manual_bounds;
     let unwrapped = view.unwrapped;
-    let response = plot.show(ui, |plot_ui| {
+    let response = plot.show_with_background(ui, |plot_ui| {
         if !manual {
             let (x0, x1) = if unwrapped {
                 unwrapped_x_range(sim)
@@ -51,28 +53,23 @@ pub fn phase_plane_ui(
         }
         let bounds = plot_ui.plot_bounds();
         let shifts = copies(&bounds, unwrapped);
-        if view.contours {
-            for branch in &curves.contours {
-                for &shift in &shifts {
-                    plot_ui.line(
-                        Line::new("", shifted(&branch.points, shift))
-                            .color(palette.contour)
-                            .width(1.0)
-                            .allow_hover(false),
-                    );
-                }
-            }
-        }
-        for branch in &curves.separatrices {
-            for &shift in &shifts {
-                plot_ui.line(
-                    Line::new("separatrix", shifted(&branch.points, shift))
-                        .color(palette.separatrix)
-                        .width(palette.separatrix_width)
-                        .allow_hover(false),
-                );
-            }
-        }
+        // Contours and separatrices change only with the parameters: tessellated once.
+        let key = (
+            sim.portrait().coefficients,
+            view.contours,
+            shifts.clone(),
+            (
+                palette.contour,
+                palette.separatrix,
+                palette.separatrix_width,
+            ),
+        );
+        let ctx = plot_ui.ctx().clone();
+        let id = plot_ui.response().id.with("curves");
+        let line_shifts = shifts.clone();
+        plot_ui.add(StaticLines::new(&ctx, id, key, move || {
+            portrait_lines(curves, view.contours, &line_shifts, palette)
+        }));
         if view.direction_field {
             direction_field(plot_ui, sim, &bounds, palette);
         }
@@ -254,6 +251,39 @@ fn copies(bounds: &PlotBounds, unwrapped: bool) -> Vec<f64> {
     (first..=last.min(first + 40))
         .map(|k| k as f64 * TAU)
         .collect()
+}
+
+/// The energy contours (where `contours`) and the separatrices, each at every shift.
+fn portrait_lines(
+    curves: &PortraitCurves,
+    contours: bool,
+    shifts: &[f64],
+    palette: &Palette,
+) -> Vec<Line<'static>> {
+    let mut lines = Vec::new();
+    if contours {
+        for branch in &curves.contours {
+            for &shift in shifts {
+                lines.push(
+                    Line::new("", shifted(&branch.points, shift))
+                        .color(palette.contour)
+                        .width(1.0)
+                        .allow_hover(false),
+                );
+            }
+        }
+    }
+    for branch in &curves.separatrices {
+        for &shift in shifts {
+            lines.push(
+                Line::new("separatrix", shifted(&branch.points, shift))
+                    .color(palette.separatrix)
+                    .width(palette.separatrix_width)
+                    .allow_hover(false),
+            );
+        }
+    }
+    lines
 }
 
 fn shifted(points: &[[f64; 2]], shift: f64) -> PlotPoints<'static> {

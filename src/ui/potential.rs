@@ -8,6 +8,7 @@ use eframe::egui::{self, Color32};
 use egui_plot::{HLine, Legend, Line, MarkerShape, Plot, PlotPoints, Points};
 
 use super::params::slider_range;
+use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use super::{UiState, ViewOptions, field_label};
 use crate::physics::{Coefficients, EquilibriumKind, ParamField, State, wrap_angle};
@@ -58,7 +59,7 @@ pub fn potential_ui(
     if overlay.is_some() {
         plot = plot.legend(Legend::default());
     }
-    let response = plot.show(ui, |plot_ui| {
+    let response = plot.show_with_background(ui, |plot_ui| {
         if let Some(field) = overlay {
             for (k, value) in overlay_values(field).into_iter().enumerate() {
                 if let Ok(p) = params.with(field, value) {

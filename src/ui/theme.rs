@@ -35,6 +35,27 @@ pub fn font_definitions() -> egui::FontDefinitions {
     defs
 }
 
+/// The frame of the side, top and bottom panels: egui's, except that on the web its fill is
+/// left to the canvas' clear, which has the panels' colour (`web::WebApp::clear_color`). On a
+/// software rasterizer (SwiftShader in a browser without a GPU) egui's filled rectangles over
+/// the whole canvas took half of a frame's time; the clear is nearly free. The same pixels.
+pub fn panel_frame(style: &egui::Style) -> egui::Frame {
+    fill_left_to_the_clear(egui::Frame::side_top_panel(style))
+}
+
+/// The central panel's frame, as [`panel_frame`] (egui's, without its fill on the web).
+pub fn central_frame(style: &egui::Style) -> egui::Frame {
+    fill_left_to_the_clear(egui::Frame::central_panel(style))
+}
+
+fn fill_left_to_the_clear(frame: egui::Frame) -> egui::Frame {
+    if cfg!(target_arch = "wasm32") {
+        frame.fill(Color32::TRANSPARENT)
+    } else {
+        frame
+    }
+}
+
 /// Colours and widths for the plots, normal or presentation (high contrast, thick).
 #[derive(Clone, Copy, Debug)]
 pub struct Palette {

@@ -4,6 +4,7 @@
 use eframe::egui;
 use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints, VLine};
 
+use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use super::{UiState, ViewOptions};
 use crate::sim::Sim;
@@ -40,7 +41,7 @@ pub fn time_series_ui(
         .allow_boxed_zoom(false)
         .x_axis_label("t [s]")
         .legend(Legend::default())
-        .show(ui, |plot_ui| {
+        .show_with_background(ui, |plot_ui| {
             let t0 = (now - window).max(0.0);
             if let Some(t) = trajectory {
                 let color = palette.trajectory(t.color_index);

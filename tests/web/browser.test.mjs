@@ -170,11 +170,26 @@ test('starts without page errors, hides the loading message, shows the 3D disc',
   assert.equal(s.params.omega2 > 0, true);
   assert.ok(s.trajectories.length >= 1, 'the default state has showcase trajectories');
 
-  // Frame rate of this software-rendered browser (for the note; no bound asserted).
+  // Frame rate of this software-rendered browser (for the note; no bound asserted), and where
+  // a frame's time goes: timing() gives the means since its previous call.
+  await page.evaluate(() => window.gyrorotor.timing());
   const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
   await page.waitForTimeout(3000);
   const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  const split = await page.evaluate(() => window.gyrorotor.timing());
   console.log(`frame rate: ${((1000 * (f1 - f0)) / (t1 - t0)).toFixed(1)} frames/s at ${viewport.width}×${viewport.height} (SwiftShader, running)`);
+  const ms = (x) => `${x.toFixed(1)} ms`;
+  console.log(
+    `frame split (mean of ${split.frames} frames): interval ${ms(split.interval_ms)} = ` +
+      `cpu_usage ${ms(split.cpu_usage_ms)} (app logic + ui ${ms(split.app_ms)}, ` +
+      `egui tessellation + paint ${ms(split.tessellate_paint_ms)}) + waiting for the ` +
+      `animation frame or the GPU ${ms(split.wait_ms)}`,
+  );
+  assert.ok(split.frames > 0 && split.interval_ms > 0, `timing(): ${JSON.stringify(split)}`);
+  assert.ok(
+    split.cpu_usage_ms > 0 && split.app_ms > 0 && split.app_ms <= split.cpu_usage_ms,
+    `timing(): ${JSON.stringify(split)}`,
+  );
 
   // A fixed pose for the picture: one trajectory at rest at φ = 0, paused at t = 0 (the
   // disc turns with φ and the support with ω2 t, so a running picture varies).
