@@ -5,13 +5,21 @@
 use eframe::egui_wgpu::{self, CallbackResources, CallbackTrait, ScreenDescriptor};
 use eframe::wgpu;
 
-use super::renderer::{SceneFrame, SceneRenderer};
+use super::renderer::{SAMPLES, SceneFrame, SceneRenderer};
 
-/// Samples per pixel of the app's 3D view. Natively 4× MSAA. On the web 1, smoothed by FXAA
-/// when composited: in a browser without a GPU (SwiftShader, a school laptop's software
-/// WebGL) 4× multisampling took a fifth to a third of the whole page's frame, FXAA's nine
-/// texture reads per pixel of the view a small part of that (README, "Web build").
-pub const APP_SAMPLES: u32 = if cfg!(target_arch = "wasm32") { 1 } else { 4 };
+/// Samples per pixel of the app's 3D view on this adapter: 4× MSAA, except in a browser
+/// whose WebGL or WebGPU is drawn by the CPU (SwiftShader, a school laptop without a usable
+/// GPU): there 1, smoothed by FXAA when composited. On SwiftShader 4× multisampling took a
+/// fifth to a third of the whole page's frame, FXAA's nine texture reads per pixel of the view
+/// a small part of that (README, "Web build"). Natively (lavapipe included: the snapshots)
+/// always 4×.
+pub fn app_samples(adapter: &wgpu::AdapterInfo) -> u32 {
+    if cfg!(target_arch = "wasm32") && adapter.device_type == wgpu::DeviceType::Cpu {
+        1
+    } else {
+        SAMPLES
+    }
+}
 
 /// Everything on the GPU for the scene in the app (stored in the callback resources).
 pub struct SceneResources {
@@ -218,12 +226,12 @@ impl SceneResources {
 }
 
 /// Installs the scene's GPU objects into eframe's wgpu renderer (once, at start-up), with
-/// [`APP_SAMPLES`] per pixel.
+/// [`app_samples`] per pixel.
 pub fn install(render_state: &egui_wgpu::RenderState) {
     let resources = SceneResources::new(
         &render_state.device,
         render_state.target_format,
-        APP_SAMPLES,
+        app_samples(&render_state.adapter.get_info()),
     );
     render_state
         .renderer
