@@ -17,8 +17,8 @@ use gyrorotor::physics::{
     Coefficients, ParamField, ParamValues, Params, Preset, Regime, TransitionKind, astroid_measure,
 };
 use gyrorotor::sim::Intent;
-use gyrorotor::ui::layout::ViewKind;
 use gyrorotor::ui::atlas::{CELLS_PER_AXIS, regime_color};
+use gyrorotor::ui::layout::ViewKind;
 
 /// Frames allowed for an atlas to complete (it takes some 50 at 4 ms a frame).
 const MAX_FRAMES: usize = 3000;

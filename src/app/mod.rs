@@ -713,34 +713,39 @@ impl eframe::App for GyrorotorApp {
             .or_else(|| sim.notice().map(str::to_owned));
         let chrome = self.chrome;
         if let Some(text) = notice.filter(|_| chrome) {
-            egui::Panel::top("notice").show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    ui.colored_label(ui.visuals().warn_fg_color, text);
-                    if ui.small_button("dismiss").clicked() {
-                        self.notice = None;
-                        intents.push(Intent::DismissNotice);
-                    }
+            egui::Panel::top("notice")
+                .frame(theme::panel_frame(ui.style()))
+                .show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        ui.colored_label(ui.visuals().warn_fg_color, text);
+                        if ui.small_button("dismiss").clicked() {
+                            self.notice = None;
+                            intents.push(Intent::DismissNotice);
+                        }
+                    });
                 });
-            });
         }
         let mut copy_link = false;
         if chrome {
-            egui::Panel::top("controls").show(ui, |ui| {
-                let now_s = ui.input(|i| i.time);
-                let link_control = controls::LinkControl {
-                    available: self.link_base.is_some(),
-                    just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
-                };
-                if controls::controls_ui(ui, sim, view, intents, link_control) {
-                    copy_link = true;
-                }
-            });
+            egui::Panel::top("controls")
+                .frame(theme::panel_frame(ui.style()))
+                .show(ui, |ui| {
+                    let now_s = ui.input(|i| i.time);
+                    let link_control = controls::LinkControl {
+                        available: self.link_base.is_some(),
+                        just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
+                    };
+                    if controls::controls_ui(ui, sim, view, intents, link_control) {
+                        copy_link = true;
+                    }
+                });
         }
         let width = ui.available_width();
         let param_text = &mut self.param_text;
         let states = &mut self.views.states;
         if chrome {
             egui::Panel::left("parameters")
+                .frame(theme::panel_frame(ui.style()))
                 .resizable(true)
                 .default_size((0.21 * width).clamp(250.0, 340.0))
                 .min_size(250.0)
@@ -769,35 +774,37 @@ impl eframe::App for GyrorotorApp {
                             format!("{}: {}", b.name, b.caption)
                         }
                     });
-            egui::Panel::bottom("lecture").show(ui, |ui| {
-                ui.horizontal(|ui| {
-                    if ui
-                        .add_enabled(
-                            current.is_some_and(|i| i > 0),
-                            egui::Button::new("< previous"),
-                        )
-                        .on_hover_text("PageUp")
-                        .clicked()
-                    {
-                        step = Some(false);
-                    }
-                    ui.label(format!(
-                        "{} / {n}",
-                        current.map_or("–".to_owned(), |i| (i + 1).to_string())
-                    ));
-                    if ui
-                        .add_enabled(
-                            current.is_none_or(|i| i + 1 < n),
-                            egui::Button::new("next >"),
-                        )
-                        .on_hover_text("PageDown")
-                        .clicked()
-                    {
-                        step = Some(true);
-                    }
-                    ui.label(egui::RichText::new(caption).strong());
+            egui::Panel::bottom("lecture")
+                .frame(theme::panel_frame(ui.style()))
+                .show(ui, |ui| {
+                    ui.horizontal(|ui| {
+                        if ui
+                            .add_enabled(
+                                current.is_some_and(|i| i > 0),
+                                egui::Button::new("< previous"),
+                            )
+                            .on_hover_text("PageUp")
+                            .clicked()
+                        {
+                            step = Some(false);
+                        }
+                        ui.label(format!(
+                            "{} / {n}",
+                            current.map_or("–".to_owned(), |i| (i + 1).to_string())
+                        ));
+                        if ui
+                            .add_enabled(
+                                current.is_none_or(|i| i + 1 < n),
+                                egui::Button::new("next >"),
+                            )
+                            .on_hover_text("PageDown")
+                            .clicked()
+                        {
+                            step = Some(true);
+                        }
+                        ui.label(egui::RichText::new(caption).strong());
+                    });
                 });
-            });
         }
         let entries: Vec<crate::ui::bookmarks::BookmarkEntry> = self
             .lecture
@@ -811,7 +818,7 @@ impl eframe::App for GyrorotorApp {
         let mut actions = Vec::new();
         let gpu = self.scene_gpu;
         egui::CentralPanel::default()
-            .frame(egui::Frame::central_panel(ui.style()).inner_margin(2))
+            .frame(theme::central_frame(ui.style()).inner_margin(2))
             .show(ui, |ui| {
                 self.views.ui(
                     ui,

@@ -11,6 +11,8 @@ pub mod layout;
 pub mod params;
 pub mod period_energy;
 pub mod phase_plane;
+pub mod plot_background;
+pub mod plot_cache;
 pub mod potential;
 pub mod scene_view;
 pub mod theme;
