@@ -17,6 +17,9 @@ use crate::ui::layout::Layout;
 
 /// Frames run before the picture (layout settles, fonts load).
 const WARM_UP_FRAMES: usize = 4;
+/// Most frames run: enough for the regime atlas to complete within its time budget per
+/// frame (it takes about 300 frames here), where the layout shows it.
+const MAX_FRAMES: usize = 5000;
 
 /// What to render of the app.
 #[derive(Clone, Debug, PartialEq)]
@@ -129,7 +132,14 @@ fn render_on(
         egui::vec2(picture.size_pt[0] as f32, picture.size_pt[1] as f32),
     );
     let mut output = egui::FullOutput::default();
-    for _ in 0..WARM_UP_FRAMES {
+    // Frames since a shown atlas last was incomplete (the one after it completes draws it
+    // as complete).
+    let mut settled_frames = 0;
+    for frame_index in 0..MAX_FRAMES {
+        // After the warm-up, frames go on only while a shown atlas is filling in.
+        if frame_index >= WARM_UP_FRAMES && settled_frames >= 2 {
+            break;
+        }
         let input = egui::RawInput {
             screen_rect: Some(screen),
             ..Default::default()
@@ -146,6 +156,12 @@ fn render_on(
         }
         for id in output.textures_delta.free.drain() {
             renderer.free_texture(&id);
+        }
+        let atlas = app.atlas_view();
+        if atlas.transform().is_some() && !atlas.is_complete() {
+            settled_frames = 0;
+        } else {
+            settled_frames += 1;
         }
     }
     let ppp = ctx.pixels_per_point();

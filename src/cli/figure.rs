@@ -33,7 +33,7 @@ const MAX_IC_ABS: f64 = 1.0e6;
 #[derive(Debug, Args)]
 pub struct FigureArgs {
     /// The view: phase-plane, potential, time-series, bifurcation, period-energy (SVG, PNG
-    /// or CSV), scene (the 3D view) or app (the whole window) (PNG only).
+    /// or CSV); scene (the 3D view), atlas, lambda-psi or app (the whole window) (PNG only).
     #[arg(value_name = "VIEW", value_parser = parse_view)]
     pub view: CliView,
     /// PNG only: pixels per point, a whole number in [1, 8]: the picture has
@@ -86,17 +86,28 @@ pub struct FigureArgs {
 pub enum CliView {
     /// A plot view.
     Plot(FigureView),
-    /// The 3D view alone.
-    Scene,
+    /// A view drawn only by the app: the 3D view (`scene`), the regime atlas (`atlas`), the
+    /// (λ, ψ) map (`lambda-psi`).
+    AppOnly(ViewKind),
     /// The whole window.
     App,
 }
+
+/// The views only the app draws, by their names here.
+const APP_ONLY: [(&str, ViewKind); 3] = [
+    ("scene", ViewKind::Scene),
+    ("atlas", ViewKind::Atlas),
+    ("lambda-psi", ViewKind::LambdaPsi),
+];
 
 impl CliView {
     fn name(self) -> &'static str {
         match self {
             Self::Plot(v) => v.name(),
-            Self::Scene => "scene",
+            Self::AppOnly(kind) => APP_ONLY
+                .iter()
+                .find(|(_, k)| *k == kind)
+                .map_or("app", |(name, _)| name),
             Self::App => "app",
         }
     }
@@ -109,7 +120,7 @@ impl CliView {
             Self::Plot(FigureView::TimeSeries) => ViewKind::TimeSeries,
             Self::Plot(FigureView::Bifurcation) => ViewKind::Bifurcation,
             Self::Plot(FigureView::PeriodEnergy) => ViewKind::PeriodEnergy,
-            Self::Scene => ViewKind::Scene,
+            Self::AppOnly(kind) => kind,
             Self::App => return Layout::default(),
         };
         Layout::view(kind)
@@ -372,13 +383,21 @@ pub fn run_for(sim: &mut Sim, t_s: f64) {
 }
 
 fn parse_view(s: &str) -> Result<CliView, String> {
-    match s.trim() {
-        "scene" => Ok(CliView::Scene),
-        "app" => Ok(CliView::App),
-        name => FigureView::from_name(name)
-            .map(CliView::Plot)
-            .ok_or_else(|| format!("unknown view; allowed: {}, scene, app", FigureView::names())),
+    let name = s.trim();
+    if name == "app" {
+        return Ok(CliView::App);
     }
+    if let Some((_, kind)) = APP_ONLY.iter().find(|(n, _)| *n == name) {
+        return Ok(CliView::AppOnly(*kind));
+    }
+    FigureView::from_name(name)
+        .map(CliView::Plot)
+        .ok_or_else(|| {
+            format!(
+                "unknown view; allowed: {}, scene, atlas, lambda-psi, app",
+                FigureView::names()
+            )
+        })
 }
 
 fn parse_scale(s: &str) -> Result<u32, String> {

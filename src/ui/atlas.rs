@@ -406,7 +406,7 @@ impl AtlasView {
     /// The axis choices and the progress.
     fn controls_ui(&mut self, ui: &mut egui::Ui) {
         let before = (self.x_field, self.y_field);
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Regimes over");
             for (salt, field) in [
                 ("atlas_x", &mut self.x_field),

@@ -125,7 +125,7 @@ impl BifurcationView {
         intents: &mut Vec<Intent>,
     ) {
         let params = *sim.params();
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label("Equilibria φ* against");
             egui::ComboBox::from_id_salt("bifurcation_param")
                 .selected_text(field_label(self.field))

@@ -49,14 +49,14 @@ impl BookmarksView {
         current: Option<usize>,
         actions: &mut Vec<BookmarkAction>,
     ) {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.strong(if title.is_empty() { "Lecture" } else { title });
             ui.weak(format!(
                 "{} bookmarks · PageDown/PageUp or the arrow keys step",
                 entries.len()
             ));
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.new_name)
                     .hint_text("name of this state")

@@ -34,7 +34,7 @@ pub fn potential_ui(
     palette: &Palette,
     intents: &mut Vec<Intent>,
 ) -> egui::Rect {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.label("V(φ) [1/s²]");
         egui::ComboBox::from_id_salt("overlay")
             .selected_text(match view.overlay {

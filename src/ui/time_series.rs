@@ -24,7 +24,7 @@ pub fn time_series_ui(
     hover_t_s: Option<f64>,
     palette: &Palette,
 ) -> (egui::Rect, Option<f64>) {
-    ui.horizontal(|ui| {
+    ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut view.show_dphi, "φ'(t)");
         ui.label("window");
         for w in WINDOWS_S {
