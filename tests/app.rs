@@ -26,20 +26,6 @@ fn harness(settings: Settings) -> Harness<'static, GyrorotorApp> {
         .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None))
 }
 
-fn click_at(h: &mut Harness<'_, GyrorotorApp>, pos: Pos2, button: egui::PointerButton) {
-    h.hover_at(pos);
-    h.run_steps(1);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-    }
-    h.run_steps(3);
-}
-
 #[test]
 fn dragging_a_slider_changes_the_coefficients_shown() {
     let mut h = harness(Settings::default());
@@ -71,7 +57,7 @@ fn click_adds_a_trajectory_at_the_point_and_right_click_removes_it() {
     let transform = h.state().phase_plane_transform().unwrap();
     let target = PlotPoint::new(0.5, 3.0);
     let pos = transform.position_from_point(&target);
-    click_at(&mut h, pos, egui::PointerButton::Primary);
+    common::click(&mut h, pos, egui::PointerButton::Primary);
     let trajectories = h.state().sim().trajectories();
     assert_eq!(trajectories.len(), 1, "one click, one trajectory");
     let ic = trajectories[0].initial;
@@ -94,7 +80,7 @@ fn click_adds_a_trajectory_at_the_point_and_right_click_removes_it() {
     h.run_steps(10);
     assert!(h.state().sim().trajectories()[0].steps() > 0);
     // A right-click near it removes it.
-    click_at(
+    common::click(
         &mut h,
         pos + egui::vec2(2.0, 1.0),
         egui::PointerButton::Secondary,
@@ -343,7 +329,7 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     let pp = layout.phase_plane.unwrap();
     assert!(!pp.intersects(layout.scene.unwrap()) && !pp.intersects(layout.potential.unwrap()));
     let before = h.state().sim().trajectories().len();
-    click_at(
+    common::click(
         &mut h,
         pp.center() + egui::vec2(0.3 * pp.width(), -0.3 * pp.height()),
         egui::PointerButton::Primary,
@@ -351,7 +337,7 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     assert_eq!(h.state().sim().trajectories().len(), before + 1);
     // The ω2 slider's rail: a press at its right end sets ω2 near the top of its range.
     let rail = layout.sliders["omega2"];
-    click_at(
+    common::click(
         &mut h,
         rail.right_center() - egui::vec2(2.0, 0.0),
         egui::PointerButton::Primary,

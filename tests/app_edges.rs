@@ -174,17 +174,7 @@ fn a_click_on_t_of_e_starts_an_orbit_of_that_energy_and_period() {
     let transform = h.state().period_energy_view().transform().unwrap();
     let pos = transform.position_from_point(&PlotPoint::new(point[0], point[1]));
     let clicked_energy = transform.value_from_position(pos).x;
-    h.hover_at(pos);
-    h.run_steps(1);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-    }
-    h.run_steps(2);
+    common::click(&mut h, pos, egui::PointerButton::Primary);
     let sim = h.state().sim();
     assert_eq!(sim.trajectories().len(), 1, "one trajectory started");
     let c = sim.portrait().coefficients;
@@ -298,17 +288,7 @@ fn the_bifurcation_view_shows_the_separatrix_energies_against_the_parameter() {
     // A click in the strip sets ω2, as in the diagram above it.
     let t = h.state().bifurcation_view().energies_transform().unwrap();
     let pos = t.position_from_point(&PlotPoint::new(20.0, t.bounds().center().y));
-    h.hover_at(pos);
-    h.run_steps(1);
-    for pressed in [true, false] {
-        h.event(egui::Event::PointerButton {
-            pos,
-            button: egui::PointerButton::Primary,
-            pressed,
-            modifiers: egui::Modifiers::NONE,
-        });
-    }
-    h.run_steps(2);
+    common::click(&mut h, pos, egui::PointerButton::Primary);
     let omega2 = h.state().sim().params().omega2_rad_per_s();
     assert!((omega2 - 20.0).abs() < 0.5, "ω2 = {omega2}");
 }

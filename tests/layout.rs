@@ -439,17 +439,7 @@ fn closing_a_tab_takes_the_view_out_of_the_layout() {
     let mut closed = false;
     for dx in (4..260).step_by(4) {
         let pos = egui::pos2(phase.left() + dx as f32, phase.top() - 10.0);
-        h.hover_at(pos);
-        h.run_steps(1);
-        for pressed in [true, false] {
-            h.event(egui::Event::PointerButton {
-                pos,
-                button: egui::PointerButton::Primary,
-                pressed,
-                modifiers: egui::Modifiers::NONE,
-            });
-        }
-        h.run_steps(2);
+        common::click(&mut h, pos, egui::PointerButton::Primary);
         if !h.state().view().layout.contains(ViewKind::PhasePlane) {
             closed = true;
             break;

@@ -40,3 +40,23 @@ pub fn drag<S>(
     h.drop_at(to);
     h.run_steps(2);
 }
+
+/// A click of `button` at `pos`: the pointer moves there (a frame), the button goes down and
+/// up, and three frames let the app take it.
+pub fn click<S>(
+    h: &mut egui_kittest::Harness<'_, S>,
+    pos: egui::Pos2,
+    button: egui::PointerButton,
+) {
+    h.hover_at(pos);
+    h.run_steps(1);
+    for pressed in [true, false] {
+        h.event(egui::Event::PointerButton {
+            pos,
+            button,
+            pressed,
+            modifiers: egui::Modifiers::NONE,
+        });
+    }
+    h.run_steps(3);
+}
