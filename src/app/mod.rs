@@ -828,6 +828,7 @@ impl eframe::App for GyrorotorApp {
                         palette: &palette,
                         intents,
                         gpu,
+                        closable: chrome,
                         bookmarks: views::BookmarksFrame {
                             title: &self.lecture.title,
                             entries: &entries,

@@ -97,6 +97,8 @@ pub struct Frame<'a> {
     pub intents: &'a mut Vec<Intent>,
     /// Whether the 3D view can draw.
     pub gpu: SceneGpu,
+    /// Whether tabs show their close button (not in a figure).
+    pub closable: bool,
     /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
     pub bookmarks: BookmarksFrame<'a>,
 }
@@ -140,6 +142,7 @@ impl Views {
             palette,
             intents,
             gpu,
+            closable,
             bookmarks,
         } = frame;
         let mut behavior = Behavior {
@@ -149,6 +152,7 @@ impl Views {
             palette,
             intents,
             gpu,
+            closable,
             bookmarks,
             shown: &mut self.shown,
         };
@@ -178,6 +182,7 @@ struct Behavior<'a, 'f> {
     palette: &'f Palette,
     intents: &'f mut Vec<Intent>,
     gpu: SceneGpu,
+    closable: bool,
     bookmarks: BookmarksFrame<'f>,
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
 }
@@ -254,7 +259,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
     }
 
     fn is_tab_closable(&self, _tiles: &Tiles<ViewKind>, _tile_id: TileId) -> bool {
-        true
+        self.closable
     }
 
     fn simplification_options(&self) -> SimplificationOptions {
