@@ -8,7 +8,6 @@ pub mod equilibria;
 pub mod geometry;
 pub mod integrators;
 pub mod orbits;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod parallel;
 pub mod params;
 pub mod period_energy;

@@ -201,27 +201,8 @@ fn compute(base: &Params, x: &AtlasAxis, y: &AtlasAxis, cells: &[u32]) -> Vec<Op
             .ok()?;
         Some(Regime::at(&p))
     };
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        // Below a few hundred cells a thread costs more than it saves.
-        let threads = crate::physics::parallel::available_threads();
-        if threads > 1 && cells.len() >= 512 {
-            let parts = crate::physics::parallel::map_chunks(
-                cells,
-                cells.len().div_ceil(threads),
-                |part| part.iter().map(one).collect::<Vec<_>>(),
-            );
-            return parts
-                .into_iter()
-                .flat_map(|part| match part {
-                    Ok(part) => part,
-                    // A thread panics only on a bug: let that panic surface here.
-                    Err(payload) => std::panic::resume_unwind(payload),
-                })
-                .collect();
-        }
-    }
-    cells.iter().map(one).collect()
+    // Below a few hundred cells a thread costs more than it saves.
+    crate::physics::parallel::map_each(cells, 512, one)
 }
 
 /// Every cell index of an nx × ny grid once, coarse to fine: first the cells on every

@@ -269,27 +269,8 @@ fn sweep_lines(
             })
             .collect())
     };
-    #[cfg(not(target_arch = "wasm32"))]
-    {
-        // A sweep takes some 30 µs: below a dozen lines a thread costs more than it saves.
-        let threads = crate::physics::parallel::available_threads();
-        if threads > 1 && lines.len() >= 12 {
-            let parts = crate::physics::parallel::map_chunks(
-                lines,
-                lines.len().div_ceil(threads),
-                |part| part.iter().map(one).collect::<Vec<_>>(),
-            );
-            return parts
-                .into_iter()
-                .flat_map(|part| match part {
-                    Ok(part) => part,
-                    // A thread panics only on a bug: let that panic surface here.
-                    Err(payload) => std::panic::resume_unwind(payload),
-                })
-                .collect();
-        }
-    }
-    lines.iter().map(one).collect()
+    // A sweep takes some 30 µs: below a dozen lines a thread costs more than it saves.
+    crate::physics::parallel::map_each(lines, 12, one)
 }
 
 /// The coarsest stride of the lines (as for the cells: the largest power of two below the
