@@ -387,26 +387,9 @@ fn snapshot_of_the_whole_app() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
-/// A scratch directory of its own for one test (removed first if a previous run left it).
-fn scratch_dir(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("gyrorotor-cli-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn dir_entries(dir: &std::path::Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
-
 #[test]
 fn a_failed_snapshot_leaves_the_old_file_untouched() {
-    let dir = scratch_dir("keep");
+    let dir = common::cli::scratch_dir("cli-keep");
     let keep = dir.join("keep.png");
     let old = b"the figure of last week".to_vec();
     std::fs::write(&keep, &old).unwrap();
@@ -431,7 +414,7 @@ fn a_failed_snapshot_leaves_the_old_file_untouched() {
             "{view}: keep.png changed"
         );
         assert_eq!(
-            dir_entries(&dir),
+            common::cli::dir_entries(&dir),
             ["keep.png"],
             "{view}: a file was left behind"
         );
@@ -455,20 +438,20 @@ fn a_failed_snapshot_leaves_the_old_file_untouched() {
     assert_eq!(o.status.code(), Some(2), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
     assert!(err.contains("--out"), "{err}");
-    assert_eq!(dir_entries(&dir), ["keep.png", "taken.png"]);
+    assert_eq!(common::cli::dir_entries(&dir), ["keep.png", "taken.png"]);
     assert!(taken.is_dir());
     // And a good render replaces the old file whole.
     json(&[
         "snapshot", "--view", "scene", "--out", path, "--width", "64", "--height", "48",
     ]);
     assert_eq!(&std::fs::read(&keep).unwrap()[1..4], b"PNG");
-    assert_eq!(dir_entries(&dir), ["keep.png", "taken.png"]);
+    assert_eq!(common::cli::dir_entries(&dir), ["keep.png", "taken.png"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn snapshot_prints_the_path_as_json_whatever_it_contains() {
-    let dir = scratch_dir("json").join("a \"quoted\" dir\\with back\\slashes");
+    let dir = common::cli::scratch_dir("cli-json").join("a \"quoted\" dir\\with back\\slashes");
     std::fs::create_dir_all(&dir).unwrap();
     // "café" with a combining acute accent (e + U+0301), spaces, quotes, a tab-free name.
     let out = dir.join("cafe\u{301} au \"lait\" \\ 1.png");
@@ -487,7 +470,7 @@ fn snapshot_prints_the_path_as_json_whatever_it_contains() {
 #[test]
 fn a_path_that_is_not_utf8_still_gives_valid_json() {
     use std::os::unix::ffi::OsStrExt as _;
-    let dir = scratch_dir("non-utf8");
+    let dir = common::cli::scratch_dir("cli-non-utf8");
     let out = dir.join(std::ffi::OsStr::from_bytes(b"fig\xff.png"));
     let o = Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
         .arg("snapshot")
@@ -507,7 +490,7 @@ fn a_path_that_is_not_utf8_still_gives_valid_json() {
 
 #[test]
 fn the_scene_snapshot_shows_the_disc_far_out_on_the_shaft() {
-    let dir = scratch_dir("far-disc");
+    let dir = common::cli::scratch_dir("cli-far-disc");
     let out = dir.join("far.png");
     json(&[
         "snapshot",

@@ -9,9 +9,9 @@
 mod common;
 
 use std::f64::consts::PI;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use common::cli::{json, keys, num, refused, run};
+use common::cli::{dir_entries, json, keys, num, refused, run, scratch_dir};
 use gyrorotor::figure::{
     self, EQUILIBRIA_HEADER, FigureOptions, FigureView, TRAJECTORIES_HEADER, caption_lines,
     trajectory_color_rgb,
@@ -532,25 +532,9 @@ fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
 
 // --- the command line ---
 
-fn scratch(name: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("gyrorotor-figure-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).unwrap();
-    dir
-}
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
-}
-
 #[test]
 fn the_cli_writes_each_view_and_says_so() {
-    let dir = scratch("views");
+    let dir = scratch_dir("figure-views");
     for view in FigureView::ALL {
         let out = dir.join(format!("{}.svg", view.name()));
         let out_s = out.to_str().unwrap();
@@ -609,7 +593,7 @@ fn the_cli_writes_each_view_and_says_so() {
 
 #[test]
 fn the_cli_csv_is_the_live_simulation_s() {
-    let dir = scratch("csv");
+    let dir = scratch_dir("figure-csv");
     let out = dir.join("t.csv");
     let out_s = out.to_str().unwrap();
     let v = json(&[
@@ -682,7 +666,7 @@ fn the_cli_csv_is_the_live_simulation_s() {
 
 #[test]
 fn the_cli_refuses_bad_input_naming_the_flag() {
-    let dir = scratch("refused");
+    let dir = scratch_dir("figure-refused");
     let svg = dir.join("f.svg");
     let svg_s = svg.to_str().unwrap();
     let cases: Vec<(Vec<String>, &[&str])> = vec![
@@ -875,7 +859,7 @@ fn the_cli_refuses_bad_input_naming_the_flag() {
             assert!(err.contains(w), "{argv:?}: {w} in {err}");
         }
     }
-    assert!(entries(&dir).is_empty(), "{:?}", entries(&dir));
+    assert!(dir_entries(&dir).is_empty(), "{:?}", dir_entries(&dir));
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -883,7 +867,7 @@ fn the_cli_refuses_bad_input_naming_the_flag() {
 /// left beside it.
 #[test]
 fn a_failed_figure_leaves_the_existing_file_untouched() {
-    let dir = scratch("atomic");
+    let dir = scratch_dir("figure-atomic");
     let target = dir.join("kept.svg");
     std::fs::write(&target, b"old figure").unwrap();
     let target_s = target.to_str().unwrap();
@@ -897,13 +881,13 @@ fn a_failed_figure_leaves_the_existing_file_untouched() {
     let err = refused(&["figure", "phase-plane", "--out", blocked.to_str().unwrap()]);
     assert!(err.contains("--out"), "{err}");
     assert_eq!(std::fs::read(blocked.join("inside")).unwrap(), b"kept");
-    assert_eq!(entries(&dir), ["blocked.svg", "kept.svg"]);
+    assert_eq!(dir_entries(&dir), ["blocked.svg", "kept.svg"]);
     // And a good run replaces the file whole.
     let out = run(&["figure", "phase-plane", "--out", target_s]);
     assert!(out.status.success());
     let text = std::fs::read_to_string(&target).unwrap();
     roxmltree::Document::parse(&text).unwrap();
-    assert_eq!(entries(&dir), ["blocked.svg", "kept.svg"]);
+    assert_eq!(dir_entries(&dir), ["blocked.svg", "kept.svg"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -940,8 +924,7 @@ fn png_rgba(bytes: &[u8]) -> (u32, u32, Vec<u8>) {
 
 #[test]
 fn a_png_at_scale_2_has_twice_the_pixels_each_way_and_shows_the_view() {
-    let dir = std::env::temp_dir().join(format!("gyrorotor-figure-png-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch_dir("figure-png");
     for view in ["phase-plane", "bifurcation", "scene"] {
         let one = dir.join(format!("{view}-1.png"));
         let two = dir.join(format!("{view}-2.png"));
