@@ -1,6 +1,7 @@
 //! The WebAssembly front end: starts the same app on the page's canvas, restores the state
 //! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
-//! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`; see the README), and replaces
+//! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`, `export()`; see the
+//! README), saves exports as downloads and opens lecture files (picked or dropped), and replaces
 //! the loading message with a readable one when the app cannot start or stops on a panic.
 
 use std::cell::RefCell;
@@ -10,8 +11,10 @@ use eframe::egui;
 use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::{Closure, JsValue};
 
+use crate::app::export::{ExportedFile, FileStore, OpenOutcome, SaveOutcome};
 use crate::app::script::{Layout, ScriptState, SetCommand};
 use crate::app::{GyrorotorApp, LECTURE_KEY, SETTINGS_KEY};
+use crate::ui::export::ExportRequest;
 
 use crate::frame_timing::FrameTimings;
 
@@ -42,6 +45,10 @@ struct Shared {
     ctx: Option<egui::Context>,
     /// Where the frames' time went since the last `timing()`.
     timings: FrameTimings,
+    /// `export()` calls not yet handed to the app, with their promise's resolve and reject.
+    exports: Vec<(ExportRequest, js_sys::Function, js_sys::Function)>,
+    /// Files the user opened (file picker) or dropped, read, not yet handed to the app.
+    opened_files: Vec<(String, Result<Vec<u8>, String>)>,
 }
 
 type SharedRef = Rc<RefCell<Shared>>;
@@ -62,6 +69,8 @@ struct WebApp {
     written_at_s: f64,
     /// When this frame's `logic` began [ms, `performance.now()`].
     frame_start_ms: Option<f64>,
+    /// The scripts' exports under way: the app's number, the promise's resolve and reject.
+    exports: Vec<(u64, js_sys::Function, js_sys::Function)>,
 }
 
 /// `performance.now()` [ms], where the page has it.
@@ -106,11 +115,41 @@ impl WebApp {
 impl eframe::App for WebApp {
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
         self.frame_start_ms = now_ms();
-        let commands = std::mem::take(&mut self.shared.borrow_mut().commands);
+        let (commands, exports, files) = {
+            let mut shared = self.shared.borrow_mut();
+            (
+                std::mem::take(&mut shared.commands),
+                std::mem::take(&mut shared.exports),
+                std::mem::take(&mut shared.opened_files),
+            )
+        };
         for command in &commands {
             self.app.apply_script(command);
         }
+        for (name, bytes) in files {
+            match bytes {
+                Ok(bytes) => {
+                    self.app.open_file(&name, &bytes);
+                }
+                Err(why) => self.app.file_unreadable(&name, &why),
+            }
+        }
+        for (request, resolve, reject) in exports {
+            let id = self.app.export_for_script(request);
+            self.exports.push((id, resolve, reject));
+        }
+        read_dropped_files(ctx, &self.shared);
         self.app.logic(ctx, frame);
+        for (id, file) in self.app.take_script_exports() {
+            let Some(at) = self.exports.iter().position(|(k, _, _)| *k == id) else {
+                continue;
+            };
+            let (_, resolve, reject) = self.exports.swap_remove(at);
+            let _ = match file {
+                Ok(file) => resolve.call1(&JsValue::NULL, &JsValue::from(file.script_value())),
+                Err(why) => reject.call1(&JsValue::NULL, &js_sys::Error::new(&why).into()),
+            };
+        }
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
@@ -146,6 +185,111 @@ impl eframe::App for WebApp {
     fn clear_color(&self, visuals: &egui::Visuals) -> [f32; 4] {
         visuals.panel_fill.to_normalized_gamma_f32()
     }
+}
+
+/// Reads the files dropped on the page (the browser gives their contents asynchronously) and
+/// hands them to the app through `shared` in a later frame.
+fn read_dropped_files(ctx: &egui::Context, shared: &SharedRef) {
+    for file in ctx.input(|i| i.raw.dropped_files.clone()) {
+        let shared = Rc::clone(shared);
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.path().file_name().map_or_else(
+                || "the dropped file".to_owned(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            let bytes = file.bytes_async().await;
+            deliver_opened_file(&shared, name, bytes);
+        });
+    }
+}
+
+/// Hands an opened or dropped file to the app in the next frame.
+fn deliver_opened_file(shared: &SharedRef, name: String, bytes: Result<Vec<u8>, String>) {
+    let mut shared = shared.borrow_mut();
+    shared.opened_files.push((name, bytes));
+    if let Some(ctx) = &shared.ctx {
+        ctx.request_repaint();
+    }
+}
+
+/// The page's files: a download for each file saved, the browser's file picker to open a
+/// lecture.
+struct PageFiles {
+    shared: SharedRef,
+}
+
+/// Starts a download of `file` under its name.
+fn download(file: &ExportedFile) -> Result<(), JsValue> {
+    let window = web_sys::window().ok_or_else(|| JsValue::from_str("no window"))?;
+    let document = window
+        .document()
+        .ok_or_else(|| JsValue::from_str("no document"))?;
+    let parts = js_sys::Array::new();
+    parts.push(&js_sys::Uint8Array::from(file.bytes.as_slice()));
+    let options = web_sys::BlobPropertyBag::new();
+    options.set_type(file.mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&parts, &options)?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob)?;
+    let anchor: web_sys::HtmlAnchorElement = document.create_element("a")?.dyn_into()?;
+    anchor.set_href(&url);
+    anchor.set_download(&file.name);
+    anchor.click();
+    web_sys::Url::revoke_object_url(&url)?;
+    Ok(())
+}
+
+impl FileStore for PageFiles {
+    fn save(&mut self, file: &ExportedFile) -> SaveOutcome {
+        match download(file) {
+            Ok(()) => SaveOutcome::Saved("your downloads".to_owned()),
+            Err(e) => SaveOutcome::Failed(format!(
+                "the browser refused the download ({})",
+                js_error_text(&e)
+            )),
+        }
+    }
+
+    fn open_lecture(&mut self) -> OpenOutcome {
+        match pick_file(&self.shared) {
+            Ok(()) => OpenOutcome::Later,
+            Err(e) => OpenOutcome::Failed(format!(
+                "the browser has no file picker here ({})",
+                js_error_text(&e)
+            )),
+        }
+    }
+}
+
+/// Opens the browser's file picker for a lecture file; the file chosen reaches the app
+/// through `shared`.
+fn pick_file(shared: &SharedRef) -> Result<(), JsValue> {
+    let document = web_sys::window()
+        .and_then(|w| w.document())
+        .ok_or_else(|| JsValue::from_str("no document"))?;
+    let input: web_sys::HtmlInputElement = document.create_element("input")?.dyn_into()?;
+    input.set_type("file");
+    input.set_accept(".json,application/json");
+    let chosen = input.clone();
+    let shared = Rc::clone(shared);
+    let on_change = Closure::<dyn FnMut()>::new(move || {
+        let Some(file) = chosen.files().and_then(|files| files.get(0)) else {
+            return;
+        };
+        let shared = Rc::clone(&shared);
+        wasm_bindgen_futures::spawn_local(async move {
+            let name = file.name();
+            let bytes = wasm_bindgen_futures::JsFuture::from(file.array_buffer())
+                .await
+                .map(|buffer| js_sys::Uint8Array::new(&buffer).to_vec())
+                .map_err(|e| js_error_text(&e));
+            deliver_opened_file(&shared, name, bytes);
+        });
+    });
+    input.set_onchange(Some(on_change.as_ref().unchecked_ref()));
+    // The input lives as long as the page may still fire its change.
+    on_change.forget();
+    input.click();
+    Ok(())
 }
 
 fn status_element() -> Option<web_sys::Element> {
@@ -252,6 +396,39 @@ fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsVal
     });
     js_sys::Reflect::set(&api, &"timing".into(), &timing.into_js_value())?;
 
+    let s = Rc::clone(shared);
+    let export = Closure::<dyn Fn(JsValue, JsValue, JsValue) -> js_sys::Promise>::new(
+        move |view: JsValue, format: JsValue, options: JsValue| {
+            let options = js_sys::JSON::stringify(&options)
+                .ok()
+                .and_then(|t| t.as_string())
+                .and_then(|t| serde_json::from_str::<serde_json::Value>(&t).ok())
+                .unwrap_or(serde_json::Value::Null);
+            let request = ExportRequest::parse(
+                &view.as_string().unwrap_or_default(),
+                &format.as_string().unwrap_or_default(),
+                &options,
+            );
+            let request = match request {
+                Ok(request) => request,
+                Err(why) => {
+                    return js_sys::Promise::reject(
+                        &js_sys::Error::new(&format!("export: {why}")).into(),
+                    );
+                }
+            };
+            let s = Rc::clone(&s);
+            js_sys::Promise::new(&mut |resolve, reject| {
+                let mut shared = s.borrow_mut();
+                shared.exports.push((request, resolve, reject));
+                if let Some(ctx) = &shared.ctx {
+                    ctx.request_repaint();
+                }
+            })
+        },
+    );
+    js_sys::Reflect::set(&api, &"export".into(), &export.into_js_value())?;
+
     js_sys::Reflect::set(window, &"gyrorotor".into(), &api)?;
     Ok(())
 }
@@ -324,6 +501,9 @@ pub fn start() {
                     app.restore_lecture(lecture.as_deref());
                     app.attach(cc);
                     app.set_link_base(base);
+                    app.set_file_store(Box::new(PageFiles {
+                        shared: Rc::clone(&app_shared),
+                    }));
                     {
                         let mut shared = app_shared.borrow_mut();
                         push_warnings(&mut shared, warnings.lines());
@@ -336,6 +516,7 @@ pub fn start() {
                         written_query: None,
                         written_at_s: f64::NEG_INFINITY,
                         frame_start_ms: None,
+                        exports: Vec::new(),
                     }))
                 }),
             )

@@ -3,9 +3,9 @@
 //! [`link`] writes and reads the state as a query string; [`script`] is the data of the
 //! page's scripting interface.
 
+pub mod export;
 pub mod lecture;
 pub mod link;
-#[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 mod saved;
 pub mod script;
@@ -119,6 +119,10 @@ pub struct GyrorotorApp {
     /// Whether the window's controls, parameters and notices are drawn (else the views
     /// alone, as a figure).
     chrome: bool,
+    /// The exports asked for and under way.
+    exports: export::Exports,
+    /// The window's size at the last frame [points].
+    screen_size_pt: egui::Vec2,
 }
 
 /// How long the parameters take to reach a bookmark's [s].
@@ -184,6 +188,8 @@ impl GyrorotorApp {
             bookmark: None,
             morph: None,
             chrome: true,
+            exports: export::Exports::default(),
+            screen_size_pt: egui::vec2(1280.0, 800.0),
         }
     }
 
@@ -325,6 +331,19 @@ impl GyrorotorApp {
             crate::scene::egui_adapter::install(render_state);
             self.scene_gpu = SceneGpu::Ready;
         }
+    }
+
+    /// Installs the fonts and the 3D scene on another context and renderer (an offscreen
+    /// picture on the window's device: the device's error handler stays the window's).
+    pub fn attach_offscreen(
+        &mut self,
+        ctx: &egui::Context,
+        render_state: &eframe::egui_wgpu::RenderState,
+    ) {
+        ctx.set_fonts(theme::font_definitions());
+        self.fonts_installed = true;
+        crate::scene::egui_adapter::install(render_state);
+        self.scene_gpu = SceneGpu::Ready;
     }
 
     /// Whether the 3D view draws (false without a renderer, or after a GPU error).
@@ -586,6 +605,11 @@ impl GyrorotorApp {
             A::Delete(_) => {}
             A::LoadBuiltIn => self.set_lecture(lecture::Lecture::paper(), true),
             A::ClearAll => self.set_lecture(lecture::Lecture::default(), false),
+            A::OpenFile => self.exports.ask_open_lecture(),
+            A::SaveFile => self.export(crate::ui::export::ExportRequest {
+                target: crate::ui::export::ExportTarget::Lecture,
+                format: crate::ui::export::ExportFormat::LectureJson,
+            }),
         }
     }
 
@@ -666,8 +690,9 @@ impl GyrorotorApp {
 }
 
 impl eframe::App for GyrorotorApp {
-    fn logic(&mut self, ctx: &egui::Context, _frame: &mut eframe::Frame) {
+    fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
         self.check_gpu_errors();
+        self.run_exports(ctx, frame);
         self.shortcuts(ctx);
         if let Some(morph) = &mut self.morph {
             let now_s = ctx.input(|i| i.time);
@@ -702,6 +727,9 @@ impl eframe::App for GyrorotorApp {
             self.applied_presentation = Some(self.view.presentation);
         }
         let palette = Palette::new(self.view.presentation);
+        self.screen_size_pt = ctx.content_rect().size();
+        let shown: Vec<ViewKind> = self.views.shown().iter().map(|(k, _)| *k).collect();
+        let mut export_requests = Vec::new();
         self.views.begin_frame();
         let sim = &self.sim;
         let view = &mut self.view;
@@ -735,7 +763,12 @@ impl eframe::App for GyrorotorApp {
                         available: self.link_base.is_some(),
                         just_copied: self.link_copied_at_s.is_some_and(|t| now_s - t < 2.0),
                     };
-                    if controls::controls_ui(ui, sim, view, intents, link_control) {
+                    let menus = controls::Menus {
+                        link: link_control,
+                        shown_views: &shown,
+                        exports: &mut export_requests,
+                    };
+                    if controls::controls_ui(ui, sim, view, intents, menus) {
                         copy_link = true;
                     }
                 });
@@ -829,6 +862,7 @@ impl eframe::App for GyrorotorApp {
                         intents,
                         gpu,
                         closable: chrome,
+                        exports: &mut export_requests,
                         bookmarks: views::BookmarksFrame {
                             title: &self.lecture.title,
                             entries: &entries,
@@ -840,6 +874,9 @@ impl eframe::App for GyrorotorApp {
             });
         for action in actions {
             self.apply_bookmark_action(action);
+        }
+        for request in export_requests {
+            self.export(request);
         }
         if let Some(forward) = step {
             self.step_bookmark(forward);
@@ -874,6 +911,10 @@ pub fn run_native(start: Start) -> eframe::Result {
     eframe::run_native(
         "gyrorotor",
         options,
-        Box::new(move |cc| Ok(Box::new(GyrorotorApp::new(cc, start)))),
+        Box::new(move |cc| {
+            let mut app = GyrorotorApp::new(cc, start);
+            app.set_file_store(Box::new(export::DialogStore));
+            Ok(Box::new(app))
+        }),
     )
 }

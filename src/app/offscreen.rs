@@ -1,18 +1,22 @@
-//! The app rendered offscreen (natively), by egui's own wgpu renderer with the 3D scene's
-//! paint callback — the same draw path as the window: `gyrorotor snapshot --view app`,
-//! `gyrorotor figure … --out FILE.png` and the app's PNG export.
+//! The app rendered offscreen, by egui's own wgpu renderer with the 3D scene's paint callback
+//! — the same draw path as the window: `gyrorotor snapshot --view app`, `gyrorotor figure …
+//! --out FILE.png` and the app's PNG export (natively and on the web).
+//!
+//! The picture is laid out at its size in points and drawn `scale` times finer (egui's
+//! pixels per point): text and lines are sharp at every scale, never an upscaled image.
 
 use std::sync::Arc;
+use std::sync::mpsc;
 
 use eframe::egui;
 use eframe::egui_wgpu;
 use eframe::wgpu;
 
 use super::{GyrorotorApp, Settings};
+#[cfg(not(target_arch = "wasm32"))]
 use crate::physics::{Params, State};
-use crate::scene::gpu_errors::capture;
-use crate::scene::renderer::{headless_adapter, read_texture};
 use crate::sim::Intent;
+#[cfg(not(target_arch = "wasm32"))]
 use crate::ui::layout::Layout;
 
 /// Frames run before the picture (layout settles, fonts load).
@@ -20,6 +24,8 @@ const WARM_UP_FRAMES: usize = 4;
 /// Most frames run: enough for the regime atlas to complete within its time budget per
 /// frame (it takes about 300 frames here), where the layout shows it.
 const MAX_FRAMES: usize = 5000;
+/// The texture format of every offscreen picture (RGBA rows, as PNG wants them).
+const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
 
 /// What to render of the app.
 #[derive(Clone, Debug, PartialEq)]
@@ -46,10 +52,75 @@ impl AppPicture {
     pub fn size_px(&self) -> [u32; 2] {
         [self.size_pt[0] * self.scale, self.size_pt[1] * self.scale]
     }
+
+    /// The app this picture shows: built from the settings, the simulation advanced by
+    /// `t_s` in whole paused steps.
+    pub fn app(&self) -> GyrorotorApp {
+        let mut app = GyrorotorApp::from_settings(self.settings.clone(), None);
+        app.set_chrome(self.chrome);
+        if let Some(i) = self.selected {
+            app.push_intent(Intent::Select(i));
+        }
+        if let Some(field) = self.bifurcation_field {
+            app.set_bifurcation_field(field);
+        }
+        app.push_intent(Intent::SetRunning(false));
+        // Advance in whole steps while paused: the Step intent is 10 ms.
+        let steps =
+            (self.t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;
+        for _ in 0..steps {
+            app.push_intent(Intent::Step);
+        }
+        app
+    }
+}
+
+/// The GPU an offscreen picture is drawn on: a headless device (the command line), or the
+/// window's own (the app's export).
+#[derive(Clone)]
+pub struct Gpu {
+    /// The instance.
+    pub instance: wgpu::Instance,
+    /// The adapter.
+    pub adapter: wgpu::Adapter,
+    /// The device.
+    pub device: wgpu::Device,
+    /// Its queue.
+    pub queue: wgpu::Queue,
+}
+
+impl Gpu {
+    /// The GPU of a window's renderer.
+    pub fn of(render_state: &egui_wgpu::RenderState) -> Self {
+        Self {
+            instance: render_state.instance.clone(),
+            adapter: render_state.adapter.clone(),
+            device: render_state.device.clone(),
+            queue: render_state.queue.clone(),
+        }
+    }
+
+    /// A headless device (the software Vulkan adapter where there is no GPU).
+    #[cfg(not(target_arch = "wasm32"))]
+    pub fn headless() -> Result<Self, String> {
+        let (instance, adapter, device, queue) = crate::scene::renderer::headless_adapter()?;
+        Ok(Self {
+            instance,
+            adapter,
+            device,
+            queue,
+        })
+    }
+
+    /// The largest picture side the device takes [px].
+    pub fn max_side_px(&self) -> u32 {
+        self.device.limits().max_texture_dimension_2d
+    }
 }
 
 /// Renders the app in `layout` at `params`, with the first trajectory started at `start` (if
 /// given) and the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
+#[cfg(not(target_arch = "wasm32"))]
 pub fn render_app(
     params: &Params,
     start: Option<State>,
@@ -73,63 +144,68 @@ pub fn render_app(
     })
 }
 
-/// Renders what `picture` asks for. Returns RGBA rows of [`AppPicture::size_px`].
+/// Renders what `picture` asks for on a headless device. Returns RGBA rows of
+/// [`AppPicture::size_px`].
+#[cfg(not(target_arch = "wasm32"))]
 pub fn render(picture: &AppPicture) -> Result<Vec<u8>, String> {
-    let (instance, adapter, device, queue) = headless_adapter()?;
+    let gpu = Gpu::headless()?;
     // Every GPU error of the render ends as one line (not wgpu's default panic).
-    let gpu_device = device.clone();
-    capture(&gpu_device, move || {
-        render_on(instance, adapter, device, queue, picture)
+    let device = gpu.device.clone();
+    crate::scene::gpu_errors::capture(&device, move || {
+        let texture = draw(&gpu, picture.app(), picture.size_pt, picture.scale)?;
+        let [w, h] = picture.size_px();
+        crate::scene::renderer::read_texture(&gpu.device, &gpu.queue, &texture, w, h)
+            .ok_or_else(|| "cannot read the rendered image back".to_owned())
     })?
 }
 
-/// [`render`] on the given device.
-fn render_on(
-    instance: wgpu::Instance,
-    adapter: wgpu::Adapter,
-    device: wgpu::Device,
-    queue: wgpu::Queue,
-    picture: &AppPicture,
-) -> Result<Vec<u8>, String> {
-    let size_px = picture.size_px();
-    let format = wgpu::TextureFormat::Rgba8Unorm;
-    let renderer = egui_wgpu::Renderer::new(&device, format, egui_wgpu::RendererOptions::default());
+/// Runs `app` in a context of its own, laid out at `size_pt` and drawn at `scale` pixels per
+/// point on `gpu`, until it settles (a shown atlas complete); returns the picture's texture
+/// ([`FORMAT`], `size_pt · scale` pixels, readable by a copy).
+///
+/// `app` is installed on its own egui renderer (its fonts, its 3D scene resources), so that
+/// drawing it on the window's device leaves the window's renderer as it was.
+pub fn draw(
+    gpu: &Gpu,
+    mut app: GyrorotorApp,
+    size_pt: [u32; 2],
+    scale: u32,
+) -> Result<wgpu::Texture, String> {
+    let size_px = [size_pt[0] * scale, size_pt[1] * scale];
+    let max = gpu.max_side_px();
+    if size_px[0] == 0 || size_px[1] == 0 || size_px[0] > max || size_px[1] > max {
+        return Err(format!(
+            "a picture of {} × {} px: this graphics device draws at most {max} px a side",
+            size_px[0], size_px[1]
+        ));
+    }
+    let Gpu {
+        instance,
+        adapter,
+        device,
+        queue,
+    } = gpu.clone();
+    let renderer = egui_wgpu::Renderer::new(&device, FORMAT, egui_wgpu::RendererOptions::default());
     let render_state = egui_wgpu::RenderState {
-        adapter: adapter.clone(),
-        available_adapters: vec![adapter],
+        #[cfg(not(target_arch = "wasm32"))]
+        available_adapters: vec![adapter.clone()],
+        adapter,
         instance,
         device: device.clone(),
         queue: queue.clone(),
-        target_format: format,
+        target_format: FORMAT,
         renderer: Arc::new(egui::mutex::RwLock::new(renderer)),
     };
     let ctx = egui::Context::default();
-    let mut cc = eframe::CreationContext::_new_kittest(ctx.clone());
-    cc.wgpu_render_state = Some(render_state.clone());
+    app.attach_offscreen(&ctx, &render_state);
     let mut frame = eframe::Frame::_new_kittest();
     frame.wgpu_render_state = Some(render_state.clone());
 
-    let mut app = GyrorotorApp::from_settings(picture.settings.clone(), None);
-    app.set_chrome(picture.chrome);
-    app.attach(&cc);
-    if let Some(i) = picture.selected {
-        app.push_intent(Intent::Select(i));
-    }
-    if let Some(field) = picture.bifurcation_field {
-        app.set_bifurcation_field(field);
-    }
-    app.push_intent(Intent::SetRunning(false));
-    // Advance in whole steps while paused: the Step intent is 10 ms.
-    let steps =
-        (picture.t_s / (crate::sim::SINGLE_STEP_STEPS as f64 * crate::sim::DT_S)).round() as usize;
-    for _ in 0..steps {
-        app.push_intent(Intent::Step);
-    }
-    let scale = picture.scale as f32;
-    ctx.set_pixels_per_point(scale);
+    let scale_f = scale as f32;
+    ctx.set_pixels_per_point(scale_f);
     let screen = egui::Rect::from_min_size(
         egui::Pos2::ZERO,
-        egui::vec2(picture.size_pt[0] as f32, picture.size_pt[1] as f32),
+        egui::vec2(size_pt[0] as f32, size_pt[1] as f32),
     );
     let mut output = egui::FullOutput::default();
     // Frames since a shown atlas last was incomplete (the one after it completes draws it
@@ -171,7 +247,7 @@ fn render_on(
     };
     let primitives = ctx.tessellate(output.shapes, ppp);
     let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("app snapshot"),
+        label: Some("app picture"),
         size: wgpu::Extent3d {
             width: size_px[0],
             height: size_px[1],
@@ -180,7 +256,7 @@ fn render_on(
         mip_level_count: 1,
         sample_count: 1,
         dimension: wgpu::TextureDimension::D2,
-        format,
+        format: FORMAT,
         usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
         view_formats: &[],
     });
@@ -192,7 +268,7 @@ fn render_on(
     {
         let mut pass = encoder
             .begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("app snapshot"),
+                label: Some("app picture"),
                 color_attachments: &[Some(wgpu::RenderPassColorAttachment {
                     view: &view,
                     depth_slice: None,
@@ -212,7 +288,88 @@ fn render_on(
             .into_iter()
             .chain(std::iter::once(encoder.finish())),
     );
-    drop(renderer);
-    read_texture(&device, &queue, &texture, size_px[0], size_px[1])
-        .ok_or_else(|| "cannot read the rendered image back".to_owned())
+    Ok(texture)
+}
+
+/// A picture on its way back from the GPU without blocking a frame (on the web the device
+/// cannot be waited for): started by [`Readback::start`], polled by [`Readback::poll`].
+pub struct Readback {
+    buffer: wgpu::Buffer,
+    done: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+    padded_row_bytes: u32,
+    size_px: [u32; 2],
+}
+
+impl Readback {
+    /// Copies `texture` (`size_px`, [`FORMAT`]) into a buffer and asks for it to be mapped.
+    pub fn start(gpu: &Gpu, texture: &wgpu::Texture, size_px: [u32; 2]) -> Self {
+        let [w, h] = size_px;
+        let padded = (4 * w).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("picture readback"),
+            size: u64::from(padded) * u64::from(h),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = gpu.device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(h),
+                },
+            },
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        gpu.queue.submit([encoder.finish()]);
+        let (tx, done) = mpsc::channel();
+        buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        Self {
+            buffer,
+            done,
+            padded_row_bytes: padded,
+            size_px,
+        }
+    }
+
+    /// The picture's RGBA rows once the GPU has them (`None`: not yet; poll again next
+    /// frame), or why they cannot be read.
+    pub fn poll(&self, gpu: &Gpu) -> Option<Result<Vec<u8>, String>> {
+        // Not waiting: on the web this only lets finished work report.
+        let _ = gpu.device.poll(wgpu::PollType::Poll);
+        match self.done.try_recv() {
+            Err(mpsc::TryRecvError::Empty) => None,
+            Err(mpsc::TryRecvError::Disconnected) => {
+                Some(Err("the graphics device dropped the picture".to_owned()))
+            }
+            Ok(Err(e)) => Some(Err(format!("cannot read the picture back ({e})"))),
+            Ok(Ok(())) => Some(self.rows()),
+        }
+    }
+
+    fn rows(&self) -> Result<Vec<u8>, String> {
+        let [w, h] = self.size_px;
+        let slice = self.buffer.slice(..);
+        let data = slice
+            .get_mapped_range()
+            .map_err(|e| format!("cannot read the picture back ({e})"))?;
+        let row_bytes = (4 * w) as usize;
+        let mut out = Vec::with_capacity(row_bytes * h as usize);
+        for row in data.chunks(self.padded_row_bytes as usize).take(h as usize) {
+            out.extend_from_slice(&row[..row_bytes]);
+        }
+        drop(data);
+        self.buffer.unmap();
+        Ok(out)
+    }
 }

@@ -184,6 +184,16 @@ impl AtlasView {
         self.transform
     }
 
+    /// A copy for another egui context (an offscreen picture): the same atlas, its texture
+    /// uploaded again there.
+    pub fn for_another_context(&self) -> Self {
+        Self {
+            texture: None,
+            uploaded: None,
+            ..self.clone()
+        }
+    }
+
     /// Marks the view as not shown this frame (it does no work while hidden).
     pub fn hidden(&mut self) {
         self.transform = None;

@@ -30,6 +30,10 @@ pub enum BookmarkAction {
     LoadBuiltIn,
     /// Remove every bookmark.
     ClearAll,
+    /// Open a lecture file (replacing the bookmarks).
+    OpenFile,
+    /// Save the bookmarks as a lecture file.
+    SaveFile,
 }
 
 /// The view's own state: the name being typed for a new bookmark, the row being renamed.
@@ -80,6 +84,24 @@ impl BookmarksView {
             }
             if !entries.is_empty() && ui.button("clear").clicked() {
                 actions.push(BookmarkAction::ClearAll);
+            }
+        });
+        ui.horizontal_wrapped(|ui| {
+            if ui
+                .button("open lecture file…")
+                .on_hover_text(
+                    "Replace the bookmarks by a lecture file's (or drop one onto the window)",
+                )
+                .clicked()
+            {
+                actions.push(BookmarkAction::OpenFile);
+            }
+            if ui
+                .add_enabled(!entries.is_empty(), egui::Button::new("save lecture file…"))
+                .on_hover_text("The bookmarks as a lecture file (JSON), to open again or share")
+                .clicked()
+            {
+                actions.push(BookmarkAction::SaveFile);
             }
         });
         ui.separator();

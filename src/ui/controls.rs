@@ -4,6 +4,7 @@
 use eframe::egui;
 
 use super::ViewOptions;
+use super::export::{ExportRequest, export_menu_ui};
 use super::layout::{NamedLayout, ViewKind};
 use crate::sim::{DT_S, Intent, RATES, Sim};
 
@@ -34,6 +35,16 @@ pub struct LinkControl {
     pub just_copied: bool,
 }
 
+/// The menus of the controls row beyond the simulation's own controls.
+pub struct Menus<'a> {
+    /// The "copy link" control.
+    pub link: LinkControl,
+    /// The views shown in the last frame (the Export menu offers each).
+    pub shown_views: &'a [ViewKind],
+    /// Where the Export menu puts what it is asked for.
+    pub exports: &'a mut Vec<ExportRequest>,
+}
+
 /// Each view, to open (beside the others) or close.
 fn views_menu_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
     for kind in ViewKind::ALL {
@@ -50,8 +61,13 @@ pub fn controls_ui(
     sim: &Sim,
     view: &mut ViewOptions,
     intents: &mut Vec<Intent>,
-    link: LinkControl,
+    menus: Menus<'_>,
 ) -> bool {
+    let Menus {
+        link,
+        shown_views,
+        exports,
+    } = menus;
     let mut copy_link = false;
     ui.horizontal_wrapped(|ui| {
         let running = sim.is_running();
@@ -116,6 +132,12 @@ pub fn controls_ui(
         ui.menu_button("views", |ui| views_menu_ui(ui, view))
             .response
             .on_hover_text("Open or close each view; drag a view by its tab to move or split");
+        ui.separator();
+        ui.menu_button("Export", |ui| {
+            export_menu_ui(ui, shown_views, sim.selected().is_some(), exports);
+        })
+        .response
+        .on_hover_text("Save the window or a view as PNG, a plot as SVG, the numbers as CSV");
         if link.available {
             ui.separator();
             copy_link = ui

@@ -5,6 +5,7 @@ pub mod atlas;
 pub mod bifurcation;
 pub mod bookmarks;
 pub mod controls;
+pub mod export;
 pub mod help;
 pub mod lambda_psi;
 pub mod layout;

@@ -9,6 +9,7 @@ use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 use super::atlas::AtlasView;
 use super::bifurcation::BifurcationView;
 use super::bookmarks::{BookmarkAction, BookmarkEntry, BookmarksView};
+use super::export::{self, ExportRequest};
 use super::lambda_psi::LambdaPsiView;
 use super::layout::{Layout, ViewKind};
 use super::period_energy::PeriodEnergyView;
@@ -45,6 +46,15 @@ pub struct ViewStates {
 }
 
 impl ViewStates {
+    /// A copy for another egui context (an offscreen picture of the app): the same zoom and
+    /// computed results; textures are uploaded again there.
+    pub fn for_another_context(&self) -> Self {
+        Self {
+            atlas: self.atlas.for_another_context(),
+            ..self.clone()
+        }
+    }
+
     /// Forgets where the views were drawn (each one drawn this frame records it again).
     pub fn hide_all(&mut self) {
         self.phase_plane.hidden();
@@ -99,6 +109,8 @@ pub struct Frame<'a> {
     pub gpu: SceneGpu,
     /// Whether tabs show their close button (not in a figure).
     pub closable: bool,
+    /// Where the views' export buttons put what they are asked for.
+    pub exports: &'a mut Vec<ExportRequest>,
     /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
     pub bookmarks: BookmarksFrame<'a>,
 }
@@ -143,6 +155,7 @@ impl Views {
             intents,
             gpu,
             closable,
+            exports,
             bookmarks,
         } = frame;
         let mut behavior = Behavior {
@@ -153,6 +166,7 @@ impl Views {
             intents,
             gpu,
             closable,
+            exports,
             bookmarks,
             shown: &mut self.shown,
         };
@@ -183,6 +197,7 @@ struct Behavior<'a, 'f> {
     intents: &'f mut Vec<Intent>,
     gpu: SceneGpu,
     closable: bool,
+    exports: &'f mut Vec<ExportRequest>,
     bookmarks: BookmarksFrame<'f>,
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
 }
@@ -255,6 +270,25 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 }
             }
             None => "".into(),
+        }
+    }
+
+    /// The open tab's "export" button, at the right of each tab bar (not in a figure).
+    fn top_bar_right_ui(
+        &mut self,
+        tiles: &Tiles<ViewKind>,
+        ui: &mut egui::Ui,
+        _tile_id: TileId,
+        tabs: &egui_tiles::Tabs,
+        _scroll_offset: &mut f32,
+    ) {
+        if !self.closable {
+            return;
+        }
+        let active = tabs.active.and_then(|id| tiles.get(id));
+        if let Some(egui_tiles::Tile::Pane(kind)) = active {
+            ui.add_space(4.0);
+            export::view_export_button_ui(ui, *kind, self.exports);
         }
     }
 
