@@ -349,6 +349,47 @@ test('?layout=all renders the four parameter-space views; frame rate with and wi
   await context.close();
 });
 
+test('export() returns the SVG, CSV and PNG files of the live state', async () => {
+  const { context, page, errors } = await newPage({ acceptDownloads: true });
+  await open(page, '?preset=figure-eight');
+  await waitForTrajectories(page, (await state(page)).trajectories.length || 1);
+  // SVG: XML with the axes' names and the parameters as text.
+  const svg = await page.evaluate(() => window.gyrorotor.export('phase_plane', 'svg'));
+  assert.match(svg, /^<svg/);
+  const parsed = await page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    return { error: doc.querySelector('parsererror') !== null, text: doc.documentElement.textContent };
+  }, svg);
+  assert.equal(parsed.error, false, 'the SVG parses');
+  assert.ok(parsed.text.includes('ω2 = 40'), 'the caption names ω2');
+  // CSV: the equilibria, one row each, as state() reports them.
+  const csv = await page.evaluate(() => window.gyrorotor.export('potential', 'csv'));
+  const rows = csv.trim().split('\n');
+  assert.equal(rows[0], 'phi_rad,kind,v2,energy');
+  assert.equal(rows.length - 1, (await state(page)).equilibria.length);
+  // PNG: base64 of a PNG of the view's size on the page, and twice that at scale 2.
+  const sizes = await page.evaluate(async () => {
+    const size = async (b64) => {
+      const blob = await (await fetch(`data:image/png;base64,${b64}`)).blob();
+      const image = await createImageBitmap(blob);
+      return [image.width, image.height];
+    };
+    const one = await window.gyrorotor.export('phase_plane', 'png');
+    const two = await window.gyrorotor.export('phase_plane', 'png', { scale: 2 });
+    return { one: await size(one), two: await size(two) };
+  });
+  const plane = (await layout(page)).phase_plane;
+  assert.ok(Math.abs(sizes.one[0] - plane.width) <= 12, `1× ${sizes.one} vs the view ${plane.width}`);
+  assert.deepEqual(sizes.two, [2 * sizes.one[0], 2 * sizes.one[1]]);
+  // Bad arguments: the promise is rejected with the reason.
+  const refused = await page.evaluate(() =>
+    window.gyrorotor.export('scene', 'svg').then(() => 'resolved', (e) => String(e.message)),
+  );
+  assert.match(refused, /no vector figure/);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test('?preset=double-figure-eight gives two centres and two saddles', async () => {
   const { context, page, errors } = await newPage();
   await open(page, '?preset=double-figure-eight');
