@@ -378,8 +378,12 @@ test('export() returns the SVG, CSV and PNG files of the live state', async () =
     const two = await window.gyrorotor.export('phase_plane', 'png', { scale: 2 });
     return { one: await size(one), two: await size(two) };
   });
-  const plane = (await layout(page)).phase_plane;
-  assert.ok(Math.abs(sizes.one[0] - plane.width) <= 12, `1× ${sizes.one} vs the view ${plane.width}`);
+  // The view's tile on the page (CSS px = egui points here).
+  const tile = (await layout(page)).tiles.phase_plane;
+  assert.ok(
+    Math.abs(sizes.one[0] - tile.width) <= 1 && Math.abs(sizes.one[1] - tile.height) <= 1,
+    `1× ${sizes.one} vs the tile ${tile.width}×${tile.height}`,
+  );
   assert.deepEqual(sizes.two, [2 * sizes.one[0], 2 * sizes.one[1]]);
   // Bad arguments: the promise is rejected with the reason.
   const refused = await page.evaluate(() =>
