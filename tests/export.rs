@@ -109,7 +109,10 @@ fn a_view_s_svg_is_the_live_state_s_figure_at_the_view_s_size() {
     let doc = roxmltree::Document::parse(&text).unwrap();
     let root = doc.root_element();
     assert_eq!(root.attribute("width").unwrap().parse::<f32>().unwrap(), w);
-    assert_eq!(root.attribute("height").unwrap().parse::<f32>().unwrap(), hgt);
+    assert_eq!(
+        root.attribute("height").unwrap().parse::<f32>().unwrap(),
+        hgt
+    );
     let all: String = doc
         .descendants()
         .filter_map(|n| n.text())
@@ -287,7 +290,10 @@ fn a_file_that_cannot_be_written_leaves_nothing_and_says_why() {
     ));
     h.run_steps(2);
     let notice = h.state().notice().unwrap().to_owned();
-    assert!(notice.starts_with("Could not save gyrorotor-figure-eight-phase.svg"), "{notice}");
+    assert!(
+        notice.starts_with("Could not save gyrorotor-figure-eight-phase.svg"),
+        "{notice}"
+    );
     assert!(notice.contains("Nothing was written"), "{notice}");
     assert!(dir_entries(&dir).is_empty());
     std::fs::remove_dir_all(&dir).unwrap();
@@ -312,10 +318,8 @@ fn a_lecture_file_round_trips_through_export_and_a_drop() {
     let dir = scratch_dir("export-lecture");
     let mut h = running_app(Some(&dir));
     h.state_mut().set_lecture(Lecture::paper(), false);
-    h.state_mut().export(request(
-        ExportTarget::Lecture,
-        ExportFormat::LectureJson,
-    ));
+    h.state_mut()
+        .export(request(ExportTarget::Lecture, ExportFormat::LectureJson));
     h.run_steps(2);
     let name = "gyrorotor-lecture-the-paper-in-ten-states.json";
     assert_eq!(dir_entries(&dir), [name]);
@@ -335,8 +339,11 @@ fn a_lecture_file_round_trips_through_export_and_a_drop() {
 
     // A file that is not a lecture says why and changes nothing.
     let bad = dir.join("notes.json");
-    std::fs::write(&bad, "{\"format\": \"something else\", \"version\": 1, \"bookmarks\": []}")
-        .unwrap();
+    std::fs::write(
+        &bad,
+        "{\"format\": \"something else\", \"version\": 1, \"bookmarks\": []}",
+    )
+    .unwrap();
     fresh.input_mut().dropped_files.push(Arc::new(Dropped(bad)));
     fresh.run_steps(2);
     assert_eq!(*fresh.state().lecture(), Lecture::paper());
@@ -356,7 +363,9 @@ fn the_script_api_reads_its_arguments_and_refuses_bad_ones() {
         ExportTarget::Window
     );
     assert_eq!(
-        ExportRequest::parse("time_series", "csv", &null).unwrap().format,
+        ExportRequest::parse("time_series", "csv", &null)
+            .unwrap()
+            .format,
         ExportFormat::Csv {
             data: gyrorotor::figure::DataKind::Trajectories,
             selected_only: false
@@ -365,11 +374,31 @@ fn the_script_api_reads_its_arguments_and_refuses_bad_ones() {
     for (view, format, options, why) in [
         ("nowhere", "svg", null.clone(), "unknown view"),
         ("phase_plane", "gif", null.clone(), "unknown format"),
-        ("phase_plane", "png", serde_json::json!({"scale": 0}), "allowed range is [1, 8]"),
-        ("phase_plane", "png", serde_json::json!({"scale": 9}), "allowed range is [1, 8]"),
-        ("phase_plane", "png", serde_json::json!({"scale": 1.5}), "whole number"),
+        (
+            "phase_plane",
+            "png",
+            serde_json::json!({"scale": 0}),
+            "allowed range is [1, 8]",
+        ),
+        (
+            "phase_plane",
+            "png",
+            serde_json::json!({"scale": 9}),
+            "allowed range is [1, 8]",
+        ),
+        (
+            "phase_plane",
+            "png",
+            serde_json::json!({"scale": 1.5}),
+            "whole number",
+        ),
         ("atlas", "svg", null.clone(), "no vector figure"),
-        ("phase_plane", "csv", serde_json::json!({"data": "cells"}), "trajectories, equilibria"),
+        (
+            "phase_plane",
+            "csv",
+            serde_json::json!({"data": "cells"}),
+            "trajectories, equilibria",
+        ),
         ("lecture", "png", null.clone(), "json only"),
         ("phase_plane", "json", null.clone(), "the lecture's format"),
     ] {

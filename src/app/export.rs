@@ -123,13 +123,30 @@ impl FileStore for DirectoryStore {
 }
 
 /// The native save and open dialogs (the desktop's file chooser, through its portal).
+/// Where no desktop session bus runs (so no portal, and no dialog could open), files are
+/// saved in the working directory and the notice says so.
 #[cfg(not(target_arch = "wasm32"))]
 #[derive(Clone, Copy, Debug, Default)]
 pub struct DialogStore;
 
+/// Whether a desktop session bus is there for the file chooser portal.
+#[cfg(not(target_arch = "wasm32"))]
+fn has_session_bus() -> bool {
+    std::env::var_os("DBUS_SESSION_BUS_ADDRESS").is_some_and(|a| !a.is_empty())
+}
+
 #[cfg(not(target_arch = "wasm32"))]
 impl FileStore for DialogStore {
     fn save(&mut self, file: &ExportedFile) -> SaveOutcome {
+        if !has_session_bus() {
+            let dir = std::env::current_dir().unwrap_or_else(|_| std::path::PathBuf::from("."));
+            return match write_atomically(&dir.join(&file.name), &file.bytes) {
+                SaveOutcome::Saved(place) => SaveOutcome::Saved(format!(
+                    "{place} (no file dialog here: no desktop session bus)"
+                )),
+                other => other,
+            };
+        }
         let extension = file.name.rsplit('.').next().unwrap_or("");
         let chosen = rfd::FileDialog::new()
             .set_title("Save")
@@ -143,6 +160,12 @@ impl FileStore for DialogStore {
     }
 
     fn open_lecture(&mut self) -> OpenOutcome {
+        if !has_session_bus() {
+            return OpenOutcome::Failed(
+                "no file dialog here (no desktop session bus): drop the file onto the window"
+                    .to_owned(),
+            );
+        }
         let chosen = rfd::FileDialog::new()
             .set_title("Open a lecture")
             .add_filter("gyrorotor lecture", &["json"])
