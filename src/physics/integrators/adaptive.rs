@@ -101,28 +101,53 @@ pub struct Sample {
 
 type Vec2 = [f64; 2];
 
-/// A DOP853 integration in progress: the current point, the last step and its stages.
+/// A first-order system y' = f(y) of N components that the adaptive integrator can solve.
+///
+/// Components flagged in [`Self::ANGLES`] are angles: their size for the relative error
+/// control is capped at π (an angle is not wrapped, and many turns must not loosen the
+/// control), and whole turns are taken out of them between steps (so their rounding stays
+/// that of a fresh trajectory); the integrator reports them continuous.
+pub trait OdeSystem<const N: usize> {
+    /// Which components are angles.
+    const ANGLES: [bool; N];
+    /// The right-hand side f(y).
+    fn rhs(&self, y: &[f64; N]) -> [f64; N];
+}
+
+/// The one-degree-of-freedom system (φ, φ') of physics.md §2.
+impl OdeSystem<2> for Coefficients {
+    const ANGLES: [bool; 2] = [true, false];
+    #[inline]
+    fn rhs(&self, y: &Vec2) -> Vec2 {
+        [y[1], self.acceleration(y[0])]
+    }
+}
+
+/// A DOP853 integration in progress of an N-component [`OdeSystem`]: the current point, the
+/// last step and its stages. [`Dop853`] is the one of physics.md §2 (states [`State`]); the
+/// free support's (physics.md §7) is [`crate::physics::free_support::Dop853Free`].
 #[derive(Clone, Debug)]
-pub struct Dop853 {
-    coefficients: Coefficients,
+pub struct Dop853Solver<S, const N: usize> {
+    system: S,
     options: AdaptiveOptions,
     t: f64,
-    /// Current state; φ is kept within about one turn of 0 (see `turns`).
-    y: Vec2,
-    /// Whole turns taken out of φ: the continuous angle is y[0] + 2π · turns. Keeping the
-    /// integrated angle small keeps its rounding error (and so the energy error) at the level
-    /// of a fresh trajectory however many turns a rotation has made.
-    turns: f64,
-    f: Vec2,
+    /// Current state; angles are kept within about one turn of 0 (see `turns`).
+    y: [f64; N],
+    /// Whole turns taken out of each angle: the continuous angle is y[i] + 2π · turns[i]
+    /// (0 for the other components). Keeping the integrated angle small keeps its rounding
+    /// error (and so the energy error) at the level of a fresh trajectory however many turns
+    /// a rotation has made.
+    turns: [f64; N],
+    f: [f64; N],
     /// Proposed size of the next step.
     h_abs: f64,
     t_old: f64,
-    y_old: Vec2,
+    y_old: [f64; N],
     h_previous: f64,
     /// Stages of the last accepted step (0..=12) and the dense-output stages (13..16).
-    k: [Vec2; 16],
+    k: [[f64; N]; 16],
     /// Dense-output polynomial of the last step, computed on first use.
-    dense: Option<[Vec2; 7]>,
+    dense: Option<[[f64; N]; 7]>,
     steps: u64,
     evaluations: u64,
     /// Whether the current step has been rejected at least once.
@@ -131,12 +156,53 @@ pub struct Dop853 {
     attempt_t_new: f64,
 }
 
+/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2).
+pub type Dop853 = Dop853Solver<Coefficients, 2>;
+
 impl Dop853 {
     /// Starts an integration at time `t0_s` from `y0`.
     pub fn new(
         coefficients: Coefficients,
         t0_s: f64,
         y0: State,
+        options: AdaptiveOptions,
+    ) -> Result<Self, AdaptiveError> {
+        Self::start(
+            coefficients,
+            t0_s,
+            [y0.phi_rad, y0.dphi_rad_per_s],
+            options,
+        )
+    }
+
+    /// Current state (φ continuous).
+    pub fn state(&self) -> State {
+        let [phi, dphi] = self.y_continuous();
+        State::new(phi, dphi)
+    }
+
+    /// The state at a time within the last step, [previous_t_s, t_s], from the seventh-order
+    /// dense output (three extra stages, computed once per step on first use).
+    pub fn dense_state(&mut self, t_s: f64) -> State {
+        let [phi, dphi] = self.dense_y(t_s);
+        State::new(phi, dphi)
+    }
+
+    /// Integrates up to exactly `t_s`, returning the state there.
+    pub fn advance_to(&mut self, t_s: f64) -> Result<State, AdaptiveError> {
+        while self.t < t_s {
+            self.step(t_s)?;
+        }
+        Ok(self.state())
+    }
+}
+
+impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
+    /// Starts an integration of `system` at time `t0_s` from `y0` (angles as given).
+    pub fn start(
+        system: S,
+        t0_s: f64,
+        y0: [f64; N],
         options: AdaptiveOptions,
     ) -> Result<Self, AdaptiveError> {
         if !(options.rtol >= 1e-14 && options.rtol <= 1e-2) {
@@ -150,19 +216,19 @@ impl Dop853 {
         if options.max_step_s.is_nan() || options.max_step_s <= 0.0 {
             return Err(AdaptiveError::InvalidOptions("max_step_s must be > 0"));
         }
-        let y = [y0.phi_rad, y0.dphi_rad_per_s];
+        let y = y0;
         let mut solver = Self {
-            coefficients,
+            system,
             options,
             t: t0_s,
             y,
-            turns: 0.0,
-            f: [0.0; 2],
+            turns: [0.0; N],
+            f: [0.0; N],
             h_abs: 0.0,
             t_old: t0_s,
             y_old: y,
             h_previous: 0.0,
-            k: [[0.0; 2]; 16],
+            k: [[0.0; N]; 16],
             dense: None,
             steps: 0,
             evaluations: 0,
@@ -174,19 +240,29 @@ impl Dop853 {
         Ok(solver)
     }
 
+    /// The system being integrated.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
     #[inline]
-    fn rhs(&mut self, y: Vec2) -> Vec2 {
+    fn rhs(&mut self, y: [f64; N]) -> [f64; N] {
         self.evaluations += 1;
-        [y[1], self.coefficients.acceleration(y[0])]
+        self.system.rhs(&y)
     }
 
     /// Hairer's starting-step heuristic (as in SciPy's `select_initial_step`).
     fn initial_step(&mut self) -> f64 {
         let opts = self.options;
-        let scale = |v: f64| opts.atol + v.abs() * opts.rtol;
-        let rms =
-            |a: Vec2, s: Vec2| ((a[0] / s[0]).powi(2) * 0.5 + (a[1] / s[1]).powi(2) * 0.5).sqrt();
-        let sc = [scale(self.y[0]), scale(self.y[1])];
+        let inv_n = 1.0 / N as f64;
+        let rms = |a: [f64; N], s: [f64; N]| {
+            let mut acc = 0.0;
+            for i in 0..N {
+                acc += (a[i] / s[i]).powi(2) * inv_n;
+            }
+            acc.sqrt()
+        };
+        let sc = self.y.map(|v| opts.atol + v.abs() * opts.rtol);
         let d0 = rms(self.y, sc);
         let d1 = rms(self.f, sc);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -194,9 +270,16 @@ impl Dop853 {
         } else {
             0.01 * d0 / d1
         };
-        let y1 = [self.y[0] + h0 * self.f[0], self.y[1] + h0 * self.f[1]];
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = self.y[i] + h0 * self.f[i];
+        }
         let f1 = self.rhs(y1);
-        let d2 = rms([f1[0] - self.f[0], f1[1] - self.f[1]], sc) / h0;
+        let mut df = [0.0; N];
+        for i in 0..N {
+            df[i] = f1[i] - self.f[i];
+        }
+        let d2 = rms(df, sc) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
@@ -209,18 +292,27 @@ impl Dop853 {
     pub fn t_s(&self) -> f64 {
         self.t
     }
-    /// Current state (φ continuous).
-    pub fn state(&self) -> State {
-        State::new(self.y[0] + TAU * self.turns, self.y[1])
+
+    /// Current state, angles continuous.
+    pub fn y_continuous(&self) -> [f64; N] {
+        let mut out = self.y;
+        for i in 0..N {
+            if S::ANGLES[i] {
+                out[i] = self.y[i] + TAU * self.turns[i];
+            }
+        }
+        out
     }
 
-    /// Takes whole turns out of φ (between steps only: the last step's dense output refers
-    /// to y_old and y in the same turn frame).
+    /// Takes whole turns out of the angles (between steps only: the last step's dense output
+    /// refers to y_old and y in the same turn frame).
     fn normalise_angle(&mut self) {
-        if self.y[0].abs() > PI {
-            let k = (self.y[0] / TAU).round();
-            self.y[0] -= k * TAU;
-            self.turns += k;
+        for i in 0..N {
+            if S::ANGLES[i] && self.y[i].abs() > PI {
+                let k = (self.y[i] / TAU).round();
+                self.y[i] -= k * TAU;
+                self.turns[i] += k;
+            }
         }
     }
     /// Start time of the last accepted step [s].
@@ -238,40 +330,51 @@ impl Dop853 {
 
     /// One Runge–Kutta step of size h from (t, y); fills k[0..=12] and returns y_new.
     #[inline]
-    fn rk_step(&mut self, h: f64) -> Vec2 {
+    fn rk_step(&mut self, h: f64) -> [f64; N] {
         self.k[0] = self.f;
         for s in 1..N_STAGES {
             let dy = self.combination(s, h);
-            self.k[s] = self.rhs([self.y[0] + dy[0], self.y[1] + dy[1]]);
+            self.k[s] = self.rhs(self.shifted(dy));
         }
         let dy = self.combination(N_STAGES, h);
-        let y_new = [self.y[0] + dy[0], self.y[1] + dy[1]];
+        let y_new = self.shifted(dy);
         self.k[N_STAGES] = self.rhs(y_new);
         y_new
     }
 
-    /// h Σ_{j<row} A[row][j] k[j], over the non-zero a_ij only.
+    /// y + dy.
     #[inline]
-    fn combination(&self, row: usize, h: f64) -> Vec2 {
-        let mut acc = [0.0; 2];
-        for &j in A_NONZERO[row] {
-            let a = A[row][j];
-            acc[0] += a * self.k[j][0];
-            acc[1] += a * self.k[j][1];
+    fn shifted(&self, dy: [f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = self.y[i] + dy[i];
         }
-        [h * acc[0], h * acc[1]]
+        out
     }
 
-    fn error_norm(&self, h: f64, y_new: Vec2) -> f64 {
+    /// h Σ_{j<row} A[row][j] k[j], over the non-zero a_ij only.
+    #[inline]
+    fn combination(&self, row: usize, h: f64) -> [f64; N] {
+        let mut acc = [0.0; N];
+        for &j in A_NONZERO[row] {
+            let a = A[row][j];
+            for i in 0..N {
+                acc[i] += a * self.k[j][i];
+            }
+        }
+        acc.map(|v| h * v)
+    }
+
+    fn error_norm(&self, h: f64, y_new: [f64; N]) -> f64 {
         let opts = self.options;
         let mut err5_sq = 0.0;
         let mut err3_sq = 0.0;
-        for i in 0..2 {
+        for i in 0..N {
             let mut magnitude = self.y[i].abs().max(y_new[i].abs());
-            if i == 0 {
-                // φ is an angle: its size for relative control is that of one turn at most,
-                // so that a trajectory that has rotated many times is not integrated less
-                // accurately than a new one.
+            if S::ANGLES[i] {
+                // An angle's size for relative control is that of one turn at most, so that
+                // a trajectory that has rotated many times is not integrated less accurately
+                // than a new one.
                 magnitude = magnitude.min(std::f64::consts::PI);
             }
             let scale = opts.atol + magnitude * opts.rtol;
@@ -288,7 +391,7 @@ impl Dop853 {
             return 0.0;
         }
         let denom = err5_sq + 0.01 * err3_sq;
-        h.abs() * err5_sq / (denom * 2.0).sqrt()
+        h.abs() * err5_sq / (denom * N as f64).sqrt()
     }
 
     /// Takes one accepted step forward, never past `t_limit_s` (> t).
@@ -322,7 +425,7 @@ impl Dop853 {
 
     /// Accepts (returns true) or rejects the attempt of size `h` that gave `y_new`, and
     /// chooses the next step size.
-    fn end_attempt(&mut self, h: f64, y_new: Vec2) -> bool {
+    fn end_attempt(&mut self, h: f64, y_new: [f64; N]) -> bool {
         let err = self.error_norm(h, y_new);
         self.steps += 1;
         if err < 1.0 {
@@ -351,15 +454,16 @@ impl Dop853 {
         }
     }
 
-    /// The state at a time within the last step, [previous_t_s, t_s], from the seventh-order
-    /// dense output (three extra stages, computed once per step on first use).
-    pub fn dense_state(&mut self, t_s: f64) -> State {
+    /// The state (angles continuous) at a time within the last step, [previous_t_s, t_s],
+    /// from the seventh-order dense output (three extra stages, computed once per step on
+    /// first use).
+    pub fn dense_y(&mut self, t_s: f64) -> [f64; N] {
         if t_s == self.t {
-            return self.state();
+            return self.y_continuous();
         }
         let h = self.h_previous;
         if h == 0.0 {
-            return self.state();
+            return self.y_continuous();
         }
         let poly = match self.dense {
             Some(p) => p,
@@ -370,33 +474,42 @@ impl Dop853 {
             }
         };
         let x = (t_s - self.t_old) / h;
-        let mut acc = [0.0; 2];
+        let mut acc = [0.0; N];
         for (i, f) in poly.iter().rev().enumerate() {
             let w = if i % 2 == 0 { x } else { 1.0 - x };
-            acc[0] = (acc[0] + f[0]) * w;
-            acc[1] = (acc[1] + f[1]) * w;
+            for c in 0..N {
+                acc[c] = (acc[c] + f[c]) * w;
+            }
         }
-        State::new(
-            self.y_old[0] + acc[0] + TAU * self.turns,
-            self.y_old[1] + acc[1],
-        )
+        let mut out = [0.0; N];
+        for c in 0..N {
+            out[c] = self.y_old[c] + acc[c];
+            if S::ANGLES[c] {
+                out[c] += TAU * self.turns[c];
+            }
+        }
+        out
     }
 
-    fn dense_polynomial(&mut self) -> [Vec2; 7] {
+    fn dense_polynomial(&mut self) -> [[f64; N]; 7] {
         let h = self.h_previous;
         for s in (N_STAGES + 1)..16 {
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; N];
             for j in 0..s {
-                acc[0] += A[s][j] * self.k[j][0];
-                acc[1] += A[s][j] * self.k[j][1];
+                for c in 0..N {
+                    acc[c] += A[s][j] * self.k[j][c];
+                }
             }
-            let y = [self.y_old[0] + h * acc[0], self.y_old[1] + h * acc[1]];
+            let mut y = [0.0; N];
+            for c in 0..N {
+                y[c] = self.y_old[c] + h * acc[c];
+            }
             self.k[s] = self.rhs(y);
         }
         let f_old = self.k[0];
         let f_new = self.f;
-        let mut out = [[0.0; 2]; 7];
-        for i in 0..2 {
+        let mut out = [[0.0; N]; 7];
+        for i in 0..N {
             let delta = self.y[i] - self.y_old[i];
             out[0][i] = delta;
             out[1][i] = h * f_old[i] - delta;
@@ -427,12 +540,12 @@ impl Dop853 {
         self.dense = None;
     }
 
-    /// Integrates up to exactly `t_s`, returning the state there.
-    pub fn advance_to(&mut self, t_s: f64) -> Result<State, AdaptiveError> {
+    /// Integrates up to exactly `t_s`, returning the state there (angles continuous).
+    pub fn advance_to_y(&mut self, t_s: f64) -> Result<[f64; N], AdaptiveError> {
         while self.t < t_s {
             self.step(t_s)?;
         }
-        Ok(self.state())
+        Ok(self.y_continuous())
     }
 }
 
@@ -520,7 +633,7 @@ fn lockstep_group(
             for (l, s) in solvers.iter_mut().enumerate() {
                 if active[l] {
                     let dy = s.combination(stage, h[l]);
-                    let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                    let y = s.shifted(dy);
                     s.k[stage] = s.rhs(y);
                 }
             }
@@ -529,7 +642,7 @@ fn lockstep_group(
             if active[l] {
                 let s = &mut solvers[l];
                 let dy = s.combination(N_STAGES, h[l]);
-                let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                let y_new = s.shifted(dy);
                 s.end_attempt(h[l], y_new);
             }
         }

@@ -9,6 +9,7 @@ pub mod symplectic;
 #[cfg(not(target_arch = "wasm32"))]
 pub use adaptive::integrate_many_to_parallel;
 pub use adaptive::{
-    AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_many_to, integrate_samples,
+    AdaptiveError, AdaptiveOptions, Dop853, Dop853Solver, OdeSystem, Sample, integrate_many_to,
+    integrate_samples,
 };
 pub use symplectic::{ForceGradient4, StateWithForce, Yoshida4, integrate_symplectic_samples};
