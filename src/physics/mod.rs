@@ -5,6 +5,7 @@
 
 pub mod coefficients;
 pub mod equilibria;
+pub mod free_support;
 pub mod geometry;
 pub mod integrators;
 pub mod orbits;
@@ -12,6 +13,7 @@ pub mod parallel;
 pub mod params;
 pub mod period_energy;
 pub mod quadrature;
+pub mod reduced;
 pub mod reactions;
 pub mod regime;
 pub mod roots;

@@ -516,7 +516,7 @@ impl PhasePortrait {
 
 /// Wraps a continuous branch into [−π, π], splitting it where it crosses the seam ±π (with
 /// the exact point on the seam ending one piece and starting the next).
-fn split_at_seam(
+pub(super) fn split_at_seam(
     energy: f64,
     points: impl Iterator<Item = [f64; 2]>,
     kinetic: &impl Fn(f64) -> f64,

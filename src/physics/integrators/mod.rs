@@ -3,6 +3,7 @@
 
 pub mod adaptive;
 mod dop853_tableau;
+pub mod gauss4;
 pub mod step_size;
 pub mod symplectic;
 
@@ -12,4 +13,5 @@ pub use adaptive::{
     AdaptiveError, AdaptiveOptions, Dop853, Dop853Solver, OdeSystem, Sample, integrate_many_to,
     integrate_samples,
 };
+pub use gauss4::{Gauss4, Gauss4State, free_substeps_per_tick, integrate_free_symplectic_samples};
 pub use symplectic::{ForceGradient4, StateWithForce, Yoshida4, integrate_symplectic_samples};

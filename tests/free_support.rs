@@ -1,0 +1,263 @@
+//! The free support (physics.md §7): the equations of motion against a Lagrangian built from
+//! the rigid body's kinematics, the invariants, the J2 → ∞ limit, the reduced system's
+//! relative equilibria and their stability, and the live integrator's order.
+
+#![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+
+use glam::{DMat3, DVec3};
+use gyrorotor::physics::free_support::{
+    DEFAULT_J2_KG_M2, Dop853Free, FreeSample, FreeState, FreeSupport, integrate_free_samples,
+    invariant_drift,
+};
+use gyrorotor::physics::geometry::{
+    centre_in_support, disc_normal, inertia_about_centre_disc, support_from_disc,
+};
+use gyrorotor::physics::integrators::{
+    AdaptiveOptions, Gauss4, free_substeps_per_tick, integrate_free_symplectic_samples,
+    integrate_samples,
+};
+use gyrorotor::physics::reduced::{ReducedOrbit, ReducedSystem};
+use gyrorotor::physics::{
+    Coefficients, EquilibriumKind, ParamValues, Params, Preset, State,
+};
+use proptest::prelude::*;
+
+/// The kinetic energy of the disc [J] at φ1 with rates (φ1', φ2'), from the rigid body's
+/// kinematics alone (no §7 formula): in the support frame, which turns at φ2' about z,
+/// v_C = φ2' ẑ × C + φ1' x̂ × (C − P), ω = φ1' x̂ + φ2' ẑ, T = ½ m v_C² + ½ ω · I_C ω with
+/// I_C rotated from disc coordinates by Rx(φ1); plus the support's ½ J2 φ2'².
+fn kinetic_from_kinematics(p: &Params, j2: f64, phi1: f64, w1: f64, w2: f64) -> f64 {
+    let c = centre_in_support(p, phi1);
+    let pierce = support_from_disc(p, phi1).transform_point3(DVec3::ZERO);
+    let v = w2 * DVec3::Z.cross(c) + w1 * DVec3::X.cross(c - pierce);
+    let rot = DMat3::from_rotation_x(phi1);
+    let inertia = rot * inertia_about_centre_disc(p) * rot.transpose();
+    let omega = DVec3::new(w1, 0.0, w2);
+    0.5 * p.m_kg() * v.length_squared() + 0.5 * omega.dot(inertia * omega) + 0.5 * j2 * w2 * w2
+}
+
+/// m g z_C [J] from the kinematics.
+fn potential_from_kinematics(p: &Params, phi1: f64) -> f64 {
+    p.m_kg() * p.g_m_per_s2() * centre_in_support(p, phi1).z
+}
+
+/// The mass matrix from the kinetic energy by polarisation (exact: T is quadratic in the
+/// rates).
+fn mass_matrix(p: &Params, j2: f64, phi1: f64) -> [[f64; 2]; 2] {
+    let mut m = disc_mass_matrix(p, phi1);
+    m[1][1] += j2;
+    m
+}
+
+/// The disc's part of the mass matrix (the one that depends on φ1: differentiated apart from
+/// the constant J2, whose rounding would swamp a small Jzz').
+fn disc_mass_matrix(p: &Params, phi1: f64) -> [[f64; 2]; 2] {
+    let t = |w1, w2| kinetic_from_kinematics(p, 0.0, phi1, w1, w2);
+    let m11 = 2.0 * t(1.0, 0.0);
+    let m22 = 2.0 * t(0.0, 1.0);
+    let m12 = t(1.0, 1.0) - t(1.0, 0.0) - t(0.0, 1.0);
+    [[m11, m12], [m12, m22]]
+}
+
+/// d/dφ of f at x, by Richardson-extrapolated central differences (error O(h⁴)).
+fn derivative(f: impl Fn(f64) -> f64, x: f64) -> f64 {
+    let h = 1e-3;
+    let central = |h: f64| (f(x + h) - f(x - h)) / (2.0 * h);
+    (4.0 * central(0.5 * h) - central(h)) / 3.0
+}
+
+/// (φ1'', φ2'') from the Euler–Lagrange equations of L = T − V built above:
+/// M q̈ = ∂L/∂q − (∂M/∂φ1 φ1') q̇, with ∂L/∂φ1 = ½ q̇ᵀ ∂M/∂φ1 q̇ − V', ∂L/∂φ2 = 0.
+fn lagrangian_accelerations(p: &Params, j2: f64, y: &FreeState) -> (f64, f64) {
+    let (phi, w1, w2) = (y.phi1_rad, y.dphi1_rad_per_s, y.dphi2_rad_per_s);
+    let dm = |i: usize, j: usize| derivative(|x| disc_mass_matrix(p, x)[i][j], phi);
+    let (d11, d12, d22) = (dm(0, 0), dm(0, 1), dm(1, 1));
+    let dv = derivative(|x| potential_from_kinematics(p, x), phi);
+    let quad = 0.5 * (d11 * w1 * w1 + 2.0 * d12 * w1 * w2 + d22 * w2 * w2);
+    let r1 = quad - dv - w1 * (d11 * w1 + d12 * w2);
+    let r2 = -w1 * (d12 * w1 + d22 * w2);
+    let m = mass_matrix(p, j2, phi);
+    let det = m[0][0] * m[1][1] - m[0][1] * m[0][1];
+    (
+        (m[1][1] * r1 - m[0][1] * r2) / det,
+        (m[0][0] * r2 - m[0][1] * r1) / det,
+    )
+}
+
+fn support(preset: Preset, j2: f64) -> FreeSupport {
+    FreeSupport::new(preset.params(), j2).unwrap()
+}
+
+/// Parameters over the allowed ranges that matter here (lengths log-uniform over six decades
+/// each, signs both ways, β over [0°, 90°], every m).
+fn any_params() -> impl Strategy<Value = Params> {
+    (
+        -4.0..1.0f64,
+        -3.0..1.0f64,
+        0.0..=90.0f64,
+        -1.0..1.0f64,
+        -60.0..60.0f64,
+        0.0..30.0f64,
+        -9.0..9.0f64,
+        -1.0..1.0f64,
+    )
+        .prop_map(|(le, lr, beta, a, w, g, lm, x0)| {
+            Params::new(ParamValues {
+                e_m: 10f64.powf(le),
+                r_m: 10f64.powf(lr),
+                beta_deg: beta,
+                a_m: a * 10f64.powf(le),
+                omega2_rad_per_s: w,
+                g_m_per_s2: g,
+                m_kg: 10f64.powf(lm),
+                x0_m: x0 * 10f64.powf(lr),
+            })
+            .unwrap()
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    /// The 2×2 solve of §7 gives the accelerations of the Euler–Lagrange equations of the
+    /// rigid body's own Lagrangian, to 1e-9 of their scale, at random parameters, J2 and
+    /// states.
+    #[test]
+    fn equations_of_motion_match_the_lagrangian(
+        p in any_params(),
+        lj2 in -8.0..6.0f64,
+        phi1 in -3.2..3.2f64,
+        w1 in -30.0..30.0f64,
+        w2 in -60.0..60.0f64,
+    ) {
+        let j2 = 10f64.powf(lj2) * p.m_kg();
+        let Ok(free) = FreeSupport::new(p, j2.min(1e6)) else { return Ok(()); };
+        let y = FreeState::new(phi1, 0.7, w1, w2);
+        let (a1, a2) = free.accelerations(&y);
+        let (l1, l2) = lagrangian_accelerations(&p, free.j2_kg_m2(), &y);
+        // The scale: the accelerations the largest terms would give on their own.
+        let inertia = free.inertia(phi1);
+        let k_g = free.mgd_j() / inertia.i11;
+        let scale1 = a1.abs() + k_g + (w1 * w1 + w2 * w2) * (inertia.jzz_d1.abs() + inertia.j12_d1.abs()) / inertia.i11;
+        let scale2 = a2.abs() + (w1 * w1 + w2 * w2) * (inertia.jzz_d1.abs() + inertia.j12_d1.abs()) / inertia.k + scale1 * inertia.j12.abs() / inertia.k;
+        prop_assert!((a1 - l1).abs() <= 1e-9 * scale1, "φ1'' {a1} vs {l1} (scale {scale1})");
+        prop_assert!((a2 - l2).abs() <= 1e-9 * scale2, "φ2'' {a2} vs {l2} (scale {scale2})");
+        // The energy and p2 are the Lagrangian's.
+        let m = mass_matrix(&p, free.j2_kg_m2(), phi1);
+        let p2 = m[0][1] * w1 + m[1][1] * w2;
+        let e = kinetic_from_kinematics(&p, free.j2_kg_m2(), phi1, w1, w2) + potential_from_kinematics(&p, phi1);
+        prop_assert!((free.p2(&y) - p2).abs() <= 1e-12 * free.p2_scale(&y).max(1e-300));
+        prop_assert!((free.energy_j(&y) - e).abs() <= 1e-12 * free.energy_scale_j(&y));
+    }
+
+    /// J12 / I11 = k_s cos φ1 with §9's k_s = 4 [e sin β (x0 + e cos β) + (r²/4) sin β cos β]
+    /// / (r² D), written out here from §9.
+    #[test]
+    fn j12_over_i11_is_k_s_cos_phi(p in any_params(), phi in -3.2..3.2f64) {
+        let free = FreeSupport::new(p, 1.0).unwrap();
+        let (sb, cb) = p.beta_rad().sin_cos();
+        let (e, r, x0) = (p.e_m(), p.r_m(), p.x0_m());
+        let d_big = (4.0 * e * e * sb * sb + r * r * (1.0 + sb * sb)) / (r * r);
+        let k_s = 4.0 * (e * sb * (x0 + e * cb) + 0.25 * r * r * sb * cb) / (r * r * d_big);
+        let m = free.inertia(phi);
+        let scale = 4.0 * (e * sb * (x0.abs() + e * cb) + 0.25 * r * r * sb * cb) / (r * r * d_big);
+        prop_assert!((m.j12 / m.i11 - k_s * phi.cos()).abs() <= 1e-12 * scale.max(1e-300));
+        prop_assert!((free.k_s() - k_s).abs() <= 1e-12 * scale.max(1e-300));
+    }
+}
+
+/// The driven support's energy of §3 times I11 differs from the free support's E only by the
+/// support's and the coupling terms: at φ1' = 0, E = ½ K ω2² − m g d cos φ and
+/// I11 V(φ) = −m g d cos φ − ½ ω2² (Jzz(φ) − Jzz(0)) + const: Jzz is the centrifugal
+/// potential. Checked as U_eff'' ↔ V'' below; here the rigid-body Jzz against §2's k_c, k_a.
+#[test]
+fn jzz_is_the_centrifugal_potential_of_section_2() {
+    for preset in Preset::ALL {
+        let free = support(preset, 1.0);
+        let c = Coefficients::from_params(&preset.params());
+        let w = preset.params().omega2_rad_per_s();
+        for i in 0..32 {
+            let phi = -3.0 + 0.2 * f64::from(i);
+            let m = free.inertia(phi);
+            // I11 V'(φ) = m g d sin φ − ½ Jzz'(φ) ω2².
+            let lhs = m.i11 * c.potential_d1(phi);
+            let rhs = free.mgd_j() * phi.sin() - 0.5 * m.jzz_d1 * w * w;
+            assert!(
+                (lhs - rhs).abs() <= 1e-12 * (free.mgd_j() + m.jzz_d1.abs() * w * w),
+                "{preset} φ = {phi}: {lhs} vs {rhs}"
+            );
+        }
+    }
+}
+
+fn adaptive(tol: f64) -> AdaptiveOptions {
+    AdaptiveOptions::with_tolerance(tol)
+}
+
+/// The worst relative drift of E and p2 over 20 s at this tolerance, over every preset,
+/// strong and weak coupling, librations and rotations.
+fn worst_drift_over_20_s(tol: f64) -> (f64, f64) {
+    let mut worst: (f64, f64) = (0.0, 0.0);
+    for preset in Preset::ALL {
+        for j2 in [0.0, 1e-3, DEFAULT_J2_KG_M2, 1.0, 1e3] {
+            let free = support(preset, j2);
+            for (phi, dphi) in [(0.5, 0.0), (-2.0, 3.0), (0.0, 25.0)] {
+                let y0 = FreeState::start(&preset.params(), phi, dphi);
+                let mut out = Vec::new();
+                integrate_free_samples(free, y0, 20.0, 2001, adaptive(tol), &mut out).unwrap();
+                let (de, dp) = invariant_drift(&free, &out);
+                worst = (worst.0.max(de), worst.1.max(dp));
+            }
+        }
+    }
+    worst
+}
+
+/// Energy and p2 are conserved to 1e-9 of their scale over 20 s by the adaptive integrator at
+/// tol 1e-11 (at the CLI's default 1e-10 the worst case, a fast rotation, reaches 1.3e-9).
+#[test]
+fn adaptive_conserves_energy_and_p2_over_20_s() {
+    for tol in [1e-10, 1e-11, 1e-12] {
+        let (de, dp) = worst_drift_over_20_s(tol);
+        println!("adaptive 20 s, tol {tol:e}: worst relative drift E {de:.2e}, p2 {dp:.2e}");
+        if tol <= 1e-11 {
+            assert!(de <= 1e-9 && dp <= 1e-9, "tol {tol:e}: ΔE {de:e}, Δp2 {dp:e}");
+        }
+    }
+}
+
+/// As J2 → ∞ the free support's φ1(t) tends to the driven solution at ω2 = φ2'(0), the error
+/// falling as 1/J2 (a factor 10 per decade, within 20 %).
+#[test]
+fn large_j2_reproduces_the_driven_motion() {
+    for (preset, phi0, dphi0) in [
+        (Preset::FigureEight, 0.5, 0.0),
+        (Preset::TiltedEight, -1.0, 2.0),
+        (Preset::HeavyPendulum, 2.0, 0.0),
+    ] {
+        let p = preset.params();
+        let c = Coefficients::from_params(&p);
+        let mut driven = Vec::new();
+        integrate_samples(c, State::new(phi0, dphi0), 3.0, 301, adaptive(1e-13), &mut driven)
+            .unwrap();
+        let mut errors = Vec::new();
+        for j2 in [1e1, 1e2, 1e3, 1e4] {
+            let free = FreeSupport::new(p, j2).unwrap();
+            let mut out = Vec::new();
+            integrate_free_samples(free, FreeState::start(&p, phi0, dphi0), 3.0, 301, adaptive(1e-13), &mut out)
+                .unwrap();
+            let err = out
+                .iter()
+                .zip(&driven)
+                .map(|(f, d)| (f.state.phi1_rad - d.state.phi_rad).abs())
+                .fold(0.0, f64::max);
+            errors.push(err);
+        }
+        println!("{preset}: max |φ1 − φ1_driven| over 3 s at J2 = 1e1..1e4: {}", errors.iter().map(|e| format!("{e:.3e}")).collect::<Vec<_>>().join(", "));
+        for w in errors.windows(2) {
+            let ratio = w[0] / w[1];
+            assert!((8.0..12.5).contains(&ratio), "{preset}: {errors:?}");
+        }
+        assert!(errors[3] < 1e-4, "{preset}: {errors:?}");
+    }
+}
