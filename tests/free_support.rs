@@ -261,3 +261,317 @@ fn large_j2_reproduces_the_driven_motion() {
         assert!(errors[3] < 1e-4, "{preset}: {errors:?}");
     }
 }
+
+/// The reduced system of every preset at several J2 and initial states: each relative
+/// equilibrium is a root of U_eff', an equilibrium of §4 at ω2 = W = p2/K(φ*), its U_eff''
+/// is §7's criterion I11 V''(φ*; W) + W² Jzz'² / K (and U_eff's second difference), and it is
+/// a centre exactly where that is positive.
+fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usize {
+    let scale = reduced.scale_j();
+    for eq in reduced.equilibria().iter() {
+        let phi = eq.phi_rad;
+        assert!(reduced.u_eff_d1(phi).abs() <= 1e-11 * scale, "U_eff' at {eq:?}");
+        let w = eq.omega2_rad_per_s;
+        let m = free.inertia(phi);
+        assert!((w - reduced.p2() / m.k).abs() <= 1e-14 * w.abs().max(1e-300));
+        let c = free.driven_coefficients(w);
+        assert!(
+            c.potential_d1(phi).abs() * m.i11 <= 1e-11 * scale,
+            "not a §4 equilibrium at ω2 = W: {eq:?}"
+        );
+        let criterion = ReducedSystem::stability_criterion(&free, phi, w);
+        let term_scale = (m.i11 * c.potential_d2(phi)).abs() + w * w * m.jzz_d1 * m.jzz_d1 / m.k;
+        assert!(
+            (eq.u_eff_d2 - criterion).abs() <= 1e-9 * term_scale,
+            "U_eff'' {} vs criterion {criterion}",
+            eq.u_eff_d2
+        );
+        let h = 1e-3;
+        let d2 = |h: f64| (reduced.u_eff(phi + h) - 2.0 * reduced.u_eff(phi) + reduced.u_eff(phi - h)) / (h * h);
+        let second = (4.0 * d2(0.5 * h) - d2(h)) / 3.0;
+        let rounding = 64.0 * f64::EPSILON * (scale + reduced.u_eff(phi).abs()) / (0.25 * h * h);
+        assert!((second - eq.u_eff_d2).abs() <= 1e-6 * term_scale + rounding, "{second} vs {eq:?}");
+        let expected = if criterion > 0.0 { EquilibriumKind::Center } else { EquilibriumKind::Saddle };
+        assert_eq!(eq.kind, expected, "{eq:?}");
+        assert!((eq.frequency_sq - eq.u_eff_d2 / reduced.mu(phi)).abs() <= 1e-14 * eq.frequency_sq.abs());
+    }
+    // On the circle, minima and maxima alternate.
+    assert_eq!(
+        reduced.equilibria().centers().count(),
+        reduced.equilibria().saddles().count(),
+        "{:?} J2 = {} p2 = {}: {:?}",
+        free.params(),
+        free.j2_kg_m2(),
+        reduced.p2(),
+        reduced.equilibria().as_slice()
+    );
+    assert_eq!(
+        reduced.equilibria().centers().count(),
+        reduced.equilibria().saddles().count()
+    );
+    reduced.equilibria().len()
+}
+
+#[test]
+fn centres_are_the_stable_relative_equilibria_of_the_criterion() {
+    let mut counts = Vec::new();
+    for preset in Preset::ALL {
+        for j2 in [0.0, 1e-3, DEFAULT_J2_KG_M2, 1.0, 1e4] {
+            let free = support(preset, j2);
+            for (phi, dphi) in [(0.0, 0.0), (0.5, 3.0), (-2.0, -10.0)] {
+                let y0 = FreeState::start(&preset.params(), phi, dphi);
+                let reduced = ReducedSystem::through(free, &y0);
+                counts.push(check_relative_equilibria(free, &reduced));
+            }
+        }
+        // At J2 → ∞ the relative equilibria are the driven ones at ω2.
+        let free = support(preset, 1e6);
+        let reduced = ReducedSystem::through(free, &FreeState::start(&preset.params(), 0.0, 0.0));
+        let driven = Coefficients::from_params(&preset.params()).equilibria();
+        assert_eq!(reduced.equilibria().len(), driven.len(), "{preset}");
+        for (r, d) in reduced.equilibria().iter().zip(driven.iter()) {
+            assert!((r.phi_rad - d.phi_rad).abs() < 1e-5, "{preset}: {r:?} vs {d:?}");
+            assert_eq!(r.kind, d.kind, "{preset}");
+        }
+    }
+    // Both two and four equilibria occur.
+    assert!(counts.contains(&2) && counts.contains(&4), "{counts:?}");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    /// The same over random parameters, J2 and states.
+    #[test]
+    fn relative_equilibria_follow_the_criterion(
+        p in any_params(),
+        lj2 in -8.0..6.0f64,
+        phi in -3.2..3.2f64,
+        dphi in -10.0..10.0f64,
+    ) {
+        let free = FreeSupport::new(p, (10f64.powf(lj2) * p.m_kg()).min(1e6)).unwrap();
+        let reduced = ReducedSystem::through(free, &FreeState::start(&p, phi, dphi));
+        check_relative_equilibria(free, &reduced);
+    }
+}
+
+/// Two cases found by a search over the allowed ranges (round values): a relative
+/// equilibrium that is a saddle of the driven system at its own rate W but a centre of the
+/// free support (W² Jzz'²/K outweighs I11 V'' < 0). The free motion released next to it stays
+/// next to it; the driven one at ω2 = W runs away.
+#[test]
+fn a_free_support_stabilises_a_driven_saddle() {
+    let cases = [
+        // (e, r, β, a, ω2, J2): the state at rest at φ1 = 0 sets p2.
+        (0.1, 0.05, 70.0, 0.05, 20.0, 0.01),
+        (0.3, 0.05, 90.0, 0.3, 1.0, 0.0),
+    ];
+    for (e, r, beta, a, w0, j2) in cases {
+        let p = Params::new(ParamValues {
+            e_m: e,
+            r_m: r,
+            beta_deg: beta,
+            a_m: a,
+            omega2_rad_per_s: w0,
+            ..Preset::FigureEight.params().values()
+        })
+        .unwrap();
+        let free = FreeSupport::new(p, j2).unwrap();
+        let reduced = ReducedSystem::through(free, &FreeState::start(&p, 0.0, 0.0));
+        let stabilised = reduced
+            .equilibria()
+            .centers()
+            .find(|eq| free.driven_coefficients(eq.omega2_rad_per_s).potential_d2(eq.phi_rad) < 0.0)
+            .expect("a stabilised saddle");
+        let w = stabilised.omega2_rad_per_s;
+        let driven = free.driven_coefficients(w);
+        let saddle = driven
+            .equilibria()
+            .saddles()
+            .find(|s| (s.phi_rad - stabilised.phi_rad).abs() < 1e-9)
+            .expect("a saddle of the driven system at ω2 = W");
+        println!(
+            "stabilised: φ* = {:.6}, W = {w:.6} rad/s, U_eff'' = {:.6} J, I11 V'' = {:.6} J",
+            stabilised.phi_rad,
+            stabilised.u_eff_d2,
+            free.i11_kg_m2() * saddle.v2
+        );
+        // Released 1e-3 from it at the same p2: a small libration, for ten periods.
+        let period = std::f64::consts::TAU / stabilised.frequency_sq.sqrt();
+        let y0 = reduced.free_state(stabilised.phi_rad + 1e-3, 0.0, 0.0);
+        let mut out = Vec::new();
+        integrate_free_samples(free, y0, 10.0 * period, 2001, adaptive(1e-12), &mut out).unwrap();
+        let swing = out
+            .iter()
+            .map(|s| (s.state.phi1_rad - stabilised.phi_rad).abs())
+            .fold(0.0, f64::max);
+        assert!(swing < 1.5e-3, "free: {swing}");
+        let mut driven_out = Vec::new();
+        integrate_samples(driven, State::new(stabilised.phi_rad + 1e-3, 0.0), 10.0 * period, 2001, adaptive(1e-12), &mut driven_out).unwrap();
+        let driven_swing = driven_out
+            .iter()
+            .map(|s| (s.state.phi_rad - stabilised.phi_rad).abs())
+            .fold(0.0, f64::max);
+        assert!(driven_swing > 0.5, "driven: {driven_swing}");
+    }
+}
+
+/// Upward crossings of φ1 = level of an adaptive free-support run, located by bisection on the
+/// dense output: the mean time between successive ones over `n` periods.
+fn measured_period(free: FreeSupport, y0: FreeState, level: f64, t_max: f64, n: usize) -> f64 {
+    let mut solver = Dop853Free::new(free, 0.0, y0, adaptive(1e-13)).unwrap();
+    let mut crossings = Vec::new();
+    let mut prev = y0.phi1_rad - level;
+    while crossings.len() <= n && solver.t_s() < t_max {
+        solver.step(t_max).unwrap();
+        let now = solver.state().phi1_rad - level;
+        if prev < 0.0 && now >= 0.0 {
+            let (mut a, mut b) = (solver.previous_t_s(), solver.t_s());
+            for _ in 0..80 {
+                let m = 0.5 * (a + b);
+                if solver.dense_state(m).phi1_rad - level < 0.0 { a = m } else { b = m }
+            }
+            crossings.push(0.5 * (a + b));
+        }
+        prev = now;
+    }
+    assert!(crossings.len() > n, "{} crossings", crossings.len());
+    (crossings[n] - crossings[0]) / n as f64
+}
+
+/// The small-oscillation frequency w² = U_eff''/μ at every centre of the presets (and of the
+/// stabilised saddle) is that of the integrated motion released 1e-5 from it at the same p2,
+/// to 1e-7.
+#[test]
+fn small_oscillation_frequency_matches_the_integration() {
+    let mut worst: f64 = 0.0;
+    for preset in Preset::ALL {
+        for j2 in [0.0, DEFAULT_J2_KG_M2, 1.0] {
+            let free = support(preset, j2);
+            let reduced = ReducedSystem::through(free, &FreeState::start(&preset.params(), 0.0, 0.0));
+            for centre in reduced.equilibria().centers() {
+                let t0 = std::f64::consts::TAU / centre.frequency_sq.sqrt();
+                let y0 = reduced.free_state(centre.phi_rad - 1e-5, 0.0, 0.0);
+                let t = measured_period(free, y0, centre.phi_rad, 20.0 * t0, 5);
+                let rel = (t - t0).abs() / t0;
+                worst = worst.max(rel);
+                assert!(rel < 1e-7, "{preset} J2 = {j2} centre {:.4}: {t} vs {t0}", centre.phi_rad);
+                // The reduced system's own period of that orbit agrees.
+                let q = reduced.period_s(centre.phi_rad - 1e-5, 0.0).unwrap_or_else(|| panic!("{preset} J2 = {j2} {centre:?}: {:?} {:?}", reduced.classify(centre.phi_rad - 1e-5, 0.0), reduced.turning_points(reduced.u_eff(centre.phi_rad - 1e-5)).as_slice()));
+                assert!((q - t0).abs() / t0 < 1e-7, "{preset}: quadrature {q} vs {t0}");
+            }
+        }
+    }
+    println!("small oscillations: worst relative period error {worst:.2e}");
+}
+
+/// Finite librations and rotations: the period by quadrature of the reduced energy integral
+/// equals the integrated one to 1e-9; the level curve through the state holds the energy.
+#[test]
+fn reduced_periods_and_level_curves_match_the_motion() {
+    for (preset, j2, phi, dphi) in [
+        (Preset::FigureEight, DEFAULT_J2_KG_M2, 1.0, 0.0),
+        (Preset::FigureEight, 0.0, 0.3, 12.0),
+        (Preset::TiltedEight, 1e-3, -2.0, 3.0),
+        (Preset::HeavyPendulum, DEFAULT_J2_KG_M2, 0.5, 0.0),
+        (Preset::OneSidedSeparatrix, 0.0, 0.0, 30.0),
+        (Preset::DoubleFigureEight, DEFAULT_J2_KG_M2, 0.2, 2.0),
+    ] {
+        let free = support(preset, j2);
+        let y0 = FreeState::start(&preset.params(), phi, dphi);
+        let reduced = ReducedSystem::through(free, &y0);
+        let energy = free.energy_j(&y0);
+        assert!((reduced.energy_j(phi, dphi) - energy).abs() <= 1e-13 * free.energy_scale_j(&y0));
+        let orbit = reduced.classify(phi, dphi);
+        let t = reduced.period_s(phi, dphi).unwrap();
+        let measured = match orbit {
+            ReducedOrbit::Libration { phi_min_rad, phi_max_rad } => {
+                measured_period(free, y0, 0.5 * (phi_min_rad + phi_max_rad), 30.0 * t, 3)
+            }
+            ReducedOrbit::Rotation => {
+                // The time to advance 2π.
+                let mut solver = Dop853Free::new(free, 0.0, y0, adaptive(1e-13)).unwrap();
+                let target = phi + std::f64::consts::TAU * dphi.signum();
+                while (solver.state().phi1_rad - target) * dphi.signum() < 0.0 {
+                    solver.step(10.0 * t).unwrap();
+                }
+                let (mut a, mut b) = (solver.previous_t_s(), solver.t_s());
+                for _ in 0..80 {
+                    let m = 0.5 * (a + b);
+                    if (solver.dense_state(m).phi1_rad - target) * dphi.signum() < 0.0 { a = m } else { b = m }
+                }
+                0.5 * (a + b)
+            }
+            other => panic!("{preset}: {other:?}"),
+        };
+        assert!((t - measured).abs() <= 1e-9 * t, "{preset} ({phi}, {dphi}): {t} vs {measured}");
+        let mut branches = Vec::new();
+        reduced.level_curve(energy, 400, &mut branches);
+        assert!(!branches.is_empty());
+        for b in &branches {
+            for &[x, v] in &b.points {
+                let e = reduced.energy_j(x, v);
+                assert!((e - energy).abs() <= 1e-9 * reduced.scale_j(), "{preset}: {e} vs {energy}");
+            }
+        }
+        // The support's rate on the level is the free motion's.
+        let w2 = reduced.support_rate(phi, dphi);
+        assert!((w2 - y0.dphi2_rad_per_s).abs() <= 1e-13 * w2.abs().max(1.0));
+        // The separatrices pass through their saddles.
+        for s in reduced.equilibria().saddles() {
+            assert!(reduced.separatrix_energies().iter().any(|&e| (e - s.energy_j).abs() <= 1e-9 * reduced.scale_j()));
+        }
+    }
+}
+
+/// The live integrator (two-stage Gauss–Legendre) has order 4, keeps p2 exactly and the
+/// energy bounded over 20 s at the app's 1 ms step (no secular drift).
+#[test]
+fn live_integrator_order_and_invariants() {
+    let free = support(Preset::FigureEight, DEFAULT_J2_KG_M2);
+    let p = Preset::FigureEight.params();
+    let y0 = FreeState::start(&p, 1.0, 2.0);
+    let mut reference = Vec::new();
+    integrate_free_samples(free, y0, 1.0, 2, adaptive(1e-14), &mut reference).unwrap();
+    let exact = reference[1].state;
+    let error = |n: u64| {
+        let g = Gauss4::new(free, 1.0 / n as f64);
+        let s = g.steps(g.prepare(&y0), n);
+        let y = s.q.to_state(&free);
+        (y.phi1_rad - exact.phi1_rad).abs() + (y.phi2_rad - exact.phi2_rad).abs()
+    };
+    let (e1, e2, e3) = (error(100), error(200), error(400));
+    let (o1, o2) = ((e1 / e2).log2(), (e2 / e3).log2());
+    println!("Gauss–Legendre: errors at h = 10, 5, 2.5 ms: {e1:.3e} {e2:.3e} {e3:.3e}; orders {o1:.3} {o2:.3}");
+    assert!((3.8..4.2).contains(&o1) && (3.8..4.2).contains(&o2), "orders {o1} {o2}");
+
+    let (mut worst_e, mut worst_p, mut max_substeps): (f64, f64, u32) = (0.0, 0.0, 0);
+    for preset in Preset::ALL {
+        for j2 in [0.0, DEFAULT_J2_KG_M2, 1.0] {
+            let free = support(preset, j2);
+            for (phi, dphi) in [(0.5, 0.0), (0.0, 25.0)] {
+                let y0 = FreeState::start(&preset.params(), phi, dphi);
+                let n = free_substeps_per_tick(&free, &y0, 1e-3);
+                let mut out = Vec::new();
+                let ok = integrate_free_symplectic_samples(free, y0, 20.0, 2001, 1e-3 / f64::from(n), &mut out);
+                assert!(ok, "{preset}: the stage iteration converged");
+                let (de, dp) = invariant_drift(&free, &out[..1001]);
+                let (de_all, dp_all) = invariant_drift(&free, &out);
+                assert!(dp_all <= 1e-13, "{preset} J2 = {j2}: p2 {dp_all:e}");
+                assert!(de_all <= 1e-8, "{preset} J2 = {j2} ({phi}, {dphi}): E {de_all:e} (substeps {n})");
+                // Bounded: the second 10 s add nothing beyond the first's oscillation.
+                assert!(de_all <= 3.0 * de.max(1e-15), "{preset}: {de:e} then {de_all:e}");
+                let _ = dp;
+                worst_e = worst_e.max(de_all);
+                worst_p = worst_p.max(dp_all);
+                max_substeps = max_substeps.max(n);
+            }
+        }
+    }
+    let g = Gauss4::new(support(Preset::FigureEight, DEFAULT_J2_KG_M2), 1e-3);
+    let s = g.steps(g.prepare(&FreeState::start(&p, 1.0, 2.0)), 20_000);
+    println!(
+        "Gauss–Legendre 20 s at 1 ms ticks: worst relative drift E {worst_e:.2e}, p2 {worst_p:.2e} (at most {max_substeps} sub-steps a tick); {:.1} evaluations a step",
+        s.evaluations as f64 / 20_000.0
+    );
+}

@@ -247,6 +247,16 @@ impl FreeSupport {
         -2.0 * self.m_kg * self.a_m * self.d_m * s + 2.0 * n * (co - s) * (co + s)
     }
 
+    /// Jzz(y) − Jzz(x) [kg m²] from sin y − sin x and cos y − cos x (computed without
+    /// cancellation by the caller): m d (sin y − sin x)(2a + d (sin x + sin y)) +
+    /// m Ir cos²β (cos y − cos x)(cos x + cos y).
+    pub fn jzz_gap(&self, x_rad: f64, y_rad: f64, d_sin: f64, d_cos: f64) -> f64 {
+        let (sx, cx) = x_rad.sin_cos();
+        let (sy, cy) = y_rad.sin_cos();
+        self.m_kg * self.d_m * d_sin * (2.0 * self.a_m + self.d_m * (sx + sy))
+            + self.m_ir_cos2_beta * d_cos * (cx + cy)
+    }
+
     /// J12''(φ1) [kg m²] = −J12(φ1).
     pub fn j12_d2(&self, phi1_rad: f64) -> f64 {
         -self.j12_amplitude * phi1_rad.cos()

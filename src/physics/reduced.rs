@@ -69,9 +69,16 @@ impl PeriodicRoots {
 /// rises again between two samples without a sign change, the extremum (a root of df) is
 /// bisected and, where f changes sign there, both roots are found, and where f vanishes
 /// there (|f| ≤ `zero_tol`), it is a double root.
-pub fn periodic_roots(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64, zero_tol: f64) -> PeriodicRoots {
+pub fn periodic_roots(
+    f: impl Fn(f64) -> f64,
+    df: impl Fn(f64) -> f64,
+    zero_tol: f64,
+) -> PeriodicRoots {
     let mut out = PeriodicRoots::default();
-    let x_at = |i: usize| -PI + TAU * i as f64 / ROOT_SAMPLES as f64;
+    // Samples off the special angles (0, ±π/2, ±π, where roots of symmetric systems sit),
+    // and one interval across the seam ±π: x_N = x_0 + 2π.
+    let step = TAU / ROOT_SAMPLES as f64;
+    let x_at = |i: usize| -PI + (i as f64 + 0.5) * step;
     let mut x0 = x_at(0);
     let mut f0 = f(x0);
     let mut d0 = df(x0);
@@ -82,7 +89,7 @@ pub fn periodic_roots(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64, zero_tol:
             out.push(x0);
         } else if f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
             out.push(bisect(&f, x0, x1));
-        } else if f1 != 0.0 && (d0 < 0.0) == (f0 > 0.0) && (d1 < 0.0) == (f1 < 0.0) && d0 != 0.0
+        } else if f1 != 0.0 && d0 != 0.0 && (d0 < 0.0) == (f0 > 0.0) && (d1 < 0.0) == (f1 < 0.0)
         {
             // |f| falls after x0 and rises before x1: an extremum of f in between.
             let xe = bisect(&df, x0, x1);
@@ -100,8 +107,8 @@ pub fn periodic_roots(f: impl Fn(f64) -> f64, df: impl Fn(f64) -> f64, zero_tol:
     out
 }
 
-/// The root of f in [a, b] (f(a), f(b) of opposite signs or zero), by bisection to the last
-/// bit.
+/// The root of f between a and b (either order; f(a), f(b) of opposite signs or zero), by
+/// bisection to the last bit.
 fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     let fa = f(a);
     if fa == 0.0 {
@@ -110,7 +117,7 @@ fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
     let negative_at_a = fa < 0.0;
     for _ in 0..200 {
         let m = 0.5 * (a + b);
-        if !(a < m && m < b) {
+        if m == a || m == b {
             break;
         }
         let fm = f(m);
@@ -124,6 +131,47 @@ fn bisect(f: &impl Fn(f64) -> f64, mut a: f64, mut b: f64) -> f64 {
         }
     }
     0.5 * (a + b)
+}
+
+/// The first root x of g in the direction `dir` (±1) from 0, |x| < 2π, where g(0) = `g0` ≥ 0
+/// is the kinetic energy at x = 0 and dg its derivative: 0 itself where g0 = 0 and g falls
+/// that way (a state at rest is its own turning point on that side); `None` if g stays
+/// positive over the whole turn (a rotation).
+fn first_root(
+    g: &impl Fn(f64) -> f64,
+    dg: &impl Fn(f64) -> f64,
+    dir: f64,
+    g0: f64,
+    zero_tol: f64,
+) -> Option<f64> {
+    if g0 == 0.0 && dir * dg(0.0) <= 0.0 {
+        return Some(0.0);
+    }
+    let step = TAU / ROOT_SAMPLES as f64;
+    let (mut x0, mut g_0, mut d0) = (0.0, g0, dir * dg(0.0));
+    for i in 1..ROOT_SAMPLES {
+        let x1 = dir * step * i as f64;
+        let (g1, d1) = (g(x1), dir * dg(x1));
+        if g1 <= 0.0 {
+            // Leaving 0 from a turning point: start from the top of g in between.
+            let a = if g_0 == 0.0 {
+                bisect(&|x| dir * dg(x), x0 + dir * step * 1e-9, x1)
+            } else {
+                x0
+            };
+            return Some(bisect(g, a, x1));
+        }
+        if d0 < 0.0 && d1 > 0.0 {
+            // g falls and rises again: a minimum in between, maybe at or below 0.
+            let xe = bisect(&|x| dir * dg(x), x0, x1);
+            let ge = g(xe);
+            if ge <= zero_tol {
+                return Some(if ge >= 0.0 { xe } else { bisect(g, x0, xe) });
+            }
+        }
+        (x0, g_0, d0) = (x1, g1, d1);
+    }
+    None
 }
 
 /// A relative equilibrium of the free support at fixed p2: φ1 = φ* constant, the support
@@ -303,6 +351,23 @@ impl ReducedSystem {
             + self.support.mgd_j() * phi_rad.cos()
     }
 
+    /// U_eff(m + h) − U_eff(m − h) [J], from the midpoint m and the half-difference h
+    /// themselves, without cancellation: full relative accuracy for any h (as
+    /// `Coefficients::potential_gap`). With x = m − h, y = m + h:
+    /// K(y) − K(x) = m_d d (sin y − sin x)(2a + d (sin x + sin y)) + m Ir cos²β (cos²y − cos²x)
+    /// and sin y − sin x = 2 cos m sin h, cos y − cos x = −2 sin m sin h.
+    pub fn u_eff_gap(&self, mid_rad: f64, half_rad: f64) -> f64 {
+        let (x, y) = (mid_rad - half_rad, mid_rad + half_rad);
+        let (s_h, _) = half_rad.sin_cos();
+        let (s_m, c_m) = mid_rad.sin_cos();
+        let d_sin = 2.0 * c_m * s_h;
+        let d_cos = -2.0 * s_m * s_h;
+        let (kx, ky) = (self.support.inertia(x).k, self.support.inertia(y).k);
+        let d_k = self.support.jzz_gap(x, y, d_sin, d_cos);
+        // p2²/(2K(y)) − p2²/(2K(x)) = −p2² (K(y) − K(x)) / (2 K(x) K(y)).
+        -0.5 * self.p2 * self.p2 * d_k / (kx * ky) - self.support.mgd_j() * d_cos
+    }
+
     /// The reduced energy ½ μ φ'² + U_eff(φ) [J] (equal to the free support's E).
     pub fn energy_j(&self, phi_rad: f64, dphi_rad_per_s: f64) -> f64 {
         0.5 * self.mu(phi_rad) * dphi_rad_per_s * dphi_rad_per_s + self.u_eff(phi_rad)
@@ -332,7 +397,7 @@ impl ReducedSystem {
     }
 
     fn find_equilibria(&mut self) {
-        let zero = 1e-13 * self.scale_j;
+        let zero = 16.0 * f64::EPSILON * self.scale_j;
         let roots = periodic_roots(|x| self.u_eff_d1(x), |x| self.u_eff_d2(x), zero);
         // U_eff constant (to rounding): no isolated equilibrium.
         let constant =
@@ -407,15 +472,20 @@ impl ReducedSystem {
         periodic_roots(
             |x| energy_j - self.u_eff(x),
             |x| -self.u_eff_d1(x),
-            1e-13 * self.scale_j.max(energy_j.abs()),
+            16.0 * f64::EPSILON * self.scale_j.max(energy_j.abs()),
         )
     }
 
     /// Classifies the orbit through (φ, φ').
+    ///
+    /// The turning points are found as offsets x from φ where the kinetic energy
+    /// g(x) = ½ μ(φ) φ'² − (U_eff(φ + x) − U_eff(φ)) vanishes, the difference computed without
+    /// cancellation ([`Self::u_eff_gap`]): exact relative accuracy however large U_eff is
+    /// against the well's depth (a heavy support carries a large p2²/2K) and however small the
+    /// amplitude. A state at rest is its own turning point on the side it does not accelerate
+    /// to.
     pub fn classify(&self, phi_rad: f64, dphi_rad_per_s: f64) -> ReducedOrbit {
         let phi = wrap_angle(phi_rad);
-        let energy = self.energy_j(phi, dphi_rad_per_s);
-        let band = SEPARATRIX_BAND_REL * self.scale_j;
         if dphi_rad_per_s == 0.0 {
             for e in self.equilibria.iter() {
                 if wrap_angle(phi - e.phi_rad).abs() <= 4.0 * f64::EPSILON * PI {
@@ -430,37 +500,20 @@ impl ReducedSystem {
                 ReducedOrbit::Rotation
             };
         }
-        let roots = self.turning_points(energy);
-        if roots.as_slice().is_empty() {
+        let kinetic = 0.5 * self.mu(phi) * dphi_rad_per_s * dphi_rad_per_s;
+        let g = |x: f64| kinetic - self.u_eff_gap(phi + 0.5 * x, 0.5 * x);
+        let dg = |x: f64| -self.u_eff_d1(phi + x);
+        let zero_tol = 16.0 * f64::EPSILON * self.scale_j;
+        let (Some(up), Some(down)) = (
+            first_root(&g, &dg, 1.0, kinetic, zero_tol),
+            first_root(&g, &dg, -1.0, kinetic, zero_tol),
+        ) else {
             return ReducedOrbit::Rotation;
-        }
-        // The nearest turning points below and above φ (cyclically); one at φ itself (released
-        // from rest) bounds the side it does not accelerate to.
-        const AT: f64 = 1e-9;
-        let (mut up, mut down) = (f64::INFINITY, f64::INFINITY);
-        let mut at_phi = false;
-        for &r in roots.as_slice() {
-            let d_up = (r - phi).rem_euclid(TAU);
-            if !(AT..=TAU - AT).contains(&d_up) {
-                at_phi = true;
-                continue;
-            }
-            up = up.min(d_up);
-            down = down.min(TAU - d_up);
-        }
-        if at_phi {
-            if self.u_eff_d1(phi) <= 0.0 {
-                down = 0.0;
-            } else {
-                up = 0.0;
-            }
-        }
-        if !(up.is_finite() && down.is_finite()) {
-            up = if up.is_finite() { up } else { TAU - down };
-            down = if down.is_finite() { down } else { TAU - up };
-        }
-        let (lo, hi) = (phi - down, phi + up);
+        };
+        let (lo, hi) = (phi + down, phi + up);
         // A saddle at the level on an end: the separatrix.
+        let energy = kinetic + self.u_eff(phi);
+        let band = SEPARATRIX_BAND_REL * self.scale_j;
         for s in self.equilibria.saddles() {
             if (s.energy_j - energy).abs() <= band
                 && [lo, hi]
@@ -500,10 +553,21 @@ impl ReducedSystem {
             let u2 = self.u_eff_d2(mid);
             return (u2 > 0.0).then(|| TAU * (self.mu(mid) / u2).sqrt());
         }
+        let _ = energy; // E = U_eff at both turning points: measured from the nearer one.
         let integrand = |theta: f64| -> f64 {
-            let phi = mid + half * theta.sin();
-            let kinetic = energy - self.u_eff(phi);
+            // Half the distance to the nearer end, without cancellation:
+            // 1 − sin θ = 2 sin²(π/4 − θ/2), 1 + sin θ = 2 sin²(π/4 + θ/2); then
+            // E − U_eff(φ) = U_eff(end) − U_eff(φ) from that distance itself.
             let cos_theta = theta.cos();
+            let (phi, kinetic) = if theta >= 0.0 {
+                let w = (0.25 * PI - 0.5 * theta).sin();
+                let h = half * w * w; // (hi − φ)/2
+                (hi - 2.0 * h, self.u_eff_gap(hi - h, h)) // U(hi) − U(φ)
+            } else {
+                let w = (0.25 * PI + 0.5 * theta).sin();
+                let h = half * w * w; // (φ − lo)/2
+                (lo + 2.0 * h, -self.u_eff_gap(lo + h, h)) // U(lo) − U(φ)
+            };
             if kinetic <= 0.0 || cos_theta <= 0.0 {
                 return 0.0;
             }

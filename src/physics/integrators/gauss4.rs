@@ -16,6 +16,8 @@
 //! ~0.03 an iteration (measured: 4–6 iterations, 8–12 slope evaluations a step at the app's
 //! 1 ms step for the presets). Nothing is allocated.
 
+use std::f64::consts::PI;
+
 use crate::physics::free_support::{FreeSample, FreeState, FreeSupport};
 use crate::physics::reduced::ReducedSystem;
 
@@ -101,6 +103,9 @@ pub struct Gauss4State {
     stages: [[f64; 3]; 2],
     /// Whether the stages' slopes come from a step (else from the start: no extrapolation).
     stepped: bool,
+    /// The momentum scale of the motion, √(I11 · E_scale) + |p1(0)| [kg m²/s]: the stage
+    /// iteration resolves p1 to the rounding of this.
+    p_scale: f64,
     /// Whether some step's fixed-point iteration did not converge within
     /// [`MAX_ITERATIONS`] (the step is too large for the motion; sticky).
     pub unconverged: bool,
@@ -127,10 +132,13 @@ impl Gauss4 {
     pub fn prepare(&self, y: &FreeState) -> Gauss4State {
         let q = Canonical::from_state(&self.support, y);
         let k = slopes(&self.support, q.phi1_rad, q.p1, q.p2);
+        let p_scale =
+            (self.support.i11_kg_m2() * self.support.energy_scale_j(y)).sqrt() + q.p1.abs();
         Gauss4State {
             q,
             stages: [k, k],
             stepped: false,
+            p_scale: if p_scale > 0.0 { p_scale } else { f64::MIN_POSITIVE },
             unconverged: false,
             evaluations: 1,
         }
@@ -186,19 +194,19 @@ impl Gauss4 {
                 slopes(&self.support, y2.0, y2.1, p2),
             ];
             evaluations += 2;
-            // The change, relative to the slopes' size (φ1' and p1' apart).
-            let mut error: f64 = 0.0;
-            for c in [0, 2] {
-                let size = new[0][c].abs().max(new[1][c].abs());
-                let change = (new[0][c] - k[0][c]).abs().max((new[1][c] - k[1][c]).abs());
-                if change > 0.0 {
-                    error = error.max(change / size);
-                }
-            }
+            // The change of the stage values h Σ a k, in units of the rounding of φ1 (an
+            // angle within a turn of 0) and of p1 (its scale).
+            let change = |c: usize| {
+                h * (new[0][c] - k[0][c])
+                    .abs()
+                    .max((new[1][c] - k[1][c]).abs())
+            };
+            let error = (change(0) / (f64::EPSILON * PI)).max(change(2) / (f64::EPSILON * s.p_scale));
             k = new;
-            if error <= 4.0 * f64::EPSILON || (iteration >= 2 && error >= previous_error) {
-                // At the rounding floor (or no longer improving there).
-                converged = error <= 1e-12;
+            if error <= 4.0 || (iteration >= 3 && error >= previous_error) {
+                // At the rounding floor (or no longer improving there: converged if within
+                // 10⁴ units of rounding, ~1e-12).
+                converged = error <= 1e4;
                 break;
             }
             previous_error = error;
@@ -213,6 +221,7 @@ impl Gauss4 {
             q: next,
             stages: k,
             stepped: true,
+            p_scale: s.p_scale,
             unconverged: s.unconverged || !converged,
             evaluations,
         }
@@ -259,7 +268,7 @@ pub fn integrate_free_symplectic_samples(
     dt_s: f64,
     out: &mut Vec<FreeSample>,
 ) -> bool {
-    use std::f64::consts::{PI, TAU};
+    use std::f64::consts::TAU;
     out.clear();
     out.reserve(n_samples);
     let integrator = Gauss4::new(support, dt_s);
