@@ -24,8 +24,9 @@ pub struct Cli {
 pub enum Command {
     /// List the presets, one line each.
     Presets,
-    /// Coefficients, equilibria and separatrix energies.
-    Equilibria,
+    /// Coefficients, equilibria and separatrix energies (with --support free: the relative
+    /// equilibria of the reduced system at the initial p2).
+    Equilibria(super::free_support::EquilibriaArgs),
     /// Integrate a trajectory and print samples evenly spaced over [0, t-end].
     Simulate(SimulateArgs),
     /// Orbit type and period of the orbit through an initial condition.
@@ -195,9 +196,11 @@ pub enum Method {
 /// Output format of `simulate`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
-    /// `{"samples": [{"t", "phi", "dphi", "energy"}]}`.
+    /// `{"samples": [{"t", "phi", "dphi", "energy"}]}` (with --support free also "phi2",
+    /// "dphi2", "p2", and "support", "j2", "drift").
     Json,
-    /// A header `t,phi,dphi,energy`, then one line per sample.
+    /// A header `t,phi,dphi,energy` (with --support free `t,phi,dphi,phi2,dphi2,p2,energy`),
+    /// then one line per sample.
     Csv,
 }
 
@@ -227,12 +230,16 @@ pub struct SimulateArgs {
     /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
     pub dt: Option<f64>,
-    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2].
-    #[arg(long, value_name = "REL", default_value = "1e-10", allow_hyphen_values = true, value_parser = parse_tol)]
+    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2]
+    /// (default 1e-10; 1e-13 with --support free).
+    #[arg(long, value_name = "REL", default_value = "1e-10", default_value_if("support", "free", super::free_support::FREE_DEFAULT_TOL), allow_hyphen_values = true, value_parser = parse_tol)]
     pub tol: f64,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
+    /// The support: driven (constant ω2) or free (--support free --j2 KG_M2).
+    #[command(flatten)]
+    pub support: super::free_support::SupportArgs,
 }
 
 fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {

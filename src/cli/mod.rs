@@ -7,6 +7,7 @@ mod args;
 mod atlas;
 mod bifurcation;
 mod figure;
+mod free_support;
 mod output;
 mod period_energy;
 mod snapshot;

@@ -12,6 +12,7 @@ use crate::physics::integrators::{
 use crate::physics::{
     Coefficients, EquilibriumKind, Orbit, Params, PhasePortrait, Preset, State, bearing_reactions,
 };
+use crate::physics::free_support::Support;
 use crate::sim::DT_S as LIVE_TICK_S;
 
 #[derive(Serialize)]
@@ -80,8 +81,18 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
     let coefficients = Coefficients::from_params(params);
     match command {
         Command::Presets => Ok(presets()),
-        Command::Equilibria => json(&equilibria(params, coefficients)),
-        Command::Simulate(args) => simulate(coefficients, args),
+        Command::Equilibria(args) => match args.resolve()? {
+            Support::Driven => json(&equilibria(params, coefficients)),
+            Support::Free { j2_kg_m2 } => {
+                super::free_support::equilibria_free(params, args, j2_kg_m2)
+            }
+        },
+        Command::Simulate(args) => match args.support.resolve()? {
+            Support::Driven => simulate(coefficients, args),
+            Support::Free { j2_kg_m2 } => {
+                super::free_support::simulate_free(params, args, j2_kg_m2)
+            }
+        },
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),

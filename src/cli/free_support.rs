@@ -1,0 +1,314 @@
+//! `--support driven|free` and `--j2` (physics.md §7): the free support's `simulate` and
+//! `equilibria`.
+
+use std::fmt::Write as _;
+
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::{Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use super::output::json;
+use crate::physics::free_support::{
+    DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
+    invariant_drift, j2_allowed, parse_j2,
+};
+use crate::physics::integrators::{
+    AdaptiveOptions, free_substeps_per_tick, integrate_free_symplectic_samples,
+};
+use crate::physics::reduced::ReducedSystem;
+use crate::physics::{EquilibriumKind, Params};
+use crate::sim::DT_S as LIVE_TICK_S;
+
+/// The adaptive tolerance `simulate --support free` uses unless `--tol` is given: the free
+/// support's angle φ2 runs at ω2 for the whole run, and at 1e-10 its phase error over 20 s
+/// reaches 1e-6 rad; at 1e-13 every state component stays within ~2e-9 of a 1e-14 reference
+/// over 20 s for the presets.
+pub const FREE_DEFAULT_TOL: &str = "1e-13";
+
+/// How the support moves.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum SupportKind {
+    /// φ2 = ω2 t: the drive keeps ω2 constant (physics.md §2, one degree of freedom).
+    #[default]
+    Driven,
+    /// φ2 free with the support's moment of inertia --j2, φ2'(0) = ω2 (physics.md §7).
+    Free,
+}
+
+/// `--support` and `--j2`.
+#[derive(Debug, Default, Args)]
+pub struct SupportArgs {
+    /// How the support moves: driven (constant ω2) or free (a second degree of freedom with
+    /// moment of inertia --j2 about the vertical axis, starting at φ2 = 0, φ2' = ω2).
+    #[arg(long, value_enum, default_value_t = SupportKind::Driven)]
+    pub support: SupportKind,
+    /// The support's moment of inertia J2 about the vertical axis [kg m²], in [0, 1e6]
+    /// (only with --support free; default 0.01).
+    #[arg(long, value_name = "KG_M2", allow_hyphen_values = true, value_parser = parse_j2)]
+    pub j2: Option<f64>,
+}
+
+impl SupportArgs {
+    /// The support asked for; `--j2` without `--support free` is refused.
+    pub fn resolve(&self) -> Result<Support, UsageError> {
+        match (self.support, self.j2) {
+            (SupportKind::Driven, Some(_)) => Err(UsageError(format!(
+                "error: '--j2' is only allowed with '--support free' (the driven support has no J2; with --support free, {})",
+                j2_allowed()
+            ))),
+            (SupportKind::Driven, None) => Ok(Support::Driven),
+            (SupportKind::Free, j2) => Ok(Support::Free {
+                j2_kg_m2: j2.unwrap_or(DEFAULT_J2_KG_M2),
+            }),
+        }
+    }
+}
+
+fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageError> {
+    FreeSupport::new(*params, j2_kg_m2)
+        .map_err(|e| UsageError(format!("error: invalid value for '--j2': {e}")))
+}
+
+/// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined
+/// with a free φ2. HOOK(drive): where `simulate` has `--drive`, refuse here any drive other
+/// than `constant` with `--support free`, naming both flags.
+fn refuse_programmed_drive(_args: &SimulateArgs) -> Result<(), UsageError> {
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct FreeSampleOut {
+    t: f64,
+    phi: f64,
+    dphi: f64,
+    phi2: f64,
+    dphi2: f64,
+    p2: f64,
+    energy: f64,
+}
+
+#[derive(Serialize)]
+struct DriftOut {
+    /// max |E − E0| over the samples / (½ I11 φ1'² + |J12 φ1' φ2'| + ½ K φ2'² + m g d at t = 0).
+    energy: f64,
+    /// max |p2 − p2(0)| / (|J12 φ1'| + |K φ2'| at t = 0).
+    p2: f64,
+}
+
+#[derive(Serialize)]
+struct FreeSamplesOut {
+    support: &'static str,
+    j2: f64,
+    drift: DriftOut,
+    samples: Vec<FreeSampleOut>,
+}
+
+/// `simulate --support free`.
+pub(super) fn simulate_free(
+    params: &Params,
+    args: &SimulateArgs,
+    j2_kg_m2: f64,
+) -> Result<String, UsageError> {
+    refuse_programmed_drive(args)?;
+    let free = free_support(params, j2_kg_m2)?;
+    let y0 = FreeState::start(params, args.initial.phi0, args.initial.dphi0);
+    let n = usize::try_from(args.samples)
+        .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
+    let mut samples: Vec<FreeSample> = Vec::new();
+    match args.method {
+        Method::Adaptive => {
+            integrate_free_samples(
+                free,
+                y0,
+                args.t_end,
+                n,
+                AdaptiveOptions::with_tolerance(args.tol),
+                &mut samples,
+            )
+            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+        }
+        Method::Symplectic => {
+            let dt = match args.dt {
+                Some(dt) => dt,
+                None => LIVE_TICK_S / f64::from(free_substeps_per_tick(&free, &y0, LIVE_TICK_S)),
+            };
+            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
+                return Err(UsageError(format!(
+                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
+                    args.t_end / dt
+                )));
+            }
+            let converged =
+                integrate_free_symplectic_samples(free, y0, args.t_end, n, dt, &mut samples);
+            if !converged {
+                return Err(UsageError(format!(
+                    "error: invalid value '{dt}' for '--dt <S>': too large for this motion (the implicit Gauss–Legendre stages did not converge); lower '--dt' (allowed range is [1e-07, 0.1] s)"
+                )));
+            }
+        }
+    }
+    if let Some(bad) = samples.iter().find(|s| {
+        let y = &s.state;
+        ![
+            y.phi1_rad,
+            y.phi2_rad,
+            y.dphi1_rad_per_s,
+            y.dphi2_rad_per_s,
+            s.energy_j,
+            s.p2,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    }) {
+        return Err(UsageError(format!(
+            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
+            bad.t_s
+        )));
+    }
+    let (de, dp) = invariant_drift(&free, &samples);
+    match args.format {
+        Format::Json => json(&FreeSamplesOut {
+            support: "free",
+            j2: j2_kg_m2,
+            drift: DriftOut { energy: de, p2: dp },
+            samples: samples
+                .iter()
+                .map(|s| FreeSampleOut {
+                    t: s.t_s,
+                    phi: s.state.phi1_rad,
+                    dphi: s.state.dphi1_rad_per_s,
+                    phi2: s.state.phi2_rad,
+                    dphi2: s.state.dphi2_rad_per_s,
+                    p2: s.p2,
+                    energy: s.energy_j,
+                })
+                .collect(),
+        }),
+        Format::Csv => {
+            let mut out = String::with_capacity(128 * samples.len() + 64);
+            out.push_str("t,phi,dphi,phi2,dphi2,p2,energy\n");
+            for s in &samples {
+                let y = &s.state;
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{},{}",
+                    s.t_s,
+                    y.phi1_rad,
+                    y.dphi1_rad_per_s,
+                    y.phi2_rad,
+                    y.dphi2_rad_per_s,
+                    s.p2,
+                    s.energy_j
+                );
+            }
+            Ok(out)
+        }
+    }
+}
+
+/// `equilibria`'s arguments: the support, and for the free support the initial state that
+/// sets p2.
+#[derive(Debug, Default, Args)]
+pub struct EquilibriaArgs {
+    #[command(flatten)]
+    pub support: SupportArgs,
+    /// With --support free: the disc's initial angle φ1(0) [rad] that, with --dphi0 and
+    /// φ2'(0) = ω2, sets p2 (default 0).
+    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
+    pub phi0: Option<f64>,
+    /// With --support free: the disc's initial rate φ1'(0) [rad/s] (default 0).
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
+    pub dphi0: Option<f64>,
+}
+
+fn parse_angle(s: &str) -> Result<f64, String> {
+    crate::physics::parse_in_range(s, -1e6, 1e6, "rad")
+}
+fn parse_rate(s: &str) -> Result<f64, String> {
+    crate::physics::parse_in_range(s, -1e6, 1e6, "rad/s")
+}
+
+impl EquilibriaArgs {
+    /// The support; `--phi0`/`--dphi0` without `--support free` are refused.
+    pub fn resolve(&self) -> Result<Support, UsageError> {
+        let support = self.support.resolve()?;
+        if support == Support::Driven {
+            for (flag, given) in [("--phi0", self.phi0), ("--dphi0", self.dphi0)] {
+                if given.is_some() {
+                    return Err(UsageError(format!(
+                        "error: '{flag}' is only allowed with 'equilibria --support free' (it sets the free support's p2)"
+                    )));
+                }
+            }
+        }
+        Ok(support)
+    }
+}
+
+#[derive(Serialize)]
+struct RelativeEquilibriumOut {
+    phi: f64,
+    kind: EquilibriumKind,
+    /// U_eff''(φ*) [J/rad²].
+    u_eff_d2: f64,
+    /// U_eff(φ*) [J].
+    energy: f64,
+    /// W = p2 / K(φ*) [rad/s].
+    omega2: f64,
+    /// μ(φ*) [kg m²].
+    mu: f64,
+    /// w² = U_eff''/μ [1/s²].
+    w_sq: f64,
+}
+
+#[derive(Serialize)]
+struct FreeEquilibriaOut {
+    params: Params,
+    support: &'static str,
+    j2: f64,
+    phi0: f64,
+    dphi0: f64,
+    p2: f64,
+    energy: f64,
+    potential_constant: bool,
+    relative_equilibria: Vec<RelativeEquilibriumOut>,
+    separatrix_energies: Vec<f64>,
+}
+
+/// `equilibria --support free`: the relative equilibria of the reduced system at the initial
+/// p2, their kinds and U_eff''.
+pub(super) fn equilibria_free(
+    params: &Params,
+    args: &EquilibriaArgs,
+    j2_kg_m2: f64,
+) -> Result<String, UsageError> {
+    let free = free_support(params, j2_kg_m2)?;
+    let (phi0, dphi0) = (args.phi0.unwrap_or(0.0), args.dphi0.unwrap_or(0.0));
+    let y0 = FreeState::start(params, phi0, dphi0);
+    let reduced = ReducedSystem::through(free, &y0);
+    json(&FreeEquilibriaOut {
+        params: *params,
+        support: "free",
+        j2: j2_kg_m2,
+        phi0,
+        dphi0,
+        p2: reduced.p2(),
+        energy: free.energy_j(&y0),
+        potential_constant: reduced.potential_is_constant(),
+        relative_equilibria: reduced
+            .equilibria()
+            .iter()
+            .map(|e| RelativeEquilibriumOut {
+                phi: e.phi_rad,
+                kind: e.kind,
+                u_eff_d2: e.u_eff_d2,
+                energy: e.energy_j,
+                omega2: e.omega2_rad_per_s,
+                mu: e.mu_kg_m2,
+                w_sq: e.frequency_sq,
+            })
+            .collect(),
+        separatrix_energies: reduced.separatrix_energies().to_vec(),
+    })
+}
