@@ -575,3 +575,43 @@ fn live_integrator_order_and_invariants() {
         s.evaluations as f64 / 20_000.0
     );
 }
+
+/// The sim's pieces: the live free trajectory at the app's ticks matches the adaptive run, its
+/// history is bounded and its invariants' drift small; the reduced portrait's curves are level
+/// sets of the reduced energy.
+#[test]
+fn live_trajectory_and_reduced_portrait() {
+    use gyrorotor::sim::{FreeTrajectory, reduced_portrait_curves};
+    let p = Preset::TiltedEight.params();
+    let free = support(Preset::TiltedEight, DEFAULT_J2_KG_M2);
+    let y0 = FreeState::start(&p, 0.7, -1.0);
+    let mut live = FreeTrajectory::new(free, y0);
+    live.advance(5000);
+    let mut reference = Vec::new();
+    integrate_free_samples(free, y0, 5.0, 2, adaptive(1e-13), &mut reference).unwrap();
+    let (a, b) = (live.state(), reference[1].state);
+    assert!((live.t_s() - 5.0).abs() < 1e-12);
+    for (x, y) in [
+        (a.phi1_rad, b.phi1_rad),
+        (a.phi2_rad, b.phi2_rad),
+        (a.dphi1_rad_per_s, b.dphi1_rad_per_s),
+        (a.dphi2_rad_per_s, b.dphi2_rad_per_s),
+    ] {
+        assert!((x - y).abs() < 1e-7, "{a:?} vs {b:?}");
+    }
+    assert!(live.energy_drift() < 1e-9 && live.p2_drift() < 1e-14);
+    assert!(!live.unconverged());
+    assert_eq!(live.history().len(), 501);
+    live.advance(70_000);
+    assert_eq!(live.history().len(), 6000, "60 s of history at 10 ms");
+    let reduced = live.reduced();
+    let curves = reduced_portrait_curves(&reduced);
+    assert!(!curves.separatrices.is_empty() && !curves.contours.is_empty());
+    for b in curves.separatrices.iter().chain(&curves.contours) {
+        for &[x, v] in &b.points {
+            assert!((reduced.energy_j(x, v) - b.energy).abs() <= 1e-9 * reduced.scale_j());
+        }
+    }
+    let (lo, hi) = curves.potential_range;
+    assert!(lo < hi && curves.dphi_extent_rad_per_s > 0.0);
+}

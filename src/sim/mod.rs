@@ -4,6 +4,7 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod free_support;
 pub mod portrait;
 pub mod trajectory;
 pub mod transition_curves;
@@ -13,6 +14,7 @@ use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
 pub use transition_curves::{TransitionCurve, TransitionCurvesJob};
