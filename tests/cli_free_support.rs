@@ -8,7 +8,16 @@ mod common;
 use common::cli::{json, keys, num, refused, run};
 
 const FREE: [&str; 10] = [
-    "simulate", "--support", "free", "--phi0", "0.5", "--dphi0", "1", "--t-end", "5", "--samples",
+    "simulate",
+    "--support",
+    "free",
+    "--phi0",
+    "0.5",
+    "--dphi0",
+    "1",
+    "--t-end",
+    "5",
+    "--samples",
 ];
 
 #[test]
@@ -26,7 +35,10 @@ fn free_samples_carry_phi2_dphi2_p2_and_conserve_them() {
         ["dphi", "dphi2", "energy", "p2", "phi", "phi2", "t"]
     );
     let s0 = &samples[0];
-    assert_eq!((num(&s0["phi"]), num(&s0["dphi"]), num(&s0["phi2"])), (0.5, 1.0, 0.0));
+    assert_eq!(
+        (num(&s0["phi"]), num(&s0["dphi"]), num(&s0["phi2"])),
+        (0.5, 1.0, 0.0)
+    );
     assert_eq!(num(&s0["dphi2"]), 40.0, "φ2'(0) = ω2");
     let (e0, p0) = (num(&s0["energy"]), num(&s0["p2"]));
     let mut support_moved = 0.0_f64;
@@ -45,9 +57,20 @@ fn free_samples_carry_phi2_dphi2_p2_and_conserve_them() {
 
 #[test]
 fn a_heavy_support_is_the_driven_one() {
-    let driven = json(&["simulate", "--phi0", "0.5", "--dphi0", "1", "--t-end", "3", "--tol", "1e-13"]);
+    let driven = json(&[
+        "simulate", "--phi0", "0.5", "--dphi0", "1", "--t-end", "3", "--tol", "1e-13",
+    ]);
     let free = json(&[
-        "simulate", "--support", "free", "--j2", "1e6", "--phi0", "0.5", "--dphi0", "1", "--t-end",
+        "simulate",
+        "--support",
+        "free",
+        "--j2",
+        "1e6",
+        "--phi0",
+        "0.5",
+        "--dphi0",
+        "1",
+        "--t-end",
         "3",
     ]);
     for (d, f) in driven["samples"]
@@ -120,7 +143,15 @@ fn symplectic_and_adaptive_free_support_agree() {
 
 #[test]
 fn free_equilibria_report_the_relative_equilibria_at_the_initial_p2() {
-    let v = json(&["equilibria", "--support", "free", "--j2", "0.01", "--phi0", "0.3"]);
+    let v = json(&[
+        "equilibria",
+        "--support",
+        "free",
+        "--j2",
+        "0.01",
+        "--phi0",
+        "0.3",
+    ]);
     assert_eq!(
         keys(&v),
         [
@@ -147,7 +178,10 @@ fn free_equilibria_report_the_relative_equilibria_at_the_initial_p2() {
         let kind = e["kind"].as_str().unwrap();
         assert_eq!(kind == "center", num(&e["u_eff_d2"]) > 0.0, "{e}");
         assert!((num(&e["omega2"]) - 40.0).abs() < 2.0);
-        assert!((num(&e["w_sq"]) - num(&e["u_eff_d2"]) / num(&e["mu"])).abs() < 1e-12 * num(&e["w_sq"]).abs());
+        assert!(
+            (num(&e["w_sq"]) - num(&e["u_eff_d2"]) / num(&e["mu"])).abs()
+                < 1e-12 * num(&e["w_sq"]).abs()
+        );
     }
     assert_eq!(v["separatrix_energies"].as_array().unwrap().len(), 2);
     // The driven equilibria are unchanged without --support.
@@ -165,16 +199,28 @@ fn bad_support_input_is_refused_naming_the_flag_and_range() {
     for bad in ["-1", "2e6", "nan", "inf", "abc", "1e400"] {
         let err = with(&["--support", "free", "--j2", bad]);
         assert!(err.contains("'--j2"), "{bad}: {err}");
-        assert!(err.contains("allowed range is [0, 1000000] kg m²"), "{bad}: {err}");
+        assert!(
+            err.contains("allowed range is [0, 1000000] kg m²"),
+            "{bad}: {err}"
+        );
     }
     let err = with(&["--j2", "1"]);
-    assert!(err.contains("'--j2'") && err.contains("--support free"), "{err}");
+    assert!(
+        err.contains("'--j2'") && err.contains("--support free"),
+        "{err}"
+    );
     let err = with(&["--support", "driven", "--j2", "1"]);
     assert!(err.contains("'--j2'"), "{err}");
     let err = with(&["--support", "loose"]);
-    assert!(err.contains("--support") && err.contains("driven") && err.contains("free"), "{err}");
+    assert!(
+        err.contains("--support") && err.contains("driven") && err.contains("free"),
+        "{err}"
+    );
     let err = refused(&["equilibria", "--phi0", "1"]);
-    assert!(err.contains("'--phi0'") && err.contains("--support free"), "{err}");
+    assert!(
+        err.contains("'--phi0'") && err.contains("--support free"),
+        "{err}"
+    );
     let err = refused(&["equilibria", "--support", "free", "--j2", "-3"]);
     assert!(err.contains("'--j2"), "{err}");
     // The edges themselves are allowed.

@@ -6,20 +6,17 @@
 
 use glam::{DMat3, DVec3};
 use gyrorotor::physics::free_support::{
-    DEFAULT_J2_KG_M2, Dop853Free, FreeSample, FreeState, FreeSupport, integrate_free_samples,
-    invariant_drift,
+    DEFAULT_J2_KG_M2, Dop853Free, FreeState, FreeSupport, integrate_free_samples, invariant_drift,
 };
 use gyrorotor::physics::geometry::{
-    centre_in_support, disc_normal, inertia_about_centre_disc, support_from_disc,
+    centre_in_support, inertia_about_centre_disc, support_from_disc,
 };
 use gyrorotor::physics::integrators::{
     AdaptiveOptions, Gauss4, free_substeps_per_tick, integrate_free_symplectic_samples,
     integrate_samples,
 };
 use gyrorotor::physics::reduced::{ReducedOrbit, ReducedSystem};
-use gyrorotor::physics::{
-    Coefficients, EquilibriumKind, ParamValues, Params, Preset, State,
-};
+use gyrorotor::physics::{Coefficients, EquilibriumKind, ParamValues, Params, Preset, State};
 use proptest::prelude::*;
 
 /// The kinetic energy of the disc [J] at φ1 with rates (φ1', φ2'), from the rigid body's
@@ -221,7 +218,10 @@ fn adaptive_conserves_energy_and_p2_over_20_s() {
         let (de, dp) = worst_drift_over_20_s(tol);
         println!("adaptive 20 s, tol {tol:e}: worst relative drift E {de:.2e}, p2 {dp:.2e}");
         if tol <= 1e-11 {
-            assert!(de <= 1e-9 && dp <= 1e-9, "tol {tol:e}: ΔE {de:e}, Δp2 {dp:e}");
+            assert!(
+                de <= 1e-9 && dp <= 1e-9,
+                "tol {tol:e}: ΔE {de:e}, Δp2 {dp:e}"
+            );
         }
     }
 }
@@ -238,14 +238,28 @@ fn large_j2_reproduces_the_driven_motion() {
         let p = preset.params();
         let c = Coefficients::from_params(&p);
         let mut driven = Vec::new();
-        integrate_samples(c, State::new(phi0, dphi0), 3.0, 301, adaptive(1e-13), &mut driven)
-            .unwrap();
+        integrate_samples(
+            c,
+            State::new(phi0, dphi0),
+            3.0,
+            301,
+            adaptive(1e-13),
+            &mut driven,
+        )
+        .unwrap();
         let mut errors = Vec::new();
         for j2 in [1e1, 1e2, 1e3, 1e4] {
             let free = FreeSupport::new(p, j2).unwrap();
             let mut out = Vec::new();
-            integrate_free_samples(free, FreeState::start(&p, phi0, dphi0), 3.0, 301, adaptive(1e-13), &mut out)
-                .unwrap();
+            integrate_free_samples(
+                free,
+                FreeState::start(&p, phi0, dphi0),
+                3.0,
+                301,
+                adaptive(1e-13),
+                &mut out,
+            )
+            .unwrap();
             let err = out
                 .iter()
                 .zip(&driven)
@@ -253,7 +267,14 @@ fn large_j2_reproduces_the_driven_motion() {
                 .fold(0.0, f64::max);
             errors.push(err);
         }
-        println!("{preset}: max |φ1 − φ1_driven| over 3 s at J2 = 1e1..1e4: {}", errors.iter().map(|e| format!("{e:.3e}")).collect::<Vec<_>>().join(", "));
+        println!(
+            "{preset}: max |φ1 − φ1_driven| over 3 s at J2 = 1e1..1e4: {}",
+            errors
+                .iter()
+                .map(|e| format!("{e:.3e}"))
+                .collect::<Vec<_>>()
+                .join(", ")
+        );
         for w in errors.windows(2) {
             let ratio = w[0] / w[1];
             assert!((8.0..12.5).contains(&ratio), "{preset}: {errors:?}");
@@ -270,7 +291,10 @@ fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usiz
     let scale = reduced.scale_j();
     for eq in reduced.equilibria().iter() {
         let phi = eq.phi_rad;
-        assert!(reduced.u_eff_d1(phi).abs() <= 1e-11 * scale, "U_eff' at {eq:?}");
+        assert!(
+            reduced.u_eff_d1(phi).abs() <= 1e-11 * scale,
+            "U_eff' at {eq:?}"
+        );
         let w = eq.omega2_rad_per_s;
         let m = free.inertia(phi);
         assert!((w - reduced.p2() / m.k).abs() <= 1e-14 * w.abs().max(1e-300));
@@ -287,13 +311,25 @@ fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usiz
             eq.u_eff_d2
         );
         let h = 1e-3;
-        let d2 = |h: f64| (reduced.u_eff(phi + h) - 2.0 * reduced.u_eff(phi) + reduced.u_eff(phi - h)) / (h * h);
+        let d2 = |h: f64| {
+            (reduced.u_eff(phi + h) - 2.0 * reduced.u_eff(phi) + reduced.u_eff(phi - h)) / (h * h)
+        };
         let second = (4.0 * d2(0.5 * h) - d2(h)) / 3.0;
         let rounding = 64.0 * f64::EPSILON * (scale + reduced.u_eff(phi).abs()) / (0.25 * h * h);
-        assert!((second - eq.u_eff_d2).abs() <= 1e-6 * term_scale + rounding, "{second} vs {eq:?}");
-        let expected = if criterion > 0.0 { EquilibriumKind::Center } else { EquilibriumKind::Saddle };
+        assert!(
+            (second - eq.u_eff_d2).abs() <= 1e-6 * term_scale + rounding,
+            "{second} vs {eq:?}"
+        );
+        let expected = if criterion > 0.0 {
+            EquilibriumKind::Center
+        } else {
+            EquilibriumKind::Saddle
+        };
         assert_eq!(eq.kind, expected, "{eq:?}");
-        assert!((eq.frequency_sq - eq.u_eff_d2 / reduced.mu(phi)).abs() <= 1e-14 * eq.frequency_sq.abs());
+        assert!(
+            (eq.frequency_sq - eq.u_eff_d2 / reduced.mu(phi)).abs()
+                <= 1e-14 * eq.frequency_sq.abs()
+        );
     }
     // On the circle, minima and maxima alternate.
     assert_eq!(
@@ -330,7 +366,10 @@ fn centres_are_the_stable_relative_equilibria_of_the_criterion() {
         let driven = Coefficients::from_params(&preset.params()).equilibria();
         assert_eq!(reduced.equilibria().len(), driven.len(), "{preset}");
         for (r, d) in reduced.equilibria().iter().zip(driven.iter()) {
-            assert!((r.phi_rad - d.phi_rad).abs() < 1e-5, "{preset}: {r:?} vs {d:?}");
+            assert!(
+                (r.phi_rad - d.phi_rad).abs() < 1e-5,
+                "{preset}: {r:?} vs {d:?}"
+            );
             assert_eq!(r.kind, d.kind, "{preset}");
         }
     }
@@ -381,7 +420,11 @@ fn a_free_support_stabilises_a_driven_saddle() {
         let stabilised = reduced
             .equilibria()
             .centers()
-            .find(|eq| free.driven_coefficients(eq.omega2_rad_per_s).potential_d2(eq.phi_rad) < 0.0)
+            .find(|eq| {
+                free.driven_coefficients(eq.omega2_rad_per_s)
+                    .potential_d2(eq.phi_rad)
+                    < 0.0
+            })
             .expect("a stabilised saddle");
         let w = stabilised.omega2_rad_per_s;
         let driven = free.driven_coefficients(w);
@@ -407,7 +450,15 @@ fn a_free_support_stabilises_a_driven_saddle() {
             .fold(0.0, f64::max);
         assert!(swing < 1.5e-3, "free: {swing}");
         let mut driven_out = Vec::new();
-        integrate_samples(driven, State::new(stabilised.phi_rad + 1e-3, 0.0), 10.0 * period, 2001, adaptive(1e-12), &mut driven_out).unwrap();
+        integrate_samples(
+            driven,
+            State::new(stabilised.phi_rad + 1e-3, 0.0),
+            10.0 * period,
+            2001,
+            adaptive(1e-12),
+            &mut driven_out,
+        )
+        .unwrap();
         let driven_swing = driven_out
             .iter()
             .map(|s| (s.state.phi_rad - stabilised.phi_rad).abs())
@@ -429,7 +480,11 @@ fn measured_period(free: FreeSupport, y0: FreeState, level: f64, t_max: f64, n: 
             let (mut a, mut b) = (solver.previous_t_s(), solver.t_s());
             for _ in 0..80 {
                 let m = 0.5 * (a + b);
-                if solver.dense_state(m).phi1_rad - level < 0.0 { a = m } else { b = m }
+                if solver.dense_state(m).phi1_rad - level < 0.0 {
+                    a = m
+                } else {
+                    b = m
+                }
             }
             crossings.push(0.5 * (a + b));
         }
@@ -448,17 +503,35 @@ fn small_oscillation_frequency_matches_the_integration() {
     for preset in Preset::ALL {
         for j2 in [0.0, DEFAULT_J2_KG_M2, 1.0] {
             let free = support(preset, j2);
-            let reduced = ReducedSystem::through(free, &FreeState::start(&preset.params(), 0.0, 0.0));
+            let reduced =
+                ReducedSystem::through(free, &FreeState::start(&preset.params(), 0.0, 0.0));
             for centre in reduced.equilibria().centers() {
                 let t0 = std::f64::consts::TAU / centre.frequency_sq.sqrt();
                 let y0 = reduced.free_state(centre.phi_rad - 1e-5, 0.0, 0.0);
                 let t = measured_period(free, y0, centre.phi_rad, 20.0 * t0, 5);
                 let rel = (t - t0).abs() / t0;
                 worst = worst.max(rel);
-                assert!(rel < 1e-7, "{preset} J2 = {j2} centre {:.4}: {t} vs {t0}", centre.phi_rad);
+                assert!(
+                    rel < 1e-7,
+                    "{preset} J2 = {j2} centre {:.4}: {t} vs {t0}",
+                    centre.phi_rad
+                );
                 // The reduced system's own period of that orbit agrees.
-                let q = reduced.period_s(centre.phi_rad - 1e-5, 0.0).unwrap_or_else(|| panic!("{preset} J2 = {j2} {centre:?}: {:?} {:?}", reduced.classify(centre.phi_rad - 1e-5, 0.0), reduced.turning_points(reduced.u_eff(centre.phi_rad - 1e-5)).as_slice()));
-                assert!((q - t0).abs() / t0 < 1e-7, "{preset}: quadrature {q} vs {t0}");
+                let q = reduced
+                    .period_s(centre.phi_rad - 1e-5, 0.0)
+                    .unwrap_or_else(|| {
+                        panic!(
+                            "{preset} J2 = {j2} {centre:?}: {:?} {:?}",
+                            reduced.classify(centre.phi_rad - 1e-5, 0.0),
+                            reduced
+                                .turning_points(reduced.u_eff(centre.phi_rad - 1e-5))
+                                .as_slice()
+                        )
+                    });
+                assert!(
+                    (q - t0).abs() / t0 < 1e-7,
+                    "{preset}: quadrature {q} vs {t0}"
+                );
             }
         }
     }
@@ -485,9 +558,10 @@ fn reduced_periods_and_level_curves_match_the_motion() {
         let orbit = reduced.classify(phi, dphi);
         let t = reduced.period_s(phi, dphi).unwrap();
         let measured = match orbit {
-            ReducedOrbit::Libration { phi_min_rad, phi_max_rad } => {
-                measured_period(free, y0, 0.5 * (phi_min_rad + phi_max_rad), 30.0 * t, 3)
-            }
+            ReducedOrbit::Libration {
+                phi_min_rad,
+                phi_max_rad,
+            } => measured_period(free, y0, 0.5 * (phi_min_rad + phi_max_rad), 30.0 * t, 3),
             ReducedOrbit::Rotation => {
                 // The time to advance 2π.
                 let mut solver = Dop853Free::new(free, 0.0, y0, adaptive(1e-13)).unwrap();
@@ -498,20 +572,30 @@ fn reduced_periods_and_level_curves_match_the_motion() {
                 let (mut a, mut b) = (solver.previous_t_s(), solver.t_s());
                 for _ in 0..80 {
                     let m = 0.5 * (a + b);
-                    if (solver.dense_state(m).phi1_rad - target) * dphi.signum() < 0.0 { a = m } else { b = m }
+                    if (solver.dense_state(m).phi1_rad - target) * dphi.signum() < 0.0 {
+                        a = m
+                    } else {
+                        b = m
+                    }
                 }
                 0.5 * (a + b)
             }
             other => panic!("{preset}: {other:?}"),
         };
-        assert!((t - measured).abs() <= 1e-9 * t, "{preset} ({phi}, {dphi}): {t} vs {measured}");
+        assert!(
+            (t - measured).abs() <= 1e-9 * t,
+            "{preset} ({phi}, {dphi}): {t} vs {measured}"
+        );
         let mut branches = Vec::new();
         reduced.level_curve(energy, 400, &mut branches);
         assert!(!branches.is_empty());
         for b in &branches {
             for &[x, v] in &b.points {
                 let e = reduced.energy_j(x, v);
-                assert!((e - energy).abs() <= 1e-9 * reduced.scale_j(), "{preset}: {e} vs {energy}");
+                assert!(
+                    (e - energy).abs() <= 1e-9 * reduced.scale_j(),
+                    "{preset}: {e} vs {energy}"
+                );
             }
         }
         // The support's rate on the level is the free motion's.
@@ -519,7 +603,12 @@ fn reduced_periods_and_level_curves_match_the_motion() {
         assert!((w2 - y0.dphi2_rad_per_s).abs() <= 1e-13 * w2.abs().max(1.0));
         // The separatrices pass through their saddles.
         for s in reduced.equilibria().saddles() {
-            assert!(reduced.separatrix_energies().iter().any(|&e| (e - s.energy_j).abs() <= 1e-9 * reduced.scale_j()));
+            assert!(
+                reduced
+                    .separatrix_energies()
+                    .iter()
+                    .any(|&e| (e - s.energy_j).abs() <= 1e-9 * reduced.scale_j())
+            );
         }
     }
 }
@@ -542,8 +631,13 @@ fn live_integrator_order_and_invariants() {
     };
     let (e1, e2, e3) = (error(100), error(200), error(400));
     let (o1, o2) = ((e1 / e2).log2(), (e2 / e3).log2());
-    println!("Gauss–Legendre: errors at h = 10, 5, 2.5 ms: {e1:.3e} {e2:.3e} {e3:.3e}; orders {o1:.3} {o2:.3}");
-    assert!((3.8..4.2).contains(&o1) && (3.8..4.2).contains(&o2), "orders {o1} {o2}");
+    println!(
+        "Gauss–Legendre: errors at h = 10, 5, 2.5 ms: {e1:.3e} {e2:.3e} {e3:.3e}; orders {o1:.3} {o2:.3}"
+    );
+    assert!(
+        (3.8..4.2).contains(&o1) && (3.8..4.2).contains(&o2),
+        "orders {o1} {o2}"
+    );
 
     let (mut worst_e, mut worst_p, mut max_substeps): (f64, f64, u32) = (0.0, 0.0, 0);
     for preset in Preset::ALL {
@@ -553,14 +647,27 @@ fn live_integrator_order_and_invariants() {
                 let y0 = FreeState::start(&preset.params(), phi, dphi);
                 let n = free_substeps_per_tick(&free, &y0, 1e-3);
                 let mut out = Vec::new();
-                let ok = integrate_free_symplectic_samples(free, y0, 20.0, 2001, 1e-3 / f64::from(n), &mut out);
+                let ok = integrate_free_symplectic_samples(
+                    free,
+                    y0,
+                    20.0,
+                    2001,
+                    1e-3 / f64::from(n),
+                    &mut out,
+                );
                 assert!(ok, "{preset}: the stage iteration converged");
                 let (de, dp) = invariant_drift(&free, &out[..1001]);
                 let (de_all, dp_all) = invariant_drift(&free, &out);
                 assert!(dp_all <= 1e-13, "{preset} J2 = {j2}: p2 {dp_all:e}");
-                assert!(de_all <= 1e-8, "{preset} J2 = {j2} ({phi}, {dphi}): E {de_all:e} (substeps {n})");
+                assert!(
+                    de_all <= 1e-8,
+                    "{preset} J2 = {j2} ({phi}, {dphi}): E {de_all:e} (substeps {n})"
+                );
                 // Bounded: the second 10 s add nothing beyond the first's oscillation.
-                assert!(de_all <= 3.0 * de.max(1e-15), "{preset}: {de:e} then {de_all:e}");
+                assert!(
+                    de_all <= 3.0 * de.max(1e-15),
+                    "{preset}: {de:e} then {de_all:e}"
+                );
                 let _ = dp;
                 worst_e = worst_e.max(de_all);
                 worst_p = worst_p.max(dp_all);

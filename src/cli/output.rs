@@ -6,13 +6,13 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{Command, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use crate::physics::free_support::Support;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples, step_size,
 };
 use crate::physics::{
     Coefficients, EquilibriumKind, Orbit, Params, PhasePortrait, Preset, State, bearing_reactions,
 };
-use crate::physics::free_support::Support;
 use crate::sim::DT_S as LIVE_TICK_S;
 
 #[derive(Serialize)]

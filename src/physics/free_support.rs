@@ -339,7 +339,10 @@ impl FreeSupport {
             return Coefficients::from_params(&p);
         }
         // ω2 = 1 rad/s is inside ω2's range, so `with` succeeds.
-        let unit = self.params.with(ParamField::Omega2, 1.0).unwrap_or(self.params);
+        let unit = self
+            .params
+            .with(ParamField::Omega2, 1.0)
+            .unwrap_or(self.params);
         let c1 = Coefficients::from_params(&unit);
         let w2 = omega2_rad_per_s * omega2_rad_per_s;
         Coefficients {

@@ -89,8 +89,7 @@ pub fn periodic_roots(
             out.push(x0);
         } else if f1 != 0.0 && (f0 < 0.0) != (f1 < 0.0) {
             out.push(bisect(&f, x0, x1));
-        } else if f1 != 0.0 && d0 != 0.0 && (d0 < 0.0) == (f0 > 0.0) && (d1 < 0.0) == (f1 < 0.0)
-        {
+        } else if f1 != 0.0 && d0 != 0.0 && (d0 < 0.0) == (f0 > 0.0) && (d1 < 0.0) == (f1 < 0.0) {
             // |f| falls after x0 and rises before x1: an extremum of f in between.
             let xe = bisect(&df, x0, x1);
             let fe = f(xe);

@@ -29,9 +29,12 @@ pub fn reduced_portrait_curves(reduced: &ReducedSystem) -> PortraitCurves {
             (lo.min(u), hi.max(u), mu.min(reduced.mu(phi)))
         },
     );
-    let (u_min, u_max) = reduced.equilibria().iter().fold((u_min, u_max), |(lo, hi), e| {
-        (lo.min(e.energy_j), hi.max(e.energy_j))
-    });
+    let (u_min, u_max) = reduced
+        .equilibria()
+        .iter()
+        .fold((u_min, u_max), |(lo, hi), e| {
+            (lo.min(e.energy_j), hi.max(e.energy_j))
+        });
     let span = (u_max - u_min).max(1e-12 * reduced.scale_j().max(f64::MIN_POSITIVE));
     let separatrices = reduced.separatrix_curves(POINTS_PER_TURN);
     let mut contours = Vec::new();

@@ -167,12 +167,7 @@ impl Dop853 {
         y0: State,
         options: AdaptiveOptions,
     ) -> Result<Self, AdaptiveError> {
-        Self::start(
-            coefficients,
-            t0_s,
-            [y0.phi_rad, y0.dphi_rad_per_s],
-            options,
-        )
+        Self::start(coefficients, t0_s, [y0.phi_rad, y0.dphi_rad_per_s], options)
     }
 
     /// Current state (φ continuous).

@@ -138,7 +138,11 @@ impl Gauss4 {
             q,
             stages: [k, k],
             stepped: false,
-            p_scale: if p_scale > 0.0 { p_scale } else { f64::MIN_POSITIVE },
+            p_scale: if p_scale > 0.0 {
+                p_scale
+            } else {
+                f64::MIN_POSITIVE
+            },
             unconverged: false,
             evaluations: 1,
         }
@@ -196,12 +200,10 @@ impl Gauss4 {
             evaluations += 2;
             // The change of the stage values h Σ a k, in units of the rounding of φ1 (an
             // angle within a turn of 0) and of p1 (its scale).
-            let change = |c: usize| {
-                h * (new[0][c] - k[0][c])
-                    .abs()
-                    .max((new[1][c] - k[1][c]).abs())
-            };
-            let error = (change(0) / (f64::EPSILON * PI)).max(change(2) / (f64::EPSILON * s.p_scale));
+            let change =
+                |c: usize| h * (new[0][c] - k[0][c]).abs().max((new[1][c] - k[1][c]).abs());
+            let error =
+                (change(0) / (f64::EPSILON * PI)).max(change(2) / (f64::EPSILON * s.p_scale));
             k = new;
             if error <= 4.0 || (iteration >= 3 && error >= previous_error) {
                 // At the rounding floor (or no longer improving there: converged if within
