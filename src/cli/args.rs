@@ -43,6 +43,9 @@ pub enum Command {
     Bifurcation(super::bifurcation::BifurcationArgs),
     /// A plot view as an SVG figure (FILE.svg), or its data (FILE.csv), without a window.
     Figure(super::figure::FigureArgs),
+    /// The stroboscopic Poincaré section of the modulated drive ω2 (1 + ε sin Ω t): (φ, φ')
+    /// once per period 2π/Ω for starts spread along φ' = 0.
+    Poincare(super::poincare::PoincareArgs),
 }
 
 /// What `snapshot` renders.
@@ -233,6 +236,9 @@ pub struct SimulateArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
+    /// The support speed's programme ω2(t).
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
 }
 
 fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
@@ -365,4 +371,9 @@ pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
         ParamField::M => "--m",
         ParamField::X0 => "--x0",
     }
+}
+
+/// A whole number in [min, max] (as [`parse_count`] reads them, any lower bound).
+pub(super) fn parse_whole_in(s: &str, min: u64, max: u64) -> Result<u64, String> {
+    parse_whole(s, min, max, "")
 }

@@ -6,9 +6,11 @@
 mod args;
 mod atlas;
 mod bifurcation;
+mod drive;
 mod figure;
 mod output;
 mod period_energy;
+mod poincare;
 mod snapshot;
 
 use std::ffi::OsString;

@@ -81,7 +81,11 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
     match command {
         Command::Presets => Ok(presets()),
         Command::Equilibria => json(&equilibria(params, coefficients)),
-        Command::Simulate(args) => simulate(coefficients, args),
+        Command::Simulate(args) => match args.drive.resolve()? {
+            crate::physics::Drive::Constant => simulate(coefficients, args),
+            drive => super::drive::simulate_driven(params, drive, args),
+        },
+        Command::Poincare(args) => super::poincare::poincare(params, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),

@@ -110,26 +110,12 @@ impl Coefficients {
     /// β (ε sin²β = 1 to rounding: tan β = r/(2e)), it is rounding noise and taken as 0, so
     /// k_c = 0 exactly there.
     pub fn from_params(p: &Params) -> Self {
-        let (sin_b, cos_b) = sin_cos_deg(p.beta_deg());
-        let q = 2.0 * p.e_m() / p.r_m(); // 2e/r
-        let q2_sin2 = q * q * sin_b * sin_b;
-        let cos2 = cos_b * cos_b;
-        let n = q2_sin2 - cos2;
-        // Each term carries a few roundings (sin, cos, squares, q), and β itself is known to
-        // half a unit in its last place (in degrees), which moves N by dN/dβ = 2 sin β cos β
-        // (q² + 1) per radian: |N| within those is indistinguishable from 0.
-        let beta_rounding_rad = f64::EPSILON * p.beta_rad();
-        let noise = N_NOISE_REL * (q2_sin2 + cos2)
-            + 2.0 * (2.0 * sin_b * cos_b * (q * q + 1.0)).abs() * beta_rounding_rad;
-        let n = if n.abs() <= noise { 0.0 } else { n };
-        let d = q2_sin2 + 1.0 + sin_b * sin_b; // ≥ 1
+        let f = ShapeFactors::of(p);
         let w2 = p.omega2_rad_per_s() * p.omega2_rad_per_s();
-        // 4 e sin β / (r² D) = 2 q sin β / (r D)
-        let geometric = 2.0 * q * sin_b / (p.r_m() * d);
         Self {
-            k_g: p.g_m_per_s2() * geometric,
-            k_c: w2 * n / d,
-            k_a: w2 * p.a_m() * geometric,
+            k_g: p.g_m_per_s2() * f.geometric_per_m,
+            k_c: w2 * f.n / f.d,
+            k_a: w2 * p.a_m() * f.geometric_per_m,
         }
     }
 
@@ -272,6 +258,52 @@ impl Coefficients {
     /// Energy E = φ'²/2 + V(φ) [1/s²] (conserved; physics.md §3).
     pub fn energy(&self, y: State) -> f64 {
         0.5 * y.dphi_rad_per_s * y.dphi_rad_per_s + self.potential(y.phi_rad)
+    }
+}
+
+/// The parts of the coefficients that depend on the shape alone (not on ω2 or g): N, D and
+/// 4 e sin β / (r² D), computed as [`Coefficients::from_params`] explains, and sin β, cos β.
+/// One computation for the constant-speed coefficients and the driven ones
+/// ([`super::drive::DrivenCoefficients`]), so that both give the same numbers at the same ω2.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct ShapeFactors {
+    /// N = ε sin²β − 1 (0 where it is rounding noise).
+    pub n: f64,
+    /// D = ε sin²β + 1 ≥ 1.
+    pub d: f64,
+    /// 4 e sin β / (r² D) [1/m].
+    pub geometric_per_m: f64,
+    /// sin β.
+    pub sin_beta: f64,
+    /// cos β.
+    pub cos_beta: f64,
+}
+
+impl ShapeFactors {
+    /// The factors of a parameter set.
+    pub fn of(p: &Params) -> Self {
+        let (sin_b, cos_b) = sin_cos_deg(p.beta_deg());
+        let q = 2.0 * p.e_m() / p.r_m(); // 2e/r
+        let q2_sin2 = q * q * sin_b * sin_b;
+        let cos2 = cos_b * cos_b;
+        let n = q2_sin2 - cos2;
+        // Each term carries a few roundings (sin, cos, squares, q), and β itself is known to
+        // half a unit in its last place (in degrees), which moves N by dN/dβ = 2 sin β cos β
+        // (q² + 1) per radian: |N| within those is indistinguishable from 0.
+        let beta_rounding_rad = f64::EPSILON * p.beta_rad();
+        let noise = N_NOISE_REL * (q2_sin2 + cos2)
+            + 2.0 * (2.0 * sin_b * cos_b * (q * q + 1.0)).abs() * beta_rounding_rad;
+        let n = if n.abs() <= noise { 0.0 } else { n };
+        let d = q2_sin2 + 1.0 + sin_b * sin_b; // ≥ 1
+        // 4 e sin β / (r² D) = 2 q sin β / (r D)
+        let geometric_per_m = 2.0 * q * sin_b / (p.r_m() * d);
+        Self {
+            n,
+            d,
+            geometric_per_m,
+            sin_beta: sin_b,
+            cos_beta: cos_b,
+        }
     }
 }
 

@@ -4,6 +4,7 @@
 //! names none of egui, eframe or wgpu). Follows `../shared/physics.md` exactly.
 
 pub mod coefficients;
+pub mod drive;
 pub mod equilibria;
 pub mod geometry;
 pub mod integrators;
@@ -11,6 +12,7 @@ pub mod orbits;
 pub mod parallel;
 pub mod params;
 pub mod period_energy;
+pub mod poincare;
 pub mod quadrature;
 pub mod reactions;
 pub mod regime;
@@ -20,6 +22,7 @@ pub mod trig;
 mod trig_table;
 
 pub use coefficients::{Coefficients, State, wrap_angle};
+pub use drive::{Drive, DriveError, DriveField, DrivenCoefficients};
 pub use equilibria::{
     Equilibria, Equilibrium, EquilibriumKind, SeparatrixEnergies, astroid_measure, astroid_point,
     lambda_fold,

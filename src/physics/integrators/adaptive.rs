@@ -17,7 +17,8 @@ use std::fmt;
 
 use crate::physics::{Coefficients, State};
 
-use super::dop853_tableau::{A, A_NONZERO, D, E_NONZERO, E3, E5};
+use super::dop853_tableau::{A, A_NONZERO, C, D, E_NONZERO, E3, E5};
+use super::equation::EquationOfMotion;
 use super::symplectic::sample_time;
 
 const N_STAGES: usize = 12;
@@ -102,9 +103,14 @@ pub struct Sample {
 type Vec2 = [f64; 2];
 
 /// A DOP853 integration in progress: the current point, the last step and its stages.
+///
+/// Generic over the equation: [`Coefficients`] (constant ω2, the default) or a driven
+/// equation ([`crate::physics::DrivenCoefficients`]), whose stages are evaluated at their own
+/// times t + c_i h. A step never crosses the equation's next breakpoint (the end of a ramp):
+/// it lands on it exactly and goes on from there.
 #[derive(Clone, Debug)]
-pub struct Dop853 {
-    coefficients: Coefficients,
+pub struct Dop853<F = Coefficients> {
+    field: F,
     options: AdaptiveOptions,
     t: f64,
     /// Current state; φ is kept within about one turn of 0 (see `turns`).
@@ -131,10 +137,10 @@ pub struct Dop853 {
     attempt_t_new: f64,
 }
 
-impl Dop853 {
+impl<F: EquationOfMotion> Dop853<F> {
     /// Starts an integration at time `t0_s` from `y0`.
     pub fn new(
-        coefficients: Coefficients,
+        coefficients: F,
         t0_s: f64,
         y0: State,
         options: AdaptiveOptions,
@@ -152,7 +158,7 @@ impl Dop853 {
         }
         let y = [y0.phi_rad, y0.dphi_rad_per_s];
         let mut solver = Self {
-            coefficients,
+            field: coefficients,
             options,
             t: t0_s,
             y,
@@ -169,15 +175,31 @@ impl Dop853 {
             retrying: false,
             attempt_t_new: t0_s,
         };
-        solver.f = solver.rhs(y);
+        solver.f = solver.rhs(t0_s, y);
         solver.h_abs = solver.initial_step();
         Ok(solver)
     }
 
     #[inline]
-    fn rhs(&mut self, y: Vec2) -> Vec2 {
+    fn rhs(&mut self, t_s: f64, y: Vec2) -> Vec2 {
         self.evaluations += 1;
-        [y[1], self.coefficients.acceleration(y[0])]
+        [y[1], self.field.acceleration_at(t_s, y[0])]
+    }
+
+    /// The time of stage `s` of the attempt of size `h` from t (the last, FSAL stage at the
+    /// attempt's end exactly).
+    #[inline]
+    fn stage_time(&self, s: usize, h: f64) -> f64 {
+        if s == N_STAGES {
+            self.attempt_t_new
+        } else {
+            self.t + C[s] * h
+        }
+    }
+
+    /// The equation being integrated.
+    pub fn equation(&self) -> &F {
+        &self.field
     }
 
     /// Hairer's starting-step heuristic (as in SciPy's `select_initial_step`).
@@ -195,7 +217,7 @@ impl Dop853 {
             0.01 * d0 / d1
         };
         let y1 = [self.y[0] + h0 * self.f[0], self.y[1] + h0 * self.f[1]];
-        let f1 = self.rhs(y1);
+        let f1 = self.rhs(self.t + h0, y1);
         let d2 = rms([f1[0] - self.f[0], f1[1] - self.f[1]], sc) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
@@ -242,11 +264,13 @@ impl Dop853 {
         self.k[0] = self.f;
         for s in 1..N_STAGES {
             let dy = self.combination(s, h);
-            self.k[s] = self.rhs([self.y[0] + dy[0], self.y[1] + dy[1]]);
+            let t_s = self.stage_time(s, h);
+            self.k[s] = self.rhs(t_s, [self.y[0] + dy[0], self.y[1] + dy[1]]);
         }
         let dy = self.combination(N_STAGES, h);
         let y_new = [self.y[0] + dy[0], self.y[1] + dy[1]];
-        self.k[N_STAGES] = self.rhs(y_new);
+        let t_new = self.stage_time(N_STAGES, h);
+        self.k[N_STAGES] = self.rhs(t_new, y_new);
         y_new
     }
 
@@ -316,7 +340,11 @@ impl Dop853 {
         if self.h_abs < min_step || !self.h_abs.is_finite() {
             return Err(AdaptiveError::StepTooSmall { t_s: t });
         }
-        self.attempt_t_new = (t + self.h_abs).min(t_limit_s);
+        let limit = match self.field.next_breakpoint_s(t) {
+            Some(b) if b < t_limit_s => b,
+            _ => t_limit_s,
+        };
+        self.attempt_t_new = (t + self.h_abs).min(limit);
         Ok(self.attempt_t_new - t)
     }
 
@@ -391,7 +419,7 @@ impl Dop853 {
                 acc[1] += A[s][j] * self.k[j][1];
             }
             let y = [self.y_old[0] + h * acc[0], self.y_old[1] + h * acc[1]];
-            self.k[s] = self.rhs(y);
+            self.k[s] = self.rhs(self.t_old + C[s] * h, y);
         }
         let f_old = self.k[0];
         let f_new = self.f;
@@ -416,6 +444,7 @@ impl Dop853 {
     /// the underlying eighth-order formula; ordinary use goes through [`Self::step`]).
     pub fn step_fixed(&mut self, h_s: f64) {
         self.normalise_angle();
+        self.attempt_t_new = self.t + h_s;
         let y_new = self.rk_step(h_s);
         self.steps += 1;
         self.t_old = self.t;
@@ -444,8 +473,8 @@ const LANES: usize = 4;
 /// so that the CPU overlaps their (sequential) force evaluations. Each integration keeps its
 /// own step size and error control, and its result is bit-identical to integrating it alone.
 /// `out` receives the final states in order.
-pub fn integrate_many_to(
-    coefficients: Coefficients,
+pub fn integrate_many_to<F: EquationOfMotion>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -461,8 +490,8 @@ pub fn integrate_many_to(
 /// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
 /// the results are the same numbers in the same order. Native only (wasm has no threads).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn integrate_many_to_parallel(
-    coefficients: Coefficients,
+pub fn integrate_many_to_parallel<F: EquationOfMotion + Sync>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -486,8 +515,8 @@ pub fn integrate_many_to_parallel(
 }
 
 /// Up to [`LANES`] integrations in lockstep; appends their final states to `out`.
-fn lockstep_group(
-    coefficients: Coefficients,
+fn lockstep_group<F: EquationOfMotion>(
+    coefficients: F,
     group: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -521,7 +550,8 @@ fn lockstep_group(
                 if active[l] {
                     let dy = s.combination(stage, h[l]);
                     let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
-                    s.k[stage] = s.rhs(y);
+                    let t_s = s.stage_time(stage, h[l]);
+                    s.k[stage] = s.rhs(t_s, y);
                 }
             }
         }
@@ -534,21 +564,21 @@ fn lockstep_group(
             }
         }
     }
-    out.extend(solvers.iter().map(Dop853::state));
+    out.extend(solvers.iter().map(Dop853::<F>::state));
     Ok(())
 }
 
 /// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),
 /// from dense output (the integration itself is not disturbed by the sampling). `out` is
 /// cleared first. Returns the solver, e.g. for its step count.
-pub fn integrate_samples(
-    coefficients: Coefficients,
+pub fn integrate_samples<F: EquationOfMotion>(
+    coefficients: F,
     y0: State,
     t_end_s: f64,
     n_samples: usize,
     options: AdaptiveOptions,
     out: &mut Vec<Sample>,
-) -> Result<Dop853, AdaptiveError> {
+) -> Result<Dop853<F>, AdaptiveError> {
     out.clear();
     out.reserve(n_samples);
     let mut solver = Dop853::new(coefficients, 0.0, y0, options)?;
@@ -561,7 +591,7 @@ pub fn integrate_samples(
         out.push(Sample {
             t_s: t,
             state,
-            energy: coefficients.energy(state),
+            energy: coefficients.energy_at(t, state),
         });
     }
     Ok(solver)

@@ -3,6 +3,8 @@
 
 pub mod adaptive;
 mod dop853_tableau;
+pub mod driven;
+pub mod equation;
 pub mod step_size;
 pub mod symplectic;
 
@@ -11,4 +13,6 @@ pub use adaptive::integrate_many_to_parallel;
 pub use adaptive::{
     AdaptiveError, AdaptiveOptions, Dop853, Sample, integrate_many_to, integrate_samples,
 };
+pub use driven::{DrivenForceGradient4, integrate_driven_symplectic_samples};
+pub use equation::EquationOfMotion;
 pub use symplectic::{ForceGradient4, StateWithForce, Yoshida4, integrate_symplectic_samples};

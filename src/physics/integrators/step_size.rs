@@ -10,7 +10,7 @@
 //! The live simulation advances in ticks of 1 ms and takes a whole number of equal sub-steps
 //! per tick, so a trajectory stays the same at any frame rate and playback rate.
 
-use crate::physics::{Coefficients, State};
+use crate::physics::{Coefficients, DrivenCoefficients, State};
 
 /// The linear stability limit of the force-gradient scheme: stable for h ω < 2√3.
 pub const STABILITY_H_OMEGA: f64 = 3.464_101_615_137_754_6;
@@ -72,4 +72,43 @@ pub fn top_speed_bound(c: &Coefficients, energy: f64) -> f64 {
 /// `--dt`) both take their step from here.
 pub fn substeps_for_orbit(c: &Coefficients, y0: State, tick_s: f64) -> u32 {
     substeps_per_tick(c, top_speed_bound(c, c.energy(y0)), tick_s)
+}
+
+/// The rate [rad/s] a fixed step must resolve under a programmed speed: the largest of
+/// √(the stiffness bound over the whole programme, Euler term included), the orbit's speed
+/// scale ([`DrivenCoefficients::top_speed_scale`]) and the programme's own rate (Ω, or π/T
+/// for a ramp).
+pub fn driven_rate_rad_per_s(d: &DrivenCoefficients, y0: State) -> f64 {
+    d.stiffness_bound()
+        .sqrt()
+        .max(d.top_speed_scale(y0))
+        .max(d.drive().time_rate_rad_per_s())
+}
+
+/// The sub-steps per tick of `tick_s` for the orbit through `y0` under a programmed speed:
+/// h ω ≤ [`ACCURATE_H_OMEGA`] with ω from [`driven_rate_rad_per_s`], at least 1. (The energy
+/// is not conserved here, so there is no energy goal to keep; the same h ω keeps the error
+/// of the autonomous parts as small as it is at constant speed.) For the constant programme
+/// this is [`substeps_for_orbit`].
+pub fn substeps_for_driven_orbit(d: &DrivenCoefficients, y0: State, tick_s: f64) -> u32 {
+    if d.drive().is_constant() {
+        return substeps_for_orbit(&d.coefficients_at(0.0), y0, tick_s);
+    }
+    let n = (tick_s * driven_rate_rad_per_s(d, y0) / ACCURATE_H_OMEGA).ceil();
+    if n.is_finite() && n >= 1.0 {
+        n.min(f64::from(u32::MAX)) as u32
+    } else {
+        1
+    }
+}
+
+/// The largest explicit step [s] accepted under a programmed speed: h ω ≤
+/// [`ACCEPTED_H_OMEGA`] with ω the larger of √(stiffness bound over the programme) and the
+/// programme's rate; `None` where both vanish.
+pub fn largest_accepted_driven_step_s(d: &DrivenCoefficients) -> Option<f64> {
+    let omega = d
+        .stiffness_bound()
+        .sqrt()
+        .max(d.drive().time_rate_rad_per_s());
+    (omega > 0.0).then(|| ACCEPTED_H_OMEGA / omega)
 }

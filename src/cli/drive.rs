@@ -1,0 +1,245 @@
+//! `simulate --drive ramp|modulated`: a programmed support speed ω2(t) (physics.md §9).
+//! Samples add the instantaneous speed `omega2` and the rate `dE_dt` of the energy of the
+//! instantaneous potential, `energy`.
+
+use std::fmt::Write as _;
+
+use clap::{Args, ValueEnum};
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::{Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use crate::physics::integrators::{
+    AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
+};
+use crate::physics::{Drive, DriveField, DrivenCoefficients, Params, State};
+use crate::sim::DT_S as LIVE_TICK_S;
+
+/// The programme of the support speed.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
+pub enum DriveKind {
+    /// ω2 constant (the parameters' --omega2).
+    #[default]
+    Constant,
+    /// From --omega2 to --omega2-end over --ramp-s seconds, smoothly (σ(u) = u²(3 − 2u)).
+    Ramp,
+    /// ω2 (1 + ε sin Ω t), ε = --mod-depth, Ω = --mod-omega.
+    Modulated,
+}
+
+/// The drive flags of `simulate`.
+#[derive(Debug, Default, Args)]
+pub struct DriveArgs {
+    /// Programme of the support speed ω2(t), starting from --omega2 at t = 0.
+    #[arg(long, value_enum, default_value_t = DriveKind::Constant)]
+    pub drive: DriveKind,
+    /// Ramp: final speed ω2_end [rad/s], in [-10000, 10000].
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2_end)]
+    pub omega2_end: Option<f64>,
+    /// Ramp: duration T [s], in (0, 10000].
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_ramp_s)]
+    pub ramp_s: Option<f64>,
+    /// Modulation: relative depth ε, in [0, 1).
+    #[arg(long, value_name = "EPS", allow_hyphen_values = true, value_parser = parse_mod_depth)]
+    pub mod_depth: Option<f64>,
+    /// Modulation: angular frequency Ω [rad/s], in (0, 10000].
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_mod_omega)]
+    pub mod_omega: Option<f64>,
+}
+
+pub(super) fn parse_omega2_end(s: &str) -> Result<f64, String> {
+    DriveField::Omega2End.parse_value(s)
+}
+pub(super) fn parse_ramp_s(s: &str) -> Result<f64, String> {
+    DriveField::RampDuration.parse_value(s)
+}
+pub(super) fn parse_mod_depth(s: &str) -> Result<f64, String> {
+    DriveField::ModDepth.parse_value(s)
+}
+pub(super) fn parse_mod_omega(s: &str) -> Result<f64, String> {
+    DriveField::ModOmega.parse_value(s)
+}
+
+/// The flag of a drive number.
+pub(super) fn flag_of(field: DriveField) -> &'static str {
+    match field {
+        DriveField::Omega2End => "--omega2-end",
+        DriveField::RampDuration => "--ramp-s",
+        DriveField::ModDepth => "--mod-depth",
+        DriveField::ModOmega => "--mod-omega",
+    }
+}
+
+impl DriveArgs {
+    /// The programme the flags ask for: each flag only with its own programme, every number
+    /// the programme needs given.
+    pub fn resolve(&self) -> Result<Drive, UsageError> {
+        let given = [
+            (DriveField::Omega2End, self.omega2_end),
+            (DriveField::RampDuration, self.ramp_s),
+            (DriveField::ModDepth, self.mod_depth),
+            (DriveField::ModOmega, self.mod_omega),
+        ];
+        let own: &[DriveField] = match self.drive {
+            DriveKind::Constant => &[],
+            DriveKind::Ramp => &[DriveField::Omega2End, DriveField::RampDuration],
+            DriveKind::Modulated => &[DriveField::ModDepth, DriveField::ModOmega],
+        };
+        let name = |kind: DriveKind| match kind {
+            DriveKind::Constant => "constant",
+            DriveKind::Ramp => "ramp",
+            DriveKind::Modulated => "modulated",
+        };
+        for (field, value) in given {
+            if value.is_some() && !own.contains(&field) {
+                let belongs = match field {
+                    DriveField::Omega2End | DriveField::RampDuration => DriveKind::Ramp,
+                    DriveField::ModDepth | DriveField::ModOmega => DriveKind::Modulated,
+                };
+                return Err(UsageError(format!(
+                    "error: '{}' does not belong to '--drive {}'; it goes with '--drive {}'",
+                    flag_of(field),
+                    name(self.drive),
+                    name(belongs)
+                )));
+            }
+        }
+        let need = |field: DriveField, value: Option<f64>| {
+            value.ok_or_else(|| {
+                UsageError(format!(
+                    "error: '--drive {}' needs '{}'; {}",
+                    name(self.drive),
+                    flag_of(field),
+                    field.allowed()
+                ))
+            })
+        };
+        Ok(match self.drive {
+            DriveKind::Constant => Drive::Constant,
+            DriveKind::Ramp => Drive::Ramp {
+                omega2_end_rad_per_s: need(DriveField::Omega2End, self.omega2_end)?,
+                duration_s: need(DriveField::RampDuration, self.ramp_s)?,
+            },
+            DriveKind::Modulated => Drive::Modulated {
+                depth: need(DriveField::ModDepth, self.mod_depth)?,
+                omega_rad_per_s: need(DriveField::ModOmega, self.mod_omega)?,
+            },
+        })
+    }
+}
+
+/// The driven equation, or the flag of the number that is out of range.
+pub(super) fn driven(params: &Params, drive: Drive) -> Result<DrivenCoefficients, UsageError> {
+    DrivenCoefficients::new(params, drive).map_err(|e| {
+        UsageError(format!(
+            "error: invalid value for '{}': {e}",
+            flag_of(e.field)
+        ))
+    })
+}
+
+#[derive(Serialize)]
+#[allow(non_snake_case)] // dE_dt, as the README names it
+struct DrivenSampleOut {
+    t: f64,
+    phi: f64,
+    dphi: f64,
+    energy: f64,
+    omega2: f64,
+    dE_dt: f64,
+}
+
+#[derive(Serialize)]
+struct DrivenSamplesOut {
+    drive: Drive,
+    samples: Vec<DrivenSampleOut>,
+}
+
+pub(super) fn simulate_driven(
+    params: &Params,
+    drive: Drive,
+    args: &SimulateArgs,
+) -> Result<String, UsageError> {
+    let d = driven(params, drive)?;
+    let y0 = State::new(args.initial.phi0, args.initial.dphi0);
+    let n = usize::try_from(args.samples)
+        .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
+    let mut samples: Vec<Sample> = Vec::new();
+    match args.method {
+        Method::Adaptive => {
+            integrate_samples(
+                d,
+                y0,
+                args.t_end,
+                n,
+                AdaptiveOptions::with_tolerance(args.tol),
+                &mut samples,
+            )
+            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+        }
+        Method::Symplectic => {
+            let dt = driven_step_s(&d, y0, args.dt)?;
+            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
+                return Err(UsageError(format!(
+                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
+                    args.t_end / dt
+                )));
+            }
+            integrate_driven_symplectic_samples(d, y0, args.t_end, n, dt, &mut samples);
+        }
+    }
+    if let Some(bad) = samples.iter().find(|s| {
+        !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
+    }) {
+        return Err(UsageError(format!(
+            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
+            bad.t_s
+        )));
+    }
+    let rows = samples.iter().map(|s| DrivenSampleOut {
+        t: s.t_s,
+        phi: s.state.phi_rad,
+        dphi: s.state.dphi_rad_per_s,
+        energy: s.energy,
+        omega2: d.omega2_at(s.t_s),
+        // + 0.0: no "-0" where ω2' = 0.
+        dE_dt: d.energy_rate_at(s.t_s, s.state) + 0.0,
+    });
+    match args.format {
+        Format::Json => super::output::json(&DrivenSamplesOut {
+            drive,
+            samples: rows.collect(),
+        }),
+        Format::Csv => {
+            let mut out = String::with_capacity(96 * samples.len() + 48);
+            out.push_str("t,phi,dphi,energy,omega2,dE_dt\n");
+            for r in rows {
+                let _ = writeln!(
+                    out,
+                    "{},{},{},{},{},{}",
+                    r.t, r.phi, r.dphi, r.energy, r.omega2, r.dE_dt
+                );
+            }
+            Ok(out)
+        }
+    }
+}
+
+/// The fixed step under a programme: `--dt` where given (refused beyond the largest accepted
+/// step, h ω ≤ 1 with ω from the stiffness over the whole programme and the programme's own
+/// rate), else 1 ms split into the sub-steps the live simulation takes for this orbit.
+fn driven_step_s(d: &DrivenCoefficients, y0: State, dt: Option<f64>) -> Result<f64, UsageError> {
+    match dt {
+        Some(dt) => match step_size::largest_accepted_driven_step_s(d) {
+            Some(largest) if dt > largest => Err(UsageError(format!(
+                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
+                dt * 1.0 / largest
+            ))),
+            _ => Ok(dt),
+        },
+        None => {
+            let n = step_size::substeps_for_driven_orbit(d, y0, LIVE_TICK_S);
+            Ok(LIVE_TICK_S / f64::from(n))
+        }
+    }
+}

@@ -1,0 +1,131 @@
+//! `gyrorotor poincare`: the stroboscopic Poincaré section of the modulated drive
+//! ω2 (1 + ε sin Ω t) (physics.md §9), for starts spread along φ' = 0
+//! ([`crate::physics::poincare::section_starts`]).
+
+use clap::Args;
+use serde::Serialize;
+
+use super::UsageError;
+use super::args::{MAX_T_END_S, parse_whole_in};
+use super::drive::{driven, parse_mod_depth, parse_mod_omega};
+use crate::physics::integrators::AdaptiveOptions;
+use crate::physics::poincare::{section_starts, stroboscopic_section};
+use crate::physics::{Drive, Params, State};
+
+/// Most starts.
+pub const MAX_STARTS: u64 = 1000;
+/// Most periods per start.
+pub const MAX_PERIODS: u64 = 100_000;
+/// Most points in all (starts × periods).
+pub const MAX_POINTS: u64 = 1_000_000;
+
+/// `poincare`'s arguments.
+#[derive(Debug, Args)]
+pub struct PoincareArgs {
+    /// Modulation depth ε, in [0, 1).
+    #[arg(long, value_name = "EPS", allow_hyphen_values = true, value_parser = parse_mod_depth)]
+    pub mod_depth: f64,
+    /// Modulation frequency Ω [rad/s], in (0, 10000]; the section samples every 2π/Ω.
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_mod_omega)]
+    pub mod_omega: f64,
+    /// Number of starts, in [1, 1000]: φ' = 0, φ_i = −π + 2π (i + ½)/N.
+    #[arg(long, value_name = "N", default_value = "20", allow_hyphen_values = true, value_parser = parse_starts)]
+    pub starts: u64,
+    /// Periods sampled per start, in [1, 100000]; starts × periods at most 1000000, and
+    /// periods × 2π/Ω at most 1e5 s.
+    #[arg(long, value_name = "K", default_value = "200", allow_hyphen_values = true, value_parser = parse_periods)]
+    pub periods: u64,
+    /// Relative (and absolute) tolerance of the adaptive integrator, in [1e-14, 1e-2].
+    #[arg(long, value_name = "REL", default_value = "1e-10", allow_hyphen_values = true, value_parser = parse_tol)]
+    pub tol: f64,
+}
+
+fn parse_starts(s: &str) -> Result<u64, String> {
+    parse_whole_in(s, 1, MAX_STARTS)
+}
+fn parse_periods(s: &str) -> Result<u64, String> {
+    parse_whole_in(s, 1, MAX_PERIODS)
+}
+fn parse_tol(s: &str) -> Result<f64, String> {
+    crate::physics::parse_in_range(s, 1e-14, 1e-2, "(relative)")
+}
+
+#[derive(Serialize)]
+struct StartOut {
+    phi: f64,
+    dphi: f64,
+}
+
+#[derive(Serialize)]
+struct PointOut {
+    /// Index into `starts`.
+    start: usize,
+    phi: f64,
+    dphi: f64,
+}
+
+#[derive(Serialize)]
+struct PoincareOut {
+    /// The sampling period 2π/Ω [s].
+    period_s: f64,
+    starts: Vec<StartOut>,
+    /// Start by start, period by period (t = 2π/Ω, 2 · 2π/Ω, …); φ in [−π, π).
+    points: Vec<PointOut>,
+}
+
+pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, UsageError> {
+    if args.starts * args.periods > MAX_POINTS {
+        return Err(UsageError(format!(
+            "error: invalid value '{}' for '--periods <K>': starts × periods = {} points; at most {MAX_POINTS} allowed (lower --starts or --periods)",
+            args.periods,
+            args.starts * args.periods
+        )));
+    }
+    let d = driven(
+        params,
+        Drive::Modulated {
+            depth: args.mod_depth,
+            omega_rad_per_s: args.mod_omega,
+        },
+    )?;
+    let period_s = std::f64::consts::TAU / args.mod_omega;
+    let span_s = args.periods as f64 * period_s;
+    if span_s > MAX_T_END_S {
+        return Err(UsageError(format!(
+            "error: invalid value '{}' for '--periods <K>': periods × 2π/Ω = {span_s:e} s; at most {MAX_T_END_S:e} s allowed (lower --periods or raise --mod-omega)",
+            args.periods
+        )));
+    }
+    // starts ≤ MAX_STARTS: fits usize.
+    let starts = section_starts(args.starts as usize);
+    let options = AdaptiveOptions::with_tolerance(args.tol);
+    let sections = crate::physics::parallel::map_each(&starts, 2, |&start| {
+        let mut points: Vec<State> = Vec::with_capacity(args.periods as usize);
+        stroboscopic_section(d, start, period_s, args.periods, options, &mut points)
+            .map(|()| points)
+    });
+    let mut points = Vec::with_capacity((args.starts * args.periods) as usize);
+    for (i, section) in sections.into_iter().enumerate() {
+        let section = section.map_err(|e| {
+            UsageError(format!(
+                "error: integration failed for start {i} ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])"
+            ))
+        })?;
+        points.extend(section.into_iter().map(|y| PointOut {
+            start: i,
+            phi: y.phi_rad,
+            dphi: y.dphi_rad_per_s,
+        }));
+    }
+    super::output::json(&PoincareOut {
+        period_s,
+        starts: starts
+            .iter()
+            .map(|s| StartOut {
+                phi: s.phi_rad,
+                dphi: s.dphi_rad_per_s,
+            })
+            .collect(),
+        points,
+    })
+}
