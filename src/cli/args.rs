@@ -206,6 +206,10 @@ pub enum Format {
 
 /// Most samples `simulate` prints.
 pub const MAX_SAMPLES: u64 = 1_000_000;
+/// The adaptive method's tolerance where `--tol` is not given (constant drive).
+pub const DEFAULT_TOL: f64 = 1e-10;
+/// The adaptive method's tolerance where `--tol` is not given, under a programmed drive.
+pub const DEFAULT_DRIVEN_TOL: f64 = 1e-12;
 /// Longest simulated time [s].
 pub const MAX_T_END_S: f64 = 1.0e5;
 /// Most fixed steps a symplectic run may take.
@@ -230,9 +234,10 @@ pub struct SimulateArgs {
     /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
     pub dt: Option<f64>,
-    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2].
-    #[arg(long, value_name = "REL", default_value = "1e-10", allow_hyphen_values = true, value_parser = parse_tol)]
-    pub tol: f64,
+    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2] [default:
+    /// 1e-10; 1e-12 under a --drive other than constant, where the motion is more sensitive].
+    #[arg(long, value_name = "REL", allow_hyphen_values = true, value_parser = parse_tol)]
+    pub tol: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,

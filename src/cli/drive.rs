@@ -8,7 +8,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use super::args::{DEFAULT_DRIVEN_TOL, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
@@ -172,7 +172,7 @@ pub(super) fn simulate_driven(
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol),
+                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(DEFAULT_DRIVEN_TOL)),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

@@ -150,7 +150,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol),
+                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

@@ -36,7 +36,7 @@ pub struct PoincareArgs {
     #[arg(long, value_name = "K", default_value = "200", allow_hyphen_values = true, value_parser = parse_periods)]
     pub periods: u64,
     /// Relative (and absolute) tolerance of the adaptive integrator, in [1e-14, 1e-2].
-    #[arg(long, value_name = "REL", default_value = "1e-10", allow_hyphen_values = true, value_parser = parse_tol)]
+    #[arg(long, value_name = "REL", default_value = "1e-12", allow_hyphen_values = true, value_parser = parse_tol)]
     pub tol: f64,
 }
 

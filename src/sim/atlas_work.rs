@@ -32,7 +32,7 @@ pub struct Throughput {
 
 impl Throughput {
     /// Items to do in `time_s`: `first` before anything is measured; at least one.
-    fn slice(&self, time_s: f64, first: usize) -> usize {
+    pub(super) fn slice(&self, time_s: f64, first: usize) -> usize {
         match self.per_s {
             // f64 → usize saturates; at least one item, so that work always advances.
             Some(rate) => ((rate * time_s) as usize).clamp(1, MAX_SLICE),
@@ -40,7 +40,7 @@ impl Throughput {
         }
     }
 
-    fn measured(&mut self, items: usize, elapsed_s: f64) {
+    pub(super) fn measured(&mut self, items: usize, elapsed_s: f64) {
         if items == 0 || elapsed_s <= 0.0 {
             return;
         }
@@ -155,7 +155,7 @@ impl AtlasWork {
 /// A clock started now: the seconds since, on wasm32 too (web-time: performance.now() in the
 /// browser; natively it is std's `Instant`, which the wasm32 ban on that type need not cover).
 #[allow(clippy::disallowed_types)]
-fn stopwatch() -> impl Fn() -> f64 {
+pub(super) fn stopwatch() -> impl Fn() -> f64 {
     let start = web_time::Instant::now();
     move || start.elapsed().as_secs_f64()
 }

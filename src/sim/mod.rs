@@ -4,15 +4,17 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod poincare_work;
 pub mod portrait;
 pub mod trajectory;
 pub mod transition_curves;
 
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
-use crate::physics::{Coefficients, Params, PhasePortrait, State};
+use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
 pub use transition_curves::{TransitionCurve, TransitionCurvesJob};
@@ -67,6 +69,10 @@ pub enum Intent {
     SetRate(f64),
     /// Dismiss the current notice.
     DismissNotice,
+    /// A programme for the support speed ω2(t) (physics.md §9), from the parameters' ω2 at
+    /// each trajectory's start; every trajectory restarts. A programme out of range is
+    /// refused with a notice.
+    SetDrive(Drive),
 }
 
 /// The live simulation.
@@ -89,6 +95,8 @@ pub struct Sim {
     scratch: Vec<StateWithForce>,
     /// The last frame's slowdown, where the frame budget capped it.
     slowdown: Option<Slowdown>,
+    /// The programmed support speed, where it is not constant.
+    driven: Option<DrivenCoefficients>,
 }
 
 impl Sim {
@@ -109,6 +117,7 @@ impl Sim {
             clock_steps: 0,
             scratch: Vec::new(),
             slowdown: None,
+            driven: None,
         };
         for &ic in initial_conditions {
             sim.apply(Intent::AddTrajectory(ic));
@@ -126,10 +135,12 @@ impl Sim {
                     let c = Coefficients::from_params(&params);
                     self.portrait = PhasePortrait::new(c);
                     self.curves = PortraitCurves::new(&self.portrait);
-                    for t in &mut self.trajectories {
-                        t.restart(&c);
-                    }
-                    self.clock.reset();
+                    // A programme valid once stays valid: its ranges do not depend on the
+                    // parameters.
+                    self.driven = self
+                        .driven
+                        .and_then(|d| DrivenCoefficients::new(&params, d.drive()).ok());
+                    self.restart_all();
                 }
             }
             Intent::AddTrajectory(ic) => {
@@ -143,7 +154,10 @@ impl Sim {
                     ));
                     return;
                 }
-                let t = Trajectory::new(ic, self.next_color, &self.portrait.coefficients);
+                let mut t = Trajectory::new(ic, self.next_color, &self.portrait.coefficients);
+                if let Some(d) = &self.driven {
+                    t.restart_driven(d);
+                }
                 self.next_color += 1;
                 self.trajectories.push(t);
                 self.selected = Some(self.trajectories.len() - 1);
@@ -154,7 +168,10 @@ impl Sim {
                     && to.dphi_rad_per_s.is_finite()
                 {
                     t.initial = to;
-                    t.restart(&self.portrait.coefficients);
+                    match &self.driven {
+                        Some(d) => t.restart_driven(d),
+                        None => t.restart(&self.portrait.coefficients),
+                    }
                 }
             }
             Intent::Remove(index) => {
@@ -185,13 +202,17 @@ impl Sim {
                 // Within the frame budget too (a stiff step spreads over several presses).
                 self.run_ticks(SINGLE_STEP_STEPS, MAX_SUBSTEPS_PER_FRAME);
             }
-            Intent::Reset => {
-                let c = self.portrait.coefficients;
-                for t in &mut self.trajectories {
-                    t.restart(&c);
+            Intent::Reset => self.restart_all(),
+            Intent::SetDrive(drive) => match DrivenCoefficients::new(&self.params, drive) {
+                Ok(d) => {
+                    let driven = (!drive.is_constant()).then_some(d);
+                    if driven != self.driven {
+                        self.driven = driven;
+                        self.restart_all();
+                    }
                 }
-                self.clock.reset();
-            }
+                Err(e) => self.notice = Some(format!("Ignored the drive: {e}.")),
+            },
             Intent::DismissNotice => self.notice = None,
             Intent::SetRate(rate) => {
                 if rate.is_finite() && rate > 0.0 {
@@ -199,6 +220,29 @@ impl Sim {
                 }
             }
         }
+    }
+
+    /// Every trajectory back to its initial condition, under the current speed programme.
+    fn restart_all(&mut self) {
+        let c = self.portrait.coefficients;
+        for t in &mut self.trajectories {
+            match &self.driven {
+                Some(d) => t.restart_driven(d),
+                None => t.restart(&c),
+            }
+        }
+        self.clock.reset();
+    }
+
+    /// The programme of the support speed (constant unless set by [`Intent::SetDrive`]).
+    pub fn drive(&self) -> Drive {
+        self.driven.map_or(Drive::Constant, |d| d.drive())
+    }
+
+    /// The driven equation of motion, where the programme is not constant: ω2(t), the
+    /// instantaneous coefficients, E(t) and dE/dt for a view (t is each trajectory's own).
+    pub fn driven(&self) -> Option<&DrivenCoefficients> {
+        self.driven.as_ref()
     }
 
     /// Advances the running simulation by `wall_dt_s` seconds of wall time (scaled by the
@@ -331,12 +375,19 @@ impl Sim {
     /// together, in lockstep (usually all of them at once).
     fn step_trajectories(&mut self, ticks: u64) {
         let c = self.portrait.coefficients;
+        // Under a programmed speed each trajectory has its own clock: one by one.
         let mut remaining = self.trajectories.len();
+        for t in &mut self.trajectories {
+            if t.step_ticks_driven(ticks) {
+                remaining -= 1;
+            }
+        }
         let mut below: Option<u32> = None; // the next group has the most sub-steps below this
         while remaining > 0 {
             let Some(substeps) = self
                 .trajectories
                 .iter()
+                .filter(|t| t.drive().is_none())
                 .map(Trajectory::substeps)
                 .filter(|&s| below.is_none_or(|b| s < b))
                 .max()
@@ -344,7 +395,7 @@ impl Sim {
                 break;
             };
             below = Some(substeps);
-            let group = |t: &&mut Trajectory| t.substeps() == substeps;
+            let group = |t: &&mut Trajectory| t.substeps() == substeps && t.drive().is_none();
             self.scratch.clear();
             self.scratch.extend(
                 self.trajectories

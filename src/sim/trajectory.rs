@@ -2,8 +2,10 @@
 
 use std::collections::VecDeque;
 
-use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
-use crate::physics::{Coefficients, State};
+use crate::physics::integrators::{
+    DrivenForceGradient4, ForceGradient4, StateWithForce, step_size,
+};
+use crate::physics::{Coefficients, DrivenCoefficients, State};
 
 use super::clock::DT_S;
 
@@ -47,6 +49,10 @@ pub struct Trajectory {
     energy0: f64,
     /// Recent points, oldest first.
     history: VecDeque<HistoryPoint>,
+    /// A programmed support speed ω2(t) other than the constant one, on the trajectory's own
+    /// clock (t = 0 at its start): it then steps with [`DrivenForceGradient4`], one by one
+    /// rather than in lockstep. `None`: the constant speed of the coefficients.
+    drive: Option<DrivenCoefficients>,
 }
 
 impl Trajectory {
@@ -65,13 +71,62 @@ impl Trajectory {
             turns: 0.0,
             energy0: 0.0,
             history: VecDeque::with_capacity(HISTORY_CAPACITY),
+            drive: None,
         };
         t.restart(coefficients);
         t
     }
 
+    /// Back to the initial condition under a programmed support speed (the constant
+    /// programme is [`Self::restart`] with its coefficients, bit for bit). The programme's
+    /// t = 0 is the trajectory's start.
+    pub fn restart_driven(&mut self, driven: &DrivenCoefficients) {
+        if driven.drive().is_constant() {
+            self.restart(&driven.coefficients_at(0.0));
+            return;
+        }
+        self.steps = 0;
+        self.substeps_in_tick = 0;
+        let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
+        self.turns = k;
+        let start = State::new(
+            self.initial.phi_rad - k * std::f64::consts::TAU,
+            self.initial.dphi_rad_per_s,
+        );
+        self.substeps = step_size::substeps_for_driven_orbit(driven, self.initial, DT_S);
+        self.drive = Some(*driven);
+        self.state = DrivenForceGradient4::new(*driven, self.step_s()).prepare(0.0, start);
+        self.energy0 = driven.energy_at(0.0, self.initial);
+        self.history.clear();
+        self.record();
+    }
+
+    /// The programmed speed the trajectory runs under, where it is not constant.
+    pub fn drive(&self) -> Option<&DrivenCoefficients> {
+        self.drive.as_ref()
+    }
+
+    /// Takes `ticks` whole ticks under the programmed speed, if there is one (then returns
+    /// true). The sub-steps are numbered from the start, so each has its own exact time.
+    pub(super) fn step_ticks_driven(&mut self, ticks: u64) -> bool {
+        let Some(driven) = self.drive else {
+            return false;
+        };
+        let integrator = DrivenForceGradient4::new(driven, self.step_s());
+        let per_tick = u64::from(self.substeps);
+        let first = self.steps * per_tick + u64::from(self.substeps_in_tick);
+        let last = (self.steps + ticks) * per_tick;
+        for k in first..last {
+            self.state = integrator.step(k, self.state);
+        }
+        self.substeps_in_tick = 0;
+        self.steps += ticks;
+        true
+    }
+
     /// Back to the initial condition (under possibly new coefficients).
     pub fn restart(&mut self, coefficients: &Coefficients) {
+        self.drive = None;
         self.steps = 0;
         self.substeps_in_tick = 0;
         let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
@@ -109,9 +164,17 @@ impl Trajectory {
     pub(super) fn step_within_tick(&mut self, coefficients: &Coefficients, budget: u64) -> u64 {
         let left = u64::from(self.substeps - self.substeps_in_tick);
         let n = left.min(budget);
-        let integrator = ForceGradient4::new(*coefficients, self.step_s());
-        for _ in 0..n {
-            self.state = integrator.step(self.state);
+        if let Some(driven) = self.drive {
+            let integrator = DrivenForceGradient4::new(driven, self.step_s());
+            let first = self.steps * u64::from(self.substeps) + u64::from(self.substeps_in_tick);
+            for k in first..first + n {
+                self.state = integrator.step(k, self.state);
+            }
+        } else {
+            let integrator = ForceGradient4::new(*coefficients, self.step_s());
+            for _ in 0..n {
+                self.state = integrator.step(self.state);
+            }
         }
         // n ≤ left ≤ u32::MAX.
         self.substeps_in_tick += n as u32;
@@ -195,8 +258,28 @@ impl Trajectory {
         self.energy0
     }
 
-    /// Relative energy drift |E − E0| / (|k_g| + |k_c| + |k_a|) since the start.
+    /// The energy now [1/s²]: under a programmed speed that of the instantaneous potential
+    /// V(φ; ω2(t)), else that of `coefficients`.
+    pub fn energy_now(&self, coefficients: &Coefficients) -> f64 {
+        match &self.drive {
+            Some(driven) => driven.energy_at(self.t_s(), self.state.state),
+            None => coefficients.energy(self.state.state),
+        }
+    }
+
+    /// Relative energy drift |E − E0| / (|k_g| + |k_c| + |k_a|) since the start. Under a
+    /// programmed speed E is that of the instantaneous potential (and the coefficients those
+    /// at the trajectory's time), which the drive changes: then this is the energy exchanged
+    /// with the drive, not an error of the integrator.
     pub fn energy_drift(&self, coefficients: &Coefficients) -> f64 {
+        if let Some(driven) = &self.drive {
+            let t = self.t_s();
+            let scale = driven.coefficients_at(t).scale();
+            if scale == 0.0 {
+                return 0.0;
+            }
+            return (driven.energy_at(t, self.state.state) - self.energy0).abs() / scale;
+        }
         let scale = coefficients.scale();
         if scale == 0.0 {
             return 0.0;
