@@ -353,7 +353,7 @@ fn poincare_schema_and_facts() {
         let p = &points[i * 25];
         assert!((num(&p["dphi"]) - num(&end["dphi"])).abs() < 1e-9);
         let dphi = (num(&p["phi"]) - num(&end["phi"])).rem_euclid(std::f64::consts::TAU);
-        assert!(dphi < 1e-9 || dphi > std::f64::consts::TAU - 1e-9);
+        assert!(!(1e-9..=std::f64::consts::TAU - 1e-9).contains(&dphi));
     }
     // Mirror: (a, ω2) → (−a, −ω2) maps the section of start i onto that of start N − 1 − i.
     let mut mirrored = SECTION.to_vec();

@@ -294,21 +294,25 @@ fn modulation_40_03_7(t: f64) -> (f64, f64) {
     )
 }
 
+/// A case: name, parameters, programme, its ω2(t) and ω2'(t) written out, start, end time,
+/// the ramp's end (or the end time), the bound at tolerance 1e-10.
+type ReferenceCase = (
+    &'static str,
+    Params,
+    Drive,
+    fn(f64) -> (f64, f64),
+    State,
+    f64,
+    f64,
+    f64,
+);
+
 /// DOP853 against an independent check: RK4 with tiny steps on the equation written out from
 /// physics.md here, extrapolated; at the CLI's default tolerance under a drive (1e-12) to
 /// 1e-8 in the state, at 1e-10 to 1e-7 where the motion is not chaotic.
 #[test]
 fn adaptive_agrees_with_an_independent_reference() {
-    let cases: [(
-        &str,
-        Params,
-        Drive,
-        fn(f64) -> (f64, f64),
-        State,
-        f64,
-        f64,
-        f64,
-    ); 3] = [
+    let cases: [ReferenceCase; 3] = [
         (
             "§9 ramp",
             params(0.0005, 0.0, 20.0),

@@ -117,7 +117,8 @@ pub struct ParamArgs {
     /// Disc mass m [kg] (reactions only).
     #[arg(long, global = true, value_name = "KG", allow_hyphen_values = true, value_parser = parse_m)]
     pub m: Option<f64>,
-    /// Axial position x0 of the disc on the shaft [m] (reactions only).
+    /// Axial position x0 of the disc on the shaft [m] (reactions; the motion only under a
+    /// --drive other than constant, through the Euler term).
     #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_x0)]
     pub x0: Option<f64>,
 }
@@ -198,9 +199,11 @@ pub enum Method {
 /// Output format of `simulate`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
-    /// `{"samples": [{"t", "phi", "dphi", "energy"}]}`.
+    /// `{"samples": [{"t", "phi", "dphi", "energy"}]}` (with a --drive other than constant
+    /// also `"drive"`, and `"omega2"`, `"dE_dt"` in each sample).
     Json,
-    /// A header `t,phi,dphi,energy`, then one line per sample.
+    /// A header `t,phi,dphi,energy` (with a drive `t,phi,dphi,energy,omega2,dE_dt`), then one
+    /// line per sample.
     Csv,
 }
 

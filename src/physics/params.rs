@@ -38,7 +38,8 @@ pub enum ParamField {
     G,
     /// Disc mass m [kg] (enters the reactions only).
     M,
-    /// Axial position x0 of P on the shaft [m] (enters the reactions and the picture only).
+    /// Axial position x0 of P on the shaft [m] (enters the reactions and the picture; the
+    /// motion only under a programmed support speed ω2(t), physics.md §9).
     X0,
 }
 
