@@ -44,6 +44,9 @@ pub enum Command {
     Bifurcation(super::bifurcation::BifurcationArgs),
     /// A plot view as an SVG figure (FILE.svg), or its data (FILE.csv), without a window.
     Figure(super::figure::FigureArgs),
+    /// The stroboscopic Poincaré section of the modulated drive ω2 (1 + ε sin Ω t): (φ, φ')
+    /// once per period 2π/Ω for starts spread along φ' = 0.
+    Poincare(super::poincare::PoincareArgs),
 }
 
 /// What `snapshot` renders.
@@ -115,7 +118,8 @@ pub struct ParamArgs {
     /// Disc mass m [kg] (reactions only).
     #[arg(long, global = true, value_name = "KG", allow_hyphen_values = true, value_parser = parse_m)]
     pub m: Option<f64>,
-    /// Axial position x0 of the disc on the shaft [m] (reactions only).
+    /// Axial position x0 of the disc on the shaft [m] (reactions; the motion only under a
+    /// --drive other than constant, through the Euler term).
     #[arg(long, global = true, value_name = "M", allow_hyphen_values = true, value_parser = parse_x0)]
     pub x0: Option<f64>,
 }
@@ -197,15 +201,20 @@ pub enum Method {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub enum Format {
     /// `{"samples": [{"t", "phi", "dphi", "energy"}]}` (with --support free also "phi2",
-    /// "dphi2", "p2", and "support", "j2", "drift").
+    /// "dphi2", "p2", and "support", "j2", "drift"; with a --drive other than constant also
+    /// `"drive"`, and `"omega2"`, `"dE_dt"` in each sample).
     Json,
-    /// A header `t,phi,dphi,energy` (with --support free `t,phi,dphi,phi2,dphi2,p2,energy`),
-    /// then one line per sample.
+    /// A header `t,phi,dphi,energy` (with --support free `t,phi,dphi,phi2,dphi2,p2,energy`,
+    /// with a drive `t,phi,dphi,energy,omega2,dE_dt`), then one line per sample.
     Csv,
 }
 
 /// Most samples `simulate` prints.
 pub const MAX_SAMPLES: u64 = 1_000_000;
+/// The adaptive method's tolerance where `--tol` is not given (constant drive).
+pub const DEFAULT_TOL: f64 = 1e-10;
+/// The adaptive method's tolerance where `--tol` is not given, under a programmed drive.
+pub const DEFAULT_DRIVEN_TOL: f64 = 1e-12;
 /// Longest simulated time [s].
 pub const MAX_T_END_S: f64 = 1.0e5;
 /// Most fixed steps a symplectic run may take.
@@ -230,16 +239,20 @@ pub struct SimulateArgs {
     /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
     pub dt: Option<f64>,
-    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2]
-    /// (default 1e-10; 1e-13 with --support free).
-    #[arg(long, value_name = "REL", default_value = "1e-10", default_value_if("support", "free", super::free_support::FREE_DEFAULT_TOL), allow_hyphen_values = true, value_parser = parse_tol)]
-    pub tol: f64,
+    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2] [default:
+    /// 1e-10; 1e-12 under a --drive other than constant, where the motion is more sensitive;
+    /// 1e-13 with --support free, where φ2's phase accumulates the error].
+    #[arg(long, value_name = "REL", allow_hyphen_values = true, value_parser = parse_tol)]
+    pub tol: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
     /// The support: driven (constant ω2) or free (--support free --j2 KG_M2).
     #[command(flatten)]
     pub support: super::free_support::SupportArgs,
+    /// The support speed's programme ω2(t).
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
 }
 
 fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
@@ -372,4 +385,9 @@ pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
         ParamField::M => "--m",
         ParamField::X0 => "--x0",
     }
+}
+
+/// A whole number in [min, max] (as [`parse_count`] reads them, any lower bound).
+pub(super) fn parse_whole_in(s: &str, min: u64, max: u64) -> Result<u64, String> {
+    parse_whole(s, min, max, "")
 }

@@ -6,10 +6,12 @@
 mod args;
 mod atlas;
 mod bifurcation;
+mod drive;
 mod figure;
 mod free_support;
 mod output;
 mod period_energy;
+mod poincare;
 mod snapshot;
 
 use std::ffi::OsString;

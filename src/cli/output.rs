@@ -87,12 +87,14 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
                 super::free_support::equilibria_free(params, args, j2_kg_m2)
             }
         },
-        Command::Simulate(args) => match args.support.resolve()? {
-            Support::Driven => simulate(coefficients, args),
-            Support::Free { j2_kg_m2 } => {
+        Command::Simulate(args) => match (args.support.resolve()?, args.drive.resolve()?) {
+            (Support::Driven, crate::physics::Drive::Constant) => simulate(coefficients, args),
+            (Support::Driven, drive) => super::drive::simulate_driven(params, drive, args),
+            (Support::Free { j2_kg_m2 }, _) => {
                 super::free_support::simulate_free(params, args, j2_kg_m2)
             }
         },
+        Command::Poincare(args) => super::poincare::poincare(params, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
         Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),
@@ -157,7 +159,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol),
+                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

@@ -362,7 +362,7 @@ impl FreeSupport {
 impl OdeSystem<4> for FreeSupport {
     const ANGLES: [bool; 4] = [true, true, false, false];
     #[inline]
-    fn rhs(&self, y: &[f64; 4]) -> [f64; 4] {
+    fn rhs(&self, _t_s: f64, y: &[f64; 4]) -> [f64; 4] {
         let (a1, a2) = self.accelerations(&FreeState::from_array(*y));
         [y[2], y[3], a1, a2]
     }

@@ -17,7 +17,8 @@ use std::fmt;
 
 use crate::physics::{Coefficients, State};
 
-use super::dop853_tableau::{A, A_NONZERO, D, E_NONZERO, E3, E5};
+use super::dop853_tableau::{A, A_NONZERO, C, D, E_NONZERO, E3, E5};
+use super::equation::EquationOfMotion;
 use super::symplectic::sample_time;
 
 const N_STAGES: usize = 12;
@@ -101,7 +102,10 @@ pub struct Sample {
 
 type Vec2 = [f64; 2];
 
-/// A first-order system y' = f(y) of N components that the adaptive integrator can solve.
+/// A first-order system y' = f(t, y) of N components that the adaptive integrator can solve.
+/// Its stages are evaluated at their own times t + c_i h, and a step never crosses the
+/// system's next breakpoint (the end of a ramp of ω2(t)): it lands on it exactly and goes on
+/// from there.
 ///
 /// Components flagged in [`Self::ANGLES`] are angles: their size for the relative error
 /// control is capped at π (an angle is not wrapped, and many turns must not loosen the
@@ -110,16 +114,27 @@ type Vec2 = [f64; 2];
 pub trait OdeSystem<const N: usize> {
     /// Which components are angles.
     const ANGLES: [bool; N];
-    /// The right-hand side f(y).
-    fn rhs(&self, y: &[f64; N]) -> [f64; N];
+    /// The right-hand side f(t, y).
+    fn rhs(&self, t_s: f64, y: &[f64; N]) -> [f64; N];
+    /// The first time after `t_s` where the system is less smooth (none for an autonomous
+    /// one).
+    fn next_breakpoint_s(&self, _t_s: f64) -> Option<f64> {
+        None
+    }
 }
 
-/// The one-degree-of-freedom system (φ, φ') of physics.md §2.
-impl OdeSystem<2> for Coefficients {
+/// The one-degree-of-freedom systems (φ, φ'): physics.md §2 ([`Coefficients`], constant ω2;
+/// time does not enter, and the integrator compiles to exactly the arithmetic of the
+/// autonomous equation) and §9 (a programmed ω2(t)).
+impl<F: EquationOfMotion> OdeSystem<2> for F {
     const ANGLES: [bool; 2] = [true, false];
     #[inline]
-    fn rhs(&self, y: &Vec2) -> Vec2 {
-        [y[1], self.acceleration(y[0])]
+    fn rhs(&self, t_s: f64, y: &Vec2) -> Vec2 {
+        [y[1], self.acceleration_at(t_s, y[0])]
+    }
+    #[inline]
+    fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
+        EquationOfMotion::next_breakpoint_s(self, t_s)
     }
 }
 
@@ -156,18 +171,24 @@ pub struct Dop853Solver<S, const N: usize> {
     attempt_t_new: f64,
 }
 
-/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2).
-pub type Dop853 = Dop853Solver<Coefficients, 2>;
+/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2), or of a driven equation
+/// ([`crate::physics::DrivenCoefficients`], §9).
+pub type Dop853<F = Coefficients> = Dop853Solver<F, 2>;
 
-impl Dop853 {
+impl<F: EquationOfMotion> Dop853Solver<F, 2> {
     /// Starts an integration at time `t0_s` from `y0`.
     pub fn new(
-        coefficients: Coefficients,
+        coefficients: F,
         t0_s: f64,
         y0: State,
         options: AdaptiveOptions,
     ) -> Result<Self, AdaptiveError> {
         Self::start(coefficients, t0_s, [y0.phi_rad, y0.dphi_rad_per_s], options)
+    }
+
+    /// The equation being integrated.
+    pub fn equation(&self) -> &F {
+        &self.system
     }
 
     /// Current state (φ continuous).
@@ -230,7 +251,7 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
             retrying: false,
             attempt_t_new: t0_s,
         };
-        solver.f = solver.rhs(y);
+        solver.f = solver.rhs(t0_s, y);
         solver.h_abs = solver.initial_step();
         Ok(solver)
     }
@@ -241,9 +262,20 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
     }
 
     #[inline]
-    fn rhs(&mut self, y: [f64; N]) -> [f64; N] {
+    fn rhs(&mut self, t_s: f64, y: [f64; N]) -> [f64; N] {
         self.evaluations += 1;
-        self.system.rhs(&y)
+        self.system.rhs(t_s, &y)
+    }
+
+    /// The time of stage `s` of the attempt of size `h` from t (the last, FSAL stage at the
+    /// attempt's end exactly).
+    #[inline]
+    fn stage_time(&self, s: usize, h: f64) -> f64 {
+        if s == N_STAGES {
+            self.attempt_t_new
+        } else {
+            self.t + C[s] * h
+        }
     }
 
     /// Hairer's starting-step heuristic (as in SciPy's `select_initial_step`).
@@ -269,7 +301,7 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
         for i in 0..N {
             y1[i] = self.y[i] + h0 * self.f[i];
         }
-        let f1 = self.rhs(y1);
+        let f1 = self.rhs(self.t + h0, y1);
         let mut df = [0.0; N];
         for i in 0..N {
             df[i] = f1[i] - self.f[i];
@@ -329,11 +361,13 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
         self.k[0] = self.f;
         for s in 1..N_STAGES {
             let dy = self.combination(s, h);
-            self.k[s] = self.rhs(self.shifted(dy));
+            let t_s = self.stage_time(s, h);
+            self.k[s] = self.rhs(t_s, self.shifted(dy));
         }
         let dy = self.combination(N_STAGES, h);
         let y_new = self.shifted(dy);
-        self.k[N_STAGES] = self.rhs(y_new);
+        let t_new = self.stage_time(N_STAGES, h);
+        self.k[N_STAGES] = self.rhs(t_new, y_new);
         y_new
     }
 
@@ -414,7 +448,11 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
         if self.h_abs < min_step || !self.h_abs.is_finite() {
             return Err(AdaptiveError::StepTooSmall { t_s: t });
         }
-        self.attempt_t_new = (t + self.h_abs).min(t_limit_s);
+        let limit = match self.system.next_breakpoint_s(t) {
+            Some(b) if b < t_limit_s => b,
+            _ => t_limit_s,
+        };
+        self.attempt_t_new = (t + self.h_abs).min(limit);
         Ok(self.attempt_t_new - t)
     }
 
@@ -499,7 +537,7 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
             for c in 0..N {
                 y[c] = self.y_old[c] + h * acc[c];
             }
-            self.k[s] = self.rhs(y);
+            self.k[s] = self.rhs(self.t_old + C[s] * h, y);
         }
         let f_old = self.k[0];
         let f_new = self.f;
@@ -524,6 +562,7 @@ impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
     /// the underlying eighth-order formula; ordinary use goes through [`Self::step`]).
     pub fn step_fixed(&mut self, h_s: f64) {
         self.normalise_angle();
+        self.attempt_t_new = self.t + h_s;
         let y_new = self.rk_step(h_s);
         self.steps += 1;
         self.t_old = self.t;
@@ -552,8 +591,8 @@ const LANES: usize = 4;
 /// so that the CPU overlaps their (sequential) force evaluations. Each integration keeps its
 /// own step size and error control, and its result is bit-identical to integrating it alone.
 /// `out` receives the final states in order.
-pub fn integrate_many_to(
-    coefficients: Coefficients,
+pub fn integrate_many_to<F: EquationOfMotion>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -569,8 +608,8 @@ pub fn integrate_many_to(
 /// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
 /// the results are the same numbers in the same order. Native only (wasm has no threads).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn integrate_many_to_parallel(
-    coefficients: Coefficients,
+pub fn integrate_many_to_parallel<F: EquationOfMotion + Sync>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -594,8 +633,8 @@ pub fn integrate_many_to_parallel(
 }
 
 /// Up to [`LANES`] integrations in lockstep; appends their final states to `out`.
-fn lockstep_group(
-    coefficients: Coefficients,
+fn lockstep_group<F: EquationOfMotion>(
+    coefficients: F,
     group: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -629,7 +668,8 @@ fn lockstep_group(
                 if active[l] {
                     let dy = s.combination(stage, h[l]);
                     let y = s.shifted(dy);
-                    s.k[stage] = s.rhs(y);
+                    let t_s = s.stage_time(stage, h[l]);
+                    s.k[stage] = s.rhs(t_s, y);
                 }
             }
         }
@@ -642,21 +682,21 @@ fn lockstep_group(
             }
         }
     }
-    out.extend(solvers.iter().map(Dop853::state));
+    out.extend(solvers.iter().map(Dop853::<F>::state));
     Ok(())
 }
 
 /// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),
 /// from dense output (the integration itself is not disturbed by the sampling). `out` is
 /// cleared first. Returns the solver, e.g. for its step count.
-pub fn integrate_samples(
-    coefficients: Coefficients,
+pub fn integrate_samples<F: EquationOfMotion>(
+    coefficients: F,
     y0: State,
     t_end_s: f64,
     n_samples: usize,
     options: AdaptiveOptions,
     out: &mut Vec<Sample>,
-) -> Result<Dop853, AdaptiveError> {
+) -> Result<Dop853<F>, AdaptiveError> {
     out.clear();
     out.reserve(n_samples);
     let mut solver = Dop853::new(coefficients, 0.0, y0, options)?;
@@ -669,7 +709,7 @@ pub fn integrate_samples(
         out.push(Sample {
             t_s: t,
             state,
-            energy: coefficients.energy(state),
+            energy: coefficients.energy_at(t, state),
         });
     }
     Ok(solver)
