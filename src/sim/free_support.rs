@@ -178,6 +178,21 @@ impl FreeTrajectory {
         self.steps as f64 * DT_S
     }
 
+    /// Ticks of [`DT_S`] since the start.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The energy at the start [J] (conserved).
+    pub fn energy0_j(&self) -> f64 {
+        self.energy0_j
+    }
+
+    /// p2 at the start [kg m²/s] (conserved; the reduced system's).
+    pub fn p2(&self) -> f64 {
+        self.p2_0
+    }
+
     /// Relative energy drift |E − E0| / (the magnitudes of E's terms at the start).
     pub fn energy_drift(&self) -> f64 {
         let e = self.support.energy_j(&self.state.q.to_state(&self.support));

@@ -4,16 +4,19 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod free_mode;
 pub mod free_support;
 pub mod portrait;
 pub mod trajectory;
 pub mod transition_curves;
 
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
+use crate::physics::free_support::Support;
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
 pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
@@ -69,6 +72,9 @@ pub enum Intent {
     SetRate(f64),
     /// Dismiss the current notice.
     DismissNotice,
+    /// Driven or free support (J2 checked again: an invalid one leaves the support as it is,
+    /// with a notice); every trajectory restarts from its initial condition.
+    SetSupport(Support),
 }
 
 /// The live simulation.
@@ -91,6 +97,9 @@ pub struct Sim {
     scratch: Vec<StateWithForce>,
     /// The last frame's slowdown, where the frame budget capped it.
     slowdown: Option<Slowdown>,
+    /// The free support's trajectories and reduced portrait, while the support is free
+    /// (`sim::free_mode`).
+    free: Option<FreeMode>,
 }
 
 impl Sim {
@@ -111,6 +120,7 @@ impl Sim {
             clock_steps: 0,
             scratch: Vec::new(),
             slowdown: None,
+            free: None,
         };
         for &ic in initial_conditions {
             sim.apply(Intent::AddTrajectory(ic));
@@ -121,6 +131,14 @@ impl Sim {
 
     /// Applies one intent.
     pub fn apply(&mut self, intent: Intent) {
+        let before = self.trajectories.len();
+        self.apply_driven(intent);
+        if self.free.is_some() {
+            self.apply_free(intent, before);
+        }
+    }
+
+    fn apply_driven(&mut self, intent: Intent) {
         match intent {
             Intent::SetParams(params) => {
                 if params != self.params {
@@ -195,6 +213,7 @@ impl Sim {
                 self.clock.reset();
             }
             Intent::DismissNotice => self.notice = None,
+            Intent::SetSupport(support) => self.set_support(support),
             Intent::SetRate(rate) => {
                 if rate.is_finite() && rate > 0.0 {
                     self.clock.rate = rate.clamp(RATES[0], RATES[RATES.len() - 1]);
@@ -235,6 +254,9 @@ impl Sim {
         let mut work = 0;
         if ticks == 0 {
             return (0, 0);
+        }
+        if self.free.is_some() {
+            return self.run_free_ticks(ticks, budget);
         }
         if self.trajectories.iter().any(Trajectory::in_tick) {
             work += self.step_within_tick(budget);
@@ -287,6 +309,9 @@ impl Sim {
 
     /// Integrator sub-steps per tick of [`DT_S`], all trajectories together.
     pub fn substeps_per_tick(&self) -> u64 {
+        if let Some(free) = &self.free {
+            return free.steps_per_tick();
+        }
         self.trajectories
             .iter()
             .map(|t| u64::from(t.substeps()))
@@ -303,6 +328,13 @@ impl Sim {
     /// equal fraction of it for stiff parameters or fast orbits); without trajectories, the
     /// step the coefficients alone ask for.
     pub fn step_s(&self) -> f64 {
+        if let Some(free) = &self.free {
+            return free
+                .trajectories()
+                .iter()
+                .map(|t| DT_S / f64::from(t.substeps()))
+                .fold(DT_S, f64::min);
+        }
         self.trajectories
             .iter()
             .map(Trajectory::step_s)
@@ -376,9 +408,10 @@ impl Sim {
     pub fn portrait(&self) -> &PhasePortrait {
         &self.portrait
     }
-    /// The curves of the phase portrait (separatrices, contours).
+    /// The curves of the phase portrait (separatrices, contours): with a free support, the
+    /// reduced system's at the selected trajectory's p2 (energies in J).
     pub fn curves(&self) -> &PortraitCurves {
-        &self.curves
+        self.free.as_ref().map_or(&self.curves, FreeMode::curves)
     }
     /// The trajectories, in the order they were started.
     pub fn trajectories(&self) -> &[Trajectory] {

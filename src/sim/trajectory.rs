@@ -208,4 +208,36 @@ impl Trajectory {
     pub fn history(&self) -> &VecDeque<HistoryPoint> {
         &self.history
     }
+
+    /// Shows the disc's (φ1, φ1') of a free-support trajectory (`sim::free_mode`): its time,
+    /// state and the history points recorded since the last call.
+    pub(super) fn mirror_free(&mut self, free: &super::FreeTrajectory) {
+        self.steps = free.steps();
+        self.substeps_in_tick = 0;
+        let y = free.state();
+        let k = (y.phi1_rad / std::f64::consts::TAU).round();
+        self.turns = k;
+        self.state.state = State::new(
+            y.phi1_rad - k * std::f64::consts::TAU,
+            y.dphi1_rad_per_s,
+        );
+        let last_s = self.history.back().map_or(f64::NEG_INFINITY, |h| h.t_s);
+        if free.history().back().is_some_and(|h| h.t_s < last_s) {
+            self.history.clear(); // the free trajectory restarted
+        }
+        let last_s = self.history.back().map_or(f64::NEG_INFINITY, |h| h.t_s);
+        let history = free.history();
+        let new = history.iter().rev().take_while(|h| h.t_s > last_s).count();
+        for h in history.range(history.len() - new..) {
+            let p = HistoryPoint {
+                t_s: h.t_s,
+                phi_rad: h.state.phi1_rad,
+                dphi_rad_per_s: h.state.dphi1_rad_per_s,
+            };
+            if self.history.len() == HISTORY_CAPACITY {
+                self.history.pop_front();
+            }
+            self.history.push_back(p);
+        }
+    }
 }
