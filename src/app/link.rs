@@ -4,7 +4,9 @@
 //! `?preset=NAME&e=…&r=…&beta_deg=…&a=…&omega2=…&g=…&m=…&x0=…&ic=PHI0,DPHI0;PHI0,DPHI0`
 //! plus view options (`frame=rotating`, `unwrapped=1`, `field=1`, `contours=0`, `dphi=1`,
 //! `window=30`, `presentation=1`, `overlay=omega2`, `layout=lecture` or an arrangement such as
-//! `layout=h(scene,phase_plane)`) and playback (`rate=2`, `paused=1`).
+//! `layout=h(scene,phase_plane)`) and playback (`rate=2`, `paused=1`). The support:
+//! `support=free&j2=0.01` (J2 [kg m²], default 0.01; as the command line's `--support`,
+//! `--j2`), driven where absent.
 //!
 //! Reading is forgiving: every malformed value is ignored on its own with a warning naming the
 //! key and what is allowed, and the rest still applies; a link that sets neither parameters nor
@@ -15,6 +17,7 @@
 
 use std::collections::HashMap;
 
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
 use crate::physics::{
     Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_finite, parse_in_range,
 };
@@ -45,7 +48,8 @@ pub const MAX_QUERY_BYTES: usize = 16 * 1024;
 
 /// The keys that describe the physics: the parameters and the trajectories.
 fn is_physics_key(key: &str) -> bool {
-    matches!(key, "preset" | "beta_rad" | "ic") || ParamField::ALL.iter().any(|f| f.name() == key)
+    matches!(key, "preset" | "beta_rad" | "ic" | "support" | "j2")
+        || ParamField::ALL.iter().any(|f| f.name() == key)
 }
 
 /// The value of `lecture=` in a query string (the last one), percent-decoded: a lecture
@@ -160,11 +164,17 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         (None, _) => {}
     }
     let link_ics = get("ic").and_then(|text| parse_initial_conditions(text, &mut warnings));
+    let support = parse_support(get("support"), get("j2"), &mut warnings);
+    params_set |= support.is_some();
 
-    let (params, initial_conditions) = match link_ics {
-        Some(ics) => (params, ics),
-        None if params_set => (params, showcase(&params)),
-        None => (base.params, base.initial_conditions.clone()),
+    let (params, initial_conditions, support) = match link_ics {
+        Some(ics) => (params, ics, support.unwrap_or_default()),
+        None if params_set => (params, showcase(&params), support.unwrap_or_default()),
+        None => (
+            base.params,
+            base.initial_conditions.clone(),
+            base.support,
+        ),
     };
 
     let mut view = base.view.clone();
@@ -234,11 +244,56 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
                 initial_conditions,
                 view,
                 rate,
+                support,
             },
             running,
         },
         warnings,
     )
+}
+
+/// The support of `support=driven|free` and `j2=KG_M2` (`None` where neither is given or
+/// usable). `j2` needs `support=free` (as `--j2` needs `--support free`); a bad `j2` is
+/// ignored with a warning and the free support takes the default J2.
+fn parse_support(
+    support: Option<&str>,
+    j2: Option<&str>,
+    warnings: &mut Warnings,
+) -> Option<Support> {
+    let free = match support.map(str::trim) {
+        None => None,
+        Some("free") => Some(true),
+        Some("driven") => Some(false),
+        Some(other) => {
+            warnings.push_with(|| {
+                format!(
+                    "support={} ignored: allowed: driven, free",
+                    quote(other)
+                )
+            });
+            None
+        }
+    };
+    let j2 = j2.and_then(|text| match (free, parse_j2(text)) {
+        (Some(true), Ok(v)) => Some(v),
+        (Some(true), Err(why)) => {
+            warnings.push_with(|| format!("j2={} ignored: {why}", quote(text)));
+            None
+        }
+        _ => {
+            warnings.push_with(|| format!("j2={} ignored: only with support=free", quote(text)));
+            None
+        }
+    });
+    free.map(|free| {
+        if free {
+            Support::Free {
+                j2_kg_m2: j2.unwrap_or(DEFAULT_J2_KG_M2),
+            }
+        } else {
+            Support::Driven
+        }
+    })
 }
 
 /// Whether `window_s` is one of the time-series windows [s] ([`WINDOWS_S`]).
@@ -311,6 +366,12 @@ pub fn to_query(state: &LinkState) -> String {
         let v = s.params.get(field);
         if v.to_bits() != preset_params.get(field).to_bits() {
             parts.push(format!("{}={}", field.name(), number(v)));
+        }
+    }
+    if let Support::Free { j2_kg_m2 } = s.support {
+        parts.push("support=free".to_owned());
+        if j2_kg_m2.to_bits() != DEFAULT_J2_KG_M2.to_bits() {
+            parts.push(format!("j2={}", number(j2_kg_m2)));
         }
     }
     if s.initial_conditions != showcase(&s.params) {

@@ -53,6 +53,10 @@ pub struct Settings {
     pub view: ViewOptions,
     /// Playback rate.
     pub rate: f64,
+    /// Driven or free support: stored as `"support": "driven"` or `"support": "free",
+    /// "j2_kg_m2": J2` beside the other fields.
+    #[serde(flatten)]
+    pub support: crate::physics::free_support::Support,
 }
 
 impl Settings {
@@ -64,6 +68,7 @@ impl Settings {
             initial_conditions: showcase_initial_conditions(&portrait),
             view: ViewOptions::default(),
             rate: 1.0,
+            support: crate::physics::free_support::Support::Driven,
         }
     }
 }
@@ -169,6 +174,7 @@ impl GyrorotorApp {
     pub fn from_settings(settings: Settings, notice: Option<String>) -> Self {
         let mut sim = Sim::new(settings.params, &settings.initial_conditions);
         sim.apply(Intent::SetRate(settings.rate));
+        sim.apply(Intent::SetSupport(settings.support));
         Self {
             sim,
             view: settings.view,
@@ -289,6 +295,7 @@ impl GyrorotorApp {
     /// Queues what a script asked for (applied in the next `logic`, against that frame's state).
     pub fn apply_script(&mut self, command: &script::SetCommand) {
         let intents = command.intents(self.sim.params());
+        self.pending.extend(command.support_intent(self.sim.support()));
         self.pending.extend(intents);
         if let Some(layout) = &command.layout {
             self.view.layout = layout.clone();
@@ -404,6 +411,7 @@ impl GyrorotorApp {
             initial_conditions: self.sim.initial_conditions(),
             view: self.view.clone(),
             rate: self.sim.rate(),
+            support: self.sim.support(),
         }
     }
 
@@ -537,6 +545,7 @@ impl GyrorotorApp {
             ..target.view
         };
         self.pending.push(Intent::SetRate(target.rate));
+        self.pending.push(Intent::SetSupport(target.support));
         self.pending.push(Intent::Clear);
         self.pending.extend(
             target

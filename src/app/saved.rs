@@ -5,6 +5,9 @@
 
 use serde_json::{Map, Value};
 
+use crate::physics::free_support::{
+    DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed,
+};
 use crate::physics::{ParamField, Params, State};
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
@@ -72,11 +75,13 @@ pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>)
             }
         },
     };
+    let support = read_support(&object, &mut warnings);
     let settings = Settings {
         params,
         initial_conditions,
         view,
         rate,
+        support,
     };
     let notice = (!warnings.is_empty()).then(|| {
         format!(
@@ -86,6 +91,36 @@ pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>)
         )
     });
     (settings, notice)
+}
+
+/// The support: `"support": "driven"` (or absent, as in older saves), or `"support": "free"`
+/// with `"j2_kg_m2"` in its range (absent: the default J2). A bad J2 keeps the free support
+/// at the default J2; a bad `support` gives the driven one.
+fn read_support(object: &Map<String, Value>, warnings: &mut Warnings) -> Support {
+    let j2 = object.get("j2_kg_m2");
+    match object.get("support") {
+        None => Support::Driven,
+        Some(Value::String(s)) if s == "driven" => Support::Driven,
+        Some(Value::String(s)) if s == "free" => {
+            let checked = match j2 {
+                None => Ok(DEFAULT_J2_KG_M2),
+                Some(v) => match v.as_f64() {
+                    Some(x) if (J2_RANGE_KG_M2.min..=J2_RANGE_KG_M2.max).contains(&x) => Ok(x),
+                    Some(_) => Err(format!("out of range; {}", j2_allowed())),
+                    None => Err(format!("not a number; {}", j2_allowed())),
+                },
+            };
+            let j2_kg_m2 = checked.unwrap_or_else(|why| {
+                ignored(warnings, "j2_kg_m2", j2, &why);
+                DEFAULT_J2_KG_M2
+            });
+            Support::Free { j2_kg_m2 }
+        }
+        other => {
+            ignored(warnings, "support", other, "allowed: driven, free");
+            Support::Driven
+        }
+    }
 }
 
 /// Each field over the default parameters (the figure-eight preset), on its own.

@@ -6,6 +6,7 @@ use std::collections::BTreeMap;
 
 use eframe::egui;
 
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
 use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, State};
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
@@ -25,8 +26,30 @@ pub struct TrajectoryEntry {
     /// Rate φ' now [rad/s].
     pub dphi: f64,
     /// Relative energy drift since the start, |E − E0| / (|k_g| + |k_c| + |k_a|)
-    /// (dimensionless; the integrator keeps it near 1e-10 and below).
+    /// (dimensionless; the integrator keeps it near 1e-10 and below); with a free support,
+    /// that of the physical energy E [J] (over the magnitudes of E's terms at the start).
     pub energy_drift: f64,
+    /// Free support only (else null): the support's angle φ2 now [rad], continuous.
+    pub phi2: Option<f64>,
+    /// Free support only: the support's rate φ2' now [rad/s].
+    pub dphi2: Option<f64>,
+    /// Free support only: the support's angular momentum p2 [kg m²/s] (conserved).
+    pub p2: Option<f64>,
+    /// Free support only: the energy E [J] at the start (conserved).
+    pub energy_j: Option<f64>,
+    /// Free support only: the relative drift of p2 since the start.
+    pub p2_drift: Option<f64>,
+}
+
+/// A relative equilibrium of the free support's reduced system, as scripts see it.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct RelativeEquilibriumEntry {
+    /// φ* in [−π, π) [rad].
+    pub phi: f64,
+    /// `center`, `saddle` or `degenerate` (of the reduced system, U_eff'' > 0, < 0, = 0).
+    pub kind: &'static str,
+    /// The support's rate there, W = p2 / K(φ*) [rad/s].
+    pub omega2: f64,
 }
 
 /// One equilibrium, as scripts see it.
@@ -45,8 +68,17 @@ pub struct ScriptState {
     pub params: Params,
     /// The trajectories, in order: initial conditions, current state, energy drift.
     pub trajectories: Vec<TrajectoryEntry>,
-    /// The equilibria, sorted by φ.
+    /// The equilibria, sorted by φ (of the driven support at the parameters' ω2).
     pub equilibria: Vec<EquilibriumEntry>,
+    /// `driven` or `free`.
+    pub support: &'static str,
+    /// J2 [kg m²] where the support is free (else null).
+    pub j2: Option<f64>,
+    /// Where the support is free: the p2 [kg m²/s] of the reduced system the portrait shows
+    /// (the selected trajectory's), else null.
+    pub reduced_p2: Option<f64>,
+    /// Where the support is free: the reduced system's relative equilibria, sorted by φ.
+    pub relative_equilibria: Option<Vec<RelativeEquilibriumEntry>>,
     /// Whether the simulation runs.
     pub running: bool,
     /// Index of the selected trajectory.
@@ -75,22 +107,48 @@ impl ScriptState {
         let atlas_progress = atlas.transform().map(|_| atlas.progress());
         let sim = app.sim();
         let coefficients = sim.portrait().coefficients;
+        let free = sim.free_mode();
+        let free_trajectories = free.map_or(&[][..], |f| f.trajectories());
         Self {
             params: *sim.params(),
             trajectories: sim
                 .trajectories()
                 .iter()
-                .map(|t| {
+                .enumerate()
+                .map(|(i, t)| {
                     let now = t.state();
+                    let f = free_trajectories.get(i);
                     TrajectoryEntry {
                         phi0: t.initial.phi_rad,
                         dphi0: t.initial.dphi_rad_per_s,
                         phi: now.phi_rad,
                         dphi: now.dphi_rad_per_s,
-                        energy_drift: t.energy_drift(&coefficients),
+                        energy_drift: f.map_or_else(
+                            || t.energy_drift(&coefficients),
+                            crate::sim::FreeTrajectory::energy_drift,
+                        ),
+                        phi2: f.map(|f| f.state().phi2_rad),
+                        dphi2: f.map(|f| f.state().dphi2_rad_per_s),
+                        p2: f.map(crate::sim::FreeTrajectory::p2),
+                        energy_j: f.map(crate::sim::FreeTrajectory::energy0_j),
+                        p2_drift: f.map(crate::sim::FreeTrajectory::p2_drift),
                     }
                 })
                 .collect(),
+            support: sim.support().name(),
+            j2: free.map(crate::sim::FreeMode::j2_kg_m2),
+            reduced_p2: free.map(|f| f.reduced().p2()),
+            relative_equilibria: free.map(|f| {
+                f.reduced()
+                    .equilibria()
+                    .iter()
+                    .map(|e| RelativeEquilibriumEntry {
+                        phi: e.phi_rad,
+                        kind: e.kind.name(),
+                        omega2: e.omega2_rad_per_s,
+                    })
+                    .collect()
+            }),
             equilibria: sim
                 .portrait()
                 .equilibria
@@ -237,10 +295,14 @@ pub struct SetCommand {
     pub running: Option<bool>,
     /// The layout of the views (a named layout or an arrangement, as `layout=` in links).
     pub layout: Option<crate::ui::layout::Layout>,
+    /// `support`: `"free"` (true) or `"driven"` (false).
+    pub support_free: Option<bool>,
+    /// `j2` [kg m²], checked against its range.
+    pub j2_kg_m2: Option<f64>,
 }
 
 /// The keys `set` accepts.
-pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout";
+pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout, support, j2";
 
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
@@ -324,6 +386,35 @@ impl SetCommand {
                         )
                     }),
                 },
+                "support" => match v.as_str() {
+                    Some("free") => cmd.support_free = Some(true),
+                    Some("driven") => cmd.support_free = Some(false),
+                    _ => warnings.push_with(|| {
+                        format!(
+                            "set: support {} ignored: allowed: \"driven\", \"free\"",
+                            quote_json(v)
+                        )
+                    }),
+                },
+                "j2" => match v.as_f64() {
+                    Some(x) if (J2_RANGE_KG_M2.min..=J2_RANGE_KG_M2.max).contains(&x) => {
+                        cmd.j2_kg_m2 = Some(x)
+                    }
+                    Some(_) => warnings.push_with(|| {
+                        format!(
+                            "set: j2 = {} ignored: out of range; {}",
+                            quote_json(v),
+                            j2_allowed()
+                        )
+                    }),
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: j2 = {} ignored: not a number; {}",
+                            quote_json(v),
+                            j2_allowed()
+                        )
+                    }),
+                },
                 _ => warnings.push_with(|| {
                     format!(
                         "set: {} ignored: unknown key; allowed: {SET_KEYS}",
@@ -332,7 +423,33 @@ impl SetCommand {
                 }),
             }
         }
+        if let (Some(false), Some(j2)) = (cmd.support_free, cmd.j2_kg_m2) {
+            cmd.j2_kg_m2 = None;
+            warnings.push(format!(
+                "set: j2 = {j2} ignored: only with support \"free\""
+            ));
+        }
         (cmd, warnings)
+    }
+
+    /// The support the command asks for, on a simulation whose support is `current`:
+    /// `support` switches it (a free one at `j2`, else the current J2 or the default); `j2`
+    /// alone sets J2 and makes the support free (`support: "driven"` with `j2` is driven:
+    /// [`Self::parse`] drops that `j2` with a warning).
+    pub fn support_intent(&self, current: Support) -> Option<Intent> {
+        let current_j2 = match current {
+            Support::Free { j2_kg_m2 } => Some(j2_kg_m2),
+            Support::Driven => None,
+        };
+        let free = self.support_free.or(self.j2_kg_m2.map(|_| true))?;
+        let support = if free {
+            Support::Free {
+                j2_kg_m2: self.j2_kg_m2.or(current_j2).unwrap_or(DEFAULT_J2_KG_M2),
+            }
+        } else {
+            Support::Driven
+        };
+        (support != current).then_some(Intent::SetSupport(support))
     }
 
     /// The intents that carry the command out on a simulation at `current`.

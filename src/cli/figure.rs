@@ -78,6 +78,10 @@ pub struct FigureArgs {
     /// time-series, equilibria for the other views.
     #[arg(long, value_name = "KIND", value_parser = parse_data)]
     pub data: Option<DataKind>,
+    /// PNG only: the support, driven (constant ω2) or free (--support free --j2 KG_M2: the
+    /// app's free mode, the phase plane showing the reduced system).
+    #[command(flatten)]
+    pub support: super::free_support::SupportArgs,
 }
 
 /// A view `figure` makes: a plot view (SVG, PNG, CSV), or the 3D view or the whole app
@@ -246,6 +250,13 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         format == Format::Csv,
         "a .csv --out",
     )?;
+    let support = args.support.resolve()?;
+    only(
+        "--support free",
+        support != crate::physics::free_support::Support::Driven,
+        format == Format::Png,
+        "a .png --out (the app's free mode)",
+    )?;
     let portrait = PhasePortrait::new(crate::physics::Coefficients::from_params(params));
     let starts = match &args.ic {
         Some(InitialConditions(ics)) => ics.clone(),
@@ -284,6 +295,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                     ..ViewOptions::default()
                 },
                 rate: 1.0,
+                support,
             },
             selected: args.trajectory,
             bifurcation_field: args.param,
