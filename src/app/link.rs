@@ -170,11 +170,7 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     let (params, initial_conditions, support) = match link_ics {
         Some(ics) => (params, ics, support.unwrap_or_default()),
         None if params_set => (params, showcase(&params), support.unwrap_or_default()),
-        None => (
-            base.params,
-            base.initial_conditions.clone(),
-            base.support,
-        ),
+        None => (base.params, base.initial_conditions.clone(), base.support),
     };
 
     let mut view = base.view.clone();
@@ -265,12 +261,8 @@ fn parse_support(
         Some("free") => Some(true),
         Some("driven") => Some(false),
         Some(other) => {
-            warnings.push_with(|| {
-                format!(
-                    "support={} ignored: allowed: driven, free",
-                    quote(other)
-                )
-            });
+            warnings
+                .push_with(|| format!("support={} ignored: allowed: driven, free", quote(other)));
             None
         }
     };

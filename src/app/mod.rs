@@ -295,7 +295,8 @@ impl GyrorotorApp {
     /// Queues what a script asked for (applied in the next `logic`, against that frame's state).
     pub fn apply_script(&mut self, command: &script::SetCommand) {
         let intents = command.intents(self.sim.params());
-        self.pending.extend(command.support_intent(self.sim.support()));
+        self.pending
+            .extend(command.support_intent(self.sim.support()));
         self.pending.extend(intents);
         if let Some(layout) = &command.layout {
             self.view.layout = layout.clone();
@@ -795,7 +796,9 @@ impl eframe::App for GyrorotorApp {
                     egui::ScrollArea::vertical().show(ui, |ui| {
                         params::params_ui(ui, sim, param_text, intents);
                         // The (λ, ψ) map lives here unless the layout gives it a tile.
-                        if !view.layout.contains(ViewKind::LambdaPsi) {
+                        if sim.free_mode().is_some() {
+                            ui.weak("(λ, ψ) map: driven support only.");
+                        } else if !view.layout.contains(ViewKind::LambdaPsi) {
                             states.lambda_psi.ui(ui, sim, intents, 170.0);
                         }
                     });

@@ -5,9 +5,7 @@
 
 use serde_json::{Map, Value};
 
-use crate::physics::free_support::{
-    DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed,
-};
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
 use crate::physics::{ParamField, Params, State};
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;

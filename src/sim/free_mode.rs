@@ -8,8 +8,8 @@ use crate::physics::free_support::{FreeState, FreeSupport, J2Error, Support};
 use crate::physics::reduced::ReducedSystem;
 use crate::physics::{Params, State};
 
-use super::free_support::{FreeTrajectory, reduced_portrait_curves};
 use super::Intent;
+use super::free_support::{FreeTrajectory, reduced_portrait_curves};
 use super::portrait::PortraitCurves;
 
 /// Most Gauss–Legendre steps (all free trajectories together) one frame may take: about
@@ -75,15 +75,13 @@ impl FreeMode {
 
     /// Recomputes the portrait where the selected trajectory's p2 differs from the one shown.
     pub(super) fn follow(&mut self, selected: Option<usize>) {
-        let p2 = selected
-            .and_then(|i| self.trajectories.get(i))
-            .map_or_else(
-                || {
-                    self.support
-                        .p2(&start(self.support.params(), State::default()))
-                },
-                FreeTrajectory::p2,
-            );
+        let p2 = selected.and_then(|i| self.trajectories.get(i)).map_or_else(
+            || {
+                self.support
+                    .p2(&start(self.support.params(), State::default()))
+            },
+            FreeTrajectory::p2,
+        );
         if p2.to_bits() != self.reduced.p2().to_bits() {
             self.reduced = ReducedSystem::new(self.support, p2);
             self.curves = reduced_portrait_curves(&self.reduced);
@@ -148,9 +146,11 @@ fn start(params: &Params, ic: State) -> FreeState {
 impl super::Sim {
     /// How the support moves now.
     pub fn support(&self) -> Support {
-        self.free.as_ref().map_or(Support::Driven, |f| Support::Free {
-            j2_kg_m2: f.j2_kg_m2(),
-        })
+        self.free
+            .as_ref()
+            .map_or(Support::Driven, |f| Support::Free {
+                j2_kg_m2: f.j2_kg_m2(),
+            })
     }
 
     /// The free support's part, while the support is free.
@@ -244,8 +244,8 @@ impl super::Sim {
             return (0, 0);
         };
         let per_tick = free.steps_per_tick().max(1);
-        let steps_budget = budget.saturating_mul(MAX_FREE_STEPS_PER_FRAME)
-            / super::MAX_SUBSTEPS_PER_FRAME.max(1);
+        let steps_budget =
+            budget.saturating_mul(MAX_FREE_STEPS_PER_FRAME) / super::MAX_SUBSTEPS_PER_FRAME.max(1);
         let n = ticks.min((steps_budget / per_tick).max(1));
         free.advance(n);
         self.clock_steps += n;

@@ -10,8 +10,8 @@ pub mod portrait;
 pub mod trajectory;
 pub mod transition_curves;
 
-use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::free_support::Support;
+use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};

@@ -217,10 +217,7 @@ impl Trajectory {
         let y = free.state();
         let k = (y.phi1_rad / std::f64::consts::TAU).round();
         self.turns = k;
-        self.state.state = State::new(
-            y.phi1_rad - k * std::f64::consts::TAU,
-            y.dphi1_rad_per_s,
-        );
+        self.state.state = State::new(y.phi1_rad - k * std::f64::consts::TAU, y.dphi1_rad_per_s);
         let last_s = self.history.back().map_or(f64::NEG_INFINITY, |h| h.t_s);
         if free.history().back().is_some_and(|h| h.t_s < last_s) {
             self.history.clear(); // the free trajectory restarted

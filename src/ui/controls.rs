@@ -152,7 +152,10 @@ pub fn controls_ui(
     let selected = sim.selected_trajectory();
     let drift = selected.map(|t| t.energy_drift(&sim.portrait().coefficients));
     let step_s = selected.map_or_else(|| sim.step_s(), |t| t.step_s());
-    ui.label(
+    if let Some(text) = super::free_support::controls_readout(sim, &step_label(step_s)) {
+        ui.label(egui::RichText::new(text).small());
+    } else {
+        ui.label(
         egui::RichText::new(format!(
             "Integrator: force-gradient symplectic, 4th order, step {} · |ΔE|/scale of the selected trajectory: {} · t = {:.2} s · {} trajectories",
             step_label(step_s),
@@ -162,6 +165,7 @@ pub fn controls_ui(
         ))
         .small(),
     );
+    }
     if let Some(slow) = sim.slowdown() {
         ui.label(
             egui::RichText::new(format!(

@@ -6,6 +6,7 @@ pub mod bifurcation;
 pub mod bookmarks;
 pub mod controls;
 pub mod export;
+pub mod free_support;
 pub mod help;
 pub mod lambda_psi;
 pub mod layout;

@@ -39,6 +39,8 @@ pub struct ParamEditor {
     text: [Option<String>; 8],
     message: Option<(ParamField, String)>,
     slider_rects: [Option<egui::Rect>; 8],
+    /// The support row's J2.
+    support: super::free_support::SupportEditor,
 }
 
 impl ParamEditor {
@@ -88,6 +90,9 @@ pub fn params_ui(
     let mut new_params = params;
     for field in MOTION_FIELDS {
         field_row(ui, field, &params, &mut new_params, editor);
+        if field == ParamField::Omega2 {
+            super::free_support::support_row(ui, sim, &mut editor.support, intents);
+        }
     }
     egui::CollapsingHeader::new("Reactions and picture only")
         .default_open(false)
@@ -117,7 +122,10 @@ pub fn params_ui(
         }
     });
     ui.separator();
-    readout_ui(ui, sim.portrait());
+    match sim.free_mode() {
+        Some(free) => super::free_support::reduced_readout_ui(ui, free),
+        None => readout_ui(ui, sim.portrait()),
+    }
 }
 
 /// The intents of choosing a preset: its parameters and its showcase trajectories.

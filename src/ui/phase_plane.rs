@@ -222,6 +222,9 @@ fn draw<'a>(
     // Contours and separatrices change only with the parameters: tessellated once.
     let key = (
         sim.portrait().coefficients,
+        // With a free support the curves are the reduced system's at this J2 and p2.
+        sim.free_mode()
+            .map(|f| (f.j2_kg_m2().to_bits(), f.reduced().p2().to_bits())),
         view.contours,
         shifts.clone(),
         (
@@ -272,6 +275,9 @@ fn draw<'a>(
 
 /// φ, φ', E and the orbit type at a state.
 pub fn hover_text(sim: &Sim, s: State) -> String {
+    if let Some(free) = sim.free_mode() {
+        return super::free_support::reduced_hover_text(free.reduced(), s);
+    }
     let p = sim.portrait();
     let energy = p.coefficients.energy(s);
     let constant = p.coefficients.potential_is_constant();
@@ -369,11 +375,28 @@ fn equilibria_markers(plot_ui: &mut PlotUi<'_>, sim: &Sim, shifts: &[f64], palet
         (EquilibriumKind::Degenerate, MarkerShape::Diamond, false),
     ] {
         let mut pts: Vec<[f64; 2]> = Vec::new();
-        for e in sim.portrait().equilibria.iter().filter(|e| e.kind == kind) {
+        // With a free support, the reduced system's relative equilibria.
+        let phis: Vec<f64> = match sim.free_mode() {
+            Some(free) => free
+                .reduced()
+                .equilibria()
+                .iter()
+                .filter(|e| e.kind == kind)
+                .map(|e| e.phi_rad)
+                .collect(),
+            None => sim
+                .portrait()
+                .equilibria
+                .iter()
+                .filter(|e| e.kind == kind)
+                .map(|e| e.phi_rad)
+                .collect(),
+        };
+        for phi in phis {
             for &s in shifts {
-                pts.push([e.phi_rad + s, 0.0]);
+                pts.push([phi + s, 0.0]);
                 // A saddle at −π is also the one at +π.
-                if (e.phi_rad + PI).abs() < 1e-9 {
+                if (phi + PI).abs() < 1e-9 {
                     pts.push([PI + s, 0.0]);
                 }
             }
@@ -464,6 +487,7 @@ fn trajectory_items(
 
 fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, palette: &Palette) {
     let c = sim.portrait().coefficients;
+    let reduced = sim.free_mode().map(|f| *f.reduced());
     let (nx, ny) = (25, 17);
     let (x0, y0) = (bounds.min()[0], bounds.min()[1]);
     let cw = bounds.width() / nx as f64;
@@ -474,7 +498,10 @@ fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, pal
         for j in 0..ny {
             let phi = x0 + (i as f64 + 0.5) * cw;
             let dphi = y0 + (j as f64 + 0.5) * ch;
-            let f = c.vector_field(State::new(phi, dphi));
+            let f = match &reduced {
+                Some(r) => super::free_support::reduced_vector_field(r, State::new(phi, dphi)),
+                None => c.vector_field(State::new(phi, dphi)),
+            };
             // Direction in cell units, so arrows have one length on screen.
             let (ux, uy) = (f.phi_rad / cw, f.dphi_rad_per_s / ch);
             let norm = ux.hypot(uy);

@@ -34,6 +34,9 @@ pub fn potential_ui(
     palette: &Palette,
     intents: &mut Vec<Intent>,
 ) -> egui::Rect {
+    if let Some(free) = sim.free_mode() {
+        return super::free_support::u_eff_ui(ui, sim, free, hover_t_s, palette, intents);
+    }
     ui.horizontal_wrapped(|ui| {
         ui.label("V(φ) [1/s²]");
         egui::ComboBox::from_id_salt("overlay")

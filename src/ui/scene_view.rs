@@ -5,7 +5,6 @@ use eframe::egui;
 use eframe::egui_wgpu;
 
 use super::ViewOptions;
-use crate::physics::State;
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
 use crate::scene::placement::scene_pose;
@@ -107,15 +106,7 @@ fn scene_ui(
     if response.double_clicked() {
         *orbit = Orbit::default();
     }
-    let p = *sim.params();
-    let (y, t_s) = sim
-        .selected_trajectory()
-        .map_or((State::default(), 0.0), |t| (t.state(), t.t_s()));
-    let phi2 = if view.scene_rotating_frame {
-        0.0
-    } else {
-        p.omega2_rad_per_s() * t_s
-    };
+    let (p, y, phi2) = super::free_support::scene_inputs(sim, view.scene_rotating_frame);
     let pose = scene_pose(&p, y, phi2);
     let mut camera = Camera::for_scene(&p, &pose);
     camera.yaw_rad += f64::from(orbit.yaw_rad);
@@ -139,10 +130,14 @@ fn scene_ui(
     ui.scope_builder(egui::UiBuilder::new().max_rect(overlay), |ui| {
         ui.horizontal(|ui| {
             ui.label(reaction_label(pose.reaction_n, pose.weight_n))
-                .on_hover_text(
+                .on_hover_text(if sim.free_mode().is_some() {
+                    "The bearing reaction at P, by the driven support's formula at ω2 = φ2' \
+                     (the support's angular acceleration left out). The arrow's length is \
+                     linear up to the weight m g, logarithmic above it."
+                } else {
                     "The bearing reaction at P. The arrow's length is linear up to the \
-                     weight m g, logarithmic above it.",
-                );
+                     weight m g, logarithmic above it."
+                });
             ui.checkbox(
                 &mut view.scene_rotating_frame,
                 "follow the support (rotating frame)",

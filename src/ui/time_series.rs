@@ -34,7 +34,14 @@ pub fn time_series_ui(
     let trajectory = sim.selected_trajectory();
     let now = trajectory.map_or(0.0, |t| t.t_s());
     let window = view.time_window_s;
+    // With a free support, φ2'(t) in a plot of its own below.
+    let free_height = if sim.free_mode().is_some() {
+        0.4 * ui.available_height()
+    } else {
+        0.0
+    };
     let response = Plot::new(PLOT_ID)
+        .height(ui.available_height() - free_height)
         .allow_drag(false)
         .allow_zoom(false)
         .allow_scroll(false)
@@ -84,6 +91,10 @@ pub fn time_series_ui(
                 plot_ui.vline(VLine::new("", t).color(egui::Color32::WHITE).width(1.0));
             }
         });
+    if sim.free_mode().is_some() {
+        let t0 = (now - window).max(0.0);
+        super::free_support::dphi2_plot_ui(ui, sim, (t0, window), hover_t_s, palette);
+    }
     let r = &response.response;
     let hovered_t_s = r
         .hover_pos()

@@ -211,6 +211,14 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
         egui::Frame::new()
             .inner_margin(egui::Margin::same(4))
             .show(ui, |ui| match kind {
+                ViewKind::PeriodEnergy
+                | ViewKind::Bifurcation
+                | ViewKind::Atlas
+                | ViewKind::LambdaPsi
+                    if sim.free_mode().is_some() =>
+                {
+                    super::free_support::driven_only_ui(ui, kind.title());
+                }
                 ViewKind::Scene => s.scene.ui(ui, sim, self.view, self.gpu),
                 ViewKind::PhasePlane => {
                     s.phase_plane
