@@ -188,6 +188,7 @@ proptest! {
         ics in proptest::collection::vec((-10.0f64..10.0, -20.0f64..20.0), 0..5),
         keep_showcase in any::<bool>(),
         running in any::<bool>(),
+        j2 in proptest::option::of(prop_oneof![Just(0.0), Just(0.01), Just(1.0e6), 0.0f64..=1.0e6]),
     ) {
         let mut params = Preset::ALL[preset].params();
         for (field, v, c) in [(ParamField::E, e, change[0]), (ParamField::Omega2, omega2, change[1]), (ParamField::Beta, beta, change[2])] {
@@ -199,7 +200,14 @@ proptest! {
             ics.iter().map(|&(p, d)| State::new(p, d)).collect()
         };
         let state = LinkState {
-            settings: Settings { params, initial_conditions, ..Settings::default() },
+            settings: Settings {
+                params,
+                initial_conditions,
+                support: j2.map_or(gyrorotor::physics::free_support::Support::Driven, |j2_kg_m2| {
+                    gyrorotor::physics::free_support::Support::Free { j2_kg_m2 }
+                }),
+                ..Settings::default()
+            },
             running,
         };
         let query = to_query(&state);
@@ -515,6 +523,9 @@ fn the_longest_link_fits_the_bound_and_reads_back() {
                 ..ViewOptions::default()
             },
             rate: 0.125,
+            support: gyrorotor::physics::free_support::Support::Free {
+                j2_kg_m2: 0.1234567890123456,
+            },
         },
         running: false,
     };
@@ -549,6 +560,7 @@ proptest! {
         overlay in proptest::option::of(0usize..8),
         rate in 0usize..RATES.len(),
         layout in 0usize..6,
+        j2 in proptest::option::of(0.0f64..=1.0e6),
     ) {
         // Each named layout, an arrangement with shares and an open tab, and no view at all.
         let layout = match layout {
@@ -572,6 +584,9 @@ proptest! {
                 layout,
             },
             rate: RATES[rate],
+            support: j2.map_or(gyrorotor::physics::free_support::Support::Driven, |j2_kg_m2| {
+                gyrorotor::physics::free_support::Support::Free { j2_kg_m2 }
+            }),
         };
         let stored = serde_json::to_string(&settings).unwrap();
         let (back, notice) = gyrorotor::app::settings_from_storage(Some(&stored));
