@@ -199,13 +199,11 @@ impl super::Sim {
         };
         let Some(free) = &mut self.free else { return };
         match intent {
-            Intent::SetParams(params) => {
-                if *free.support().params() != params {
-                    match FreeMode::new(params, free.j2_kg_m2(), &ics) {
-                        Ok(mode) => *free = mode,
-                        // J2 was valid and does not depend on the parameters.
-                        Err(e) => self.notice = Some(e.to_string()),
-                    }
+            Intent::SetParams(params) if *free.support().params() != params => {
+                match FreeMode::new(params, free.j2_kg_m2(), &ics) {
+                    Ok(mode) => *free = mode,
+                    // J2 was valid and does not depend on the parameters.
+                    Err(e) => self.notice = Some(e.to_string()),
                 }
             }
             Intent::AddTrajectory(ic) if self.trajectories.len() > before => free.add(ic),
