@@ -230,3 +230,29 @@ fn bad_support_input_is_refused_naming_the_flag_and_range() {
         json(&a);
     }
 }
+
+#[test]
+fn figure_draws_the_free_support_as_a_png_only() {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-free-figure-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("free.svg");
+    let err = refused(&[
+        "figure",
+        "phase-plane",
+        "--support",
+        "free",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("'--support free'") && err.contains(".png"),
+        "{err}"
+    );
+    assert!(!svg.exists());
+    let err = refused(&["figure", "phase-plane", "--j2", "1", "--out", "x.png"]);
+    assert!(
+        err.contains("'--j2'") && err.contains("--support free"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -147,13 +147,13 @@ fn a_click_in_free_mode_starts_a_free_trajectory_that_matches_dop853() {
     let exact = reference.advance_to(1.0).unwrap();
     let y = f.state();
     assert!(
-        (y.phi1_rad - exact.phi1_rad).abs() < 1e-6,
+        (y.phi1_rad - exact.phi1_rad).abs() < 1e-9,
         "φ1 {} vs {}",
         y.phi1_rad,
         exact.phi1_rad
     );
-    assert!((y.phi2_rad - exact.phi2_rad).abs() < 1e-6);
-    assert!((y.dphi1_rad_per_s - exact.dphi1_rad_per_s).abs() < 1e-6);
+    assert!((y.phi2_rad - exact.phi2_rad).abs() < 1e-9);
+    assert!((y.dphi1_rad_per_s - exact.dphi1_rad_per_s).abs() < 1e-8);
     // The disc's record the views read shows the same φ1.
     let t = &sim.trajectories()[0];
     assert_eq!(t.state().phi_rad, y.phi1_rad);
@@ -177,12 +177,12 @@ fn a_huge_j2_gives_the_driven_motion() {
         assert_eq!(f.steps(), 2000);
         let (a, b) = (d.state(), f.state());
         assert!(
-            (a.phi_rad - b.phi_rad).abs() < 2e-6,
+            (a.phi_rad - b.phi_rad).abs() < 1e-7,
             "φ {} vs {}",
             a.phi_rad,
             b.phi_rad
         );
-        assert!((a.dphi_rad_per_s - b.dphi_rad_per_s).abs() < 2e-5);
+        assert!((a.dphi_rad_per_s - b.dphi_rad_per_s).abs() < 1e-7);
     }
     // The support still turns at ω2 to within 1e-6 of it.
     let f = freed.selected_free().unwrap();
