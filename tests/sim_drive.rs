@@ -185,3 +185,27 @@ fn a_tick_spread_over_frames_under_a_drive() {
         "{live:?}, kick {kick}"
     );
 }
+
+/// A free support has no programme: making the support free turns a programme off (with a
+/// notice), and a programme asked for while it is free is refused (with a notice).
+#[test]
+fn a_free_support_has_no_programme() {
+    use gyrorotor::physics::free_support::Support;
+    let ramp = Drive::Ramp {
+        omega2_end_rad_per_s: 50.0,
+        duration_s: 10.0,
+    };
+    let mut sim = Sim::new(Preset::FigureEight.params(), &[State::new(0.5, 0.0)]);
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), ramp);
+    sim.apply(Intent::SetSupport(Support::Free { j2_kg_m2: 0.01 }));
+    assert_eq!(sim.support(), Support::Free { j2_kg_m2: 0.01 });
+    assert_eq!(sim.drive(), Drive::Constant);
+    assert!(sim.notice().unwrap().contains("programme is off"));
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), Drive::Constant);
+    assert!(sim.notice().unwrap().contains("no programme"));
+    sim.apply(Intent::SetSupport(Support::Driven));
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), ramp);
+}

@@ -4,17 +4,20 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod free_mode;
 pub mod free_support;
 pub mod poincare_work;
 pub mod portrait;
 pub mod trajectory;
 pub mod transition_curves;
 
+use crate::physics::free_support::Support;
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
 use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
 pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
@@ -75,6 +78,9 @@ pub enum Intent {
     /// each trajectory's start; every trajectory restarts. A programme out of range is
     /// refused with a notice.
     SetDrive(Drive),
+    /// Driven or free support (J2 checked again: an invalid one leaves the support as it is,
+    /// with a notice); every trajectory restarts from its initial condition.
+    SetSupport(Support),
 }
 
 /// The live simulation.
@@ -99,6 +105,9 @@ pub struct Sim {
     slowdown: Option<Slowdown>,
     /// The programmed support speed, where it is not constant.
     driven: Option<DrivenCoefficients>,
+    /// The free support's trajectories and reduced portrait, while the support is free
+    /// (`sim::free_mode`).
+    free: Option<FreeMode>,
 }
 
 impl Sim {
@@ -120,6 +129,7 @@ impl Sim {
             scratch: Vec::new(),
             slowdown: None,
             driven: None,
+            free: None,
         };
         for &ic in initial_conditions {
             sim.apply(Intent::AddTrajectory(ic));
@@ -130,6 +140,14 @@ impl Sim {
 
     /// Applies one intent.
     pub fn apply(&mut self, intent: Intent) {
+        let before = self.trajectories.len();
+        self.apply_driven(intent);
+        if self.free.is_some() {
+            self.apply_free(intent, before);
+        }
+    }
+
+    fn apply_driven(&mut self, intent: Intent) {
         match intent {
             Intent::SetParams(params) => {
                 if params != self.params {
@@ -205,6 +223,13 @@ impl Sim {
                 self.run_ticks(SINGLE_STEP_STEPS, MAX_SUBSTEPS_PER_FRAME);
             }
             Intent::Reset => self.restart_all(),
+            Intent::SetDrive(drive) if self.free.is_some() && !drive.is_constant() => {
+                self.notice = Some(
+                    "Ignored the drive: a free support turns as the disc lets it and has no \
+                     programme (switch the support to driven first)."
+                        .into(),
+                );
+            }
             Intent::SetDrive(drive) => match DrivenCoefficients::new(&self.params, drive) {
                 Ok(d) => {
                     let driven = (!drive.is_constant()).then_some(d);
@@ -216,6 +241,7 @@ impl Sim {
                 Err(e) => self.notice = Some(format!("Ignored the drive: {e}.")),
             },
             Intent::DismissNotice => self.notice = None,
+            Intent::SetSupport(support) => self.set_support(support),
             Intent::SetRate(rate) => {
                 if rate.is_finite() && rate > 0.0 {
                     self.clock.rate = rate.clamp(RATES[0], RATES[RATES.len() - 1]);
@@ -280,6 +306,9 @@ impl Sim {
         if ticks == 0 {
             return (0, 0);
         }
+        if self.free.is_some() {
+            return self.run_free_ticks(ticks, budget);
+        }
         if self.trajectories.iter().any(Trajectory::in_tick) {
             work += self.step_within_tick(budget);
             if self.trajectories.iter().any(Trajectory::in_tick) {
@@ -331,6 +360,9 @@ impl Sim {
 
     /// Integrator sub-steps per tick of [`DT_S`], all trajectories together.
     pub fn substeps_per_tick(&self) -> u64 {
+        if let Some(free) = &self.free {
+            return free.steps_per_tick();
+        }
         self.trajectories
             .iter()
             .map(|t| u64::from(t.substeps()))
@@ -347,6 +379,13 @@ impl Sim {
     /// equal fraction of it for stiff parameters or fast orbits); without trajectories, the
     /// step the coefficients alone ask for.
     pub fn step_s(&self) -> f64 {
+        if let Some(free) = &self.free {
+            return free
+                .trajectories()
+                .iter()
+                .map(|t| DT_S / f64::from(t.substeps()))
+                .fold(DT_S, f64::min);
+        }
         self.trajectories
             .iter()
             .map(Trajectory::step_s)
@@ -427,9 +466,10 @@ impl Sim {
     pub fn portrait(&self) -> &PhasePortrait {
         &self.portrait
     }
-    /// The curves of the phase portrait (separatrices, contours).
+    /// The curves of the phase portrait (separatrices, contours): with a free support, the
+    /// reduced system's at the selected trajectory's p2 (energies in J).
     pub fn curves(&self) -> &PortraitCurves {
-        &self.curves
+        self.free.as_ref().map_or(&self.curves, FreeMode::curves)
     }
     /// The trajectories, in the order they were started.
     pub fn trajectories(&self) -> &[Trajectory] {
