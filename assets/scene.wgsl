@@ -58,3 +58,24 @@ fn fs_main(in: VsOut, @builtin(front_facing) front: bool) -> @location(0) vec4<f
     let linear = draw.color.rgb * (0.22 + 0.78 * diffuse) + vec3<f32>(0.3 * specular);
     return vec4<f32>(linear_to_srgb(clamp(linear, vec3<f32>(0.0), vec3<f32>(1.0))), draw.color.a);
 }
+
+// The disc's soft shadow on the ground: a flat unit disc (mapped onto the shadow's ellipse by
+// the model matrix), black, its alpha fading from the centre to nothing at the edge.
+struct ShadowOut {
+    @builtin(position) clip: vec4<f32>,
+    @location(0) local: vec2<f32>,
+};
+
+@vertex
+fn vs_shadow(v: VsIn) -> ShadowOut {
+    var out: ShadowOut;
+    out.clip = globals.view_proj * (draw.model * vec4<f32>(v.position, 1.0));
+    out.local = v.position.xy;
+    return out;
+}
+
+@fragment
+fn fs_shadow(in: ShadowOut) -> @location(0) vec4<f32> {
+    let fade = 1.0 - smoothstep(0.3, 1.0, length(in.local));
+    return vec4<f32>(linear_to_srgb(draw.color.rgb), draw.color.a * fade);
+}

@@ -14,7 +14,7 @@ use gyrorotor::scene::camera::{Camera, MIN_DISC_FRACTION, largest_framed_radius_
 use gyrorotor::scene::dimensions::Dimensions;
 use gyrorotor::scene::placement::{Part, ScenePose, scene_pose};
 use gyrorotor::scene::renderer::{
-    MeshKind, SceneRenderer, frame_from_pose, headless_device, mesh_of,
+    SceneRenderer, frame_from_pose, headless_device, mesh_of, meshes_of,
 };
 use proptest::prelude::*;
 use proptest::strategy::ValueTree as _;
@@ -266,21 +266,15 @@ fn part_vertices(pose: &ScenePose, r_m: f64) -> Vec<(Part, Vec<DVec3>)> {
         .iter()
         .filter(|placed| placed.part != Part::Reaction)
         .map(|placed| {
-            let kind = match placed.part {
-                Part::Disc => MeshKind::Disc,
-                Part::Centre | Part::RimMarker => MeshKind::Sphere,
-                _ => MeshKind::Cylinder,
-            };
-            let mesh = mesh_of(kind, r_m as f32);
-            let points = mesh
-                .positions
+            let points = meshes_of(placed.part)
                 .iter()
+                .flat_map(|&(kind, _)| mesh_of(kind, r_m as f32).positions)
                 .map(|v| {
                     // The disc mesh is built in f32 at its radius; its vertices are taken as
                     // they are drawn.
                     placed
                         .world_from_mesh
-                        .transform_point3(glam::Vec3::from(*v).as_dvec3())
+                        .transform_point3(glam::Vec3::from(v).as_dvec3())
                 })
                 .collect();
             (placed.part, points)

@@ -56,8 +56,8 @@ impl Dimensions {
             arm_radius_m: (0.8 * thin).min(0.25 * r),
             shaft_radius_m: (0.5 * thin).min(0.25 * r),
             shaft_half_length_m,
-            bearing_radius_m: 1.4 * thin,
-            bearing_half_length_m: 0.06 * size,
+            bearing_radius_m: 1.7 * thin,
+            bearing_half_length_m: 0.07 * size,
             bearing_offset_m: 0.85 * shaft_half_length_m,
             centre_marker_radius_m: (0.8 * thin).min(0.15 * r),
             rim_marker_radius_m: (0.6 * thin).min(0.1 * r),
@@ -67,8 +67,8 @@ impl Dimensions {
 
     /// How far from P any point of the disc and its markers can be, at any φ [m].
     pub fn disc_reach_m(&self, p: &Params) -> f64 {
-        // The disc's rim is r from C and C is e from P; the disc's half-thickness
-        // (0.02 r) and the rim marker (at most 0.1 r) stay within 1.1 r of C.
+        // The disc's rim is r from C and C is e from P; the rim's half-thickness
+        // (0.035 r) and the rim marker (at most 0.1 r) stay within 1.1 r of C.
         p.e_m() + 1.1 * p.r_m()
     }
 

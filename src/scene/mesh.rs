@@ -729,4 +729,34 @@ mod tests {
             .sum();
         assert!((area - 16.0 * (TAU / 32.0).sin()).abs() < 1e-5);
     }
+
+    #[test]
+    fn every_solid_the_renderer_draws_is_closed_and_outward() {
+        use crate::scene::renderer::{MeshKind, mesh_of};
+        for kind in [
+            MeshKind::Cylinder,
+            MeshKind::Sphere,
+            MeshKind::Arrow,
+            MeshKind::Cone,
+            MeshKind::Bearing,
+            MeshKind::DiscEven,
+            MeshKind::DiscOdd,
+            MeshKind::DiscRim,
+        ] {
+            let m = mesh_of(kind, 0.12);
+            check_normals(&m);
+            check_winding(&m);
+            if kind != MeshKind::Sphere {
+                // (The UV sphere's poles are fans of zero-length edges.)
+                check_closed(&m);
+            }
+            assert!(m.signed_volume() > 0.0, "{kind:?}");
+        }
+        // The disc's three parts fill the disc of radius r and the rim's thickness round it.
+        let r = 0.12;
+        let (lo, hi) = mesh_of(MeshKind::DiscRim, r).bounds();
+        assert!((hi.x - r).abs() < 1e-6 && (lo.x + r).abs() < 1e-6);
+        let (_, sectors_hi) = mesh_of(MeshKind::DiscEven, r).bounds();
+        assert!(sectors_hi.z < hi.z, "the rim stands out of the face");
+    }
 }

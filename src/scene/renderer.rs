@@ -53,8 +53,78 @@ pub enum MeshKind {
     Sphere,
     /// Unit arrow along z (length 1).
     Arrow,
-    /// The disc, radius r, in its body frame.
-    Disc,
+    /// Unit cone along z: base radius 1 at z = 0, tip at z = 1 (the overlays' arrowheads).
+    Cone,
+    /// Unit bearing housing along z (flanges of radius 1, length 1).
+    Bearing,
+    /// The disc's even sectors (radius [`RIM_INNER`] r), in its body frame.
+    DiscEven,
+    /// The disc's odd sectors, in its body frame.
+    DiscOdd,
+    /// The disc's rim (radii [`RIM_INNER`] r to r, thicker than the sectors), in its body frame.
+    DiscRim,
+    /// The soft shadow on the ground: a flat unit disc facing up, drawn blended and faded
+    /// towards its edge (`fs_shadow`).
+    Shadow,
+}
+
+impl MeshKind {
+    /// Drawn blended, after every opaque part, without writing depth.
+    pub fn is_blended(self) -> bool {
+        self == Self::Shadow
+    }
+}
+
+/// Sectors of the disc face (alternating in two colours): 8, so that a turn by 45° swaps
+/// the colours and a turn of a few degrees shows at the back of a hall.
+pub const DISC_SECTORS: u32 = 8;
+/// Segments of the rim per sector (96 round the disc).
+const SEGMENTS_PER_SECTOR: u32 = 12;
+/// Thickness of the disc's sectors, of r.
+pub const DISC_THICKNESS: f32 = 0.04;
+/// Inner radius of the rim (where the sectors end), of r.
+pub const RIM_INNER: f32 = 0.88;
+/// Thickness of the rim, of r (it stands out of both faces, as a tyre does).
+pub const RIM_THICKNESS: f32 = 0.07;
+/// Shadow lifted this far above the ground plate [of the scene size] (over the grid bars).
+const SHADOW_LIFT: f64 = 0.008;
+/// Darkness at the shadow's centre (alpha of black).
+pub const SHADOW_ALPHA: f32 = 0.6;
+
+/// Colours of the parts and overlays (linear RGB, opaque).
+pub mod colors {
+    /// The disc's even sectors (orange).
+    pub const DISC_EVEN: [f32; 4] = [0.80, 0.33, 0.03, 1.0];
+    /// The disc's odd sectors (cream).
+    pub const DISC_ODD: [f32; 4] = [0.80, 0.78, 0.68, 1.0];
+    /// The rim (teal).
+    pub const RIM: [f32; 4] = [0.02, 0.42, 0.40, 1.0];
+    /// The post and the arm (dark grey).
+    pub const SUPPORT: [f32; 4] = [0.35, 0.35, 0.38, 1.0];
+    /// The shaft (light steel).
+    pub const SHAFT: [f32; 4] = [0.62, 0.63, 0.66, 1.0];
+    /// The bearings (blue-violet housings).
+    pub const BEARING: [f32; 4] = [0.16, 0.12, 0.75, 1.0];
+    /// The centre of mass C (red).
+    pub const CENTRE: [f32; 4] = [0.9, 0.1, 0.1, 1.0];
+    /// The rim marker (yellow).
+    pub const RIM_MARKER: [f32; 4] = [0.95, 0.80, 0.05, 1.0];
+    /// The bearing reaction (green).
+    pub const REACTION: [f32; 4] = [0.2, 0.8, 0.2, 1.0];
+    /// The axes n1, n2 (near white).
+    pub const AXES: [f32; 4] = [0.85, 0.85, 0.88, 1.0];
+    /// ω1 = φ' n1 (magenta).
+    pub const OMEGA1: [f32; 4] = [0.85, 0.05, 0.65, 1.0];
+    /// ω2 n2 (yellow).
+    pub const OMEGA2: [f32; 4] = [0.95, 0.75, 0.02, 1.0];
+    /// The angle φ: its arc and the line from the shaft to C (cyan).
+    pub const PHI: [f32; 4] = [0.02, 0.65, 0.95, 1.0];
+    /// The angle φ's reference, straight down from the shaft (grey).
+    pub const PHI_REFERENCE: [f32; 4] = [0.5, 0.5, 0.52, 1.0];
+    /// The ground plate.
+    pub const GROUND: [f32; 4] = [0.05, 0.05, 0.055, 1.0];
+    /// The ground's grid.
+    pub const GRID: [f32; 4] = [0.3, 0.3, 0.32, 1.0];
 }
 
 /// One frame's worth of plain data: what to draw and from where.
@@ -63,6 +133,9 @@ pub struct SceneFrame {
     /// (mesh, target-from-mesh, linear RGBA colour) per draw: placed relative to the
     /// camera's target [m, world axes].
     pub draws: Vec<(MeshKind, Mat4, [f32; 4])>,
+    /// Meshes built for this frame (the trail of C, the arc of φ), already relative to the
+    /// camera's target [m, world axes], with their colours; drawn opaque after `draws`.
+    pub tubes: Vec<(Mesh, [f32; 4])>,
     /// The camera.
     pub camera: Camera,
     /// Disc radius [m] (the disc mesh is rebuilt when it changes).
@@ -71,17 +144,53 @@ pub struct SceneFrame {
     pub clear: [f64; 4],
 }
 
-/// Colours of the parts (linear RGB).
-fn color_of(part: Part) -> [f32; 4] {
+/// The meshes a part is drawn with, and their colours (linear RGB): the disc as its two sets
+/// of sectors and its rim, every other part as one mesh.
+pub fn meshes_of(part: Part) -> &'static [(MeshKind, [f32; 4])] {
     match part {
-        Part::Post | Part::Arm => [0.35, 0.35, 0.38, 1.0],
-        Part::Shaft => [0.6, 0.6, 0.62, 1.0],
-        Part::Bearing => [0.15, 0.25, 0.5, 1.0],
-        Part::Disc => [0.75, 0.45, 0.12, 1.0],
-        Part::Centre => [0.9, 0.1, 0.1, 1.0],
-        Part::RimMarker => [0.05, 0.6, 0.9, 1.0],
-        Part::Reaction => [0.2, 0.8, 0.2, 1.0],
+        Part::Post | Part::Arm => &[(MeshKind::Cylinder, colors::SUPPORT)],
+        Part::Shaft => &[(MeshKind::Cylinder, colors::SHAFT)],
+        Part::Bearing => &[(MeshKind::Bearing, colors::BEARING)],
+        Part::Disc => &[
+            (MeshKind::DiscEven, colors::DISC_EVEN),
+            (MeshKind::DiscOdd, colors::DISC_ODD),
+            (MeshKind::DiscRim, colors::RIM),
+        ],
+        Part::Centre => &[(MeshKind::Sphere, colors::CENTRE)],
+        Part::RimMarker => &[(MeshKind::Sphere, colors::RIM_MARKER)],
+        Part::Reaction => &[(MeshKind::Arrow, colors::REACTION)],
     }
+}
+
+/// Where the disc's soft shadow lies on the ground: a flat unit disc mapped onto an ellipse
+/// round the vertical projection of C, its axes those of the disc's own vertical projection
+/// (r along the disc's horizontal diameter, r |n_z| across it) widened by a penumbra of 0.3 r.
+/// `None` where the disc is off the ground plate (a disc far out on the shaft).
+pub fn shadow_on_ground(pose: &ScenePose, disc_radius_m: f64) -> Option<DAffine3> {
+    let disc = pose.parts.iter().find(|placed| placed.part == Part::Disc)?;
+    let centre = disc.world_from_mesh.translation;
+    let normal = disc.world_from_mesh.matrix3.z_axis.normalize_or_zero();
+    let plate_radius_m = 2.5 * pose.extent_m;
+    let penumbra_m = 0.3 * disc_radius_m;
+    if centre.truncate().length() + disc_radius_m > plate_radius_m || normal == DVec3::ZERO {
+        return None;
+    }
+    let across = DVec3::Z.cross(normal);
+    let major = if across.length() > 1e-12 {
+        across.normalize()
+    } else {
+        DVec3::X
+    };
+    let minor = DVec3::Z.cross(major);
+    let lift_m = SHADOW_LIFT * pose.extent_m;
+    Some(DAffine3::from_mat3_translation(
+        glam::DMat3::from_cols(
+            major * (disc_radius_m + penumbra_m),
+            minor * (disc_radius_m * normal.z.abs() + penumbra_m),
+            DVec3::Z,
+        ),
+        DVec3::new(centre.x, centre.y, pose.ground_z_m + lift_m),
+    ))
 }
 
 /// The frame for a pose, seen by `camera`. The draws are placed relative to the camera's
@@ -92,18 +201,11 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
     let mut draws: Vec<(MeshKind, Mat4, [f32; 4])> = pose
         .parts
         .iter()
-        .map(|placed| {
-            let kind = match placed.part {
-                Part::Post | Part::Arm | Part::Shaft | Part::Bearing => MeshKind::Cylinder,
-                Part::Disc => MeshKind::Disc,
-                Part::Centre | Part::RimMarker => MeshKind::Sphere,
-                Part::Reaction => MeshKind::Arrow,
-            };
-            (
-                kind,
-                relative(&placed.world_from_mesh),
-                color_of(placed.part),
-            )
+        .flat_map(|placed| {
+            let m = relative(&placed.world_from_mesh);
+            meshes_of(placed.part)
+                .iter()
+                .map(move |&(kind, color)| (kind, m, color))
         })
         .collect();
     // The ground: a dark plate under the support with a grid of thin bars on it.
@@ -111,11 +213,7 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
     let z = pose.ground_z_m;
     let ground = DAffine3::from_translation(DVec3::new(0.0, 0.0, z - 0.004 * size))
         * DAffine3::from_scale(DVec3::new(2.5 * size, 2.5 * size, 0.004 * size));
-    draws.push((
-        MeshKind::Cylinder,
-        relative(&ground),
-        [0.05, 0.05, 0.055, 1.0],
-    ));
+    draws.push((MeshKind::Cylinder, relative(&ground), colors::GROUND));
     let half = 2.0 * size;
     let width = 0.004 * size;
     let lines = 9;
@@ -129,11 +227,19 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
             * DAffine3::from_rotation_x(-std::f64::consts::FRAC_PI_2)
             * DAffine3::from_scale(DVec3::new(width, width, 2.0 * half));
         for m in [along_x, along_y] {
-            draws.push((MeshKind::Cylinder, relative(&m), [0.3, 0.3, 0.32, 1.0]));
+            draws.push((MeshKind::Cylinder, relative(&m), colors::GRID));
         }
+    }
+    if let Some(shadow) = shadow_on_ground(pose, disc_radius_m) {
+        draws.push((
+            MeshKind::Shadow,
+            relative(&shadow),
+            [0.0, 0.0, 0.0, SHADOW_ALPHA],
+        ));
     }
     SceneFrame {
         draws,
+        tubes: Vec::new(),
         camera,
         disc_radius_m: disc_radius_m as f32,
         clear: [0.08, 0.08, 0.09, 1.0],
@@ -143,13 +249,46 @@ pub fn frame_from_pose(pose: &ScenePose, disc_radius_m: f64, camera: Camera) -> 
 /// The mesh drawn for each kind (`disc_radius_m` for the disc), as uploaded: the one source
 /// for the renderer and for tests that check where the drawn vertices go.
 pub fn mesh_of(kind: MeshKind, disc_radius_m: f32) -> Mesh {
+    let r = disc_radius_m;
+    let sectors = |parity| {
+        mesh::disc_sectors(
+            RIM_INNER * r,
+            DISC_THICKNESS * r,
+            DISC_SECTORS,
+            parity,
+            SEGMENTS_PER_SECTOR,
+        )
+    };
     match kind {
         MeshKind::Cylinder => mesh::cylinder(1.0, 0.0, 1.0, 48),
         MeshKind::Sphere => mesh::sphere(1.0, 16, 32),
         // Unit arrow; its cross-section is scaled by the scene size, its length by the force.
         MeshKind::Arrow => mesh::arrow(1.0, 0.02, 0.06, 0.15, 24),
-        MeshKind::Disc => mesh::disc(disc_radius_m, 0.04 * disc_radius_m, 96),
+        MeshKind::Cone => mesh::arrow(1.0, 0.0, 1.0, 1.0, 24),
+        MeshKind::Bearing => mesh::bearing(32),
+        MeshKind::DiscEven => sectors(0),
+        MeshKind::DiscOdd => sectors(1),
+        MeshKind::DiscRim => mesh::ring(
+            RIM_INNER * r,
+            r,
+            -0.5 * RIM_THICKNESS * r,
+            0.5 * RIM_THICKNESS * r,
+            DISC_SECTORS * SEGMENTS_PER_SECTOR,
+        ),
+        MeshKind::Shadow => mesh::flat_disc(32),
     }
+}
+
+/// The meshes rebuilt when the disc's radius changes.
+const DISC_MESHES: [MeshKind; 3] = [MeshKind::DiscEven, MeshKind::DiscOdd, MeshKind::DiscRim];
+
+/// Interleaved position + normal of every vertex, as the vertex buffers hold them.
+fn interleaved(m: &Mesh) -> Vec<[f32; 6]> {
+    m.positions
+        .iter()
+        .zip(&m.normals)
+        .map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]])
+        .collect()
 }
 
 struct GpuMesh {
@@ -159,16 +298,10 @@ struct GpuMesh {
 }
 
 fn upload(device: &wgpu::Device, m: &Mesh, label: &str) -> GpuMesh {
-    let interleaved: Vec<[f32; 6]> = m
-        .positions
-        .iter()
-        .zip(&m.normals)
-        .map(|(p, n)| [p[0], p[1], p[2], n[0], n[1], n[2]])
-        .collect();
     GpuMesh {
         vertices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
             label: Some(label),
-            contents: bytemuck::cast_slice(&interleaved),
+            contents: bytemuck::cast_slice(&interleaved(m)),
             usage: wgpu::BufferUsages::VERTEX,
         }),
         indices: device.create_buffer_init(&wgpu::util::BufferInitDescriptor {
@@ -178,6 +311,14 @@ fn upload(device: &wgpu::Device, m: &Mesh, label: &str) -> GpuMesh {
         }),
         count: m.indices.len() as u32,
     }
+}
+
+/// Vertex and index buffers for the meshes built each frame, with their capacities [bytes].
+struct TubeBuffers {
+    vertices: wgpu::Buffer,
+    indices: wgpu::Buffer,
+    vertex_bytes: u64,
+    index_bytes: u64,
 }
 
 struct Target {
@@ -194,6 +335,10 @@ struct Target {
 /// GPU objects of the scene, created once (and the target when the size changes).
 pub struct SceneRenderer {
     pipeline: wgpu::RenderPipeline,
+    /// The blended pipeline of the shadow.
+    shadow_pipeline: wgpu::RenderPipeline,
+    /// The frame's tubes, concatenated (grown as needed, rewritten each frame).
+    tubes: Option<TubeBuffers>,
     globals: wgpu::Buffer,
     globals_group: wgpu::BindGroup,
     draws: wgpu::Buffer,
@@ -243,43 +388,70 @@ impl SceneRenderer {
             bind_group_layouts: &[Some(&globals_layout), Some(&draws_layout)],
             immediate_size: 0,
         });
-        let pipeline = device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-            label: Some("scene"),
-            layout: Some(&layout),
-            vertex: wgpu::VertexState {
-                module: &shader,
-                entry_point: Some("vs_main"),
-                compilation_options: Default::default(),
-                buffers: &[Some(wgpu::VertexBufferLayout {
-                    array_stride: 24,
-                    step_mode: wgpu::VertexStepMode::Vertex,
-                    attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
-                })],
+        // Opaque parts write depth; the shadow is blended over them (black at its alpha; the
+        // target's alpha stays 1) and tested against depth without writing it.
+        let pipeline = |label: &str, vs: &str, fs: &str, blend: Option<wgpu::BlendState>| {
+            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(&layout),
+                vertex: wgpu::VertexState {
+                    module: &shader,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: 24,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState {
+                    cull_mode: Some(wgpu::Face::Back),
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(blend.is_none()),
+                    depth_compare: Some(if blend.is_none() {
+                        wgpu::CompareFunction::Less
+                    } else {
+                        wgpu::CompareFunction::LessEqual
+                    }),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: samples,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: &shader,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+        };
+        let shadow_blend = wgpu::BlendState {
+            color: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::SrcAlpha,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
             },
-            primitive: wgpu::PrimitiveState {
-                cull_mode: Some(wgpu::Face::Back),
-                ..Default::default()
+            alpha: wgpu::BlendComponent {
+                src_factor: wgpu::BlendFactor::One,
+                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+                operation: wgpu::BlendOperation::Add,
             },
-            depth_stencil: Some(wgpu::DepthStencilState {
-                format: DEPTH_FORMAT,
-                depth_write_enabled: Some(true),
-                depth_compare: Some(wgpu::CompareFunction::Less),
-                stencil: Default::default(),
-                bias: Default::default(),
-            }),
-            multisample: wgpu::MultisampleState {
-                count: samples,
-                ..Default::default()
-            },
-            fragment: Some(wgpu::FragmentState {
-                module: &shader,
-                entry_point: Some("fs_main"),
-                compilation_options: Default::default(),
-                targets: &[Some(COLOR_FORMAT.into())],
-            }),
-            multiview_mask: None,
-            cache: None,
-        });
+        };
+        let shadow_pipeline =
+            pipeline("scene shadow", "vs_shadow", "fs_shadow", Some(shadow_blend));
+        let pipeline = pipeline("scene", "vs_main", "fs_main", None);
         let globals = device.create_buffer(&wgpu::BufferDescriptor {
             label: Some("scene globals"),
             size: std::mem::size_of::<GlobalsUniform>() as u64,
@@ -317,11 +489,16 @@ impl SceneRenderer {
             (MeshKind::Cylinder, "cylinder"),
             (MeshKind::Sphere, "sphere"),
             (MeshKind::Arrow, "arrow"),
+            (MeshKind::Cone, "cone"),
+            (MeshKind::Bearing, "bearing"),
+            (MeshKind::Shadow, "shadow"),
         ] {
             meshes.insert(kind, upload(device, &mesh_of(kind, 1.0), label));
         }
         Self {
             pipeline,
+            shadow_pipeline,
+            tubes: None,
             globals,
             globals_group,
             draws,
@@ -404,10 +581,10 @@ impl SceneRenderer {
         self.ensure_target(device, size);
         if frame.disc_radius_m != self.disc_radius_m {
             let r = frame.disc_radius_m;
-            self.meshes.insert(
-                MeshKind::Disc,
-                upload(device, &mesh_of(MeshKind::Disc, r), "disc"),
-            );
+            for kind in DISC_MESHES {
+                self.meshes
+                    .insert(kind, upload(device, &mesh_of(kind, r), "disc"));
+            }
             self.disc_radius_m = r;
         }
         let aspect = f64::from(size[0].max(1)) / f64::from(size[1].max(1));
@@ -420,14 +597,25 @@ impl SceneRenderer {
             light_dir: [light.x, light.y, light.z, 0.0],
         };
         queue.write_buffer(&self.globals, 0, bytemuck::bytes_of(&globals));
+        // Uniform slots: the draws, then the tubes (identity model), MAX_DRAWS in all.
         let draws: Vec<_> = frame.draws.iter().take(MAX_DRAWS).collect();
-        let mut bytes = vec![0u8; DRAW_STRIDE as usize * draws.len()];
-        for (i, (_, model, color)) in draws.iter().enumerate() {
+        let tubes: Vec<_> = frame
+            .tubes
+            .iter()
+            .filter(|(m, _)| !m.indices.is_empty())
+            .take(MAX_DRAWS - draws.len())
+            .collect();
+        let slots = draws
+            .iter()
+            .map(|(_, model, color)| (*model, *color))
+            .chain(tubes.iter().map(|(_, color)| (Mat4::IDENTITY, *color)));
+        let mut bytes = vec![0u8; DRAW_STRIDE as usize * (draws.len() + tubes.len())];
+        for (i, (model, color)) in slots.enumerate() {
             let normal = model.inverse().transpose();
             let u = DrawUniform {
                 model: model.to_cols_array_2d(),
                 normal_matrix: normal.to_cols_array_2d(),
-                color: *color,
+                color,
                 _padding: [0.0; 28],
             };
             let at = i * DRAW_STRIDE as usize;
@@ -436,6 +624,48 @@ impl SceneRenderer {
         }
         if !bytes.is_empty() {
             queue.write_buffer(&self.draws, 0, &bytes);
+        }
+        // The tubes' vertices and indices, each tube's indices offset to its vertices.
+        let mut tube_vertices: Vec<[f32; 6]> = Vec::new();
+        let mut tube_indices: Vec<u32> = Vec::new();
+        let mut tube_ranges = Vec::with_capacity(tubes.len());
+        for (m, _) in &tubes {
+            let base = tube_vertices.len() as u32;
+            let first = tube_indices.len() as u32;
+            tube_vertices.extend(interleaved(m));
+            tube_indices.extend(m.indices.iter().map(|i| i + base));
+            tube_ranges.push(first..tube_indices.len() as u32);
+        }
+        if !tube_indices.is_empty() {
+            let vertex_bytes: &[u8] = bytemuck::cast_slice(&tube_vertices);
+            let index_bytes: &[u8] = bytemuck::cast_slice(&tube_indices);
+            let fits = self.tubes.as_ref().is_some_and(|t| {
+                t.vertex_bytes >= vertex_bytes.len() as u64
+                    && t.index_bytes >= index_bytes.len() as u64
+            });
+            if !fits {
+                let buffer = |size: u64, usage, label| {
+                    device.create_buffer(&wgpu::BufferDescriptor {
+                        label: Some(label),
+                        size,
+                        usage: usage | wgpu::BufferUsages::COPY_DST,
+                        mapped_at_creation: false,
+                    })
+                };
+                // Room to grow: powers of two, at least 64 KiB.
+                let vertex_capacity = (vertex_bytes.len() as u64).next_power_of_two().max(1 << 16);
+                let index_capacity = (index_bytes.len() as u64).next_power_of_two().max(1 << 16);
+                self.tubes = Some(TubeBuffers {
+                    vertices: buffer(vertex_capacity, wgpu::BufferUsages::VERTEX, "scene tubes"),
+                    indices: buffer(index_capacity, wgpu::BufferUsages::INDEX, "scene tubes"),
+                    vertex_bytes: vertex_capacity,
+                    index_bytes: index_capacity,
+                });
+            }
+            if let Some(t) = &self.tubes {
+                queue.write_buffer(&t.vertices, 0, vertex_bytes);
+                queue.write_buffer(&t.indices, 0, index_bytes);
+            }
         }
         let Some(target) = &self.target else {
             return;
@@ -475,16 +705,39 @@ impl SceneRenderer {
             occlusion_query_set: None,
             multiview_mask: None,
         });
-        pass.set_pipeline(&self.pipeline);
         pass.set_bind_group(0, &self.globals_group, &[]);
-        for (i, (kind, _, _)) in draws.iter().enumerate() {
+        // Opaque draws, then the tubes, then the blended draws over them.
+        let draw = |pass: &mut wgpu::RenderPass<'_>, i: usize, kind: &MeshKind| {
             let Some(m) = self.meshes.get(kind) else {
-                continue;
+                return;
             };
             pass.set_bind_group(1, &self.draws_group, &[(i as u64 * DRAW_STRIDE) as u32]);
             pass.set_vertex_buffer(0, m.vertices.slice(..));
             pass.set_index_buffer(m.indices.slice(..), wgpu::IndexFormat::Uint32);
             pass.draw_indexed(0..m.count, 0, 0..1);
+        };
+        pass.set_pipeline(&self.pipeline);
+        for (i, (kind, _, _)) in draws.iter().enumerate() {
+            if !kind.is_blended() {
+                draw(&mut pass, i, kind);
+            }
+        }
+        if let Some(t) = self.tubes.as_ref().filter(|_| !tube_ranges.is_empty()) {
+            pass.set_vertex_buffer(0, t.vertices.slice(..));
+            pass.set_index_buffer(t.indices.slice(..), wgpu::IndexFormat::Uint32);
+            for (k, range) in tube_ranges.into_iter().enumerate() {
+                let slot = (draws.len() + k) as u64 * DRAW_STRIDE;
+                pass.set_bind_group(1, &self.draws_group, &[slot as u32]);
+                pass.draw_indexed(range, 0, 0..1);
+            }
+        }
+        if draws.iter().any(|(kind, _, _)| kind.is_blended()) {
+            pass.set_pipeline(&self.shadow_pipeline);
+            for (i, (kind, _, _)) in draws.iter().enumerate() {
+                if kind.is_blended() {
+                    draw(&mut pass, i, kind);
+                }
+            }
         }
     }
 
@@ -585,4 +838,75 @@ pub fn headless_adapter()
     }))
     .map_err(|e| format!("no graphics device: {e}"))?;
     Ok((instance, adapter, device, queue))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::physics::{Preset, State};
+    use crate::scene::placement::scene_pose;
+
+    #[test]
+    fn the_shadow_lies_on_the_ground_under_c_as_wide_as_the_disc_seen_from_above() {
+        let p = Preset::TiltedEight.params();
+        let r = p.r_m();
+        for (phi, phi2) in [(0.0, 0.0), (0.9, 0.4), (-2.5, 3.0)] {
+            let pose = scene_pose(&p, State::new(phi, 0.0), phi2);
+            let shadow = shadow_on_ground(&pose, r).unwrap();
+            let centre = shadow.transform_point3(DVec3::ZERO);
+            assert!((centre.truncate() - pose.centre_world.truncate()).length() < 1e-12);
+            assert!((centre.z - pose.ground_z_m - SHADOW_LIFT * pose.extent_m).abs() < 1e-12);
+            // Its axes: horizontal, r + penumbra along the disc's level diameter and
+            // r |n_z| + penumbra across it.
+            let disc = pose.parts.iter().find(|x| x.part == Part::Disc).unwrap();
+            let n = disc.world_from_mesh.matrix3.z_axis.normalize();
+            let major = shadow.transform_vector3(DVec3::X);
+            let minor = shadow.transform_vector3(DVec3::Y);
+            assert!(major.z == 0.0 && minor.z == 0.0);
+            assert!((major.length() - 1.3 * r).abs() < 1e-12);
+            assert!((minor.length() - (r * n.z.abs() + 0.3 * r)).abs() < 1e-12);
+            assert!(
+                major.dot(n).abs() < 1e-12,
+                "along the disc's horizontal diameter"
+            );
+            // Every rim point of the disc, dropped to the ground, is inside the ellipse.
+            let to_unit = shadow.inverse();
+            for k in 0..64 {
+                let a = std::f64::consts::TAU * f64::from(k) / 64.0;
+                let rim = disc.world_from_mesh.transform_point3(DVec3::new(
+                    r * a.cos(),
+                    r * a.sin(),
+                    0.0,
+                ));
+                let dropped = DVec3::new(rim.x, rim.y, centre.z);
+                assert!(to_unit.transform_point3(dropped).length() < 1.0);
+            }
+        }
+        // A disc 1000 m out on the shaft is off the ground plate: no shadow.
+        let far = p.with(crate::physics::ParamField::X0, 1000.0).unwrap();
+        let pose = scene_pose(&far, State::new(0.0, 0.0), 0.0);
+        assert!(shadow_on_ground(&pose, r).is_none());
+    }
+
+    #[test]
+    fn the_disc_is_drawn_as_sectors_and_a_rim_and_the_shadow_last() {
+        let p = Preset::FigureEight.params();
+        let pose = scene_pose(&p, State::new(0.3, 0.0), 0.0);
+        let frame = frame_from_pose(
+            &pose,
+            p.r_m(),
+            crate::scene::camera::Camera::for_scene(&p, &pose),
+        );
+        let kinds: Vec<MeshKind> = frame.draws.iter().map(|(k, _, _)| *k).collect();
+        for kind in DISC_MESHES {
+            assert_eq!(kinds.iter().filter(|&&k| k == kind).count(), 1, "{kind:?}");
+        }
+        assert_eq!(kinds.iter().filter(|&&k| k == MeshKind::Bearing).count(), 2);
+        assert_eq!(kinds.last(), Some(&MeshKind::Shadow));
+        assert!(
+            kinds.len() <= MAX_DRAWS / 2,
+            "room for the overlays: {}",
+            kinds.len()
+        );
+    }
 }
