@@ -14,6 +14,7 @@ use gyrorotor::physics::{Coefficients, EquilibriumKind, ParamField, PhasePortrai
 use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
 use gyrorotor::ui::layout::{Layout, NamedLayout};
+use gyrorotor::ui::scene_view::SceneOverlays;
 use gyrorotor::ui::time_series::WINDOWS_S;
 use proptest::prelude::*;
 
@@ -543,7 +544,7 @@ proptest! {
         preset in 0usize..6,
         omega2 in -80.0f64..80.0,
         ics in proptest::collection::vec((-MAX_IC_ABS..MAX_IC_ABS, -MAX_IC_ABS..MAX_IC_ABS), 0..=MAX_TRAJECTORIES),
-        flags in proptest::collection::vec(any::<bool>(), 6),
+        flags in proptest::collection::vec(any::<bool>(), 11),
         window in 0usize..WINDOWS_S.len(),
         trail_s in 0.01f64..60.0,
         overlay in proptest::option::of(0usize..8),
@@ -566,6 +567,13 @@ proptest! {
                 show_dphi: flags[3],
                 presentation: flags[4],
                 scene_rotating_frame: flags[5],
+                scene_overlays: SceneOverlays {
+                    trail: flags[6],
+                    axes: flags[7],
+                    phi_arc: flags[8],
+                    omega_arrows: flags[9],
+                    energy_bar: flags[10],
+                },
                 time_window_s: WINDOWS_S[window],
                 trail_s,
                 overlay: overlay.map(|k| ParamField::ALL[k]),

@@ -10,6 +10,7 @@ use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
 use crate::ui::ViewOptions;
 use crate::ui::layout::{Layout, allowed_layouts};
+use crate::ui::scene_view::SceneOverlays;
 
 use super::Settings;
 use super::link::{
@@ -157,6 +158,7 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
     let show_dphi = flag("show_dphi", d.show_dphi);
     let presentation = flag("presentation", d.presentation);
     let scene_rotating_frame = flag("scene_rotating_frame", d.scene_rotating_frame);
+    let scene_overlays = read_scene_overlays(view.get("scene_overlays"), warnings);
     let mut number =
         |key: &str, default: f64, valid: &dyn Fn(f64) -> bool, allowed: &str| match view.get(key) {
             None => default,
@@ -209,7 +211,39 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
         presentation,
         overlay,
         scene_rotating_frame,
+        scene_overlays,
     }
+}
+
+/// The 3D view's overlays: each flag on its own (absent: its default).
+fn read_scene_overlays(value: Option<&Value>, warnings: &mut Warnings) -> SceneOverlays {
+    let mut overlays = SceneOverlays::default();
+    match value {
+        None => {}
+        Some(Value::Object(fields)) => {
+            for key in SceneOverlays::KEYS {
+                let (Some(v), Some(flag)) = (fields.get(key), overlays.flag_mut(key)) else {
+                    continue;
+                };
+                match v.as_bool() {
+                    Some(b) => *flag = b,
+                    None => ignored(
+                        warnings,
+                        &format!("view.scene_overlays.{key}"),
+                        Some(v),
+                        "expected true or false",
+                    ),
+                }
+            }
+        }
+        Some(other) => ignored(
+            warnings,
+            "view.scene_overlays",
+            Some(other),
+            "expected an object",
+        ),
+    }
+    overlays
 }
 
 /// "`key` = `value` ignored: `why`" (or "`key` missing: `why`").
@@ -225,7 +259,7 @@ mod tests {
     use super::*;
 
     /// The keys of [`ViewOptions`]' JSON that [`read_view`] reads.
-    const VIEW_KEYS: [&str; 10] = [
+    const VIEW_KEYS: [&str; 11] = [
         "layout",
         "unwrapped",
         "direction_field",
@@ -236,7 +270,46 @@ mod tests {
         "presentation",
         "overlay",
         "scene_rotating_frame",
+        "scene_overlays",
     ];
+
+    #[test]
+    fn the_overlays_are_read_flag_by_flag() {
+        let stored = |overlays: Value| {
+            let mut settings = serde_json::to_value(Settings::default()).unwrap();
+            settings["view"]["scene_overlays"] = overlays;
+            settings.to_string()
+        };
+        let text = stored(serde_json::json!({"trail": true, "axes": "yes", "phi_arc": true}));
+        let (settings, notice) = settings_from_storage(Some(&text));
+        let o = settings.view.scene_overlays;
+        assert!(o.trail && o.phi_arc, "{o:?}");
+        assert_eq!(
+            o.axes,
+            SceneOverlays::default().axes,
+            "a bad flag: its default"
+        );
+        assert_eq!(
+            o.energy_bar,
+            SceneOverlays::default().energy_bar,
+            "absent: default"
+        );
+        let notice = notice.unwrap_or_default();
+        assert!(
+            notice.contains("view.scene_overlays.axes") && notice.contains("\"yes\""),
+            "{notice}"
+        );
+        let (settings, notice) = settings_from_storage(Some(&stored(serde_json::json!(3))));
+        assert_eq!(settings.view.scene_overlays, SceneOverlays::default());
+        assert!(notice.unwrap_or_default().contains("view.scene_overlays"));
+        // Every flag set comes back.
+        let all = serde_json::json!({"trail": true, "axes": true, "phi_arc": true,
+            "omega_arrows": true, "energy_bar": false});
+        let (settings, notice) = settings_from_storage(Some(&stored(all)));
+        assert_eq!(notice, None);
+        let o = settings.view.scene_overlays;
+        assert!(o.trail && o.axes && o.phi_arc && o.omega_arrows && !o.energy_bar);
+    }
 
     #[test]
     fn every_key_of_the_view_options_is_read() {

@@ -79,7 +79,7 @@ pub struct Overlays {
     pub n2: Option<Segment>,
     /// ω1 = φ' n1 from P, where φ' ≠ 0.
     pub omega1: Option<Segment>,
-    /// ω2 n2 from the top of the post, where ω2 ≠ 0.
+    /// ω2 n2 above P (from P up, or down to P), where ω2 ≠ 0.
     pub omega2: Option<Segment>,
     /// The values drawn as ω1 and ω2 [rad/s].
     pub omega_rad_per_s: (f64, f64),
@@ -91,7 +91,7 @@ pub struct Overlays {
     pub trail_color: [f32; 4],
     /// Radius of the axes' and φ's lines [m].
     pub line_radius_m: f64,
-    /// Radius of the ω arrows' shafts (over the post and the shaft they run along) [m].
+    /// Radius of the ω arrows' shafts (over the shaft ω1 runs along) [m].
     pub omega_radius_m: f64,
     /// Radius of the trail's tube [m].
     pub trail_radius_m: f64,
@@ -107,7 +107,7 @@ pub fn centre_trail(p: &Params, samples: &[(f64, f64)], rotating_frame: bool) ->
     samples
         .iter()
         .enumerate()
-        .filter(|(i, _)| (newest - i) % stride == 0)
+        .filter(|(i, _)| (newest - i).is_multiple_of(stride))
         .map(|(_, &(t_s, phi_rad))| {
             let phi2 = if rotating_frame { 0.0 } else { omega2 * t_s };
             centre_in_world(p, phi_rad, phi2)
@@ -149,7 +149,7 @@ impl Overlays {
         let a = p.a_m();
         let (_, x_hi) = dims.shaft_span_m(p);
         let line_radius_m = 0.45 * dims.shaft_radius_m;
-        let omega_radius_m = 1.3 * dims.post_radius_m.max(dims.shaft_radius_m);
+        let omega_radius_m = 1.25 * dims.shaft_radius_m;
         let (n1, n2) = if choice.axes {
             let top_m = dims
                 .disc_reach_m(p)
@@ -173,17 +173,31 @@ impl Overlays {
         let omega2 = p.omega2_rad_per_s();
         let (omega1_arrow, omega2_arrow) = if choice.omega_arrows {
             let reference = reference_rate_rad_per_s(p, omega1);
-            let length = |w: f64| arrow_length_sizes(w.abs() / reference) * size * w.signum();
+            let length = |w: f64| arrow_length_sizes(w.abs() / reference) * size;
             let pivot = at(DVec3::new(p.x0_m(), a, 0.0));
-            let arrow = |from: DVec3, direction: DVec3, w: f64| {
-                (w != 0.0 && w.is_finite()).then(|| Segment {
-                    from_m: from,
-                    to_m: from + direction * length(w),
-                })
-            };
+            let drawn = |w: f64| w != 0.0 && w.is_finite();
+            // ω1 from P along ±n1; ω2 above P, from P up or down to P (clear of the disc
+            // hanging below and of the post).
+            let shaft = support.transform_vector3(DVec3::X);
             (
-                arrow(pivot, support.transform_vector3(DVec3::X), omega1),
-                arrow(DVec3::ZERO, DVec3::Z, omega2),
+                drawn(omega1).then(|| Segment {
+                    from_m: pivot,
+                    to_m: pivot + shaft * omega1.signum() * length(omega1),
+                }),
+                drawn(omega2).then(|| {
+                    let top = pivot + DVec3::Z * length(omega2);
+                    if omega2 > 0.0 {
+                        Segment {
+                            from_m: pivot,
+                            to_m: top,
+                        }
+                    } else {
+                        Segment {
+                            from_m: top,
+                            to_m: pivot,
+                        }
+                    }
+                }),
             )
         } else {
             (None, None)
@@ -276,8 +290,17 @@ impl Overlays {
             labels.push(beyond(s, text, colors::OMEGA1));
         }
         if let Some(s) = &self.omega2 {
-            let text = format!("ω2 = {} rad/s", rate_text(w2));
-            labels.push(beyond(s, text, colors::OMEGA2));
+            // At its upper end (the tip, or the tail of an arrow pointing down).
+            let upper = if s.to_m.z >= s.from_m.z {
+                s.to_m
+            } else {
+                s.from_m
+            };
+            labels.push(Label {
+                anchor_m: upper + DVec3::Z * 0.08 * (s.to_m - s.from_m).length(),
+                text: format!("ω2 = {} rad/s", rate_text(w2)),
+                color: colors::OMEGA2,
+            });
         }
         if let Some(phi) = &self.phi {
             let middle = phi.arc_m.get(phi.arc_m.len() / 2).copied();
@@ -457,12 +480,26 @@ mod tests {
             let w2 = o.omega2.unwrap();
             let up = (w2.to_m - w2.from_m).normalize();
             assert!((up - p.omega2_rad_per_s().signum() * DVec3::Z).length() < 1e-12);
+            assert!(w2.from_m.z.min(w2.to_m.z) == pivot.z, "above P");
             // Lengths compare as the rates do (both on the same scale).
             let size = Dimensions::new(&p).size_m;
             let reference = reference_rate_rad_per_s(&p, dphi);
             let expected = arrow_length_sizes(dphi.abs() / reference) * size;
             assert!(((w1.to_m - w1.from_m).length() - expected).abs() < 1e-12);
         }
+        // ω2 < 0 points down, to P.
+        let reversed = p.with(crate::physics::ParamField::Omega2, -5.0).unwrap();
+        let o = Overlays::new(
+            &reversed,
+            State::new(0.4, 1.0),
+            0.0,
+            all(),
+            Vec::new(),
+            [1.0; 4],
+        );
+        let w2 = o.omega2.unwrap();
+        assert!(w2.to_m.z < w2.from_m.z);
+        assert!((w2.to_m - DVec3::new(reversed.x0_m(), reversed.a_m(), 0.0)).length() < 1e-12);
         // At rest: no ω1 arrow; without the support turning: no ω2 arrow.
         let still = p.with(crate::physics::ParamField::Omega2, 0.0).unwrap();
         let o = Overlays::new(

@@ -43,6 +43,8 @@ pub struct ViewOptions {
     pub overlay: Option<ParamField>,
     /// 3D view in the rotating frame of the support (else the inertial frame).
     pub scene_rotating_frame: bool,
+    /// The 3D view's overlays and energy bar.
+    pub scene_overlays: scene_view::SceneOverlays,
     /// The arrangement of the views.
     pub layout: layout::Layout,
 }
@@ -59,6 +61,7 @@ impl Default for ViewOptions {
             presentation: false,
             overlay: None,
             scene_rotating_frame: false,
+            scene_overlays: scene_view::SceneOverlays::default(),
             layout: layout::Layout::default(),
         }
     }

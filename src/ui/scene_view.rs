@@ -1,16 +1,120 @@
 //! The central 3D view: the disc on its rotating support, in sync with the selected
-//! trajectory. Drag orbits, scroll zooms, double-click resets the camera.
+//! trajectory. Drag orbits, scroll zooms, double-click resets the camera. Optional overlays
+//! (the trail of C, the axes n1 and n2, the angle φ, ω1 and ω2) and an energy bar for the
+//! selected trajectory, each a toggle persisted with the view options.
 
 use eframe::egui;
 use eframe::egui_wgpu;
 
 use super::ViewOptions;
-use crate::physics::State;
+use super::theme::Palette;
+use crate::physics::geometry::inertia_about_shaft;
+use crate::physics::{PhasePortrait, State};
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
+use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail};
 use crate::scene::placement::scene_pose;
 use crate::scene::renderer::frame_from_pose;
 use crate::sim::Sim;
+
+/// The 3D view's overlays the user chose (persisted with the view options).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct SceneOverlays {
+    /// The trail of the centre of mass C (as long as the phase plane's trails).
+    pub trail: bool,
+    /// The axes n1 (the shaft) and n2 (the vertical), labelled.
+    pub axes: bool,
+    /// The angle φ as an arc about the shaft.
+    pub phi_arc: bool,
+    /// ω1 = φ' n1 and ω2 n2 as arrows.
+    pub omega_arrows: bool,
+    /// The energy bar of the selected trajectory.
+    pub energy_bar: bool,
+}
+
+impl Default for SceneOverlays {
+    fn default() -> Self {
+        Self {
+            trail: false,
+            axes: false,
+            phi_arc: false,
+            omega_arrows: false,
+            energy_bar: true,
+        }
+    }
+}
+
+impl SceneOverlays {
+    /// The keys of the JSON form, with each flag (for the saved settings' reader).
+    pub const KEYS: [&'static str; 5] = ["trail", "axes", "phi_arc", "omega_arrows", "energy_bar"];
+
+    /// The flag stored under `key` (one of [`Self::KEYS`]).
+    pub fn flag_mut(&mut self, key: &str) -> Option<&mut bool> {
+        match key {
+            "trail" => Some(&mut self.trail),
+            "axes" => Some(&mut self.axes),
+            "phi_arc" => Some(&mut self.phi_arc),
+            "omega_arrows" => Some(&mut self.omega_arrows),
+            "energy_bar" => Some(&mut self.energy_bar),
+            _ => None,
+        }
+    }
+}
+
+/// The energy of a state split for the bar, measured from the lowest point of V (units
+/// 1/s², as E; times I11 they are joules).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EnergySplit {
+    /// φ'²/2 [1/s²].
+    pub kinetic: f64,
+    /// V(φ) − min V [1/s²].
+    pub potential: f64,
+    /// max V − min V, the top of the potential [1/s²] (`None` where V is constant).
+    pub top: Option<f64>,
+    /// I11, the moment of inertia about the shaft [kg m²]: I11 · E is in joules.
+    pub i11_kg_m2: f64,
+}
+
+impl EnergySplit {
+    /// The split of `y` for the portrait's coefficients; `i11_kg_m2` converts to joules.
+    /// min V is the lowest equilibrium's V (the minimum of V on the circle is one of
+    /// them); V(φ) − min V is computed without cancellation.
+    pub fn new(portrait: &PhasePortrait, y: State, i11_kg_m2: f64) -> Self {
+        let c = &portrait.coefficients;
+        let lowest = portrait
+            .equilibria
+            .iter()
+            .min_by(|a, b| a.energy.total_cmp(&b.energy));
+        let potential = lowest.map_or(0.0, |eq| c.potential_difference(y.phi_rad, eq.phi_rad));
+        let top = lowest
+            .zip(portrait.max_potential())
+            .map(|(eq, max)| max - eq.energy);
+        Self {
+            kinetic: 0.5 * y.dphi_rad_per_s * y.dphi_rad_per_s,
+            potential: potential.max(0.0),
+            top: top.map(|t| t.max(0.0)),
+            i11_kg_m2,
+        }
+    }
+
+    /// E − min V = φ'²/2 + V(φ) − min V [1/s²].
+    pub fn total(&self) -> f64 {
+        self.kinetic + self.potential
+    }
+
+    /// The bar's full length [1/s²]: E − min V, constant along a trajectory (E is
+    /// conserved), so that the split moves along a bar of fixed length; the top of V where
+    /// the state is at rest at the bottom.
+    pub fn full_scale(&self) -> f64 {
+        let total = self.total();
+        if total > 0.0 {
+            total
+        } else {
+            self.top.unwrap_or(0.0)
+        }
+    }
+}
 
 /// Orbit camera offsets the user chose (not persisted).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -126,18 +230,58 @@ fn scene_ui(
         (rect.width() * ppp).round().max(1.0) as u32,
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
-    let frame = frame_from_pose(&pose, p.r_m(), camera);
+    let mut frame = frame_from_pose(&pose, p.r_m(), camera);
+    let chosen = view.scene_overlays;
+    let palette = Palette::new(view.presentation);
+    let selected = sim.selected_trajectory();
+    let trail = match selected {
+        Some(t) if chosen.trail => {
+            let since_s = t.t_s() - view.trail_s;
+            let samples: Vec<(f64, f64)> = t
+                .history()
+                .iter()
+                .filter(|h| h.t_s >= since_s)
+                .map(|h| (h.t_s, h.phi_rad))
+                .collect();
+            centre_trail(&p, &samples, view.scene_rotating_frame)
+        }
+        _ => Vec::new(),
+    };
+    let trail_color = selected.map_or([1.0; 4], |t| {
+        let c = egui::Rgba::from(palette.trajectory(t.color_index));
+        [c.r(), c.g(), c.b(), 1.0]
+    });
+    let overlays = Overlays::new(
+        &p,
+        y,
+        phi2,
+        OverlayChoice {
+            axes: chosen.axes,
+            phi_arc: chosen.phi_arc,
+            omega_arrows: chosen.omega_arrows,
+        },
+        trail,
+        trail_color,
+    );
+    overlays.add_to(&mut frame);
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback { frame, size_px },
     ));
-    // Overlay: the reaction's size and the frame choice.
+    labels_ui(ui, rect, &camera, &overlays.labels());
+    if chosen.energy_bar
+        && let Some(t) = selected
+    {
+        let split = EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p));
+        energy_bar_ui(ui, rect, &split, &palette);
+    }
+    // Overlay: the reaction's size, the frame choice, the overlays' toggles.
     let overlay = egui::Rect::from_min_size(
         rect.min + egui::vec2(8.0, 8.0),
-        egui::vec2(rect.width() - 16.0, 24.0),
+        egui::vec2(rect.width() - 16.0, 48.0),
     );
     ui.scope_builder(egui::UiBuilder::new().max_rect(overlay), |ui| {
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             ui.label(reaction_label(pose.reaction_n, pose.weight_n))
                 .on_hover_text(
                     "The bearing reaction at P. The arrow's length is linear up to the \
@@ -147,11 +291,175 @@ fn scene_ui(
                 &mut view.scene_rotating_frame,
                 "follow the support (rotating frame)",
             );
+            ui.menu_button("overlays", |ui| {
+                overlays_menu_ui(ui, &mut view.scene_overlays)
+            })
+            .response
+            .on_hover_text("Trail of C, axes, the angle φ, ω1 and ω2, the energy bar");
             if ui.small_button("reset camera").clicked() {
                 *orbit = Orbit::default();
             }
         });
     });
+}
+
+/// The overlays' toggles.
+fn overlays_menu_ui(ui: &mut egui::Ui, o: &mut SceneOverlays) {
+    ui.checkbox(&mut o.trail, "trail of C")
+        .on_hover_text("Where the centre of mass C was, as long as the phase plane's trails");
+    ui.checkbox(&mut o.axes, "axes n1, n2")
+        .on_hover_text("n1 along the shaft, n2 the vertical axis of the support");
+    ui.checkbox(&mut o.phi_arc, "angle φ")
+        .on_hover_text("φ about the shaft, from straight down (φ = 0) to C");
+    ui.checkbox(&mut o.omega_arrows, "ω1, ω2 arrows")
+        .on_hover_text(
+            "ω1 = φ' along the shaft (at P), ω2 along the vertical; lengths linear up to the \
+         natural rate √(|k_g| + |k_c| + |k_a|), logarithmic above",
+        );
+    ui.checkbox(&mut o.energy_bar, "energy bar")
+        .on_hover_text("φ'²/2 and V(φ) − min V of the selected trajectory, in 1/s² and J");
+}
+
+/// Where a world point appears in the view's rectangle, if in front of the camera.
+pub fn project_to_rect(
+    camera: &Camera,
+    rect: egui::Rect,
+    world_m: glam::DVec3,
+) -> Option<egui::Pos2> {
+    let aspect = f64::from(rect.width().max(1.0)) / f64::from(rect.height().max(1.0));
+    let clip = camera.clip_from_world(aspect) * world_m.extend(1.0);
+    if clip.w <= 0.0 {
+        return None;
+    }
+    let ndc = clip.truncate() / clip.w;
+    if !(ndc.x.abs() <= 1.0 && ndc.y.abs() <= 1.0 && (0.0..=1.0).contains(&ndc.z)) {
+        return None;
+    }
+    Some(egui::pos2(
+        rect.left() + (0.5 * (ndc.x + 1.0)) as f32 * rect.width(),
+        rect.top() + (0.5 * (1.0 - ndc.y)) as f32 * rect.height(),
+    ))
+}
+
+/// The overlays' labels, each on a dark plate at its anchor's projection.
+fn labels_ui(ui: &egui::Ui, rect: egui::Rect, camera: &Camera, labels: &[Label]) {
+    let painter = ui.painter_at(rect);
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    for label in labels {
+        let Some(at) = project_to_rect(camera, rect, label.anchor_m) else {
+            continue;
+        };
+        let [r, g, b, _] = label.color;
+        let color = egui::Color32::from(egui::Rgba::from_rgb(r, g, b));
+        let galley = painter.layout_no_wrap(label.text.clone(), font.clone(), color);
+        let text_rect =
+            egui::Align2::LEFT_CENTER.anchor_size(at + egui::vec2(4.0, 0.0), galley.size());
+        painter.rect_filled(
+            text_rect.expand(2.0),
+            3.0,
+            egui::Color32::from_black_alpha(170),
+        );
+        painter.galley(text_rect.min, galley, color);
+    }
+}
+
+/// The energy bar in the view's bottom-left corner: V(φ) − min V and φ'²/2 side by side on
+/// a bar of fixed length (the larger of E − min V and the top of V, marked), the values in
+/// 1/s² and, times I11, the total in joules.
+fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: &Palette) {
+    let painter = ui.painter_at(rect);
+    let font = egui::TextStyle::Body.resolve(ui.style());
+    let small = egui::TextStyle::Small.resolve(ui.style());
+    let text_color = ui.visuals().text_color();
+    let potential_color = palette.potential;
+    let kinetic_color = egui::Color32::from_rgb(255, 150, 30);
+    let line_h = font.size * 1.3;
+    let bar_h = font.size * 0.9;
+    let width = (rect.width() - 16.0).clamp(40.0, 18.0 * font.size);
+    let height = 2.0 * line_h + bar_h + small.size * 1.3 + 12.0;
+    let panel = egui::Rect::from_min_size(
+        egui::pos2(rect.left() + 8.0, rect.bottom() - 8.0 - height),
+        egui::vec2(width + 12.0, height),
+    );
+    painter.rect_filled(panel, 4.0, egui::Color32::from_black_alpha(170));
+    let left = panel.left() + 6.0;
+    let mut y = panel.top() + 4.0;
+    painter.text(
+        egui::pos2(left, y),
+        egui::Align2::LEFT_TOP,
+        "energy, from the bottom of V [1/s²]",
+        font.clone(),
+        text_color,
+    );
+    y += line_h;
+    let bar = egui::Rect::from_min_size(egui::pos2(left, y), egui::vec2(width, bar_h));
+    painter.rect_filled(bar, 2.0, egui::Color32::from_gray(40));
+    let full = split.full_scale();
+    if full > 0.0 && full.is_finite() {
+        let x_of = |v: f64| bar.left() + (v / full).clamp(0.0, 1.0) as f32 * width;
+        let potential_end = x_of(split.potential);
+        painter.rect_filled(
+            egui::Rect::from_x_y_ranges(bar.left()..=potential_end, bar.y_range()),
+            0.0,
+            potential_color,
+        );
+        painter.rect_filled(
+            egui::Rect::from_x_y_ranges(potential_end..=x_of(split.total()), bar.y_range()),
+            0.0,
+            kinetic_color,
+        );
+        if let Some(top) = split.top.filter(|&t| t <= full) {
+            let x = x_of(top);
+            painter.line_segment(
+                [
+                    egui::pos2(x, bar.top() - 3.0),
+                    egui::pos2(x, bar.bottom() + 3.0),
+                ],
+                egui::Stroke::new(2.0, egui::Color32::WHITE),
+            );
+        }
+    }
+    y += bar_h + 4.0;
+    let mut x = left;
+    for (text, color) in [
+        (
+            format!("V − min V = {}", format_si(split.potential)),
+            potential_color,
+        ),
+        (
+            format!("  φ'²/2 = {}", format_si(split.kinetic)),
+            kinetic_color,
+        ),
+        (
+            format!("  E − min V = {}", format_si(split.total())),
+            text_color,
+        ),
+    ] {
+        let r = painter.text(
+            egui::pos2(x, y),
+            egui::Align2::LEFT_TOP,
+            text,
+            font.clone(),
+            color,
+        );
+        x = r.right();
+    }
+    y += line_h;
+    let joules = split.i11_kg_m2 * split.total();
+    let top = split.top.map_or(String::new(), |t| {
+        format!("; white mark: top of V, {}", format_si(t))
+    });
+    painter.text(
+        egui::pos2(left, y),
+        egui::Align2::LEFT_TOP,
+        format!(
+            "× I11 = {} kg m²: E − min V = {} J{top}",
+            format_si(split.i11_kg_m2),
+            format_si(joules)
+        ),
+        small,
+        text_color,
+    );
 }
 
 /// The overlay's line on the bearing reaction at P: the magnitude, and how it compares with
@@ -166,6 +474,20 @@ pub fn reaction_label(reaction_n: f64, weight_n: f64) -> String {
     } else {
         format!("reaction |F| = {magnitude} N")
     }
+}
+
+/// Three significant figures: plain from 0.01 to 10⁵ (0.0102, 1.36, 93.3, 12345), with an
+/// exponent outside (6.47e-3).
+pub fn significant(value: f64) -> String {
+    let magnitude = value.abs();
+    if magnitude == 0.0 {
+        return "0".to_owned();
+    }
+    if !(0.01..1e5).contains(&magnitude) {
+        return format!("{value:.2e}");
+    }
+    let decimals = (2 - magnitude.log10().floor() as i32).clamp(0, 4) as usize;
+    format!("{value:.decimals$}")
 }
 
 /// Three significant figures, in plain notation from 0.01 to 10⁵ and scientific outside.
@@ -188,6 +510,108 @@ fn format_si(value: f64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::physics::{Coefficients, Preset};
+
+    #[test]
+    fn the_energy_split_adds_up_and_starts_at_the_bottom_of_v() {
+        for preset in Preset::ALL {
+            let p = preset.params();
+            let portrait = PhasePortrait::new(Coefficients::from(&p));
+            let c = portrait.coefficients;
+            let lowest = portrait
+                .equilibria
+                .iter()
+                .min_by(|a, b| a.energy.total_cmp(&b.energy))
+                .unwrap();
+            // V − min V ≥ 0 everywhere (min V is the minimum), and 0 at the lowest point.
+            for k in 0..720 {
+                let phi = -std::f64::consts::PI + std::f64::consts::TAU * f64::from(k) / 720.0;
+                let y = State::new(phi, 1.5);
+                let split = EnergySplit::new(&portrait, y, 2.0);
+                assert!(split.potential >= 0.0);
+                let e = c.energy(y) - lowest.energy;
+                let tolerance = 1e-12 * c.scale();
+                assert!(
+                    (split.total() - e).abs() <= tolerance,
+                    "{preset:?} φ = {phi}"
+                );
+                assert_eq!(split.kinetic, 1.125);
+                let top = split.top.unwrap();
+                assert!(
+                    split.potential <= top + tolerance,
+                    "{preset:?}: above the top"
+                );
+                assert_eq!(
+                    split.full_scale(),
+                    split.total(),
+                    "E − min V: the whole bar"
+                );
+            }
+            let rest = EnergySplit::new(&portrait, State::new(lowest.phi_rad, 0.0), 2.0);
+            assert!(rest.total().abs() <= 1e-12 * c.scale(), "{preset:?}");
+            // Exactly at rest at the bottom, the bar's scale is the top of V.
+            let exactly = EnergySplit {
+                kinetic: 0.0,
+                potential: 0.0,
+                ..rest
+            };
+            assert_eq!(exactly.full_scale(), exactly.top.unwrap());
+        }
+        // A constant potential (no gravity, no support rate): everything from zero, no top.
+        let p = Preset::FigureEight
+            .params()
+            .with(crate::physics::ParamField::G, 0.0)
+            .and_then(|p| p.with(crate::physics::ParamField::Omega2, 0.0))
+            .unwrap();
+        let portrait = PhasePortrait::new(Coefficients::from(&p));
+        let split = EnergySplit::new(&portrait, State::new(1.0, 2.0), 1.0);
+        assert_eq!(
+            (split.potential, split.top, split.kinetic),
+            (0.0, None, 2.0)
+        );
+    }
+
+    #[test]
+    fn values_keep_three_significant_figures() {
+        assert_eq!(significant(0.0102), "0.0102");
+        assert_eq!(significant(1.3649), "1.36");
+        assert_eq!(significant(93.34), "93.3");
+        assert_eq!(significant(12345.6), "12346");
+        assert_eq!(significant(6.47e-3), "6.47e-3");
+        assert_eq!(significant(-2.5e7), "-2.50e7");
+        assert_eq!(significant(0.0), "0");
+    }
+
+    #[test]
+    fn the_overlays_read_back_by_key() {
+        let mut o = SceneOverlays::default();
+        for key in SceneOverlays::KEYS {
+            let flag = o.flag_mut(key).unwrap();
+            *flag = !*flag;
+        }
+        assert_eq!(
+            o,
+            SceneOverlays {
+                trail: true,
+                axes: true,
+                phi_arc: true,
+                omega_arrows: true,
+                energy_bar: false,
+            }
+        );
+        let json = serde_json::to_value(SceneOverlays::default()).unwrap();
+        let mut keys: Vec<&str> = json
+            .as_object()
+            .unwrap()
+            .keys()
+            .map(String::as_str)
+            .collect();
+        keys.sort_unstable();
+        let mut expected = SceneOverlays::KEYS.to_vec();
+        expected.sort_unstable();
+        assert_eq!(keys, expected);
+        assert!(o.flag_mut("nonsense").is_none());
+    }
 
     #[test]
     fn the_label_carries_the_magnitude() {
