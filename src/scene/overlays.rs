@@ -148,27 +148,8 @@ impl Overlays {
         let at = |v: DVec3| support.transform_point3(v);
         let a = p.a_m();
         let (_, x_hi) = dims.shaft_span_m(p);
-        let line_radius_m = 0.45 * dims.shaft_radius_m;
+        let line_radius_m = 0.7 * dims.shaft_radius_m;
         let omega_radius_m = 1.25 * dims.shaft_radius_m;
-        let (n1, n2) = if choice.axes {
-            let top_m = dims
-                .disc_reach_m(p)
-                .max(dims.bearing_radius_m)
-                .max(0.25 * size)
-                + 0.25 * size;
-            (
-                Some(Segment {
-                    from_m: at(DVec3::new(x_hi, a, 0.0)),
-                    to_m: at(DVec3::new(x_hi + 0.35 * size, a, 0.0)),
-                }),
-                Some(Segment {
-                    from_m: DVec3::ZERO,
-                    to_m: DVec3::new(0.0, 0.0, top_m),
-                }),
-            )
-        } else {
-            (None, None)
-        };
         let omega1 = y.dphi_rad_per_s;
         let omega2 = p.omega2_rad_per_s();
         let (omega1_arrow, omega2_arrow) = if choice.omega_arrows {
@@ -197,6 +178,36 @@ impl Overlays {
                             to_m: pivot,
                         }
                     }
+                }),
+            )
+        } else {
+            (None, None)
+        };
+        // The axes: n1 on from the shaft's outer end, n2 up from the arm; each reaching past
+        // the ω arrow along it, if that is drawn (so that its head and label stay clear).
+        let (n1, n2) = if choice.axes {
+            let beyond_omega1_m = omega1_arrow.map_or(f64::NEG_INFINITY, |s| {
+                let tip = support.inverse().transform_point3(s.to_m);
+                tip.x + 0.15 * size
+            });
+            let n1_tip_m = (x_hi + 0.35 * size).max(beyond_omega1_m);
+            let beyond_omega2_m = omega2_arrow.map_or(f64::NEG_INFINITY, |s| {
+                s.to_m.z.max(s.from_m.z) + 0.15 * size
+            });
+            let top_m = (dims
+                .disc_reach_m(p)
+                .max(dims.bearing_radius_m)
+                .max(0.25 * size)
+                + 0.25 * size)
+                .max(beyond_omega2_m);
+            (
+                Some(Segment {
+                    from_m: at(DVec3::new(x_hi, a, 0.0)),
+                    to_m: at(DVec3::new(n1_tip_m, a, 0.0)),
+                }),
+                Some(Segment {
+                    from_m: DVec3::ZERO,
+                    to_m: DVec3::new(0.0, 0.0, top_m),
                 }),
             )
         } else {
@@ -532,6 +543,15 @@ mod tests {
         assert!(in_support.transform_point3(n1.to_m).x > in_support.transform_point3(n1.from_m).x);
         assert!(n2.from_m.truncate().length() < 1e-12 && n2.to_m.truncate().length() < 1e-12);
         assert!(n2.to_m.z > n2.from_m.z);
+        // Each axis reaches past the ω arrow along it.
+        for dphi in [0.5, 300.0, -300.0] {
+            let o = Overlays::new(&p, State::new(0.0, dphi), 1.0, all(), Vec::new(), [1.0; 4]);
+            let (n1, n2) = (o.n1.unwrap(), o.n2.unwrap());
+            let (w1, w2) = (o.omega1.unwrap(), o.omega2.unwrap());
+            let x = |q: DVec3| in_support.transform_point3(q).x;
+            assert!(x(n1.to_m) > x(w1.to_m).max(x(w1.from_m)), "φ' = {dphi}");
+            assert!(n2.to_m.z > w2.to_m.z.max(w2.from_m.z));
+        }
         let texts: Vec<String> = o.labels().into_iter().map(|l| l.text).collect();
         for t in ["n1", "n2"] {
             assert!(texts.iter().any(|x| x == t), "{texts:?}");

@@ -119,8 +119,8 @@ pub mod colors {
     pub const OMEGA2: [f32; 4] = [0.95, 0.75, 0.02, 1.0];
     /// The angle φ: its arc and the line from the shaft to C (cyan).
     pub const PHI: [f32; 4] = [0.02, 0.65, 0.95, 1.0];
-    /// The angle φ's reference, straight down from the shaft (grey).
-    pub const PHI_REFERENCE: [f32; 4] = [0.5, 0.5, 0.52, 1.0];
+    /// The angle φ's reference, straight down from the shaft (pale cyan).
+    pub const PHI_REFERENCE: [f32; 4] = [0.40, 0.72, 0.90, 1.0];
     /// The ground plate.
     pub const GROUND: [f32; 4] = [0.05, 0.05, 0.055, 1.0];
     /// The ground's grid.

@@ -364,7 +364,7 @@ fn labels_ui(ui: &egui::Ui, rect: egui::Rect, camera: &Camera, labels: &[Label])
 }
 
 /// The energy bar in the view's bottom-left corner: V(φ) − min V and φ'²/2 side by side on
-/// a bar of fixed length (the larger of E − min V and the top of V, marked), the values in
+/// a bar of fixed length E − min V (the top of V marked where it is below E), the values in
 /// 1/s² and, times I11, the total in joules.
 fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: &Palette) {
     let painter = ui.painter_at(rect);
@@ -373,9 +373,54 @@ fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: 
     let text_color = ui.visuals().text_color();
     let potential_color = palette.potential;
     let kinetic_color = egui::Color32::from_rgb(255, 150, 30);
+    let full = split.full_scale();
+    let text = |t: String, f: &egui::FontId, c| painter.layout_no_wrap(t, f.clone(), c);
+    let title = text(
+        "energy from the bottom of V [1/s²]".to_owned(),
+        &font,
+        text_color,
+    );
+    let values = [
+        text(
+            format!("V − min V = {}", significant(split.potential)),
+            &font,
+            potential_color,
+        ),
+        text(
+            format!("   φ'²/2 = {}", significant(split.kinetic)),
+            &font,
+            kinetic_color,
+        ),
+        text(
+            format!("   E − min V = {}", significant(split.total())),
+            &font,
+            text_color,
+        ),
+    ];
+    let top = match split.top {
+        Some(t) if t <= full => format!(" · top of V {} (white mark)", significant(t)),
+        Some(t) => format!(" · top of V {} (above E: it swings)", significant(t)),
+        None => String::new(),
+    };
+    let joules = text(
+        format!(
+            "× I11 = {} kg m²: {} J{top}",
+            significant(split.i11_kg_m2),
+            significant(split.i11_kg_m2 * split.total())
+        ),
+        &small,
+        ui.visuals().weak_text_color(),
+    );
+    let values_width: f32 = values.iter().map(|g| g.size().x).sum();
     let line_h = font.size * 1.3;
     let bar_h = font.size * 0.9;
-    let width = (rect.width() - 16.0).clamp(40.0, 18.0 * font.size);
+    let width = title
+        .size()
+        .x
+        .max(values_width)
+        .max(joules.size().x)
+        .min(rect.width() - 28.0)
+        .max(40.0);
     let height = 2.0 * line_h + bar_h + small.size * 1.3 + 12.0;
     let panel = egui::Rect::from_min_size(
         egui::pos2(rect.left() + 8.0, rect.bottom() - 8.0 - height),
@@ -384,17 +429,10 @@ fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: 
     painter.rect_filled(panel, 4.0, egui::Color32::from_black_alpha(170));
     let left = panel.left() + 6.0;
     let mut y = panel.top() + 4.0;
-    painter.text(
-        egui::pos2(left, y),
-        egui::Align2::LEFT_TOP,
-        "energy, from the bottom of V [1/s²]",
-        font.clone(),
-        text_color,
-    );
+    painter.galley(egui::pos2(left, y), title, text_color);
     y += line_h;
     let bar = egui::Rect::from_min_size(egui::pos2(left, y), egui::vec2(width, bar_h));
     painter.rect_filled(bar, 2.0, egui::Color32::from_gray(40));
-    let full = split.full_scale();
     if full > 0.0 && full.is_finite() {
         let x_of = |v: f64| bar.left() + (v / full).clamp(0.0, 1.0) as f32 * width;
         let potential_end = x_of(split.potential);
@@ -421,45 +459,13 @@ fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: 
     }
     y += bar_h + 4.0;
     let mut x = left;
-    for (text, color) in [
-        (
-            format!("V − min V = {}", format_si(split.potential)),
-            potential_color,
-        ),
-        (
-            format!("  φ'²/2 = {}", format_si(split.kinetic)),
-            kinetic_color,
-        ),
-        (
-            format!("  E − min V = {}", format_si(split.total())),
-            text_color,
-        ),
-    ] {
-        let r = painter.text(
-            egui::pos2(x, y),
-            egui::Align2::LEFT_TOP,
-            text,
-            font.clone(),
-            color,
-        );
-        x = r.right();
+    for galley in values {
+        let w = galley.size().x;
+        painter.galley(egui::pos2(x, y), galley, text_color);
+        x += w;
     }
     y += line_h;
-    let joules = split.i11_kg_m2 * split.total();
-    let top = split.top.map_or(String::new(), |t| {
-        format!("; white mark: top of V, {}", format_si(t))
-    });
-    painter.text(
-        egui::pos2(left, y),
-        egui::Align2::LEFT_TOP,
-        format!(
-            "× I11 = {} kg m²: E − min V = {} J{top}",
-            format_si(split.i11_kg_m2),
-            format_si(joules)
-        ),
-        small,
-        text_color,
-    );
+    painter.galley(egui::pos2(left, y), joules, text_color);
 }
 
 /// The overlay's line on the bearing reaction at P: the magnitude, and how it compares with
