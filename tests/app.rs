@@ -208,6 +208,48 @@ fn ui_snapshot() {
 }
 
 #[test]
+fn the_scene_overlays_menu_toggles_what_is_saved() {
+    let mut h = Harness::builder()
+        .with_size(SIZE)
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+            app.attach(cc);
+            app
+        });
+    h.run_steps(2);
+    let before = h.state().view().scene_overlays;
+    assert!(!before.trail && !before.axes && !before.phi_arc && !before.omega_arrows);
+    assert!(before.energy_bar, "the energy bar is on by default");
+    for (item, expected) in [
+        ("trail of C", [true, false, false, false, true]),
+        ("axes n1, n2", [true, true, false, false, true]),
+        ("angle φ", [true, true, true, false, true]),
+        ("ω1, ω2 arrows", [true, true, true, true, true]),
+        ("energy bar", [true, true, true, true, false]),
+    ] {
+        if h.query_by_label(item).is_none() {
+            h.get_by_label("overlays").click();
+            h.run_steps(2);
+        }
+        h.get_by_label(item).click();
+        h.run_steps(2);
+        let o = h.state().view().scene_overlays;
+        assert_eq!(
+            [o.trail, o.axes, o.phi_arc, o.omega_arrows, o.energy_bar],
+            expected,
+            "after {item}"
+        );
+    }
+    // Saved with the settings, and read back.
+    let stored = serde_json::to_string(&h.state().settings()).unwrap();
+    let (back, notice) = settings_from_storage(Some(&stored));
+    assert_eq!(notice, None);
+    assert_eq!(back.view.scene_overlays, h.state().view().scene_overlays);
+}
+
+#[test]
 fn keyboard_shortcuts_toggle_modes_and_open_help() {
     let mut h = harness(Settings::default());
     h.run_steps(2);

@@ -339,6 +339,63 @@ pub fn tube(points: &[Vec3], radius: f32, sides: u32) -> Mesh {
     m
 }
 
+/// A flat strip of half-width w along the polyline `points`, turned to face `eye` (each
+/// point's cross direction is across both the line and the view): a line of constant width
+/// on screen-facing triangles, two per segment, one-sided (a decal, not a solid) — the trail
+/// of C, six times fewer triangles than a tube, which counts on a CPU rasterizer. Points
+/// closer than 10⁻⁴ w to the previous one are skipped; fewer than two distinct points, a
+/// width ≤ 0, or an eye on the line give an empty mesh.
+pub fn ribbon(points: &[Vec3], half_width: f32, eye: Vec3) -> Mesh {
+    let mut path: Vec<Vec3> = Vec::with_capacity(points.len());
+    for &p in points {
+        if p.is_finite()
+            && path
+                .last()
+                .is_none_or(|&q: &Vec3| (p - q).length() > 1e-4 * half_width)
+        {
+            path.push(p);
+        }
+    }
+    let mut m = Mesh::default();
+    if path.len() < 2 || half_width.is_nan() || half_width <= 0.0 {
+        return m;
+    }
+    let last = path.len() - 1;
+    let mut pairs = Vec::with_capacity(path.len());
+    let mut previous = Vec3::ZERO;
+    for (i, &p) in path.iter().enumerate() {
+        let ahead = path[(i + 1).min(last)] - path[i];
+        let behind = path[i] - path[i.saturating_sub(1)];
+        let tangent = (ahead.normalize_or_zero() + behind.normalize_or_zero()).normalize_or_zero();
+        let towards_eye = (eye - p).normalize_or_zero();
+        let mut across = tangent.cross(towards_eye).normalize_or_zero();
+        if across == Vec3::ZERO {
+            continue; // seen end-on here (or a reversal): no width to draw
+        }
+        // No half-turn between neighbours where the line runs towards the eye.
+        if across.dot(previous) < 0.0 {
+            across = -across;
+        }
+        previous = across;
+        let left = m.vertex(p - half_width * across, towards_eye);
+        let right = m.vertex(p + half_width * across, towards_eye);
+        pairs.push((left, right));
+    }
+    for w in pairs.windows(2) {
+        let ((l0, r0), (l1, r1)) = (w[0], w[1]);
+        // Each triangle wound to face the eye (the cross direction may have been turned).
+        for [a, b, c] in [[l0, r0, r1], [l0, r1, l1]] {
+            let [pa, pb, pc] = [a, b, c].map(|i| Vec3::from(m.positions[i as usize]));
+            if (pb - pa).cross(pc - pa).dot(eye - pa) >= 0.0 {
+                m.triangle(a, b, c);
+            } else {
+                m.triangle(a, c, b);
+            }
+        }
+    }
+    m
+}
+
 /// A flat disc of radius 1 in the plane z = 0, facing +z (one-sided: a decal, not a solid),
 /// `segments` round: the ground shadow, whose shader fades it out towards the edge.
 pub fn flat_disc(segments: u32) -> Mesh {
@@ -758,5 +815,38 @@ mod tests {
         assert!((hi.x - r).abs() < 1e-6 && (lo.x + r).abs() < 1e-6);
         let (_, sectors_hi) = mesh_of(MeshKind::DiscEven, r).bounds();
         assert!(sectors_hi.z < hi.z, "the rim stands out of the face");
+    }
+
+    #[test]
+    fn a_ribbon_faces_the_eye_at_its_width() {
+        let points: Vec<Vec3> = (0..=100)
+            .map(|i| {
+                let a = 0.06 * i as f32;
+                Vec3::new(a.cos(), a.sin(), 0.2 * a)
+            })
+            .collect();
+        let eye = Vec3::new(3.0, -4.0, 2.0);
+        let w = 0.01;
+        let m = ribbon(&points, w, eye);
+        check_normals(&m);
+        check_winding(&m);
+        assert_eq!(m.positions.len(), 2 * points.len());
+        assert_eq!(m.triangle_count(), 2 * (points.len() - 1));
+        for t in m.indices.chunks_exact(3) {
+            let [a, b, c] = [t[0], t[1], t[2]].map(|i| Vec3::from(m.positions[i as usize]));
+            let face = (b - a).cross(c - a);
+            assert!(
+                face.dot(eye - a) > 0.0,
+                "a triangle turned away from the eye"
+            );
+        }
+        // Each pair of vertices straddles its point, 2w apart.
+        for (k, pair) in m.positions.chunks_exact(2).enumerate() {
+            let (l, r) = (Vec3::from(pair[0]), Vec3::from(pair[1]));
+            assert!(((l + r) * 0.5 - points[k]).length() < 1e-6);
+            assert!(((r - l).length() - 2.0 * w).abs() < 1e-6);
+        }
+        assert!(ribbon(&points[..1], w, eye).indices.is_empty());
+        assert!(ribbon(&points, 0.0, eye).indices.is_empty());
     }
 }

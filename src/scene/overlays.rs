@@ -93,7 +93,7 @@ pub struct Overlays {
     pub line_radius_m: f64,
     /// Radius of the ω arrows' shafts (over the shaft ω1 runs along) [m].
     pub omega_radius_m: f64,
-    /// Radius of the trail's tube [m].
+    /// Half the width of the trail's strip [m].
     pub trail_radius_m: f64,
 }
 
@@ -268,10 +268,12 @@ impl Overlays {
             frame.tubes.push((arc, colors::PHI));
         }
         if self.trail_m.len() >= 2 {
-            let trail = mesh::tube(
+            // A screen-facing strip (two triangles a point) rather than a tube (twelve).
+            let eye = (frame.camera.eye_m() - target).as_vec3();
+            let trail = mesh::ribbon(
                 &relative_points(&self.trail_m),
                 self.trail_radius_m as f32,
-                6,
+                eye,
             );
             frame.tubes.push((trail, self.trail_color));
         }
