@@ -126,7 +126,7 @@ async function regionStats(page, rect) {
     const colours = new Set();
     for (let i = 0; i < data.length; i += 4) {
       const [r, g, b] = [data[i], data[i + 1], data[i + 2]];
-      // The disc's material (0.75, 0.45, 0.12), lit and shaded: red over green over blue.
+      // The disc's orange sectors (0.80, 0.33, 0.03), lit and shaded: red over green over blue.
       if (r > 90 && r > g + 30 && g > b + 30) {
         orange += 1;
         sx += (i / 4) % image.width;
