@@ -5,6 +5,7 @@
 
 pub mod coefficients;
 pub mod equilibria;
+pub mod free_support;
 pub mod geometry;
 pub mod integrators;
 pub mod orbits;
@@ -13,6 +14,7 @@ pub mod params;
 pub mod period_energy;
 pub mod quadrature;
 pub mod reactions;
+pub mod reduced;
 pub mod regime;
 pub mod roots;
 pub mod transitions;
