@@ -1,7 +1,9 @@
 //! A programmed support speed ω2(t) (physics.md §9): the programmes ([`Drive`]) and the
 //! equation of motion they give ([`DrivenCoefficients`]),
 //!
-//!     φ'' = −k_g sin φ + k_a(t) cos φ + k_c(t) sin φ cos φ − k_s ω2'(t) cos φ,
+//! ```text
+//! φ'' = −k_g sin φ + k_a(t) cos φ + k_c(t) sin φ cos φ − k_s ω2'(t) cos φ,
+//! ```
 //!
 //! with k_c(t) = ω2(t)² N/D, k_a(t) = ω2(t)² · 4 a e sin β/(r² D) and the Euler term's
 //! k_s = 4 [e sin β (x0 + e cos β) + (r²/4) sin β cos β] / (r² D) (dimensionless), in which

@@ -264,8 +264,10 @@ impl FreeSupport {
 
     /// The accelerations (φ1'', φ2'') [rad/s²]: the 2×2 linear solve of physics.md §7,
     ///
-    ///     [ I11  J12 ] [φ1'']   [ ½ Jzz' φ2'² − m g d sin φ1 ]
-    ///     [ J12   K  ] [φ2''] = [ −J12' φ1'² − Jzz' φ1' φ2'  ],
+    /// ```text
+    /// [ I11  J12 ] [φ1'']   [ ½ Jzz' φ2'² − m g d sin φ1 ]
+    /// [ J12   K  ] [φ2''] = [ −J12' φ1'² − Jzz' φ1' φ2'  ],
+    /// ```
     ///
     /// solved by eliminating φ2'' (the Schur complement μ = I11 − J12²/K > 0: the mass
     /// matrix is positive definite), so that as J2 → ∞ φ1'' tends to the §2 acceleration

@@ -1,7 +1,9 @@
 //! The free support's reduced system at fixed p2 (Routh; physics.md §7): one degree of
 //! freedom φ = φ1 with the exact energy integral ½ μ(φ) φ'² + U_eff(φ) = E,
 //!
-//!     K(φ) = J2 + Jzz(φ),   μ(φ) = I11 − J12²/K,   U_eff(φ) = p2²/(2K) + m g z_C.
+//! ```text
+//! K(φ) = J2 + Jzz(φ),   μ(φ) = I11 − J12²/K,   U_eff(φ) = p2²/(2K) + m g z_C.
+//! ```
 //!
 //! Its phase plane (φ, φ') has exact level curves φ' = ±√(2 (E − U_eff)/μ), relative
 //! equilibria where U_eff' = 0 (centres where U_eff'' > 0, saddles where U_eff'' < 0),

@@ -8,8 +8,10 @@
 //! identically and p2 is carried unchanged: it is conserved exactly (to the last bit), not
 //! just to the integrator's error. H = ½ pᵀ M⁻¹ p + m g z_C with M = [[I11, J12], [J12, K]]:
 //!
-//!     φ1' = (p1 − (J12/K) p2) / μ,   φ2' = (p2 − J12 φ1') / K,   μ = I11 − J12²/K,
-//!     p1' = J12' φ1' φ2' + ½ Jzz' φ2'² − m g d sin φ1.
+//! ```text
+//! φ1' = (p1 − (J12/K) p2) / μ,   φ2' = (p2 − J12 φ1') / K,   μ = I11 − J12²/K,
+//! p1' = J12' φ1' φ2' + ½ Jzz' φ2'² − m g d sin φ1.
+//! ```
 //!
 //! The implicit stage equations are solved by fixed-point iteration, started from the last
 //! step's collocation polynomial extrapolated (an O(h²) guess); at h ω ≤ 0.1 it contracts by
