@@ -276,6 +276,12 @@ fn bad_drive_input_names_the_flag_and_the_range() {
             "--drive",
             "constant, ramp, modulated",
         ),
+        // A free support has no programmed speed.
+        (
+            with(&[&ramp[..], &["--support", "free", "--j2", "0.01"]].concat()),
+            "--drive ramp",
+            "--support driven",
+        ),
     ];
     for (args, flag, allowed) in cases {
         let err = refused(&args);

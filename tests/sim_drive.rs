@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap
 
 use gyrorotor::physics::integrators::{
-    AdaptiveOptions, Dop853, integrate_driven_symplectic_samples,
+    AdaptiveOptions, Dop853Driven, integrate_driven_symplectic_samples,
 };
 use gyrorotor::physics::{Drive, DrivenCoefficients, ParamValues, Params, Preset, State};
 use gyrorotor::sim::{DT_S, Intent, Sim};
@@ -91,7 +91,8 @@ fn the_live_ramp_is_the_fixed_step_integrator_and_is_accurate() {
                 && (live.dphi_rad_per_s - fixed.dphi_rad_per_s).abs() < 1e-10,
             "{live:?} vs {fixed:?}"
         );
-        let mut exact = Dop853::new(d, 0.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
+        let mut exact =
+            Dop853Driven::new(d, 0.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
         let exact = exact.advance_to(10.0).unwrap();
         let off = (live.phi_rad - exact.phi_rad)
             .abs()

@@ -8,6 +8,7 @@ mod atlas;
 mod bifurcation;
 mod drive;
 mod figure;
+mod free_support;
 mod output;
 mod period_energy;
 mod poincare;

@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{Command, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use crate::physics::free_support::Support;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples, step_size,
 };
@@ -80,10 +81,22 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
     let coefficients = Coefficients::from_params(params);
     match command {
         Command::Presets => Ok(presets()),
-        Command::Equilibria => json(&equilibria(params, coefficients)),
-        Command::Simulate(args) => match args.drive.resolve()? {
-            crate::physics::Drive::Constant => simulate(coefficients, args),
-            drive => super::drive::simulate_driven(params, drive, args),
+        Command::Equilibria(args) => match args.resolve()? {
+            Support::Driven => json(&equilibria(params, coefficients)),
+            Support::Free { j2_kg_m2 } => {
+                super::free_support::equilibria_free(params, args, j2_kg_m2)
+            }
+        },
+        Command::Simulate(args) => match (args.support.resolve()?, args.drive.resolve()?) {
+            (Support::Driven, crate::physics::Drive::Constant) => simulate(coefficients, args),
+            (Support::Driven, drive) => super::drive::simulate_driven(params, drive, args),
+            (Support::Free { j2_kg_m2 }, crate::physics::Drive::Constant) => {
+                super::free_support::simulate_free(params, args, j2_kg_m2)
+            }
+            (Support::Free { .. }, drive) => Err(UsageError(format!(
+                "error: '--drive {}' needs '--support driven' (a free support has no programmed speed); allowed with --support free: --drive constant",
+                drive.name()
+            ))),
         },
         Command::Poincare(args) => super::poincare::poincare(params, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
@@ -150,7 +163,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
+                AdaptiveOptions::with_tolerance(args.tol),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

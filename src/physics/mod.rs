@@ -6,6 +6,7 @@
 pub mod coefficients;
 pub mod drive;
 pub mod equilibria;
+pub mod free_support;
 pub mod geometry;
 pub mod integrators;
 pub mod orbits;
@@ -15,6 +16,7 @@ pub mod period_energy;
 pub mod poincare;
 pub mod quadrature;
 pub mod reactions;
+pub mod reduced;
 pub mod regime;
 pub mod roots;
 pub mod transitions;

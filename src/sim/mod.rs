@@ -4,6 +4,7 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod free_support;
 pub mod poincare_work;
 pub mod portrait;
 pub mod trajectory;
@@ -14,6 +15,7 @@ use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortr
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};

@@ -102,33 +102,74 @@ pub struct Sample {
 
 type Vec2 = [f64; 2];
 
-/// A DOP853 integration in progress: the current point, the last step and its stages.
+/// A first-order system y' = f(t, y) of N components that the adaptive integrator can solve.
+/// Autonomous systems ignore t. A time-dependent one may name breakpoints (where a time
+/// derivative of f jumps, as at the end of a ramp of ω2): a step lands on them exactly rather
+/// than crossing them.
 ///
-/// Generic over the equation: [`Coefficients`] (constant ω2, the default) or a driven
-/// equation ([`crate::physics::DrivenCoefficients`]), whose stages are evaluated at their own
-/// times t + c_i h. A step never crosses the equation's next breakpoint (the end of a ramp):
-/// it lands on it exactly and goes on from there.
+/// Components flagged in [`Self::ANGLES`] are angles: their size for the relative error
+/// control is capped at π (an angle is not wrapped, and many turns must not loosen the
+/// control), and whole turns are taken out of them between steps (so their rounding stays
+/// that of a fresh trajectory); the integrator reports them continuous.
+pub trait OdeSystem<const N: usize> {
+    /// Which components are angles.
+    const ANGLES: [bool; N];
+    /// The right-hand side f(t, y).
+    fn rhs(&self, t_s: f64, y: &[f64; N]) -> [f64; N];
+    /// The first breakpoint after `t_s`, if any (none for an autonomous system).
+    #[inline(always)]
+    fn next_breakpoint_s(&self, _t_s: f64) -> Option<f64> {
+        None
+    }
+}
+
+/// The one-degree-of-freedom system (φ, φ') of physics.md §2.
+impl OdeSystem<2> for Coefficients {
+    const ANGLES: [bool; 2] = [true, false];
+    #[inline]
+    fn rhs(&self, _t_s: f64, y: &Vec2) -> Vec2 {
+        [y[1], self.acceleration(y[0])]
+    }
+}
+
+/// The one-degree-of-freedom system under a programmed support speed ω2(t) (physics.md §9).
+impl OdeSystem<2> for crate::physics::DrivenCoefficients {
+    const ANGLES: [bool; 2] = [true, false];
+    #[inline]
+    fn rhs(&self, t_s: f64, y: &Vec2) -> Vec2 {
+        [y[1], self.acceleration_at(t_s, y[0])]
+    }
+    #[inline]
+    fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
+        self.drive().next_breakpoint_s(t_s)
+    }
+}
+
+/// A DOP853 integration in progress of an N-component [`OdeSystem`]: the current point, the
+/// last step and its stages. [`Dop853`] is the one of physics.md §2 (states [`State`]); the
+/// free support's (physics.md §7) is [`crate::physics::free_support::Dop853Free`].
 #[derive(Clone, Debug)]
-pub struct Dop853<F = Coefficients> {
-    field: F,
+pub struct Dop853Solver<S, const N: usize> {
+    system: S,
     options: AdaptiveOptions,
     t: f64,
-    /// Current state; φ is kept within about one turn of 0 (see `turns`).
-    y: Vec2,
-    /// Whole turns taken out of φ: the continuous angle is y[0] + 2π · turns. Keeping the
-    /// integrated angle small keeps its rounding error (and so the energy error) at the level
-    /// of a fresh trajectory however many turns a rotation has made.
-    turns: f64,
-    f: Vec2,
+    /// Current state; angles are kept within about one turn of 0 (see `turns`).
+    y: [f64; N],
+    /// Whole turns taken out of each angle: the continuous angle is y[i] + 2π · turns[i]
+    /// (0 for the other components). Keeping the integrated angle small keeps its rounding
+    /// error (and so the energy error) at the level of a fresh trajectory however many turns
+    /// a rotation has made.
+    turns: [f64; N],
+    f: [f64; N],
     /// Proposed size of the next step.
     h_abs: f64,
     t_old: f64,
-    y_old: Vec2,
+    y_old: [f64; N],
     h_previous: f64,
     /// Stages of the last accepted step (0..=12) and the dense-output stages (13..16).
-    k: [Vec2; 16],
+    k: [[f64; N]; 16],
     /// Dense-output polynomial of the last step, computed on first use.
-    dense: Option<[Vec2; 7]>,
+    dense: Option<[[f64; N]; 7]>,
     steps: u64,
     evaluations: u64,
     /// Whether the current step has been rejected at least once.
@@ -137,12 +178,52 @@ pub struct Dop853<F = Coefficients> {
     attempt_t_new: f64,
 }
 
-impl<F: EquationOfMotion> Dop853<F> {
+/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2).
+pub type Dop853 = Dop853Solver<Coefficients, 2>;
+
+/// The DOP853 integration under a programmed support speed ω2(t) (physics.md §9): the stages
+/// at their own times t + c_i h, a step never across the end of a ramp.
+pub type Dop853Driven = Dop853Solver<crate::physics::DrivenCoefficients, 2>;
+
+impl<S: OdeSystem<2>> Dop853Solver<S, 2> {
     /// Starts an integration at time `t0_s` from `y0`.
     pub fn new(
-        coefficients: F,
+        coefficients: S,
         t0_s: f64,
         y0: State,
+        options: AdaptiveOptions,
+    ) -> Result<Self, AdaptiveError> {
+        Self::start(coefficients, t0_s, [y0.phi_rad, y0.dphi_rad_per_s], options)
+    }
+
+    /// Current state (φ continuous).
+    pub fn state(&self) -> State {
+        let [phi, dphi] = self.y_continuous();
+        State::new(phi, dphi)
+    }
+
+    /// The state at a time within the last step, [previous_t_s, t_s], from the seventh-order
+    /// dense output (three extra stages, computed once per step on first use).
+    pub fn dense_state(&mut self, t_s: f64) -> State {
+        let [phi, dphi] = self.dense_y(t_s);
+        State::new(phi, dphi)
+    }
+
+    /// Integrates up to exactly `t_s`, returning the state there.
+    pub fn advance_to(&mut self, t_s: f64) -> Result<State, AdaptiveError> {
+        while self.t < t_s {
+            self.step(t_s)?;
+        }
+        Ok(self.state())
+    }
+}
+
+impl<S: OdeSystem<N>, const N: usize> Dop853Solver<S, N> {
+    /// Starts an integration of `system` at time `t0_s` from `y0` (angles as given).
+    pub fn start(
+        system: S,
+        t0_s: f64,
+        y0: [f64; N],
         options: AdaptiveOptions,
     ) -> Result<Self, AdaptiveError> {
         if !(options.rtol >= 1e-14 && options.rtol <= 1e-2) {
@@ -156,19 +237,19 @@ impl<F: EquationOfMotion> Dop853<F> {
         if options.max_step_s.is_nan() || options.max_step_s <= 0.0 {
             return Err(AdaptiveError::InvalidOptions("max_step_s must be > 0"));
         }
-        let y = [y0.phi_rad, y0.dphi_rad_per_s];
+        let y = y0;
         let mut solver = Self {
-            field: coefficients,
+            system,
             options,
             t: t0_s,
             y,
-            turns: 0.0,
-            f: [0.0; 2],
+            turns: [0.0; N],
+            f: [0.0; N],
             h_abs: 0.0,
             t_old: t0_s,
             y_old: y,
             h_previous: 0.0,
-            k: [[0.0; 2]; 16],
+            k: [[0.0; N]; 16],
             dense: None,
             steps: 0,
             evaluations: 0,
@@ -180,10 +261,15 @@ impl<F: EquationOfMotion> Dop853<F> {
         Ok(solver)
     }
 
+    /// The system being integrated.
+    pub fn system(&self) -> &S {
+        &self.system
+    }
+
     #[inline]
-    fn rhs(&mut self, t_s: f64, y: Vec2) -> Vec2 {
+    fn rhs(&mut self, t_s: f64, y: [f64; N]) -> [f64; N] {
         self.evaluations += 1;
-        [y[1], self.field.acceleration_at(t_s, y[0])]
+        self.system.rhs(t_s, &y)
     }
 
     /// The time of stage `s` of the attempt of size `h` from t (the last, FSAL stage at the
@@ -197,18 +283,18 @@ impl<F: EquationOfMotion> Dop853<F> {
         }
     }
 
-    /// The equation being integrated.
-    pub fn equation(&self) -> &F {
-        &self.field
-    }
-
     /// Hairer's starting-step heuristic (as in SciPy's `select_initial_step`).
     fn initial_step(&mut self) -> f64 {
         let opts = self.options;
-        let scale = |v: f64| opts.atol + v.abs() * opts.rtol;
-        let rms =
-            |a: Vec2, s: Vec2| ((a[0] / s[0]).powi(2) * 0.5 + (a[1] / s[1]).powi(2) * 0.5).sqrt();
-        let sc = [scale(self.y[0]), scale(self.y[1])];
+        let inv_n = 1.0 / N as f64;
+        let rms = |a: [f64; N], s: [f64; N]| {
+            let mut acc = 0.0;
+            for i in 0..N {
+                acc += (a[i] / s[i]).powi(2) * inv_n;
+            }
+            acc.sqrt()
+        };
+        let sc = self.y.map(|v| opts.atol + v.abs() * opts.rtol);
         let d0 = rms(self.y, sc);
         let d1 = rms(self.f, sc);
         let h0 = if d0 < 1e-5 || d1 < 1e-5 {
@@ -216,9 +302,16 @@ impl<F: EquationOfMotion> Dop853<F> {
         } else {
             0.01 * d0 / d1
         };
-        let y1 = [self.y[0] + h0 * self.f[0], self.y[1] + h0 * self.f[1]];
+        let mut y1 = [0.0; N];
+        for i in 0..N {
+            y1[i] = self.y[i] + h0 * self.f[i];
+        }
         let f1 = self.rhs(self.t + h0, y1);
-        let d2 = rms([f1[0] - self.f[0], f1[1] - self.f[1]], sc) / h0;
+        let mut df = [0.0; N];
+        for i in 0..N {
+            df[i] = f1[i] - self.f[i];
+        }
+        let d2 = rms(df, sc) / h0;
         let h1 = if d1 <= 1e-15 && d2 <= 1e-15 {
             (h0 * 1e-3).max(1e-6)
         } else {
@@ -231,18 +324,27 @@ impl<F: EquationOfMotion> Dop853<F> {
     pub fn t_s(&self) -> f64 {
         self.t
     }
-    /// Current state (φ continuous).
-    pub fn state(&self) -> State {
-        State::new(self.y[0] + TAU * self.turns, self.y[1])
+
+    /// Current state, angles continuous.
+    pub fn y_continuous(&self) -> [f64; N] {
+        let mut out = self.y;
+        for i in 0..N {
+            if S::ANGLES[i] {
+                out[i] = self.y[i] + TAU * self.turns[i];
+            }
+        }
+        out
     }
 
-    /// Takes whole turns out of φ (between steps only: the last step's dense output refers
-    /// to y_old and y in the same turn frame).
+    /// Takes whole turns out of the angles (between steps only: the last step's dense output
+    /// refers to y_old and y in the same turn frame).
     fn normalise_angle(&mut self) {
-        if self.y[0].abs() > PI {
-            let k = (self.y[0] / TAU).round();
-            self.y[0] -= k * TAU;
-            self.turns += k;
+        for i in 0..N {
+            if S::ANGLES[i] && self.y[i].abs() > PI {
+                let k = (self.y[i] / TAU).round();
+                self.y[i] -= k * TAU;
+                self.turns[i] += k;
+            }
         }
     }
     /// Start time of the last accepted step [s].
@@ -260,42 +362,53 @@ impl<F: EquationOfMotion> Dop853<F> {
 
     /// One Runge–Kutta step of size h from (t, y); fills k[0..=12] and returns y_new.
     #[inline]
-    fn rk_step(&mut self, h: f64) -> Vec2 {
+    fn rk_step(&mut self, h: f64) -> [f64; N] {
         self.k[0] = self.f;
         for s in 1..N_STAGES {
             let dy = self.combination(s, h);
             let t_s = self.stage_time(s, h);
-            self.k[s] = self.rhs(t_s, [self.y[0] + dy[0], self.y[1] + dy[1]]);
+            self.k[s] = self.rhs(t_s, self.shifted(dy));
         }
         let dy = self.combination(N_STAGES, h);
-        let y_new = [self.y[0] + dy[0], self.y[1] + dy[1]];
+        let y_new = self.shifted(dy);
         let t_new = self.stage_time(N_STAGES, h);
         self.k[N_STAGES] = self.rhs(t_new, y_new);
         y_new
     }
 
-    /// h Σ_{j<row} A[row][j] k[j], over the non-zero a_ij only.
+    /// y + dy.
     #[inline]
-    fn combination(&self, row: usize, h: f64) -> Vec2 {
-        let mut acc = [0.0; 2];
-        for &j in A_NONZERO[row] {
-            let a = A[row][j];
-            acc[0] += a * self.k[j][0];
-            acc[1] += a * self.k[j][1];
+    fn shifted(&self, dy: [f64; N]) -> [f64; N] {
+        let mut out = [0.0; N];
+        for i in 0..N {
+            out[i] = self.y[i] + dy[i];
         }
-        [h * acc[0], h * acc[1]]
+        out
     }
 
-    fn error_norm(&self, h: f64, y_new: Vec2) -> f64 {
+    /// h Σ_{j<row} A[row][j] k[j], over the non-zero a_ij only.
+    #[inline]
+    fn combination(&self, row: usize, h: f64) -> [f64; N] {
+        let mut acc = [0.0; N];
+        for &j in A_NONZERO[row] {
+            let a = A[row][j];
+            for i in 0..N {
+                acc[i] += a * self.k[j][i];
+            }
+        }
+        acc.map(|v| h * v)
+    }
+
+    fn error_norm(&self, h: f64, y_new: [f64; N]) -> f64 {
         let opts = self.options;
         let mut err5_sq = 0.0;
         let mut err3_sq = 0.0;
-        for i in 0..2 {
+        for i in 0..N {
             let mut magnitude = self.y[i].abs().max(y_new[i].abs());
-            if i == 0 {
-                // φ is an angle: its size for relative control is that of one turn at most,
-                // so that a trajectory that has rotated many times is not integrated less
-                // accurately than a new one.
+            if S::ANGLES[i] {
+                // An angle's size for relative control is that of one turn at most, so that
+                // a trajectory that has rotated many times is not integrated less accurately
+                // than a new one.
                 magnitude = magnitude.min(std::f64::consts::PI);
             }
             let scale = opts.atol + magnitude * opts.rtol;
@@ -312,7 +425,7 @@ impl<F: EquationOfMotion> Dop853<F> {
             return 0.0;
         }
         let denom = err5_sq + 0.01 * err3_sq;
-        h.abs() * err5_sq / (denom * 2.0).sqrt()
+        h.abs() * err5_sq / (denom * N as f64).sqrt()
     }
 
     /// Takes one accepted step forward, never past `t_limit_s` (> t).
@@ -340,7 +453,7 @@ impl<F: EquationOfMotion> Dop853<F> {
         if self.h_abs < min_step || !self.h_abs.is_finite() {
             return Err(AdaptiveError::StepTooSmall { t_s: t });
         }
-        let limit = match self.field.next_breakpoint_s(t) {
+        let limit = match self.system.next_breakpoint_s(t) {
             Some(b) if b < t_limit_s => b,
             _ => t_limit_s,
         };
@@ -350,7 +463,7 @@ impl<F: EquationOfMotion> Dop853<F> {
 
     /// Accepts (returns true) or rejects the attempt of size `h` that gave `y_new`, and
     /// chooses the next step size.
-    fn end_attempt(&mut self, h: f64, y_new: Vec2) -> bool {
+    fn end_attempt(&mut self, h: f64, y_new: [f64; N]) -> bool {
         let err = self.error_norm(h, y_new);
         self.steps += 1;
         if err < 1.0 {
@@ -379,15 +492,16 @@ impl<F: EquationOfMotion> Dop853<F> {
         }
     }
 
-    /// The state at a time within the last step, [previous_t_s, t_s], from the seventh-order
-    /// dense output (three extra stages, computed once per step on first use).
-    pub fn dense_state(&mut self, t_s: f64) -> State {
+    /// The state (angles continuous) at a time within the last step, [previous_t_s, t_s],
+    /// from the seventh-order dense output (three extra stages, computed once per step on
+    /// first use).
+    pub fn dense_y(&mut self, t_s: f64) -> [f64; N] {
         if t_s == self.t {
-            return self.state();
+            return self.y_continuous();
         }
         let h = self.h_previous;
         if h == 0.0 {
-            return self.state();
+            return self.y_continuous();
         }
         let poly = match self.dense {
             Some(p) => p,
@@ -398,33 +512,42 @@ impl<F: EquationOfMotion> Dop853<F> {
             }
         };
         let x = (t_s - self.t_old) / h;
-        let mut acc = [0.0; 2];
+        let mut acc = [0.0; N];
         for (i, f) in poly.iter().rev().enumerate() {
             let w = if i % 2 == 0 { x } else { 1.0 - x };
-            acc[0] = (acc[0] + f[0]) * w;
-            acc[1] = (acc[1] + f[1]) * w;
+            for c in 0..N {
+                acc[c] = (acc[c] + f[c]) * w;
+            }
         }
-        State::new(
-            self.y_old[0] + acc[0] + TAU * self.turns,
-            self.y_old[1] + acc[1],
-        )
+        let mut out = [0.0; N];
+        for c in 0..N {
+            out[c] = self.y_old[c] + acc[c];
+            if S::ANGLES[c] {
+                out[c] += TAU * self.turns[c];
+            }
+        }
+        out
     }
 
-    fn dense_polynomial(&mut self) -> [Vec2; 7] {
+    fn dense_polynomial(&mut self) -> [[f64; N]; 7] {
         let h = self.h_previous;
         for s in (N_STAGES + 1)..16 {
-            let mut acc = [0.0; 2];
+            let mut acc = [0.0; N];
             for j in 0..s {
-                acc[0] += A[s][j] * self.k[j][0];
-                acc[1] += A[s][j] * self.k[j][1];
+                for c in 0..N {
+                    acc[c] += A[s][j] * self.k[j][c];
+                }
             }
-            let y = [self.y_old[0] + h * acc[0], self.y_old[1] + h * acc[1]];
+            let mut y = [0.0; N];
+            for c in 0..N {
+                y[c] = self.y_old[c] + h * acc[c];
+            }
             self.k[s] = self.rhs(self.t_old + C[s] * h, y);
         }
         let f_old = self.k[0];
         let f_new = self.f;
-        let mut out = [[0.0; 2]; 7];
-        for i in 0..2 {
+        let mut out = [[0.0; N]; 7];
+        for i in 0..N {
             let delta = self.y[i] - self.y_old[i];
             out[0][i] = delta;
             out[1][i] = h * f_old[i] - delta;
@@ -456,12 +579,12 @@ impl<F: EquationOfMotion> Dop853<F> {
         self.dense = None;
     }
 
-    /// Integrates up to exactly `t_s`, returning the state there.
-    pub fn advance_to(&mut self, t_s: f64) -> Result<State, AdaptiveError> {
+    /// Integrates up to exactly `t_s`, returning the state there (angles continuous).
+    pub fn advance_to_y(&mut self, t_s: f64) -> Result<[f64; N], AdaptiveError> {
         while self.t < t_s {
             self.step(t_s)?;
         }
-        Ok(self.state())
+        Ok(self.y_continuous())
     }
 }
 
@@ -473,8 +596,8 @@ const LANES: usize = 4;
 /// so that the CPU overlaps their (sequential) force evaluations. Each integration keeps its
 /// own step size and error control, and its result is bit-identical to integrating it alone.
 /// `out` receives the final states in order.
-pub fn integrate_many_to<F: EquationOfMotion>(
-    coefficients: F,
+pub fn integrate_many_to(
+    coefficients: Coefficients,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -490,8 +613,8 @@ pub fn integrate_many_to<F: EquationOfMotion>(
 /// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
 /// the results are the same numbers in the same order. Native only (wasm has no threads).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn integrate_many_to_parallel<F: EquationOfMotion + Sync>(
-    coefficients: F,
+pub fn integrate_many_to_parallel(
+    coefficients: Coefficients,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -515,8 +638,8 @@ pub fn integrate_many_to_parallel<F: EquationOfMotion + Sync>(
 }
 
 /// Up to [`LANES`] integrations in lockstep; appends their final states to `out`.
-fn lockstep_group<F: EquationOfMotion>(
-    coefficients: F,
+fn lockstep_group(
+    coefficients: Coefficients,
     group: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -549,7 +672,7 @@ fn lockstep_group<F: EquationOfMotion>(
             for (l, s) in solvers.iter_mut().enumerate() {
                 if active[l] {
                     let dy = s.combination(stage, h[l]);
-                    let y = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                    let y = s.shifted(dy);
                     let t_s = s.stage_time(stage, h[l]);
                     s.k[stage] = s.rhs(t_s, y);
                 }
@@ -559,29 +682,29 @@ fn lockstep_group<F: EquationOfMotion>(
             if active[l] {
                 let s = &mut solvers[l];
                 let dy = s.combination(N_STAGES, h[l]);
-                let y_new = [s.y[0] + dy[0], s.y[1] + dy[1]];
+                let y_new = s.shifted(dy);
                 s.end_attempt(h[l], y_new);
             }
         }
     }
-    out.extend(solvers.iter().map(Dop853::<F>::state));
+    out.extend(solvers.iter().map(Dop853::state));
     Ok(())
 }
 
 /// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),
 /// from dense output (the integration itself is not disturbed by the sampling). `out` is
 /// cleared first. Returns the solver, e.g. for its step count.
-pub fn integrate_samples<F: EquationOfMotion>(
+pub fn integrate_samples<F: EquationOfMotion + OdeSystem<2>>(
     coefficients: F,
     y0: State,
     t_end_s: f64,
     n_samples: usize,
     options: AdaptiveOptions,
     out: &mut Vec<Sample>,
-) -> Result<Dop853<F>, AdaptiveError> {
+) -> Result<Dop853Solver<F, 2>, AdaptiveError> {
     out.clear();
     out.reserve(n_samples);
-    let mut solver = Dop853::new(coefficients, 0.0, y0, options)?;
+    let mut solver = Dop853Solver::<F, 2>::new(coefficients, 0.0, y0, options)?;
     for k in 0..n_samples {
         let t = sample_time(t_end_s, n_samples, k);
         while solver.t_s() < t {
