@@ -279,8 +279,8 @@ fn bad_drive_input_names_the_flag_and_the_range() {
         // A free support has no programmed speed.
         (
             with(&[&ramp[..], &["--support", "free", "--j2", "0.01"]].concat()),
-            "--drive ramp",
-            "--support driven",
+            "'--drive <DRIVE>'",
+            "allowed with --support free is constant",
         ),
     ];
     for (args, flag, allowed) in cases {

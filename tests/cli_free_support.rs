@@ -223,10 +223,57 @@ fn bad_support_input_is_refused_naming_the_flag_and_range() {
     );
     let err = refused(&["equilibria", "--support", "free", "--j2", "-3"]);
     assert!(err.contains("'--j2"), "{err}");
+    // A free support has no programme: a drive other than constant is refused, naming it.
+    for drive in [
+        &["--drive", "ramp", "--omega2-end", "50", "--ramp-s", "10"][..],
+        &[
+            "--drive",
+            "modulated",
+            "--mod-depth",
+            "0.1",
+            "--mod-omega",
+            "5",
+        ][..],
+    ] {
+        let err = with(&[&["--support", "free"][..], drive].concat());
+        assert!(
+            err.contains("'--drive <DRIVE>'") && err.contains("--support free"),
+            "{err}"
+        );
+    }
+    let mut a = base.to_vec();
+    a.extend(["--support", "free", "--drive", "constant"]);
+    json(&a);
     // The edges themselves are allowed.
     for j2 in ["0", "1e6"] {
         let mut a = base.to_vec();
         a.extend(["--support", "free", "--j2", j2]);
         json(&a);
     }
+}
+
+#[test]
+fn figure_draws_the_free_support_as_a_png_only() {
+    let dir = std::env::temp_dir().join(format!("gyrorotor-free-figure-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let svg = dir.join("free.svg");
+    let err = refused(&[
+        "figure",
+        "phase-plane",
+        "--support",
+        "free",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    assert!(
+        err.contains("'--support free'") && err.contains(".png"),
+        "{err}"
+    );
+    assert!(!svg.exists());
+    let err = refused(&["figure", "phase-plane", "--j2", "1", "--out", "x.png"]);
+    assert!(
+        err.contains("'--j2'") && err.contains("--support free"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -6,9 +6,8 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap
 
 use gyrorotor::physics::integrators::{
-    AdaptiveOptions, Dop853Driven, DrivenForceGradient4, EquationOfMotion, ForceGradient4,
-    OdeSystem, Sample, integrate_driven_symplectic_samples, integrate_samples,
-    integrate_symplectic_samples,
+    AdaptiveOptions, Dop853, DrivenForceGradient4, EquationOfMotion, ForceGradient4, Sample,
+    integrate_driven_symplectic_samples, integrate_samples, integrate_symplectic_samples,
 };
 use gyrorotor::physics::poincare::{section_starts, stroboscopic_section};
 use gyrorotor::physics::{
@@ -45,13 +44,7 @@ fn driven(p: &Params, drive: Drive) -> DrivenCoefficients {
     DrivenCoefficients::new(p, drive).unwrap()
 }
 
-fn samples(
-    eq: impl EquationOfMotion + OdeSystem<2>,
-    y0: State,
-    t_end: f64,
-    n: usize,
-    tol: f64,
-) -> Vec<Sample> {
+fn samples(eq: impl EquationOfMotion, y0: State, t_end: f64, n: usize, tol: f64) -> Vec<Sample> {
     let mut out = Vec::new();
     integrate_samples(
         eq,
@@ -65,7 +58,7 @@ fn samples(
     out
 }
 
-fn end_state(eq: impl EquationOfMotion + OdeSystem<2>, y0: State, t_end: f64, tol: f64) -> State {
+fn end_state(eq: impl EquationOfMotion, y0: State, t_end: f64, tol: f64) -> State {
     samples(eq, y0, t_end, 2, tol)[1].state
 }
 
@@ -386,13 +379,6 @@ impl EquationOfMotion for NoBreakpoints {
     }
 }
 
-impl OdeSystem<2> for NoBreakpoints {
-    const ANGLES: [bool; 2] = [true, false];
-    fn rhs(&self, t_s: f64, y: &[f64; 2]) -> [f64; 2] {
-        [y[1], self.0.acceleration_at(t_s, y[0])]
-    }
-}
-
 fn fixed_step_end(eq: impl EquationOfMotion, y0: State, t_end: f64, dt: f64) -> State {
     let mut out = Vec::new();
     integrate_driven_symplectic_samples(eq, y0, t_end, 2, dt, &mut out);
@@ -400,12 +386,7 @@ fn fixed_step_end(eq: impl EquationOfMotion, y0: State, t_end: f64, dt: f64) -> 
 }
 
 /// Errors at steps dt, dt/2, dt/4, dt/8 against DOP853 at 1e-14.
-fn fixed_step_errors(
-    eq: impl EquationOfMotion + OdeSystem<2>,
-    y0: State,
-    t_end: f64,
-    dt: f64,
-) -> Vec<f64> {
+fn fixed_step_errors(eq: impl EquationOfMotion, y0: State, t_end: f64, dt: f64) -> Vec<f64> {
     let exact = end_state(eq, y0, t_end, 1e-14);
     let errors: Vec<f64> = (0..4)
         .map(|k| distance(fixed_step_end(eq, y0, t_end, dt / f64::from(1 << k)), exact))
@@ -497,8 +478,7 @@ fn constant_programme_through_the_new_paths_is_the_old_path() {
 #[test]
 fn the_adaptive_integrator_steps_onto_the_ramp_end() {
     let d = driven(&params(0.0005, 0.0, 20.0), ramp(50.0, 3.3));
-    let mut s =
-        Dop853Driven::new(d, 0.0, State::new(0.01, 0.0), AdaptiveOptions::default()).unwrap();
+    let mut s = Dop853::new(d, 0.0, State::new(0.01, 0.0), AdaptiveOptions::default()).unwrap();
     let mut landed = false;
     while s.t_s() < 6.0 {
         s.step(6.0).unwrap();

@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap
 
 use gyrorotor::physics::integrators::{
-    AdaptiveOptions, Dop853Driven, integrate_driven_symplectic_samples,
+    AdaptiveOptions, Dop853, integrate_driven_symplectic_samples,
 };
 use gyrorotor::physics::{Drive, DrivenCoefficients, ParamValues, Params, Preset, State};
 use gyrorotor::sim::{DT_S, Intent, Sim};
@@ -91,8 +91,7 @@ fn the_live_ramp_is_the_fixed_step_integrator_and_is_accurate() {
                 && (live.dphi_rad_per_s - fixed.dphi_rad_per_s).abs() < 1e-10,
             "{live:?} vs {fixed:?}"
         );
-        let mut exact =
-            Dop853Driven::new(d, 0.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
+        let mut exact = Dop853::new(d, 0.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
         let exact = exact.advance_to(10.0).unwrap();
         let off = (live.phi_rad - exact.phi_rad)
             .abs()
@@ -185,4 +184,28 @@ fn a_tick_spread_over_frames_under_a_drive() {
         (live.dphi_rad_per_s - kick).abs() < 0.05 * kick.abs(),
         "{live:?}, kick {kick}"
     );
+}
+
+/// A free support has no programme: making the support free turns a programme off (with a
+/// notice), and a programme asked for while it is free is refused (with a notice).
+#[test]
+fn a_free_support_has_no_programme() {
+    use gyrorotor::physics::free_support::Support;
+    let ramp = Drive::Ramp {
+        omega2_end_rad_per_s: 50.0,
+        duration_s: 10.0,
+    };
+    let mut sim = Sim::new(Preset::FigureEight.params(), &[State::new(0.5, 0.0)]);
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), ramp);
+    sim.apply(Intent::SetSupport(Support::Free { j2_kg_m2: 0.01 }));
+    assert_eq!(sim.support(), Support::Free { j2_kg_m2: 0.01 });
+    assert_eq!(sim.drive(), Drive::Constant);
+    assert!(sim.notice().unwrap().contains("programme is off"));
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), Drive::Constant);
+    assert!(sim.notice().unwrap().contains("no programme"));
+    sim.apply(Intent::SetSupport(Support::Driven));
+    sim.apply(Intent::SetDrive(ramp));
+    assert_eq!(sim.drive(), ramp);
 }

@@ -202,17 +202,19 @@ pub enum Method {
 pub enum Format {
     /// `{"samples": [{"t", "phi", "dphi", "energy"}]}` (with --support free also "phi2",
     /// "dphi2", "p2", and "support", "j2", "drift"; with a --drive other than constant also
-    /// "omega2", "dE_dt", and "drive").
+    /// `"drive"`, and `"omega2"`, `"dE_dt"` in each sample).
     Json,
-    /// A header `t,phi,dphi,energy` (with --support free `t,phi,dphi,phi2,dphi2,p2,energy`;
+    /// A header `t,phi,dphi,energy` (with --support free `t,phi,dphi,phi2,dphi2,p2,energy`,
     /// with a drive `t,phi,dphi,energy,omega2,dE_dt`), then one line per sample.
     Csv,
 }
 
 /// Most samples `simulate` prints.
 pub const MAX_SAMPLES: u64 = 1_000_000;
+/// The adaptive method's tolerance where `--tol` is not given (constant drive).
+pub const DEFAULT_TOL: f64 = 1e-10;
 /// The adaptive method's tolerance where `--tol` is not given, under a programmed drive.
-pub const DEFAULT_DRIVEN_TOL_TEXT: &str = "1e-12";
+pub const DEFAULT_DRIVEN_TOL: f64 = 1e-12;
 /// Longest simulated time [s].
 pub const MAX_T_END_S: f64 = 1.0e5;
 /// Most fixed steps a symplectic run may take.
@@ -237,18 +239,18 @@ pub struct SimulateArgs {
     /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
     pub dt: Option<f64>,
-    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2]
-    /// (default 1e-10; 1e-13 with --support free; 1e-12 with a --drive other than constant,
-    /// where the motion is more sensitive).
-    #[arg(long, value_name = "REL", default_value = "1e-10", default_value_ifs([("support", "free", super::free_support::FREE_DEFAULT_TOL), ("drive", "ramp", DEFAULT_DRIVEN_TOL_TEXT), ("drive", "modulated", DEFAULT_DRIVEN_TOL_TEXT)]), allow_hyphen_values = true, value_parser = parse_tol)]
-    pub tol: f64,
+    /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2] [default:
+    /// 1e-10; 1e-12 under a --drive other than constant, where the motion is more sensitive;
+    /// 1e-13 with --support free, where φ2's phase accumulates the error].
+    #[arg(long, value_name = "REL", allow_hyphen_values = true, value_parser = parse_tol)]
+    pub tol: Option<f64>,
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
     /// The support: driven (constant ω2) or free (--support free --j2 KG_M2).
     #[command(flatten)]
     pub support: super::free_support::SupportArgs,
-    /// The support speed's programme ω2(t) (a driven support only).
+    /// The support speed's programme ω2(t).
     #[command(flatten)]
     pub drive: super::drive::DriveArgs,
 }

@@ -24,7 +24,7 @@ use crate::sim::DT_S as LIVE_TICK_S;
 /// support's angle φ2 runs at ω2 for the whole run, and at 1e-10 its phase error over 20 s
 /// reaches 1e-6 rad; at 1e-13 every state component stays within ~2e-9 of a 1e-14 reference
 /// over 20 s for the presets.
-pub const FREE_DEFAULT_TOL: &str = "1e-13";
+pub const FREE_DEFAULT_TOL: f64 = 1e-13;
 
 /// How the support moves.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -71,10 +71,19 @@ fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageErro
 }
 
 /// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined
-/// with a free φ2. HOOK(drive): where `simulate` has `--drive`, refuse here any drive other
-/// than `constant` with `--support free`, naming both flags.
-fn refuse_programmed_drive(_args: &SimulateArgs) -> Result<(), UsageError> {
-    Ok(())
+/// with a free φ2: any drive other than `constant` with `--support free` is refused, naming
+/// both flags.
+fn refuse_programmed_drive(args: &SimulateArgs) -> Result<(), UsageError> {
+    match args.drive.drive {
+        super::drive::DriveKind::Constant => Ok(()),
+        other => Err(UsageError(format!(
+            "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
+            match other {
+                super::drive::DriveKind::Ramp => "ramp",
+                _ => "modulated",
+            }
+        ))),
+    }
 }
 
 #[derive(Serialize)]
@@ -123,7 +132,7 @@ pub(super) fn simulate_free(
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol),
+                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(FREE_DEFAULT_TOL)),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

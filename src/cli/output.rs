@@ -90,13 +90,9 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Simulate(args) => match (args.support.resolve()?, args.drive.resolve()?) {
             (Support::Driven, crate::physics::Drive::Constant) => simulate(coefficients, args),
             (Support::Driven, drive) => super::drive::simulate_driven(params, drive, args),
-            (Support::Free { j2_kg_m2 }, crate::physics::Drive::Constant) => {
+            (Support::Free { j2_kg_m2 }, _) => {
                 super::free_support::simulate_free(params, args, j2_kg_m2)
             }
-            (Support::Free { .. }, drive) => Err(UsageError(format!(
-                "error: '--drive {}' needs '--support driven' (a free support has no programmed speed); allowed with --support free: --drive constant",
-                drive.name()
-            ))),
         },
         Command::Poincare(args) => super::poincare::poincare(params, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
@@ -163,7 +159,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 y0,
                 args.t_end,
                 n,
-                AdaptiveOptions::with_tolerance(args.tol),
+                AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
                 &mut samples,
             )
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;

@@ -9,20 +9,20 @@
 
 use std::f64::consts::{PI, TAU};
 
-use super::integrators::{AdaptiveError, AdaptiveOptions, Dop853Solver, OdeSystem};
+use super::integrators::{AdaptiveError, AdaptiveOptions, Dop853, EquationOfMotion};
 use super::{State, wrap_angle};
 
 /// The stroboscopic section of one start, being computed.
 #[derive(Clone, Debug)]
 pub struct SectionRun<F> {
-    solver: Dop853Solver<F, 2>,
+    solver: Dop853<F>,
     period_s: f64,
     periods: u64,
     /// The next period to sample (1 … periods; periods + 1 when complete).
     next: u64,
 }
 
-impl<F: OdeSystem<2>> SectionRun<F> {
+impl<F: EquationOfMotion> SectionRun<F> {
     /// The section of `start` (at t = 0) over `periods` periods of `period_s` [s] (> 0,
     /// finite); nothing integrated yet.
     pub fn new(
@@ -38,7 +38,7 @@ impl<F: OdeSystem<2>> SectionRun<F> {
             ));
         }
         Ok(Self {
-            solver: Dop853Solver::<F, 2>::new(equation, 0.0, start, options)?,
+            solver: Dop853::new(equation, 0.0, start, options)?,
             period_s,
             periods,
             next: 1,
@@ -90,7 +90,7 @@ impl<F: OdeSystem<2>> SectionRun<F> {
 
 /// The stroboscopic section of one start: the states at t_k = k · `period_s`, k = 1 …
 /// `periods`, φ wrapped into [−π, π), appended to `out`.
-pub fn stroboscopic_section<F: OdeSystem<2>>(
+pub fn stroboscopic_section<F: EquationOfMotion>(
     equation: F,
     start: State,
     period_s: f64,

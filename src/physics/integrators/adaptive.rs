@@ -103,9 +103,9 @@ pub struct Sample {
 type Vec2 = [f64; 2];
 
 /// A first-order system y' = f(t, y) of N components that the adaptive integrator can solve.
-/// Autonomous systems ignore t. A time-dependent one may name breakpoints (where a time
-/// derivative of f jumps, as at the end of a ramp of ω2): a step lands on them exactly rather
-/// than crossing them.
+/// Its stages are evaluated at their own times t + c_i h, and a step never crosses the
+/// system's next breakpoint (the end of a ramp of ω2(t)): it lands on it exactly and goes on
+/// from there.
 ///
 /// Components flagged in [`Self::ANGLES`] are angles: their size for the relative error
 /// control is capped at π (an angle is not wrapped, and many turns must not loosen the
@@ -116,24 +116,17 @@ pub trait OdeSystem<const N: usize> {
     const ANGLES: [bool; N];
     /// The right-hand side f(t, y).
     fn rhs(&self, t_s: f64, y: &[f64; N]) -> [f64; N];
-    /// The first breakpoint after `t_s`, if any (none for an autonomous system).
-    #[inline(always)]
+    /// The first time after `t_s` where the system is less smooth (none for an autonomous
+    /// one).
     fn next_breakpoint_s(&self, _t_s: f64) -> Option<f64> {
         None
     }
 }
 
-/// The one-degree-of-freedom system (φ, φ') of physics.md §2.
-impl OdeSystem<2> for Coefficients {
-    const ANGLES: [bool; 2] = [true, false];
-    #[inline]
-    fn rhs(&self, _t_s: f64, y: &Vec2) -> Vec2 {
-        [y[1], self.acceleration(y[0])]
-    }
-}
-
-/// The one-degree-of-freedom system under a programmed support speed ω2(t) (physics.md §9).
-impl OdeSystem<2> for crate::physics::DrivenCoefficients {
+/// The one-degree-of-freedom systems (φ, φ'): physics.md §2 ([`Coefficients`], constant ω2;
+/// time does not enter, and the integrator compiles to exactly the arithmetic of the
+/// autonomous equation) and §9 (a programmed ω2(t)).
+impl<F: EquationOfMotion> OdeSystem<2> for F {
     const ANGLES: [bool; 2] = [true, false];
     #[inline]
     fn rhs(&self, t_s: f64, y: &Vec2) -> Vec2 {
@@ -141,7 +134,7 @@ impl OdeSystem<2> for crate::physics::DrivenCoefficients {
     }
     #[inline]
     fn next_breakpoint_s(&self, t_s: f64) -> Option<f64> {
-        self.drive().next_breakpoint_s(t_s)
+        EquationOfMotion::next_breakpoint_s(self, t_s)
     }
 }
 
@@ -178,22 +171,24 @@ pub struct Dop853Solver<S, const N: usize> {
     attempt_t_new: f64,
 }
 
-/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2).
-pub type Dop853 = Dop853Solver<Coefficients, 2>;
+/// The DOP853 integration of φ'' = −V'(φ) (physics.md §2), or of a driven equation
+/// ([`crate::physics::DrivenCoefficients`], §9).
+pub type Dop853<F = Coefficients> = Dop853Solver<F, 2>;
 
-/// The DOP853 integration under a programmed support speed ω2(t) (physics.md §9): the stages
-/// at their own times t + c_i h, a step never across the end of a ramp.
-pub type Dop853Driven = Dop853Solver<crate::physics::DrivenCoefficients, 2>;
-
-impl<S: OdeSystem<2>> Dop853Solver<S, 2> {
+impl<F: EquationOfMotion> Dop853Solver<F, 2> {
     /// Starts an integration at time `t0_s` from `y0`.
     pub fn new(
-        coefficients: S,
+        coefficients: F,
         t0_s: f64,
         y0: State,
         options: AdaptiveOptions,
     ) -> Result<Self, AdaptiveError> {
         Self::start(coefficients, t0_s, [y0.phi_rad, y0.dphi_rad_per_s], options)
+    }
+
+    /// The equation being integrated.
+    pub fn equation(&self) -> &F {
+        &self.system
     }
 
     /// Current state (φ continuous).
@@ -596,8 +591,8 @@ const LANES: usize = 4;
 /// so that the CPU overlaps their (sequential) force evaluations. Each integration keeps its
 /// own step size and error control, and its result is bit-identical to integrating it alone.
 /// `out` receives the final states in order.
-pub fn integrate_many_to(
-    coefficients: Coefficients,
+pub fn integrate_many_to<F: EquationOfMotion>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -613,8 +608,8 @@ pub fn integrate_many_to(
 /// [`integrate_many_to`] spread over `threads` OS threads (each running lanes in lockstep);
 /// the results are the same numbers in the same order. Native only (wasm has no threads).
 #[cfg(not(target_arch = "wasm32"))]
-pub fn integrate_many_to_parallel(
-    coefficients: Coefficients,
+pub fn integrate_many_to_parallel<F: EquationOfMotion + Sync>(
+    coefficients: F,
     starts: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -638,8 +633,8 @@ pub fn integrate_many_to_parallel(
 }
 
 /// Up to [`LANES`] integrations in lockstep; appends their final states to `out`.
-fn lockstep_group(
-    coefficients: Coefficients,
+fn lockstep_group<F: EquationOfMotion>(
+    coefficients: F,
     group: &[State],
     t_end_s: f64,
     options: AdaptiveOptions,
@@ -687,24 +682,24 @@ fn lockstep_group(
             }
         }
     }
-    out.extend(solvers.iter().map(Dop853::state));
+    out.extend(solvers.iter().map(Dop853::<F>::state));
     Ok(())
 }
 
 /// Samples of an adaptive run at `n_samples` times evenly spaced over [0, t_end] (inclusive),
 /// from dense output (the integration itself is not disturbed by the sampling). `out` is
 /// cleared first. Returns the solver, e.g. for its step count.
-pub fn integrate_samples<F: EquationOfMotion + OdeSystem<2>>(
+pub fn integrate_samples<F: EquationOfMotion>(
     coefficients: F,
     y0: State,
     t_end_s: f64,
     n_samples: usize,
     options: AdaptiveOptions,
     out: &mut Vec<Sample>,
-) -> Result<Dop853Solver<F, 2>, AdaptiveError> {
+) -> Result<Dop853<F>, AdaptiveError> {
     out.clear();
     out.reserve(n_samples);
-    let mut solver = Dop853Solver::<F, 2>::new(coefficients, 0.0, y0, options)?;
+    let mut solver = Dop853::new(coefficients, 0.0, y0, options)?;
     for k in 0..n_samples {
         let t = sample_time(t_end_s, n_samples, k);
         while solver.t_s() < t {

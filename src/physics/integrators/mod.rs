@@ -12,8 +12,8 @@ pub mod symplectic;
 #[cfg(not(target_arch = "wasm32"))]
 pub use adaptive::integrate_many_to_parallel;
 pub use adaptive::{
-    AdaptiveError, AdaptiveOptions, Dop853, Dop853Driven, Dop853Solver, OdeSystem, Sample,
-    integrate_many_to, integrate_samples,
+    AdaptiveError, AdaptiveOptions, Dop853, Dop853Solver, OdeSystem, Sample, integrate_many_to,
+    integrate_samples,
 };
 pub use driven::{DrivenForceGradient4, integrate_driven_symplectic_samples};
 pub use equation::EquationOfMotion;
