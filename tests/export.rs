@@ -412,3 +412,28 @@ fn the_script_api_reads_its_arguments_and_refuses_bad_ones() {
         }
     }
 }
+
+#[test]
+fn a_free_support_s_svg_and_csv_are_refused_with_the_reason_and_its_png_is_made() {
+    use gyrorotor::physics::free_support::Support;
+    let mut h = running_app(None);
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetSupport(Support::Free {
+            j2_kg_m2: 0.01,
+        }));
+    h.run_steps(5);
+    assert!(h.state().sim().free_mode().is_some());
+    let target = ExportTarget::View(ViewKind::PhasePlane);
+    for format in [
+        ExportFormat::Svg,
+        ExportFormat::Csv {
+            data: gyrorotor::figure::DataKind::Trajectories,
+            selected_only: false,
+        },
+    ] {
+        let why = script_export(&mut h, request(target, format)).unwrap_err();
+        assert!(why.contains("free support"), "{why}");
+    }
+    let png = script_export(&mut h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
+    assert!(colours(&png_rgba(&png.bytes).2) > 20);
+}

@@ -416,6 +416,17 @@ impl GyrorotorApp {
     fn text_file(&self, request: ExportRequest) -> Result<ExportedFile, String> {
         let params = self.sim.params();
         let target = request.target;
+        // The vector figures and the CSV are the driven support's (their energies, contours
+        // and equilibria are those of §2): not made of a free support's motion.
+        if self.sim.free_mode().is_some()
+            && matches!(request.format, ExportFormat::Svg | ExportFormat::Csv { .. })
+        {
+            return Err(
+                "with a free support the SVG figures and the CSV are not made (they draw the \
+                 driven support); export a PNG, or use `gyrorotor simulate --support free`"
+                    .to_owned(),
+            );
+        }
         let (stem, text) = match request.format {
             ExportFormat::LectureJson => {
                 let name = format!("gyrorotor-lecture-{}.json", slug(&self.lecture.title));
