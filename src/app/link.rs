@@ -6,7 +6,8 @@
 //! `window=30`, `presentation=1`, `overlay=omega2`, `layout=lecture` or an arrangement such as
 //! `layout=h(scene,phase_plane)`) and playback (`rate=2`, `paused=1`). The support:
 //! `support=free&j2=0.01` (J2 [kg m²], default 0.01; as the command line's `--support`,
-//! `--j2`), driven where absent.
+//! `--j2`), driven where absent. The speed programme: `drive=ramp&omega2_end=50&ramp_s=10` or
+//! `drive=modulated&mod_depth=0.1&mod_omega=5` (as `simulate --drive`), constant where absent.
 //!
 //! Reading is forgiving: every malformed value is ignored on its own with a warning naming the
 //! key and what is allowed, and the rest still applies; a link that sets neither parameters nor
@@ -27,6 +28,7 @@ use crate::ui::layout::{Layout, allowed_layouts};
 use crate::ui::time_series::WINDOWS_S;
 
 use super::Settings;
+use super::drive_keys::{DRIVE_FIELDS, drive_pairs, given_from_text, resolve_drive};
 use super::warnings::{Warnings, list, quote};
 
 /// Largest |φ0| [rad] and |φ'0| [rad/s] a link may carry (the command line's range).
@@ -48,8 +50,9 @@ pub const MAX_QUERY_BYTES: usize = 16 * 1024;
 
 /// The keys that describe the physics: the parameters and the trajectories.
 fn is_physics_key(key: &str) -> bool {
-    matches!(key, "preset" | "beta_rad" | "ic" | "support" | "j2")
+    matches!(key, "preset" | "beta_rad" | "ic" | "support" | "j2" | "drive")
         || ParamField::ALL.iter().any(|f| f.name() == key)
+        || DRIVE_FIELDS.iter().any(|f| f.name() == key)
 }
 
 /// The value of `lecture=` in a query string (the last one), percent-decoded: a lecture
@@ -166,11 +169,38 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     let link_ics = get("ic").and_then(|text| parse_initial_conditions(text, &mut warnings));
     let support = parse_support(get("support"), get("j2"), &mut warnings);
     params_set |= support.is_some();
+    let drive_given = get("drive").is_some() || DRIVE_FIELDS.iter().any(|f| get(f.name()).is_some());
+    let mut drive = resolve_drive(
+        get("drive"),
+        DRIVE_FIELDS.map(|f| get(f.name()).map(|text| given_from_text(f, text))),
+        "",
+        &mut warnings,
+    );
+    params_set |= drive_given;
+    if matches!(support, Some(Support::Free { .. })) && drive.is_some_and(|d| !d.is_constant()) {
+        warnings.push_with(|| {
+            format!(
+                "drive={} ignored: a free support has no programme",
+                drive.map_or("", |d| d.name())
+            )
+        });
+        drive = None;
+    }
 
-    let (params, initial_conditions, support) = match link_ics {
-        Some(ics) => (params, ics, support.unwrap_or_default()),
-        None if params_set => (params, showcase(&params), support.unwrap_or_default()),
-        None => (base.params, base.initial_conditions.clone(), base.support),
+    let (params, initial_conditions, support, drive) = match link_ics {
+        Some(ics) => (params, ics, support.unwrap_or_default(), drive.unwrap_or_default()),
+        None if params_set => (
+            params,
+            showcase(&params),
+            support.unwrap_or_default(),
+            drive.unwrap_or_default(),
+        ),
+        None => (
+            base.params,
+            base.initial_conditions.clone(),
+            base.support,
+            base.drive,
+        ),
     };
 
     let mut view = base.view.clone();
@@ -241,6 +271,7 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
                 view,
                 rate,
                 support,
+                drive,
             },
             running,
         },
@@ -364,6 +395,12 @@ pub fn to_query(state: &LinkState) -> String {
         parts.push("support=free".to_owned());
         if j2_kg_m2.to_bits() != DEFAULT_J2_KG_M2.to_bits() {
             parts.push(format!("j2={}", number(j2_kg_m2)));
+        }
+    }
+    if !s.drive.is_constant() {
+        parts.push(format!("drive={}", s.drive.name()));
+        for (key, value) in drive_pairs(s.drive) {
+            parts.push(format!("{key}={}", number(value)));
         }
     }
     if s.initial_conditions != showcase(&s.params) {

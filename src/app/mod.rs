@@ -3,6 +3,7 @@
 //! [`link`] writes and reads the state as a query string; [`script`] is the data of the
 //! page's scripting interface.
 
+mod drive_keys;
 pub mod export;
 pub mod lecture;
 pub mod link;
@@ -57,6 +58,9 @@ pub struct Settings {
     /// "j2_kg_m2": J2` beside the other fields.
     #[serde(flatten)]
     pub support: crate::physics::free_support::Support,
+    /// The programme of the support speed ω2(t) (physics.md §9): stored as `"drive":
+    /// {"kind": "constant" | "ramp" | "modulated", …}`; constant with a free support.
+    pub drive: crate::physics::Drive,
 }
 
 impl Settings {
@@ -69,6 +73,7 @@ impl Settings {
             view: ViewOptions::default(),
             rate: 1.0,
             support: crate::physics::free_support::Support::Driven,
+            drive: crate::physics::Drive::Constant,
         }
     }
 }
@@ -175,6 +180,8 @@ impl GyrorotorApp {
         let mut sim = Sim::new(settings.params, &settings.initial_conditions);
         sim.apply(Intent::SetRate(settings.rate));
         sim.apply(Intent::SetSupport(settings.support));
+        sim.apply(Intent::SetDrive(settings.drive));
+        sim.refresh_instantaneous();
         Self {
             sim,
             view: settings.view,
@@ -413,6 +420,7 @@ impl GyrorotorApp {
             view: self.view.clone(),
             rate: self.sim.rate(),
             support: self.sim.support(),
+            drive: self.sim.drive(),
         }
     }
 
@@ -547,6 +555,7 @@ impl GyrorotorApp {
         };
         self.pending.push(Intent::SetRate(target.rate));
         self.pending.push(Intent::SetSupport(target.support));
+        self.pending.push(Intent::SetDrive(target.drive));
         self.pending.push(Intent::Clear);
         self.pending.extend(
             target
@@ -720,6 +729,8 @@ impl eframe::App for GyrorotorApp {
         // Wall time of the frame; a long stall counts as at most 0.1 s.
         let dt = f64::from(ctx.input(|i| i.stable_dt)).clamp(0.0, 0.1);
         self.sim.advance(dt);
+        // The portrait of the instantaneous potential, at most once a frame.
+        self.sim.refresh_instantaneous();
         if self.sim.is_running() {
             ctx.request_repaint();
         }

@@ -6,7 +6,7 @@
 use serde_json::{Map, Value};
 
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
-use crate::physics::{ParamField, Params, State};
+use crate::physics::{Drive, ParamField, Params, State};
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
 use crate::ui::ViewOptions;
@@ -74,12 +74,14 @@ pub fn settings_from_storage(stored: Option<&str>) -> (Settings, Option<String>)
         },
     };
     let support = read_support(&object, &mut warnings);
+    let drive = read_drive(object.get("drive"), support, &mut warnings);
     let settings = Settings {
         params,
         initial_conditions,
         view,
         rate,
         support,
+        drive,
     };
     let notice = (!warnings.is_empty()).then(|| {
         format!(
@@ -117,6 +119,29 @@ fn read_support(object: &Map<String, Value>, warnings: &mut Warnings) -> Support
         other => {
             ignored(warnings, "support", other, "allowed: driven, free");
             Support::Driven
+        }
+    }
+}
+
+/// The speed programme: absent (older saves) or `{"kind": "constant"}` is constant; a ramp or
+/// modulation with every number in its range is used, anything else falls back on the
+/// constant speed with a warning (as does a programme beside a free support).
+fn read_drive(value: Option<&Value>, support: Support, warnings: &mut Warnings) -> Drive {
+    let Some(v) = value else {
+        return Drive::Constant;
+    };
+    let parsed = serde_json::from_value::<Drive>(v.clone())
+        .map_err(|e| format!("expected {{kind: constant | ramp | modulated, …}} ({e})"))
+        .and_then(|d| d.validate().map_err(|e| e.to_string()));
+    match parsed {
+        Ok(d) if !d.is_constant() && matches!(support, Support::Free { .. }) => {
+            ignored(warnings, "drive", Some(v), "a free support has no programme");
+            Drive::Constant
+        }
+        Ok(d) => d,
+        Err(why) => {
+            ignored(warnings, "drive", Some(v), &why);
+            Drive::Constant
         }
     }
 }

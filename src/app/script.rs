@@ -11,6 +11,7 @@ use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, St
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
 use super::GyrorotorApp;
+use super::drive_keys::{DRIVE_FIELDS, Given, given_from_json, resolve_drive};
 use super::link::{MAX_IC_ABS, is_initial_condition};
 use super::warnings::{Warnings, quote, quote_json};
 
@@ -79,6 +80,20 @@ pub struct ScriptState {
     pub reduced_p2: Option<f64>,
     /// Where the support is free: the reduced system's relative equilibria, sorted by φ.
     pub relative_equilibria: Option<Vec<RelativeEquilibriumEntry>>,
+    /// The speed programme, `{kind: "constant"}` or e.g. `{kind: "ramp",
+    /// omega2_end_rad_per_s, duration_s}` / `{kind: "modulated", depth, omega_rad_per_s}`.
+    pub drive: crate::physics::Drive,
+    /// ω2(t) [rad/s] at the selected trajectory's time (the parameters' ω2 at constant speed).
+    pub omega2_now: f64,
+    /// Under a programme: E(t) of the instantaneous potential of the selected trajectory
+    /// [1/s²] (else null).
+    pub energy_now: Option<f64>,
+    /// Under a programme: its rate dE/dt [1/s³] (else null).
+    pub energy_rate: Option<f64>,
+    /// Under a programme: the offset's tilt k_a(t) [1/s²] (else null).
+    pub tilt_k_a: Option<f64>,
+    /// Under a programme: the Euler term's tilt −k_s ω2'(t) [1/s²] (else null).
+    pub tilt_euler: Option<f64>,
     /// Whether the simulation runs.
     pub running: bool,
     /// Index of the selected trajectory.
@@ -136,6 +151,12 @@ impl ScriptState {
                 })
                 .collect(),
             support: sim.support().name(),
+            drive: sim.drive(),
+            omega2_now: sim.omega2_now_rad_per_s(),
+            energy_now: sim.energy_and_rate_now().map(|(e, _)| e),
+            energy_rate: sim.energy_and_rate_now().map(|(_, r)| r),
+            tilt_k_a: sim.tilts_now().map(|t| t.k_a),
+            tilt_euler: sim.tilts_now().map(|t| t.euler),
             j2: free.map(crate::sim::FreeMode::j2_kg_m2),
             reduced_p2: free.map(|f| f.reduced().p2()),
             relative_equilibria: free.map(|f| {
@@ -299,10 +320,14 @@ pub struct SetCommand {
     pub support_free: Option<bool>,
     /// `j2` [kg m²], checked against its range.
     pub j2_kg_m2: Option<f64>,
+    /// The speed programme: `drive: "ramp"` with flat `omega2_end`, `ramp_s` (or
+    /// `mod_depth`, `mod_omega`), or `drive: {kind: "ramp", omega2_end, ramp_s}`.
+    pub drive: Option<crate::physics::Drive>,
 }
 
 /// The keys `set` accepts.
-pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout, support, j2";
+pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout, support, j2, \
+                            drive, omega2_end, ramp_s, mod_depth, mod_omega";
 
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
@@ -319,8 +344,45 @@ impl SetCommand {
             ));
             return (cmd, warnings);
         };
+        let mut drive_kind: Option<String> = None;
+        let mut drive_values: [Given; 4] = [None, None, None, None];
+        let mut drive_given = false;
         for (key, v) in object {
+            if let Some(i) = DRIVE_FIELDS.iter().position(|f| f.name() == key) {
+                drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], v));
+                drive_given = true;
+                continue;
+            }
             match key.as_str() {
+                "drive" => {
+                    drive_given = true;
+                    match v {
+                        serde_json::Value::String(kind) => drive_kind = Some(kind.clone()),
+                        serde_json::Value::Object(fields) => {
+                            for (name, x) in fields {
+                                if name == "kind" {
+                                    match x.as_str() {
+                                        Some(kind) => drive_kind = Some(kind.to_owned()),
+                                        None => drive_kind = Some(quote_json(x)),
+                                    }
+                                } else if let Some(i) =
+                                    DRIVE_FIELDS.iter().position(|f| f.name() == name)
+                                {
+                                    drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], x));
+                                } else {
+                                    warnings.push_with(|| {
+                                        format!(
+                                            "set: drive.{} ignored: unknown key; allowed: kind, \
+                                             omega2_end, ramp_s, mod_depth, mod_omega",
+                                            quote(name)
+                                        )
+                                    });
+                                }
+                            }
+                        }
+                        other => drive_kind = Some(quote_json(other)),
+                    }
+                }
                 "preset" => match v.as_str().and_then(Preset::from_name) {
                     Some(p) => cmd.preset = Some(p),
                     None => warnings.push_with(|| {
@@ -423,6 +485,14 @@ impl SetCommand {
                 }),
             }
         }
+        if drive_given {
+            cmd.drive = resolve_drive(
+                drive_kind.as_deref(),
+                drive_values,
+                "set: ",
+                &mut warnings,
+            );
+        }
         if let (Some(false), Some(j2)) = (cmd.support_free, cmd.j2_kg_m2) {
             cmd.j2_kg_m2 = None;
             warnings.push(format!(
@@ -478,6 +548,9 @@ impl SetCommand {
             intents.push(Intent::Select(0));
         }
         intents.extend(self.add.iter().copied().map(Intent::AddTrajectory));
+        if let Some(drive) = self.drive {
+            intents.push(Intent::SetDrive(drive));
+        }
         if let Some(running) = self.running {
             intents.push(Intent::SetRunning(running));
         }

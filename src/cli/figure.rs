@@ -296,6 +296,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                 },
                 rate: 1.0,
                 support,
+                drive: crate::physics::Drive::Constant,
             },
             selected: args.trajectory,
             bifurcation_field: args.param,

@@ -462,12 +462,91 @@ impl DrivenCoefficients {
     }
 }
 
+/// Lecture demonstrations of a programmed speed: parameters, programme and start together
+/// (beside the six [`super::Preset`]s of the constant speed, which stay as they are).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum DrivePreset {
+    /// Spin-up through the pitchfork (physics.md §9): the tilted-eight disc (a = 0.5 mm) from
+    /// (φ, φ') = (0.01, 0), ω2 ramped 20 → 50 rad/s over 10 s. A small libration round
+    /// φ = 0 ends up librating in one of the two new wells: the offset's tilt k_a cos φ and
+    /// the ramp's own −k_s ω2' cos φ compete (here the offset wins: the φ > 0 well).
+    SpinUp,
+}
+
+impl DrivePreset {
+    /// Every drive preset.
+    pub const ALL: [Self; 1] = [Self::SpinUp];
+
+    /// Kebab-case name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::SpinUp => "spin-up-through-the-pitchfork",
+        }
+    }
+
+    /// The button's label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::SpinUp => "spin-up through the pitchfork",
+        }
+    }
+
+    /// One line on what it shows.
+    pub fn description(self) -> &'static str {
+        match self {
+            Self::SpinUp => {
+                "ω2 20 → 50 rad/s over 10 s, a = 0.5 mm, from (0.01, 0): a libration round 0 \
+                 ends in one of the two new wells (offset tilt vs. the ramp's Euler tilt)"
+            }
+        }
+    }
+
+    /// The parameters (those of the tilted eight, at ω2 = 20 rad/s).
+    pub fn params(self) -> Params {
+        match self {
+            Self::SpinUp => {
+                let base = super::Preset::TiltedEight.params().values();
+                Params::from_values_unchecked(super::ParamValues {
+                    omega2_rad_per_s: 20.0,
+                    ..base
+                })
+            }
+        }
+    }
+
+    /// The programme.
+    pub fn drive(self) -> Drive {
+        match self {
+            Self::SpinUp => Drive::Ramp {
+                omega2_end_rad_per_s: 50.0,
+                duration_s: 10.0,
+            },
+        }
+    }
+
+    /// The start(s).
+    pub fn initial_conditions(self) -> Vec<State> {
+        match self {
+            Self::SpinUp => vec![State::new(0.01, 0.0)],
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
     use crate::physics::{ParamValues, Preset};
+
+    #[test]
+    fn the_spin_up_preset_is_valid_and_as_physics_md_says() {
+        let p = DrivePreset::SpinUp.params();
+        assert!(Params::new(p.values()).is_ok());
+        assert_eq!(p.values().a_m, 0.0005);
+        assert_eq!(p.omega2_rad_per_s(), 20.0);
+        assert!(DrivePreset::SpinUp.drive().validate().is_ok());
+    }
 
     fn ramp() -> Drive {
         Drive::Ramp {

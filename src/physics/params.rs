@@ -255,7 +255,7 @@ impl Params {
         Ok(Self::from_values_unchecked(values))
     }
 
-    fn from_values_unchecked(v: ParamValues) -> Self {
+    pub(crate) fn from_values_unchecked(v: ParamValues) -> Self {
         Self {
             e_m: v.e_m,
             r_m: v.r_m,

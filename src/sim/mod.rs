@@ -4,6 +4,7 @@
 pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
+pub mod driven_view;
 pub mod free_mode;
 pub mod free_support;
 pub mod poincare_work;
@@ -17,6 +18,7 @@ use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortr
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
+pub use driven_view::Tilts;
 pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
 pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
@@ -108,6 +110,9 @@ pub struct Sim {
     /// The free support's trajectories and reduced portrait, while the support is free
     /// (`sim::free_mode`).
     free: Option<FreeMode>,
+    /// The portrait of the instantaneous potential at ω2(t), under a programme
+    /// (`sim::driven_view`).
+    instant: Option<driven_view::InstantPortrait>,
 }
 
 impl Sim {
@@ -130,6 +135,7 @@ impl Sim {
             slowdown: None,
             driven: None,
             free: None,
+            instant: None,
         };
         for &ic in initial_conditions {
             sim.apply(Intent::AddTrajectory(ic));
@@ -252,6 +258,8 @@ impl Sim {
 
     /// Every trajectory back to its initial condition, under the current speed programme.
     fn restart_all(&mut self) {
+        // At t = 0 the instantaneous portrait is the parameters' (made again on refresh).
+        self.instant = None;
         let c = self.portrait.coefficients;
         for t in &mut self.trajectories {
             match &self.driven {
@@ -467,9 +475,13 @@ impl Sim {
         &self.portrait
     }
     /// The curves of the phase portrait (separatrices, contours): with a free support, the
-    /// reduced system's at the selected trajectory's p2 (energies in J).
+    /// reduced system's at the selected trajectory's p2 (energies in J); under a programme,
+    /// those of the instantaneous potential at ω2(t) ([`Self::portrait_now`]).
     pub fn curves(&self) -> &PortraitCurves {
-        self.free.as_ref().map_or(&self.curves, FreeMode::curves)
+        match &self.free {
+            Some(free) => free.curves(),
+            None => self.instant_curves().unwrap_or(&self.curves),
+        }
     }
     /// The trajectories, in the order they were started.
     pub fn trajectories(&self) -> &[Trajectory] {

@@ -1,0 +1,109 @@
+//! What the views show of a programmed support speed (physics.md §9): ω2(t) at the selected
+//! trajectory's time, the phase portrait of the instantaneous potential V(φ; ω2(t)) (made
+//! again only where ω2(t) changed, at most once per call of [`Sim::refresh_instantaneous`],
+//! which the app makes once per frame), E(t), dE/dt and the two tilts.
+
+use crate::physics::{PhasePortrait, State};
+
+use super::{PortraitCurves, Sim};
+
+/// The phase portrait of the instantaneous potential at one ω2(t).
+#[derive(Clone, Debug)]
+pub(super) struct InstantPortrait {
+    omega2_rad_per_s: f64,
+    portrait: PhasePortrait,
+    curves: PortraitCurves,
+}
+
+/// The two tilts of the instantaneous potential while a programme runs [1/s²]: they enter
+/// φ'' as `k_a cos φ` and `euler cos φ` (φ'' = … + (k_a + euler) cos φ + …); a positive tilt
+/// pushes φ towards φ > 0 near φ = 0.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tilts {
+    /// k_a(t) = ω2(t)² ĸ_a, the offset's tilt [1/s²].
+    pub k_a: f64,
+    /// −k_s ω2'(t), the Euler term's tilt [1/s²].
+    pub euler: f64,
+}
+
+impl Sim {
+    /// The selected trajectory's own time [s] (each trajectory's clock starts at its start or
+    /// restart); 0 without a selection.
+    pub fn selected_time_s(&self) -> f64 {
+        self.selected_trajectory().map_or(0.0, |t| t.t_s())
+    }
+
+    /// ω2(t) [rad/s] at the selected trajectory's time under the programme (the parameters'
+    /// ω2 at constant speed or without a selection).
+    pub fn omega2_now_rad_per_s(&self) -> f64 {
+        match &self.driven {
+            Some(d) => d.omega2_at(self.selected_time_s()),
+            None => self.params.omega2_rad_per_s(),
+        }
+    }
+
+    /// The two tilts at the selected trajectory's time, under a programme (else `None`).
+    pub fn tilts_now(&self) -> Option<Tilts> {
+        let d = self.driven.as_ref()?;
+        let t = self.selected_time_s();
+        let w = d.omega2_at(t);
+        Some(Tilts {
+            k_a: w * w * d.kappa_a(),
+            euler: -d.k_s() * d.domega2_at(t),
+        })
+    }
+
+    /// E(t) of the instantaneous potential and its rate dE/dt [1/s², 1/s³] of the selected
+    /// trajectory, under a programme (else `None`).
+    pub fn energy_and_rate_now(&self) -> Option<(f64, f64)> {
+        let d = self.driven.as_ref()?;
+        let traj = self.selected_trajectory()?;
+        let t = traj.t_s();
+        let y: State = traj.state();
+        Some((d.energy_at(t, y), d.energy_rate_at(t, y)))
+    }
+
+    /// Makes the portrait of the instantaneous potential again where ω2(t) of the selected
+    /// trajectory's time changed (the views show it); at constant speed drops it. Returns
+    /// whether it was made again.
+    pub fn refresh_instantaneous(&mut self) -> bool {
+        let Some(d) = self.driven else {
+            self.instant = None;
+            return false;
+        };
+        let t = self.selected_time_s();
+        let w = d.omega2_at(t);
+        if self
+            .instant
+            .as_ref()
+            .is_some_and(|i| i.omega2_rad_per_s.to_bits() == w.to_bits())
+        {
+            return false;
+        }
+        let portrait = PhasePortrait::new(d.coefficients_at(t));
+        let curves = PortraitCurves::new(&portrait);
+        self.instant = Some(InstantPortrait {
+            omega2_rad_per_s: w,
+            portrait,
+            curves,
+        });
+        true
+    }
+
+    /// The portrait the views show: that of the instantaneous potential at ω2(t) under a
+    /// programme (as of the last [`Self::refresh_instantaneous`]), else [`Self::portrait`].
+    pub fn portrait_now(&self) -> &PhasePortrait {
+        self.instant.as_ref().map_or(&self.portrait, |i| &i.portrait)
+    }
+
+    /// The ω2 [rad/s] of the portrait the views show.
+    pub fn portrait_omega2_rad_per_s(&self) -> f64 {
+        self.instant
+            .as_ref()
+            .map_or(self.params.omega2_rad_per_s(), |i| i.omega2_rad_per_s)
+    }
+
+    pub(super) fn instant_curves(&self) -> Option<&PortraitCurves> {
+        self.instant.as_ref().map(|i| &i.curves)
+    }
+}
