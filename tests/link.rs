@@ -10,12 +10,37 @@ use gyrorotor::app::link::{
 use gyrorotor::app::script::SetCommand;
 use gyrorotor::app::warnings::{MAX_QUOTED_CHARS, MAX_SHOWN, Warnings};
 use gyrorotor::app::{GyrorotorApp, Settings};
-use gyrorotor::physics::{Coefficients, EquilibriumKind, ParamField, PhasePortrait, Preset, State};
+use gyrorotor::physics::{
+    Coefficients, Drive, EquilibriumKind, ParamField, PhasePortrait, Preset, State,
+};
 use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
 use gyrorotor::ui::layout::{Layout, NamedLayout};
 use gyrorotor::ui::time_series::WINDOWS_S;
 use proptest::prelude::*;
+
+/// Every programme, its numbers over their whole ranges (the ends included where allowed).
+fn drive_strategy() -> impl Strategy<Value = Drive> {
+    prop_oneof![
+        Just(Drive::Constant),
+        (
+            prop_oneof![Just(-1.0e4), Just(1.0e4), -1.0e4f64..=1.0e4],
+            prop_oneof![Just(1.0e4), Just(f64::MIN_POSITIVE), 1.0e-9f64..=1.0e4],
+        )
+            .prop_map(|(omega2_end_rad_per_s, duration_s)| Drive::Ramp {
+                omega2_end_rad_per_s,
+                duration_s,
+            }),
+        (
+            prop_oneof![Just(0.0), Just(1.0 - f64::EPSILON), 0.0f64..1.0],
+            prop_oneof![Just(1.0e4), Just(f64::MIN_POSITIVE), 1.0e-9f64..=1.0e4],
+        )
+            .prop_map(|(depth, omega_rad_per_s)| Drive::Modulated {
+                depth,
+                omega_rad_per_s,
+            }),
+    ]
+}
 
 fn parse(query: &str) -> (LinkState, Warnings) {
     parse_query(query, &Settings::default())
@@ -189,6 +214,7 @@ proptest! {
         keep_showcase in any::<bool>(),
         running in any::<bool>(),
         j2 in proptest::option::of(prop_oneof![Just(0.0), Just(0.01), Just(1.0e6), 0.0f64..=1.0e6]),
+        drive in drive_strategy(),
     ) {
         let mut params = Preset::ALL[preset].params();
         for (field, v, c) in [(ParamField::E, e, change[0]), (ParamField::Omega2, omega2, change[1]), (ParamField::Beta, beta, change[2])] {
@@ -206,6 +232,7 @@ proptest! {
                 support: j2.map_or(gyrorotor::physics::free_support::Support::Driven, |j2_kg_m2| {
                     gyrorotor::physics::free_support::Support::Free { j2_kg_m2 }
                 }),
+                drive: if j2.is_some() { Drive::Constant } else { drive },
                 ..Settings::default()
             },
             running,
@@ -523,8 +550,12 @@ fn the_longest_link_fits_the_bound_and_reads_back() {
                 ..ViewOptions::default()
             },
             rate: 0.125,
-            support: gyrorotor::physics::free_support::Support::Free {
-                j2_kg_m2: 0.1234567890123456,
+            // The longest programme (a free support, `support=free&j2=…`, is shorter and
+            // has no programme).
+            support: gyrorotor::physics::free_support::Support::Driven,
+            drive: Drive::Modulated {
+                depth: 0.12345678901234568,
+                omega_rad_per_s: 9999.123456789012,
             },
         },
         running: false,
@@ -561,6 +592,7 @@ proptest! {
         rate in 0usize..RATES.len(),
         layout in 0usize..6,
         j2 in proptest::option::of(0.0f64..=1.0e6),
+        drive in drive_strategy(),
     ) {
         // Each named layout, an arrangement with shares and an open tab, and no view at all.
         let layout = match layout {
@@ -587,6 +619,8 @@ proptest! {
             support: j2.map_or(gyrorotor::physics::free_support::Support::Driven, |j2_kg_m2| {
                 gyrorotor::physics::free_support::Support::Free { j2_kg_m2 }
             }),
+            // A free support has no programme.
+            drive: if j2.is_some() { Drive::Constant } else { drive },
         };
         let stored = serde_json::to_string(&settings).unwrap();
         let (back, notice) = gyrorotor::app::settings_from_storage(Some(&stored));

@@ -50,8 +50,10 @@ pub const MAX_QUERY_BYTES: usize = 16 * 1024;
 
 /// The keys that describe the physics: the parameters and the trajectories.
 fn is_physics_key(key: &str) -> bool {
-    matches!(key, "preset" | "beta_rad" | "ic" | "support" | "j2" | "drive")
-        || ParamField::ALL.iter().any(|f| f.name() == key)
+    matches!(
+        key,
+        "preset" | "beta_rad" | "ic" | "support" | "j2" | "drive"
+    ) || ParamField::ALL.iter().any(|f| f.name() == key)
         || DRIVE_FIELDS.iter().any(|f| f.name() == key)
 }
 
@@ -169,7 +171,8 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     let link_ics = get("ic").and_then(|text| parse_initial_conditions(text, &mut warnings));
     let support = parse_support(get("support"), get("j2"), &mut warnings);
     params_set |= support.is_some();
-    let drive_given = get("drive").is_some() || DRIVE_FIELDS.iter().any(|f| get(f.name()).is_some());
+    let drive_given =
+        get("drive").is_some() || DRIVE_FIELDS.iter().any(|f| get(f.name()).is_some());
     let mut drive = resolve_drive(
         get("drive"),
         DRIVE_FIELDS.map(|f| get(f.name()).map(|text| given_from_text(f, text))),
@@ -188,7 +191,12 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     }
 
     let (params, initial_conditions, support, drive) = match link_ics {
-        Some(ics) => (params, ics, support.unwrap_or_default(), drive.unwrap_or_default()),
+        Some(ics) => (
+            params,
+            ics,
+            support.unwrap_or_default(),
+            drive.unwrap_or_default(),
+        ),
         None if params_set => (
             params,
             showcase(&params),

@@ -135,7 +135,12 @@ fn read_drive(value: Option<&Value>, support: Support, warnings: &mut Warnings) 
         .and_then(|d| d.validate().map_err(|e| e.to_string()));
     match parsed {
         Ok(d) if !d.is_constant() && matches!(support, Support::Free { .. }) => {
-            ignored(warnings, "drive", Some(v), "a free support has no programme");
+            ignored(
+                warnings,
+                "drive",
+                Some(v),
+                "a free support has no programme",
+            );
             Drive::Constant
         }
         Ok(d) => d,

@@ -486,12 +486,7 @@ impl SetCommand {
             }
         }
         if drive_given {
-            cmd.drive = resolve_drive(
-                drive_kind.as_deref(),
-                drive_values,
-                "set: ",
-                &mut warnings,
-            );
+            cmd.drive = resolve_drive(drive_kind.as_deref(), drive_values, "set: ", &mut warnings);
         }
         if let (Some(false), Some(j2)) = (cmd.support_free, cmd.j2_kg_m2) {
             cmd.j2_kg_m2 = None;

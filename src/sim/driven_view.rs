@@ -93,7 +93,9 @@ impl Sim {
     /// The portrait the views show: that of the instantaneous potential at ω2(t) under a
     /// programme (as of the last [`Self::refresh_instantaneous`]), else [`Self::portrait`].
     pub fn portrait_now(&self) -> &PhasePortrait {
-        self.instant.as_ref().map_or(&self.portrait, |i| &i.portrait)
+        self.instant
+            .as_ref()
+            .map_or(&self.portrait, |i| &i.portrait)
     }
 
     /// The ω2 [rad/s] of the portrait the views show.

@@ -5,6 +5,7 @@ pub mod atlas;
 pub mod bifurcation;
 pub mod bookmarks;
 pub mod controls;
+pub mod drive;
 pub mod export;
 pub mod free_support;
 pub mod help;

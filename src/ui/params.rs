@@ -41,6 +41,8 @@ pub struct ParamEditor {
     slider_rects: [Option<egui::Rect>; 8],
     /// The support row's J2.
     support: super::free_support::SupportEditor,
+    /// The speed programme's row.
+    drive: super::drive::DriveEditor,
 }
 
 impl ParamEditor {
@@ -89,16 +91,21 @@ pub fn params_ui(
     let params = *sim.params();
     let mut new_params = params;
     for field in MOTION_FIELDS {
-        field_row(ui, field, &params, &mut new_params, editor);
+        // Under a programme the ω2 slider follows ω2(t) of the selected trajectory's time
+        // (the parameter, ω2 at t = 0, stays as it is unless the slider is moved).
+        let shown = (field == ParamField::Omega2 && !sim.drive().is_constant())
+            .then(|| sim.omega2_now_rad_per_s());
+        field_row(ui, field, &params, shown, &mut new_params, editor);
         if field == ParamField::Omega2 {
             super::free_support::support_row(ui, sim, &mut editor.support, intents);
+            super::drive::drive_row(ui, sim, &mut editor.drive, intents);
         }
     }
     egui::CollapsingHeader::new("Reactions and picture only")
         .default_open(false)
         .show(ui, |ui| {
             for field in [ParamField::M, ParamField::X0] {
-                field_row(ui, field, &params, &mut new_params, editor);
+                field_row(ui, field, &params, None, &mut new_params, editor);
             }
         });
     if let Some((_, message)) = &editor.message {
@@ -120,6 +127,15 @@ pub fn params_ui(
                 apply_preset(preset, intents);
             }
         }
+        for preset in crate::physics::DrivePreset::ALL {
+            if ui
+                .button(preset.label())
+                .on_hover_text(preset.description())
+                .clicked()
+            {
+                super::drive::apply_drive_preset(preset, intents);
+            }
+        }
     });
     ui.separator();
     match sim.free_mode() {
@@ -138,19 +154,22 @@ pub fn apply_preset(preset: Preset, intents: &mut Vec<Intent>) {
         intents.push(Intent::AddTrajectory(ic));
     }
     intents.push(Intent::Select(0));
+    // The six presets are of the constant speed.
+    intents.push(Intent::SetDrive(crate::physics::Drive::Constant));
 }
 
 fn field_row(
     ui: &mut egui::Ui,
     field: ParamField,
     params: &Params,
+    shown: Option<f64>,
     new_params: &mut Params,
     editor: &mut ParamEditor,
 ) {
     let current = params.get(field);
     let (lo, hi) = slider_range(field);
     ui.horizontal(|ui| {
-        let mut value = current;
+        let mut value = shown.unwrap_or(current);
         let slider = egui::Slider::new(&mut value, lo..=hi)
             .text(field_label(field))
             .clamping(egui::SliderClamping::Never)

@@ -82,10 +82,17 @@ impl PhasePlaneView {
             unwrapped: view.unwrapped,
         };
         self.interact(ui, &response.response, &mapping, sim, intents);
-        let text = match response.response.hover_pos() {
+        let mut text = match response.response.hover_pos() {
             Some(pos) => hover_text(sim, mapping.to_state(pos)),
             None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
         };
+        if !sim.drive().is_constant() && sim.free_mode().is_none() {
+            text = format!(
+                "Contours of the instantaneous potential at ω2(t) = {:.3} rad/s (E is not \
+                 conserved) · {text}",
+                sim.portrait_omega2_rad_per_s()
+            );
+        }
         ui.label(egui::RichText::new(text).small());
     }
 
@@ -221,7 +228,7 @@ fn draw<'a>(
     let shifts = copies(&bounds, unwrapped);
     // Contours and separatrices change only with the parameters: tessellated once.
     let key = (
-        sim.portrait().coefficients,
+        sim.portrait_now().coefficients,
         // With a free support the curves are the reduced system's at this J2 and p2.
         sim.free_mode()
             .map(|f| (f.j2_kg_m2().to_bits(), f.reduced().p2().to_bits())),
@@ -278,7 +285,7 @@ pub fn hover_text(sim: &Sim, s: State) -> String {
     if let Some(free) = sim.free_mode() {
         return super::free_support::reduced_hover_text(free.reduced(), s);
     }
-    let p = sim.portrait();
+    let p = sim.portrait_now();
     let energy = p.coefficients.energy(s);
     let constant = p.coefficients.potential_is_constant();
     let orbit = match p.classify(s) {
@@ -385,7 +392,7 @@ fn equilibria_markers(plot_ui: &mut PlotUi<'_>, sim: &Sim, shifts: &[f64], palet
                 .map(|e| e.phi_rad)
                 .collect(),
             None => sim
-                .portrait()
+                .portrait_now()
                 .equilibria
                 .iter()
                 .filter(|e| e.kind == kind)
@@ -486,7 +493,7 @@ fn trajectory_items(
 }
 
 fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, palette: &Palette) {
-    let c = sim.portrait().coefficients;
+    let c = sim.portrait_now().coefficients;
     let reduced = sim.free_mode().map(|f| *f.reduced());
     let (nx, ny) = (25, 17);
     let (x0, y0) = (bounds.min()[0], bounds.min()[1]);

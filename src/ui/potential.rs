@@ -38,7 +38,14 @@ pub fn potential_ui(
         return super::free_support::u_eff_ui(ui, sim, free, hover_t_s, palette, intents);
     }
     ui.horizontal_wrapped(|ui| {
-        ui.label("V(φ) [1/s²]");
+        if sim.drive().is_constant() {
+            ui.label("V(φ) [1/s²]");
+        } else {
+            ui.label(format!(
+                "V(φ; ω2(t) = {:.3} rad/s) [1/s²], the instantaneous potential",
+                sim.portrait_omega2_rad_per_s()
+            ));
+        }
         egui::ComboBox::from_id_salt("overlay")
             .selected_text(match view.overlay {
                 None => "overlay: none".to_owned(),
@@ -51,7 +58,7 @@ pub fn potential_ui(
                 }
             });
     });
-    let c = sim.portrait().coefficients;
+    let c = sim.portrait_now().coefficients;
     let overlay = view.overlay;
     let params = *sim.params();
     let mut plot = Plot::new(PLOT_ID)
@@ -92,7 +99,7 @@ pub fn potential_ui(
             .color(palette.potential)
             .width(palette.line_width + 0.5),
         );
-        for e in sim.portrait().equilibria.iter() {
+        for e in sim.portrait_now().equilibria.iter() {
             let (shape, filled) = match e.kind {
                 EquilibriumKind::Center => (MarkerShape::Circle, false),
                 EquilibriumKind::Saddle => (MarkerShape::Cross, true),
