@@ -327,3 +327,38 @@ fn saved_settings_carry_the_programme_and_a_bad_one_falls_back_alone() {
     assert_eq!(back.drive, Drive::Constant);
     assert!(matches!(back.support, Support::Free { .. }));
 }
+
+/// Where the bifurcation diagram is shown, a marker travels with ω2(t) during a ramp: at the
+/// programme's ω2 at the selected trajectory's time, not at the parameter's.
+#[test]
+fn the_bifurcation_marker_follows_omega2_t() {
+    use gyrorotor::ui::layout::NamedLayout;
+    let mut h = harness();
+    h.run_steps(2);
+    h.state_mut().set_layout(NamedLayout::Analysis.layout());
+    h.get_by_label("spin-up through the pitchfork").click();
+    h.run_steps(2);
+    h.state_mut().push_intent(Intent::SetRunning(false));
+    h.state_mut().push_intent(Intent::Reset);
+    h.run_steps(2);
+    assert_eq!(
+        h.state().bifurcation_view().drive_marker_rad_per_s(),
+        Some(20.0)
+    );
+    for _ in 0..500 {
+        h.state_mut().push_intent(Intent::Step);
+    }
+    h.run_steps(2);
+    // Half-way through the ramp (5 s of 10): σ(½) = ½, ω2(t) = 35 rad/s.
+    let marker = h
+        .state()
+        .bifurcation_view()
+        .drive_marker_rad_per_s()
+        .unwrap();
+    assert!((marker - 35.0).abs() < 1e-9, "{marker}");
+    assert_eq!(h.state().sim().params().omega2_rad_per_s(), 20.0);
+    // At a constant speed there is no marker.
+    h.state_mut().push_intent(Intent::SetDrive(Drive::Constant));
+    h.run_steps(2);
+    assert_eq!(h.state().bifurcation_view().drive_marker_rad_per_s(), None);
+}

@@ -55,6 +55,9 @@ pub struct BifurcationView {
     diagram: Option<Diagram>,
     transform: Option<egui_plot::PlotTransform>,
     energies_transform: Option<egui_plot::PlotTransform>,
+    /// Where the marker of ω2(t) was drawn in the last frame [rad/s] (under a speed
+    /// programme, with ω2 swept).
+    drive_marker_rad_per_s: Option<f64>,
 }
 
 impl Default for BifurcationView {
@@ -65,6 +68,7 @@ impl Default for BifurcationView {
             diagram: None,
             transform: None,
             energies_transform: None,
+            drive_marker_rad_per_s: None,
         }
     }
 }
@@ -114,6 +118,12 @@ impl BifurcationView {
             return;
         }
         self.diagram = diagram(others, self.field);
+    }
+
+    /// Where the marker of ω2(t) was drawn in the last frame [rad/s]: `Some` under a speed
+    /// programme with ω2 swept.
+    pub fn drive_marker_rad_per_s(&self) -> Option<f64> {
+        self.drive_marker_rad_per_s
     }
 
     /// The view; pushes `SetParams` when the cursor is clicked or dragged.
@@ -195,7 +205,41 @@ impl BifurcationView {
                         .color(Color32::from_rgb(255, 170, 0))
                         .width(1.5),
                 );
+                // Under a speed programme: where ω2(t) has got to (the selected trajectory's
+                // time), with the equilibria of the instantaneous potential on it.
+                if field == ParamField::Omega2 && sim.driven().is_some() {
+                    let now = sim.omega2_now_rad_per_s();
+                    let marker = Color32::from_rgb(120, 220, 255);
+                    plot_ui.vline(
+                        VLine::new("ω2(t)", now)
+                            .color(marker)
+                            .style(LineStyle::dashed_loose())
+                            .width(1.5),
+                    );
+                    let points: Vec<[f64; 2]> = sim
+                        .portrait_now()
+                        .equilibria
+                        .iter()
+                        .map(|e| [now, e.phi_rad])
+                        .collect();
+                    plot_ui.points(
+                        Points::new("ω2(t)", points)
+                            .shape(MarkerShape::Circle)
+                            .radius(4.0)
+                            .filled(true)
+                            .color(marker),
+                    );
+                    plot_ui.text(Text::new(
+                        "ω2(t)",
+                        PlotPoint::new(now, -2.8),
+                        egui::RichText::new(format!("ω2(t) = {now:.3}"))
+                            .small()
+                            .color(marker),
+                    ));
+                }
             });
+        self.drive_marker_rad_per_s = (field == ParamField::Omega2 && sim.driven().is_some())
+            .then(|| sim.omega2_now_rad_per_s());
         let transform = response.transform;
         self.transform = Some(transform);
         self.interact(&response.response, transform, &params, intents);
