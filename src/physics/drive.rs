@@ -497,7 +497,7 @@ impl DrivePreset {
     pub fn description(self) -> &'static str {
         match self {
             Self::SpinUp => {
-                "ω2 20 → 50 rad/s over 10 s, a = 0.5 mm, from (0.01, 0): a libration round 0 \
+                "ω2 from 20 to 50 rad/s over 10 s, a = 0.5 mm, from (0.01, 0): a libration round 0 \
                  ends in one of the two new wells (offset tilt vs. the ramp's Euler tilt)"
             }
         }

@@ -136,7 +136,7 @@ pub fn drive_row(
                 ("constant", "ω2 constant: the energy E is conserved"),
                 (
                     "ramp",
-                    "ω2 → ω2_end over T seconds, smoothly (σ(u) = u²(3 − 2u))",
+                    "ω2 to ω2_end over T seconds, smoothly (σ(u) = u²(3 − 2u))",
                 ),
                 ("modulated", "ω2 (1 + ε sin Ω t)"),
             ] {
