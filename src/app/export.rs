@@ -12,8 +12,9 @@ use base64::Engine as _;
 use eframe::egui;
 
 use super::GyrorotorApp;
-use super::offscreen::{self, Gpu, Readback};
+use super::offscreen::{self, Gpu};
 use crate::figure::{self, DataKind, FigureOptions, MAX_SIZE_PX, MIN_SIZE_PX};
+use crate::scene::renderer::Readback;
 use crate::sim::Intent;
 use crate::ui::export::{ExportFormat, ExportRequest, ExportTarget};
 use crate::ui::layout::{Layout, ViewKind};
@@ -502,7 +503,7 @@ impl GyrorotorApp {
         let size_pt = self.export_size_pt(target);
         let texture = offscreen::draw(&gpu, self.picture_app(target), size_pt, scale)?;
         let size_px = [size_pt[0] * scale, size_pt[1] * scale];
-        let readback = Readback::start(&gpu, &texture, size_px);
+        let readback = Readback::start(&gpu.device, &gpu.queue, &texture, size_px);
         let stem = match scale {
             1 => stem(target).to_owned(),
             k => format!("{}@{k}x", stem(target)),
@@ -589,7 +590,7 @@ impl GyrorotorApp {
         }
         let mut pending = Vec::new();
         for job in std::mem::take(&mut self.exports.jobs) {
-            match job.readback.poll(&job.gpu) {
+            match job.readback.poll(&job.gpu.device) {
                 None => pending.push(job),
                 Some(rows) => {
                     let file = rows

@@ -6,7 +6,6 @@
 //! pixels per point): text and lines are sharp at every scale, never an upscaled image.
 
 use std::sync::Arc;
-use std::sync::mpsc;
 
 use eframe::egui;
 use eframe::egui_wgpu;
@@ -289,87 +288,4 @@ pub fn draw(
             .chain(std::iter::once(encoder.finish())),
     );
     Ok(texture)
-}
-
-/// A picture on its way back from the GPU without blocking a frame (on the web the device
-/// cannot be waited for): started by [`Readback::start`], polled by [`Readback::poll`].
-pub struct Readback {
-    buffer: wgpu::Buffer,
-    done: mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
-    padded_row_bytes: u32,
-    size_px: [u32; 2],
-}
-
-impl Readback {
-    /// Copies `texture` (`size_px`, [`FORMAT`]) into a buffer and asks for it to be mapped.
-    pub fn start(gpu: &Gpu, texture: &wgpu::Texture, size_px: [u32; 2]) -> Self {
-        let [w, h] = size_px;
-        let padded = (4 * w).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
-            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-        let buffer = gpu.device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("picture readback"),
-            size: u64::from(padded) * u64::from(h),
-            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-            mapped_at_creation: false,
-        });
-        let mut encoder = gpu.device.create_command_encoder(&Default::default());
-        encoder.copy_texture_to_buffer(
-            texture.as_image_copy(),
-            wgpu::TexelCopyBufferInfo {
-                buffer: &buffer,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(h),
-                },
-            },
-            wgpu::Extent3d {
-                width: w,
-                height: h,
-                depth_or_array_layers: 1,
-            },
-        );
-        gpu.queue.submit([encoder.finish()]);
-        let (tx, done) = mpsc::channel();
-        buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
-            let _ = tx.send(r);
-        });
-        Self {
-            buffer,
-            done,
-            padded_row_bytes: padded,
-            size_px,
-        }
-    }
-
-    /// The picture's RGBA rows once the GPU has them (`None`: not yet; poll again next
-    /// frame), or why they cannot be read.
-    pub fn poll(&self, gpu: &Gpu) -> Option<Result<Vec<u8>, String>> {
-        // Not waiting: on the web this only lets finished work report.
-        let _ = gpu.device.poll(wgpu::PollType::Poll);
-        match self.done.try_recv() {
-            Err(mpsc::TryRecvError::Empty) => None,
-            Err(mpsc::TryRecvError::Disconnected) => {
-                Some(Err("the graphics device dropped the picture".to_owned()))
-            }
-            Ok(Err(e)) => Some(Err(format!("cannot read the picture back ({e})"))),
-            Ok(Ok(())) => Some(self.rows()),
-        }
-    }
-
-    fn rows(&self) -> Result<Vec<u8>, String> {
-        let [w, h] = self.size_px;
-        let slice = self.buffer.slice(..);
-        let data = slice
-            .get_mapped_range()
-            .map_err(|e| format!("cannot read the picture back ({e})"))?;
-        let row_bytes = (4 * w) as usize;
-        let mut out = Vec::with_capacity(row_bytes * h as usize);
-        for row in data.chunks(self.padded_row_bytes as usize).take(h as usize) {
-            out.extend_from_slice(&row[..row_bytes]);
-        }
-        drop(data);
-        self.buffer.unmap();
-        Ok(out)
-    }
 }

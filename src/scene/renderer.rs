@@ -763,7 +763,8 @@ impl SceneRenderer {
     }
 }
 
-/// Copies a 4-byte-per-pixel texture to tightly packed rows (top row first), blocking.
+/// Copies a 4-byte-per-pixel texture to tightly packed rows (top row first), blocking
+/// (headless use; a web device cannot wait: there [`Readback::poll`] over frames).
 pub fn read_texture(
     device: &wgpu::Device,
     queue: &wgpu::Queue,
@@ -771,47 +772,106 @@ pub fn read_texture(
     w: u32,
     h: u32,
 ) -> Option<Vec<u8>> {
-    let padded =
-        (4 * w).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("readback"),
-        size: u64::from(padded) * u64::from(h),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
-    let mut encoder = device.create_command_encoder(&Default::default());
-    encoder.copy_texture_to_buffer(
-        texture.as_image_copy(),
-        wgpu::TexelCopyBufferInfo {
-            buffer: &buffer,
-            layout: wgpu::TexelCopyBufferLayout {
-                offset: 0,
-                bytes_per_row: Some(padded),
-                rows_per_image: Some(h),
+    Readback::start(device, queue, texture, [w, h])
+        .wait(device)
+        .ok()
+}
+
+/// A picture on its way back from the GPU without blocking a frame (on the web the device
+/// cannot be waited for): started by [`Readback::start`], polled by [`Readback::poll`].
+pub struct Readback {
+    buffer: wgpu::Buffer,
+    done: std::sync::mpsc::Receiver<Result<(), wgpu::BufferAsyncError>>,
+    padded_row_bytes: u32,
+    size_px: [u32; 2],
+}
+
+impl Readback {
+    /// Copies `texture` (`size_px`, [`FORMAT`]) into a buffer and asks for it to be mapped.
+    pub fn start(
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        texture: &wgpu::Texture,
+        size_px: [u32; 2],
+    ) -> Self {
+        let [w, h] = size_px;
+        let padded = (4 * w).div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT)
+            * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+        let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+            label: Some("picture readback"),
+            size: u64::from(padded) * u64::from(h),
+            usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+            mapped_at_creation: false,
+        });
+        let mut encoder = device.create_command_encoder(&Default::default());
+        encoder.copy_texture_to_buffer(
+            texture.as_image_copy(),
+            wgpu::TexelCopyBufferInfo {
+                buffer: &buffer,
+                layout: wgpu::TexelCopyBufferLayout {
+                    offset: 0,
+                    bytes_per_row: Some(padded),
+                    rows_per_image: Some(h),
+                },
             },
-        },
-        wgpu::Extent3d {
-            width: w,
-            height: h,
-            depth_or_array_layers: 1,
-        },
-    );
-    queue.submit([encoder.finish()]);
-    let slice = buffer.slice(..);
-    let (tx, rx) = std::sync::mpsc::channel();
-    slice.map_async(wgpu::MapMode::Read, move |r| {
-        let _ = tx.send(r);
-    });
-    device.poll(wgpu::PollType::wait_indefinitely()).ok()?;
-    rx.recv().ok()?.ok()?;
-    let data = slice.get_mapped_range().ok()?;
-    let mut out = Vec::with_capacity((4 * w * h) as usize);
-    for row in data.chunks(padded as usize).take(h as usize) {
-        out.extend_from_slice(&row[..(4 * w) as usize]);
+            wgpu::Extent3d {
+                width: w,
+                height: h,
+                depth_or_array_layers: 1,
+            },
+        );
+        queue.submit([encoder.finish()]);
+        let (tx, done) = std::sync::mpsc::channel();
+        buffer.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = tx.send(r);
+        });
+        Self {
+            buffer,
+            done,
+            padded_row_bytes: padded,
+            size_px,
+        }
     }
-    drop(data);
-    buffer.unmap();
-    Some(out)
+
+    /// The picture's RGBA rows once the GPU has them (`None`: not yet; poll again next
+    /// frame), or why they cannot be read.
+    pub fn poll(&self, device: &wgpu::Device) -> Option<Result<Vec<u8>, String>> {
+        // Not waiting: on the web this only lets finished work report.
+        let _ = device.poll(wgpu::PollType::Poll);
+        match self.done.try_recv() {
+            Err(std::sync::mpsc::TryRecvError::Empty) => None,
+            Err(std::sync::mpsc::TryRecvError::Disconnected) => {
+                Some(Err("the graphics device dropped the picture".to_owned()))
+            }
+            Ok(Err(e)) => Some(Err(format!("cannot read the picture back ({e})"))),
+            Ok(Ok(())) => Some(self.rows()),
+        }
+    }
+
+    /// The picture's RGBA rows, waiting for the GPU (natively; a web device cannot wait).
+    pub fn wait(&self, device: &wgpu::Device) -> Result<Vec<u8>, String> {
+        device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map_err(|e| format!("cannot read the picture back ({e})"))?;
+        self.poll(device)
+            .unwrap_or_else(|| Err("the graphics device did not finish the picture".to_owned()))
+    }
+
+    fn rows(&self) -> Result<Vec<u8>, String> {
+        let [w, h] = self.size_px;
+        let slice = self.buffer.slice(..);
+        let data = slice
+            .get_mapped_range()
+            .map_err(|e| format!("cannot read the picture back ({e})"))?;
+        let row_bytes = (4 * w) as usize;
+        let mut out = Vec::with_capacity(row_bytes * h as usize);
+        for row in data.chunks(self.padded_row_bytes as usize).take(h as usize) {
+            out.extend_from_slice(&row[..row_bytes]);
+        }
+        drop(data);
+        self.buffer.unmap();
+        Ok(out)
+    }
 }
 
 /// A device for rendering without a window (the software Vulkan adapter where there is no
