@@ -315,10 +315,14 @@ fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usiz
             (reduced.u_eff(phi + h) - 2.0 * reduced.u_eff(phi) + reduced.u_eff(phi - h)) / (h * h)
         };
         let second = (4.0 * d2(0.5 * h) - d2(h)) / 3.0;
-        let rounding = 64.0 * f64::EPSILON * (scale + reduced.u_eff(phi).abs()) / (0.25 * h * h);
+        // The finite difference's own truncation error, from the next Richardson level (large
+        // where U_eff changes on a scale near h: a tiny disc far out, turning fast).
+        let finer = (4.0 * d2(0.25 * h) - d2(0.5 * h)) / 3.0;
+        let truncation = 2.0 * (second - finer).abs();
+        let rounding = 64.0 * f64::EPSILON * (scale + reduced.u_eff(phi).abs()) / (0.0625 * h * h);
         assert!(
-            (second - eq.u_eff_d2).abs() <= 1e-6 * term_scale + rounding,
-            "{second} vs {eq:?}"
+            (finer - eq.u_eff_d2).abs() <= 1e-6 * term_scale + rounding + truncation,
+            "{finer} vs {eq:?}"
         );
         let expected = if criterion > 0.0 {
             EquilibriumKind::Center
@@ -721,4 +725,24 @@ fn live_trajectory_and_reduced_portrait() {
     }
     let (lo, hi) = curves.potential_range;
     assert!(lo < hi && curves.dphi_extent_rad_per_s > 0.0);
+}
+
+/// A case a random run once found (a tiny, skewed disc far out, turning fast): U_eff changes
+/// on a scale near the finite difference's step, and the check still holds.
+#[test]
+fn relative_equilibria_of_a_tiny_fast_disc_follow_the_criterion() {
+    let p = Params::new(ParamValues {
+        e_m: 1.0,
+        r_m: 0.001_693_572_989_919_315_3,
+        beta_deg: 88.859_691_983_983_51,
+        a_m: 0.0,
+        omega2_rad_per_s: 0.0,
+        g_m_per_s2: 0.0,
+        m_kg: 1.0,
+        x0_m: 0.0,
+    })
+    .unwrap();
+    let free = FreeSupport::new(p, 10f64.powf(-7.046_653_733_292_996)).unwrap();
+    let reduced = ReducedSystem::through(free, &FreeState::start(&p, 0.0, -8.061_316_281_844_848));
+    assert!(check_relative_equilibria(free, &reduced) > 0);
 }
