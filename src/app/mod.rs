@@ -480,6 +480,16 @@ impl GyrorotorApp {
         &mut self.views.states.atlas
     }
 
+    /// The Poincaré section view (its section, its transform of the last frame).
+    pub fn poincare_view(&self) -> &crate::ui::poincare::PoincareView {
+        &self.views.states.poincare
+    }
+
+    /// The Poincaré section view, to set its numbers or its time budget per frame.
+    pub fn poincare_view_mut(&mut self) -> &mut crate::ui::poincare::PoincareView {
+        &mut self.views.states.poincare
+    }
+
     /// The period–energy view (its transform and curves of the last frame).
     pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
         &self.views.states.period_energy

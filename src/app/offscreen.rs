@@ -20,8 +20,8 @@ use crate::ui::layout::Layout;
 
 /// Frames run before the picture (layout settles, fonts load).
 const WARM_UP_FRAMES: usize = 4;
-/// Most frames run: enough for the regime atlas to complete within its time budget per
-/// frame (it takes about 300 frames here), where the layout shows it.
+/// Most frames run: enough for the regime atlas (about 300 frames here) or the Poincaré
+/// section to complete within its time budget per frame, where the layout shows it.
 const MAX_FRAMES: usize = 5000;
 /// The texture format of every offscreen picture (RGBA rows, as PNG wants them).
 const FORMAT: wgpu::TextureFormat = wgpu::TextureFormat::Rgba8Unorm;
@@ -44,6 +44,8 @@ pub struct AppPicture {
     /// Pixels per point: the picture has `size_pt · scale` pixels, the layout of `size_pt`
     /// drawn `scale` times finer.
     pub scale: u32,
+    /// The Poincaré section's starts along φ' = 0 and periods (default: the view's).
+    pub poincare_counts: Option<(usize, u64)>,
 }
 
 impl AppPicture {
@@ -62,6 +64,9 @@ impl AppPicture {
         }
         if let Some(field) = self.bifurcation_field {
             app.set_bifurcation_field(field);
+        }
+        if let Some((starts, periods)) = self.poincare_counts {
+            app.poincare_view_mut().set_counts(starts, periods);
         }
         app.push_intent(Intent::SetRunning(false));
         // Advance in whole steps while paused: the Step intent is 10 ms.
@@ -122,6 +127,7 @@ impl Gpu {
 #[cfg(not(target_arch = "wasm32"))]
 pub fn render_app(
     params: &Params,
+    drive: crate::physics::Drive,
     start: Option<State>,
     t_s: f64,
     layout: &Layout,
@@ -129,6 +135,7 @@ pub fn render_app(
 ) -> Result<Vec<u8>, String> {
     let mut settings = Settings::showcase(*params);
     settings.view.layout = layout.clone();
+    settings.drive = drive;
     if let Some(s) = start {
         settings.initial_conditions.insert(0, s);
     }
@@ -140,6 +147,7 @@ pub fn render_app(
         chrome: true,
         size_pt: size_px,
         scale: 1,
+        poincare_counts: None,
     })
 }
 
@@ -159,7 +167,7 @@ pub fn render(picture: &AppPicture) -> Result<Vec<u8>, String> {
 }
 
 /// Runs `app` in a context of its own, laid out at `size_pt` and drawn at `scale` pixels per
-/// point on `gpu`, until it settles (a shown atlas complete); returns the picture's texture
+/// point on `gpu`, until it settles (a shown atlas or Poincaré section complete); returns the picture's texture
 /// ([`FORMAT`], `size_pt · scale` pixels, readable by a copy).
 ///
 /// `app` is installed on its own egui renderer (its fonts, its 3D scene resources), so that
@@ -207,11 +215,11 @@ pub fn draw(
         egui::vec2(size_pt[0] as f32, size_pt[1] as f32),
     );
     let mut output = egui::FullOutput::default();
-    // Frames since a shown atlas last was incomplete (the one after it completes draws it
-    // as complete).
+    // Frames since a shown atlas or section last was incomplete (the one after it completes
+    // draws it as complete).
     let mut settled_frames = 0;
     for frame_index in 0..MAX_FRAMES {
-        // After the warm-up, frames go on only while a shown atlas is filling in.
+        // After the warm-up, frames go on only while a shown atlas or section is filling in.
         if frame_index >= WARM_UP_FRAMES && settled_frames >= 2 {
             break;
         }
@@ -233,7 +241,10 @@ pub fn draw(
             renderer.free_texture(&id);
         }
         let atlas = app.atlas_view();
-        if atlas.transform().is_some() && !atlas.is_complete() {
+        let section = app.poincare_view();
+        let filling = (atlas.transform().is_some() && !atlas.is_complete())
+            || (section.transform().is_some() && !section.is_complete());
+        if filling {
             settled_frames = 0;
         } else {
             settled_frames += 1;

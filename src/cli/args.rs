@@ -86,6 +86,10 @@ pub struct SnapshotArgs {
     /// or an arrangement as in links (`h(scene,v(phase_plane,bifurcation))`).
     #[arg(long, value_name = "LAYOUT", default_value = "standard", value_parser = parse_layout)]
     pub layout: crate::ui::layout::Layout,
+    /// App view: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers),
+    /// the app's trajectories run under it for --t seconds.
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
 }
 
 /// Parameter flags; a preset first, explicit flags override it.

@@ -82,6 +82,17 @@ pub struct FigureArgs {
     /// app's free mode, the phase plane showing the reduced system).
     #[command(flatten)]
     pub support: super::free_support::SupportArgs,
+    /// PNG only: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers;
+    /// the view poincare needs --drive modulated).
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
+    /// poincare: starts along φ' = 0, in [2, 200] (default 24).
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_starts)]
+    pub starts: Option<usize>,
+    /// poincare: periods sampled per start, in [10, 5000] (default 300; starts × periods at
+    /// most 200000).
+    #[arg(long, value_name = "K", allow_hyphen_values = true, value_parser = parse_periods)]
+    pub periods: Option<u64>,
 }
 
 /// A view `figure` makes: a plot view (SVG, PNG, CSV), or the 3D view or the whole app
@@ -98,10 +109,11 @@ pub enum CliView {
 }
 
 /// The views only the app draws, by their names here.
-const APP_ONLY: [(&str, ViewKind); 3] = [
+const APP_ONLY: [(&str, ViewKind); 4] = [
     ("scene", ViewKind::Scene),
     ("atlas", ViewKind::Atlas),
     ("lambda-psi", ViewKind::LambdaPsi),
+    ("poincare", ViewKind::Poincare),
 ];
 
 impl CliView {
@@ -257,6 +269,47 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         format == Format::Png,
         "a .png --out (the app's free mode)",
     )?;
+    let drive = args.drive.resolve()?;
+    only(
+        &format!("--drive {}", drive.name()),
+        !drive.is_constant(),
+        format == Format::Png,
+        "a .png --out (the app under the programme)",
+    )?;
+    if !drive.is_constant() {
+        if support != crate::physics::free_support::Support::Driven {
+            return Err(UsageError(format!(
+                "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
+                drive.name()
+            )));
+        }
+        super::drive::driven(params, drive)?;
+    }
+    let section = cli_view == CliView::AppOnly(ViewKind::Poincare);
+    if section && !matches!(drive, crate::physics::Drive::Modulated { .. }) {
+        return Err(UsageError(
+            "error: the view poincare needs '--drive modulated' with '--mod-depth EPS' and '--mod-omega RAD_PER_S' (the section samples once per period 2π/Ω)".into(),
+        ));
+    }
+    only("--starts", args.starts.is_some(), section, "poincare")?;
+    only("--periods", args.periods.is_some(), section, "poincare")?;
+    let poincare_counts = if section {
+        use crate::ui::poincare::{DEFAULT_PERIODS, DEFAULT_STARTS, MAX_POINTS};
+        let counts = (
+            args.starts.unwrap_or(DEFAULT_STARTS),
+            args.periods.unwrap_or(DEFAULT_PERIODS),
+        );
+        if counts.0 as u64 * counts.1 > MAX_POINTS {
+            return Err(UsageError(format!(
+                "error: invalid value '{}' for '--periods <K>': starts × periods = {} points; at most {MAX_POINTS} allowed",
+                counts.1,
+                counts.0 as u64 * counts.1
+            )));
+        }
+        Some(counts)
+    } else {
+        None
+    };
     let portrait = PhasePortrait::new(crate::physics::Coefficients::from_params(params));
     let starts = match &args.ic {
         Some(InitialConditions(ics)) => ics.clone(),
@@ -296,7 +349,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                 },
                 rate: 1.0,
                 support,
-                drive: crate::physics::Drive::Constant,
+                drive,
             },
             selected: args.trajectory,
             bifurcation_field: args.param,
@@ -304,6 +357,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
             chrome: cli_view == CliView::App,
             size_pt: [args.width, args.height],
             scale: args.scale,
+            poincare_counts,
         };
         let [w, h] = picture.size_px();
         let pixels = offscreen::render(&picture).map_err(|e| {
@@ -407,10 +461,21 @@ fn parse_view(s: &str) -> Result<CliView, String> {
         .map(CliView::Plot)
         .ok_or_else(|| {
             format!(
-                "unknown view; allowed: {}, scene, atlas, lambda-psi, app",
+                "unknown view; allowed: {}, scene, atlas, lambda-psi, poincare, app",
                 FigureView::names()
             )
         })
+}
+
+fn parse_starts(s: &str) -> Result<usize, String> {
+    use crate::ui::poincare::STARTS_RANGE;
+    // Within [2, 200]: exact.
+    super::args::parse_whole_in(s, STARTS_RANGE.0 as u64, STARTS_RANGE.1 as u64).map(|n| n as usize)
+}
+
+fn parse_periods(s: &str) -> Result<u64, String> {
+    use crate::ui::poincare::PERIODS_RANGE;
+    super::args::parse_whole_in(s, PERIODS_RANGE.0, PERIODS_RANGE.1)
 }
 
 fn parse_scale(s: &str) -> Result<u32, String> {

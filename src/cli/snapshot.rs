@@ -54,12 +54,22 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
             "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
         ))
     };
+    let drive = args.drive.resolve()?;
+    if !drive.is_constant() {
+        if args.view == View::Scene {
+            return Err(UsageError(format!(
+                "error: unexpected argument '--drive {}' for '--view scene': a programme applies to --view app only",
+                drive.name()
+            )));
+        }
+        super::drive::driven(params, drive)?;
+    }
     let (w, h) = (args.width, args.height);
     let state = State::new(args.phi.unwrap_or(0.0), args.dphi.unwrap_or(0.0));
     let pixels = match args.view {
         View::App => {
             let start = (args.phi.is_some() || args.dphi.is_some()).then_some(state);
-            crate::app::offscreen::render_app(params, start, args.t, &args.layout, [w, h])
+            crate::app::offscreen::render_app(params, drive, start, args.t, &args.layout, [w, h])
                 .map_err(no_gpu)?
         }
         View::Scene => render_scene(params, state, args.t, [w, h]).map_err(no_gpu)?,

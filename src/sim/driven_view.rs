@@ -105,6 +105,13 @@ impl Sim {
             .map_or(self.params.omega2_rad_per_s(), |i| i.omega2_rad_per_s)
     }
 
+    /// The curves of the portrait at the parameters' ω2, under a programme too: the
+    /// modulated drive ω2 (1 + ε sin Ω t) is back at ω2 at each of the stroboscopic
+    /// section's times t_k = k · 2π/Ω, so there the instantaneous potential is this one.
+    pub fn constant_speed_curves(&self) -> &PortraitCurves {
+        &self.curves
+    }
+
     pub(super) fn instant_curves(&self) -> Option<&PortraitCurves> {
         self.instant.as_ref().map(|i| &i.curves)
     }

@@ -28,6 +28,7 @@ pub struct PoincareJob {
     equation: DrivenCoefficients,
     starts: Vec<State>,
     periods: u64,
+    options: AdaptiveOptions,
     runs: Vec<SectionRun<DrivenCoefficients>>,
     /// Per start, the points so far (period 1, 2, …; φ wrapped into [−π, π)).
     points: Vec<Vec<State>>,
@@ -61,11 +62,52 @@ impl PoincareJob {
             points: vec![Vec::new(); starts.len()],
             starts,
             periods,
+            options,
             runs,
             cursor: 0,
             error: None,
             throughput: Throughput::default(),
         })
+    }
+
+    /// Adds a start (at t = 0, as the others), its section computed with theirs from the
+    /// next slice on; returns its index.
+    pub fn push_start(&mut self, start: State) -> Result<usize, AdaptiveError> {
+        let period_s = self
+            .equation
+            .drive()
+            .period_s()
+            .ok_or(AdaptiveError::InvalidOptions(
+                "a stroboscopic section needs the modulated drive",
+            ))?;
+        let run = SectionRun::new(self.equation, start, period_s, self.periods, self.options)?;
+        self.runs.push(run);
+        self.starts.push(start);
+        self.points.push(Vec::new());
+        Ok(self.starts.len() - 1)
+    }
+
+    /// Removes start `i` and its points (the later starts move down by one); `false` for an
+    /// unknown start.
+    pub fn remove_start(&mut self, i: usize) -> bool {
+        if i >= self.starts.len() {
+            return false;
+        }
+        self.runs.remove(i);
+        self.starts.remove(i);
+        self.points.remove(i);
+        self.cursor = 0;
+        match self.error {
+            Some((j, _)) if j == i => self.error = None,
+            Some((j, e)) if j > i => self.error = Some((j - 1, e)),
+            _ => {}
+        }
+        true
+    }
+
+    /// Points computed so far, over every start.
+    pub fn points_done(&self) -> usize {
+        self.points.iter().map(Vec::len).sum()
     }
 
     /// The equation (parameters and programme) of the section.

@@ -31,13 +31,15 @@ pub enum ViewKind {
     Atlas,
     /// The (λ, ψ) map with the astroid.
     LambdaPsi,
+    /// The stroboscopic Poincaré section of the modulated drive.
+    Poincare,
     /// The lecture's bookmarks.
     Bookmarks,
 }
 
 impl ViewKind {
     /// Every view, in the order the Views menu lists them.
-    pub const ALL: [Self; 9] = [
+    pub const ALL: [Self; 10] = [
         Self::Scene,
         Self::PhasePlane,
         Self::Potential,
@@ -46,6 +48,7 @@ impl ViewKind {
         Self::Bifurcation,
         Self::Atlas,
         Self::LambdaPsi,
+        Self::Poincare,
         Self::Bookmarks,
     ];
 
@@ -60,6 +63,7 @@ impl ViewKind {
             Self::Bifurcation => "bifurcation",
             Self::Atlas => "atlas",
             Self::LambdaPsi => "lambda_psi",
+            Self::Poincare => "poincare",
             Self::Bookmarks => "bookmarks",
         }
     }
@@ -80,6 +84,7 @@ impl ViewKind {
             Self::Bifurcation => "Bifurcation φ*(p)",
             Self::Atlas => "Regime atlas",
             Self::LambdaPsi => "(λ, ψ) map",
+            Self::Poincare => "Poincaré section",
             Self::Bookmarks => "Bookmarks",
         }
     }
@@ -212,13 +217,13 @@ impl NamedLayout {
         let text = match self {
             Self::Standard => {
                 "h(v(scene*0.7,time_series*0.3)*0.55,\
-                 v(phase_plane*0.6,tabs(potential!,period_energy,bifurcation,atlas)*0.4)*0.45)"
+                 v(phase_plane*0.6,tabs(potential!,period_energy,bifurcation,atlas,poincare)*0.4)*0.45)"
             }
             Self::Lecture => "h(scene*0.5,phase_plane*0.5)",
             Self::Analysis => "h(phase_plane*0.5,v(bifurcation*0.5,period_energy*0.5)*0.5)",
             Self::All => {
                 "v(h(scene,phase_plane,potential,time_series)*0.5,\
-                 h(period_energy,bifurcation,atlas,lambda_psi)*0.5)"
+                 h(period_energy,bifurcation,atlas,lambda_psi,poincare)*0.5)"
             }
         };
         // The texts above are valid (a test reads each).

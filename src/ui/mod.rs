@@ -16,6 +16,7 @@ pub mod period_energy;
 pub mod phase_plane;
 pub mod plot_background;
 pub mod plot_cache;
+pub mod poincare;
 pub mod potential;
 pub mod scene_view;
 pub mod theme;

@@ -14,6 +14,7 @@ use super::lambda_psi::LambdaPsiView;
 use super::layout::{Layout, ViewKind};
 use super::period_energy::PeriodEnergyView;
 use super::phase_plane::PhasePlaneView;
+use super::poincare::PoincareView;
 use super::scene_view::{SceneGpu, SceneView};
 use super::theme::Palette;
 use super::{ViewOptions, potential, time_series};
@@ -40,6 +41,8 @@ pub struct ViewStates {
     pub bookmarks: BookmarksView,
     /// The regime atlas.
     pub atlas: AtlasView,
+    /// The Poincaré section.
+    pub poincare: PoincareView,
     /// The time under the cursor in the time series, marked in the phase plane and V(φ): the
     /// one link between views that is not the simulation's state.
     pub hover_t_s: Option<f64>,
@@ -65,6 +68,7 @@ impl ViewStates {
         self.period_energy.hidden();
         self.bifurcation.hidden();
         self.atlas.hidden();
+        self.poincare.hidden();
     }
 }
 
@@ -215,6 +219,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 | ViewKind::Bifurcation
                 | ViewKind::Atlas
                 | ViewKind::LambdaPsi
+                | ViewKind::Poincare
                     if sim.free_mode().is_some() =>
                 {
                     super::free_support::driven_only_ui(ui, kind.title());
@@ -243,6 +248,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 ViewKind::PeriodEnergy => s.period_energy.ui(ui, sim, palette, self.intents),
                 ViewKind::Bifurcation => s.bifurcation.ui(ui, sim, palette, self.intents),
                 ViewKind::Atlas => s.atlas.ui(ui, sim, palette, self.intents),
+                ViewKind::Poincare => s.poincare.ui(ui, sim, palette, self.intents),
                 ViewKind::Bookmarks => {
                     let b = &mut self.bookmarks;
                     s.bookmarks.ui(ui, b.title, b.entries, b.current, b.actions);
