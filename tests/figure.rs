@@ -959,3 +959,108 @@ fn a_png_at_scale_2_has_twice_the_pixels_each_way_and_shows_the_view() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn figure_and_snapshot_draw_the_app_under_a_programme() {
+    let dir = scratch_dir("figure-drive");
+    let path = |name: &str| dir.join(name).to_str().unwrap().to_owned();
+    let modulated = [
+        "--drive",
+        "modulated",
+        "--mod-depth",
+        "0.01",
+        "--mod-omega",
+        "10",
+        "--width",
+        "400",
+        "--height",
+        "300",
+    ];
+    // The Poincaré section: its points fill the picture in as they are asked for.
+    let mut busy = Vec::new();
+    for (name, starts, periods) in [("few.png", "2", "10"), ("many.png", "12", "200")] {
+        let out_path = path(name);
+        let mut args = vec!["figure", "poincare", "--starts", starts, "--periods", periods];
+        args.extend(modulated);
+        args.extend(["--out", out_path.as_str()]);
+        let out = json(&args);
+        assert_eq!(out["view"], "poincare");
+        assert_eq!((num(&out["width_px"]), num(&out["height_px"])), (400.0, 300.0));
+        busy.push(png_stats(Path::new(&out_path)).1);
+    }
+    assert!(busy[1] > busy[0] + 2000, "busy pixels {busy:?}");
+    // snapshot --drive: the app after 2 s of a ramp is not the app at constant speed.
+    let (constant, ramp) = (path("constant.png"), path("ramp.png"));
+    let size = ["--width", "480", "--height", "320", "--t", "2"];
+    let mut args = vec!["snapshot", "--out", constant.as_str()];
+    args.extend(size);
+    assert!(run(&args).status.success());
+    let mut args = vec![
+        "snapshot",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "60",
+        "--ramp-s",
+        "1",
+        "--out",
+        ramp.as_str(),
+    ];
+    args.extend(size);
+    assert!(run(&args).status.success());
+    let (_, _, a) = png_rgba(&std::fs::read(&constant).unwrap());
+    let (_, _, b) = png_rgba(&std::fs::read(&ramp).unwrap());
+    let differ = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
+    assert!(differ > 480 * 320 / 100, "{differ} pixels differ");
+    // Bad input: one line naming the flag.
+    let svg = path("p.svg");
+    let err = refused(&[
+        "figure",
+        "phase-plane",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+        "--out",
+        svg.as_str(),
+    ]);
+    assert!(err.contains("'--drive ramp'") && err.contains(".png"), "{err}");
+    let png = path("p.png");
+    let err = refused(&["figure", "poincare", "--out", png.as_str()]);
+    assert!(err.contains("'--drive modulated'"), "{err}");
+    let err = refused(&["figure", "phase-plane", "--starts", "4", "--out", png.as_str()]);
+    assert!(err.contains("'--starts'") && err.contains("poincare"), "{err}");
+    let err = refused(&["figure", "poincare", "--starts", "1", "--out", png.as_str()]);
+    assert!(err.contains("[2, 200]"), "{err}");
+    let mut args = vec!["figure", "poincare", "--starts", "200", "--periods", "5000"];
+    args.extend(modulated);
+    args.extend(["--out", png.as_str()]);
+    let err = refused(&args);
+    assert!(err.contains("at most 200000"), "{err}");
+    let mut args = vec!["figure", "poincare", "--support", "free"];
+    args.extend(modulated);
+    args.extend(["--out", png.as_str()]);
+    let err = refused(&args);
+    assert!(err.contains("--drive") && err.contains("--support free"), "{err}");
+    let err = refused(&[
+        "snapshot",
+        "--view",
+        "scene",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+        "--out",
+        png.as_str(),
+    ]);
+    assert!(err.contains("--view app"), "{err}");
+    // Nothing written by the refused runs.
+    let mut names = dir_entries(&dir);
+    names.sort();
+    assert_eq!(names, ["constant.png", "few.png", "many.png", "ramp.png"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
