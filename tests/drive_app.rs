@@ -5,7 +5,7 @@
 #![allow(clippy::unwrap_used)] // tests may unwrap
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT as _, Queryable};
 use gyrorotor::app::link::{parse_query, to_query};
 use gyrorotor::app::script::SetCommand;
 use gyrorotor::app::{GyrorotorApp, Settings, settings_from_storage};
@@ -361,4 +361,94 @@ fn the_bifurcation_marker_follows_omega2_t() {
     h.state_mut().push_intent(Intent::SetDrive(Drive::Constant));
     h.run_steps(2);
     assert_eq!(h.state().bifurcation_view().drive_marker_rad_per_s(), None);
+}
+
+#[test]
+fn the_spin_up_preset_travels_by_name_in_links_and_set() {
+    let preset = DrivePreset::SpinUp;
+    let name = preset.name();
+    let base = Settings::default();
+    // A link: the preset's parameters, programme and start.
+    let (state, warnings) = parse_query(&format!("preset={name}"), &base);
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(state.settings.params, preset.params());
+    assert_eq!(state.settings.drive, RAMP);
+    assert_eq!(
+        state.settings.initial_conditions,
+        vec![State::new(0.01, 0.0)]
+    );
+    // Its keys over it: another programme, other starts, another offset.
+    let (state, warnings) = parse_query(
+        &format!("preset={name}&drive=constant&ic=0.2,0&a=-0.0005"),
+        &base,
+    );
+    assert!(warnings.is_empty(), "{warnings:?}");
+    assert_eq!(state.settings.drive, Drive::Constant);
+    assert_eq!(
+        state.settings.initial_conditions,
+        vec![State::new(0.2, 0.0)]
+    );
+    assert_eq!(state.settings.params.values().a_m, -0.0005);
+    assert_eq!(state.settings.params.omega2_rad_per_s(), 20.0);
+    // An unknown preset names it among the allowed.
+    let (_, warnings) = parse_query("preset=spin", &base);
+    assert!(warnings.lines().join(" ").contains(name), "{warnings:?}");
+    // set({preset}): the same in a running app.
+    let (cmd, warnings) = SetCommand::parse(&serde_json::json!({ "preset": name }));
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+    for intent in cmd.intents(app.sim().params()) {
+        app.push_intent(intent);
+    }
+    let mut h = Harness::builder()
+        .with_size([1600.0, 1000.0])
+        .build_eframe(move |_cc| app);
+    h.run_steps(2);
+    let sim = h.state().sim();
+    assert_eq!(*sim.params(), preset.params());
+    assert_eq!(sim.drive(), RAMP);
+    assert_eq!(sim.initial_conditions(), vec![State::new(0.01, 0.0)]);
+    // A constant-speed preset leaves the programme as it is.
+    let (cmd, _) = SetCommand::parse(&serde_json::json!({ "preset": "figure-eight" }));
+    for intent in cmd.intents(h.state().sim().params()) {
+        h.state_mut().push_intent(intent);
+    }
+    h.run_steps(2);
+    assert_eq!(h.state().sim().drive(), RAMP);
+}
+
+#[test]
+fn the_omega2_slider_follows_the_programme_while_the_parameter_stays() {
+    let mut settings = Settings::default();
+    settings.params = DrivePreset::SpinUp.params();
+    settings.drive = RAMP;
+    settings.initial_conditions = vec![State::new(0.01, 0.0)];
+    let mut h = Harness::builder()
+        .with_size([1600.0, 1000.0])
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings.clone(), None));
+    h.run_steps(1);
+    h.state_mut().push_intent(Intent::SetRunning(false));
+    h.state_mut().push_intent(Intent::Reset);
+    h.run_steps(1);
+    assert_eq!(slider_values(&h), [20.0, 20.0], "at t = 0");
+    // 5 s into the 20 → 50 ramp (σ(½) = ½): ω2(t) = 35 rad/s.
+    for _ in 0..500 {
+        h.state_mut().push_intent(Intent::Step);
+    }
+    h.run_steps(2);
+    let t = h.state().sim().selected_time_s();
+    assert!((t - 5.0).abs() < 1e-9, "t = {t}");
+    let now = h.state().sim().omega2_now_rad_per_s();
+    assert!((now - 35.0).abs() < 1e-9, "ω2(t) = {now}");
+    // The slider's value box shows ω2(t), the parameter stays at its start.
+    assert_eq!(slider_values(&h), [35.0, 35.0], "the slider shows ω2(t)");
+    assert_eq!(h.state().sim().params().omega2_rad_per_s(), 20.0);
+}
+
+/// The values of the ω2 slider and its value box.
+fn slider_values(h: &Harness<'_, GyrorotorApp>) -> Vec<f64> {
+    h.get_all_by_label_contains("ω2 [rad/s]")
+        .filter_map(|n| n.accesskit_node().numeric_value())
+        .collect()
 }

@@ -980,12 +980,22 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
     let mut busy = Vec::new();
     for (name, starts, periods) in [("few.png", "2", "10"), ("many.png", "12", "200")] {
         let out_path = path(name);
-        let mut args = vec!["figure", "poincare", "--starts", starts, "--periods", periods];
+        let mut args = vec![
+            "figure",
+            "poincare",
+            "--starts",
+            starts,
+            "--periods",
+            periods,
+        ];
         args.extend(modulated);
         args.extend(["--out", out_path.as_str()]);
         let out = json(&args);
         assert_eq!(out["view"], "poincare");
-        assert_eq!((num(&out["width_px"]), num(&out["height_px"])), (400.0, 300.0));
+        assert_eq!(
+            (num(&out["width_px"]), num(&out["height_px"])),
+            (400.0, 300.0)
+        );
         busy.push(png_stats(Path::new(&out_path)).1);
     }
     assert!(busy[1] > busy[0] + 2000, "busy pixels {busy:?}");
@@ -1026,12 +1036,25 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
         "--out",
         svg.as_str(),
     ]);
-    assert!(err.contains("'--drive ramp'") && err.contains(".png"), "{err}");
+    assert!(
+        err.contains("'--drive ramp'") && err.contains(".png"),
+        "{err}"
+    );
     let png = path("p.png");
     let err = refused(&["figure", "poincare", "--out", png.as_str()]);
     assert!(err.contains("'--drive modulated'"), "{err}");
-    let err = refused(&["figure", "phase-plane", "--starts", "4", "--out", png.as_str()]);
-    assert!(err.contains("'--starts'") && err.contains("poincare"), "{err}");
+    let err = refused(&[
+        "figure",
+        "phase-plane",
+        "--starts",
+        "4",
+        "--out",
+        png.as_str(),
+    ]);
+    assert!(
+        err.contains("'--starts'") && err.contains("poincare"),
+        "{err}"
+    );
     let err = refused(&["figure", "poincare", "--starts", "1", "--out", png.as_str()]);
     assert!(err.contains("[2, 200]"), "{err}");
     let mut args = vec!["figure", "poincare", "--starts", "200", "--periods", "5000"];
@@ -1043,7 +1066,10 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
     args.extend(modulated);
     args.extend(["--out", png.as_str()]);
     let err = refused(&args);
-    assert!(err.contains("--drive") && err.contains("--support free"), "{err}");
+    assert!(
+        err.contains("--drive") && err.contains("--support free"),
+        "{err}"
+    );
     let err = refused(&[
         "snapshot",
         "--view",

@@ -11,7 +11,7 @@ use gyrorotor::app::script::SetCommand;
 use gyrorotor::app::warnings::{MAX_QUOTED_CHARS, MAX_SHOWN, Warnings};
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::{
-    Coefficients, Drive, EquilibriumKind, ParamField, PhasePortrait, Preset, State,
+    Coefficients, Drive, EquilibriumKind, NamedPreset, ParamField, PhasePortrait, Preset, State,
 };
 use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
@@ -255,7 +255,10 @@ fn set_command_validates_each_part() {
         "what": 1,
     });
     let (cmd, warnings) = SetCommand::parse(&value);
-    assert_eq!(cmd.preset, Some(Preset::DoubleFigureEight));
+    assert_eq!(
+        cmd.preset,
+        Some(NamedPreset::Params(Preset::DoubleFigureEight))
+    );
     assert_eq!(cmd.fields, vec![(ParamField::Omega2, 20.0)]);
     assert_eq!(cmd.add, vec![State::new(0.5, -1.0)]);
     assert_eq!(cmd.running, None);
@@ -491,7 +494,8 @@ fn warnings_quote_a_short_prefix_of_a_value() {
         let (_, warnings) = parse(within);
         assert_eq!(warnings.len(), 1, "{warnings:?}");
         let w = &warnings.shown()[0];
-        assert!(w.len() < 200, "{} bytes: {}…", w.len(), &w[..100]);
+        // The quoted prefix and the allowed values (the seven presets' names), not the 1 MB.
+        assert!(w.len() < 300, "{} bytes: {}…", w.len(), &w[..100]);
         assert!(
             w.contains(&format!("{}…", "x".repeat(MAX_QUOTED_CHARS))),
             "{w}"

@@ -20,7 +20,8 @@ use std::collections::HashMap;
 
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
 use crate::physics::{
-    Coefficients, ParamField, Params, PhasePortrait, Preset, State, parse_finite, parse_in_range,
+    Coefficients, NamedPreset, ParamField, Params, PhasePortrait, Preset, State, parse_finite,
+    parse_in_range,
 };
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
@@ -117,17 +118,20 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     // Parameters: the preset first, then the fields over it, each on its own.
     let mut params = Preset::FigureEight.params();
     let mut params_set = false;
+    // A programme's preset brings its programme and its start too.
+    let mut named = None;
     if let Some(name) = get("preset") {
-        match Preset::from_name(name.trim()) {
+        match NamedPreset::from_name(name.trim()) {
             Some(p) => {
                 params = p.params();
                 params_set = true;
+                named = Some(p);
             }
             None => warnings.push_with(|| {
                 format!(
                     "preset={} ignored: unknown preset; allowed: {}",
                     quote(name),
-                    Preset::names()
+                    NamedPreset::names()
                 )
             }),
         }
@@ -180,6 +184,9 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         &mut warnings,
     );
     params_set |= drive_given;
+    if !drive_given && let Some(d) = named.and_then(NamedPreset::drive) {
+        drive = Some(d);
+    }
     if matches!(support, Some(Support::Free { .. })) && drive.is_some_and(|d| !d.is_constant()) {
         warnings.push_with(|| {
             format!(
@@ -199,7 +206,9 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         ),
         None if params_set => (
             params,
-            showcase(&params),
+            named
+                .and_then(NamedPreset::initial_conditions)
+                .unwrap_or_else(|| showcase(&params)),
             support.unwrap_or_default(),
             drive.unwrap_or_default(),
         ),

@@ -7,7 +7,7 @@ use std::collections::BTreeMap;
 use eframe::egui;
 
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
-use crate::physics::{Coefficients, ParamField, Params, PhasePortrait, Preset, State};
+use crate::physics::{Coefficients, NamedPreset, ParamField, Params, PhasePortrait, State};
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
 use super::GyrorotorApp;
@@ -304,8 +304,9 @@ impl Layout {
 /// the state of that frame.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct SetCommand {
-    /// Start from this preset's parameters.
-    pub preset: Option<Preset>,
+    /// Start from this preset's parameters (and, for a programme's preset, its programme and
+    /// its start).
+    pub preset: Option<NamedPreset>,
     /// Fields to change (after the preset).
     pub fields: Vec<(ParamField, f64)>,
     /// Replace every trajectory by these.
@@ -383,13 +384,13 @@ impl SetCommand {
                         other => drive_kind = Some(quote_json(other)),
                     }
                 }
-                "preset" => match v.as_str().and_then(Preset::from_name) {
+                "preset" => match v.as_str().and_then(NamedPreset::from_name) {
                     Some(p) => cmd.preset = Some(p),
                     None => warnings.push_with(|| {
                         format!(
                             "set: preset {} ignored: unknown preset; allowed: {}",
                             quote_json(v),
-                            Preset::names()
+                            NamedPreset::names()
                         )
                     }),
                 },
@@ -520,7 +521,7 @@ impl SetCommand {
     /// The intents that carry the command out on a simulation at `current`.
     pub fn intents(&self, current: &Params) -> Vec<Intent> {
         let mut intents = Vec::new();
-        let mut params = self.preset.map_or(*current, Preset::params);
+        let mut params = self.preset.map_or(*current, NamedPreset::params);
         for &(field, value) in &self.fields {
             // The values were checked against the field's range when parsed.
             if let Ok(p) = params.with(field, value) {
@@ -532,9 +533,9 @@ impl SetCommand {
         }
         let replace = match (&self.trajectories, self.preset) {
             (Some(ics), _) => Some(ics.clone()),
-            (None, Some(_)) => Some(showcase_initial_conditions(&PhasePortrait::new(
-                Coefficients::from_params(&params),
-            ))),
+            (None, Some(p)) => Some(p.initial_conditions().unwrap_or_else(|| {
+                showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(&params)))
+            })),
             (None, None) => None,
         };
         if let Some(ics) = replace {
@@ -543,7 +544,10 @@ impl SetCommand {
             intents.push(Intent::Select(0));
         }
         intents.extend(self.add.iter().copied().map(Intent::AddTrajectory));
-        if let Some(drive) = self.drive {
+        if let Some(drive) = self
+            .drive
+            .or_else(|| self.preset.and_then(NamedPreset::drive))
+        {
             intents.push(Intent::SetDrive(drive));
         }
         if let Some(running) = self.running {

@@ -534,6 +534,65 @@ impl DrivePreset {
     }
 }
 
+/// A preset by its name: one of the constant speed's ([`super::Preset`]) or a programme's
+/// ([`DrivePreset`]), as links (`preset=`) and scripts (`set({preset})`) take them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum NamedPreset {
+    /// Parameters at constant speed, with their showcase trajectories.
+    Params(super::Preset),
+    /// Parameters with a programme and its start.
+    Drive(DrivePreset),
+}
+
+impl NamedPreset {
+    /// The preset of that name (kebab case).
+    pub fn from_name(name: &str) -> Option<Self> {
+        super::Preset::from_name(name)
+            .map(Self::Params)
+            .or_else(|| {
+                DrivePreset::ALL
+                    .into_iter()
+                    .find(|p| p.name() == name)
+                    .map(Self::Drive)
+            })
+    }
+
+    /// Every name, comma-separated.
+    pub fn names() -> String {
+        let mut names = super::Preset::names();
+        for p in DrivePreset::ALL {
+            names.push_str(", ");
+            names.push_str(p.name());
+        }
+        names
+    }
+
+    /// The parameters.
+    pub fn params(self) -> Params {
+        match self {
+            Self::Params(p) => p.params(),
+            Self::Drive(p) => p.params(),
+        }
+    }
+
+    /// The programme (a constant-speed preset has none of its own: `None`).
+    pub fn drive(self) -> Option<Drive> {
+        match self {
+            Self::Params(_) => None,
+            Self::Drive(p) => Some(p.drive()),
+        }
+    }
+
+    /// The trajectories' starts of a programme's preset (`None` for a constant-speed one:
+    /// its parameters' showcase trajectories).
+    pub fn initial_conditions(self) -> Option<Vec<State>> {
+        match self {
+            Self::Params(_) => None,
+            Self::Drive(p) => Some(p.initial_conditions()),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     #![allow(clippy::unwrap_used)]

@@ -24,7 +24,7 @@ pub mod trig;
 mod trig_table;
 
 pub use coefficients::{Coefficients, State, wrap_angle};
-pub use drive::{Drive, DriveError, DriveField, DrivePreset, DrivenCoefficients};
+pub use drive::{Drive, DriveError, DriveField, DrivePreset, DrivenCoefficients, NamedPreset};
 pub use equilibria::{
     Equilibria, Equilibrium, EquilibriumKind, SeparatrixEnergies, astroid_measure, astroid_point,
     lambda_fold,
