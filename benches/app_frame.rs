@@ -8,9 +8,14 @@
 //! atlas and spends its time budget on it, and while it fills from scratch (frames until it
 //! is complete, and their median).
 //!
+//! Under a programmed support speed: the frame while a ramp runs (the portrait of the
+//! instantaneous potential is made again every frame, as ω2(t) changes) against the same at
+//! constant speed, and the Poincaré view of a modulated drive while its section fills in and
+//! once it is complete (its points drawn every frame).
+//!
 //! The frames run through egui_kittest's harness (no renderer), which also builds the
 //! accessibility tree each frame: the figures are an upper bound of the app's own cost.
-//! Run: `cargo bench --bench app_frame`.
+//! Run: `cargo bench --bench app_frame` (`-- drive` for the programmed speed alone).
 
 #![allow(clippy::unwrap_used)] // benchmarks, like tests, may unwrap
 #![allow(clippy::disallowed_types)] // a native-only benchmark: std::time::Instant is fine here
@@ -19,7 +24,7 @@ use std::time::Instant;
 
 use egui_kittest::Harness;
 use gyrorotor::app::{GyrorotorApp, Settings};
-use gyrorotor::physics::{ParamField, Params, Preset, State};
+use gyrorotor::physics::{Drive, ParamField, Params, Preset, State};
 use gyrorotor::sim::Intent;
 use gyrorotor::ui::layout::{Layout, NamedLayout, ViewKind};
 
@@ -42,11 +47,16 @@ fn main() {
         initial_conditions,
         ..Settings::default()
     };
+    let only_drive = std::env::args().skip(1).any(|a| a == "drive");
     let mut h = Harness::builder()
         .with_size([1600.0, 1000.0])
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
     h.run_steps(30);
+    drive(&mut h, &params);
+    if only_drive {
+        return;
+    }
     for (view_label, layout) in layouts() {
         h.state_mut().set_layout(layout);
         h.run_steps(5);
@@ -158,4 +168,103 @@ fn measure(
             times[times.len() - 1]
         );
     }
+}
+
+/// Frames under a programme: 600 of a ramp running (ω2(t) changes every frame, so the
+/// instantaneous portrait is made again every frame) and 600 at constant speed, interleaved
+/// in blocks of 50 so that the machine's load falls on both alike; then the Poincaré view
+/// filling in and complete.
+fn drive(h: &mut Harness<'_, GyrorotorApp>, params: &Params) {
+    h.state_mut().set_layout(NamedLayout::Standard.layout());
+    h.state_mut().push_intent(Intent::SetParams(*params));
+    let ramp = Drive::Ramp {
+        omega2_end_rad_per_s: 50.0,
+        duration_s: 1000.0,
+    };
+    let (mut ramp_times, mut constant_times) = (Vec::new(), Vec::new());
+    for block in 0..24 {
+        let (drive, times) = if block % 2 == 0 {
+            (ramp, &mut ramp_times)
+        } else {
+            (Drive::Constant, &mut constant_times)
+        };
+        if h.state().sim().drive() != drive {
+            h.state_mut().push_intent(Intent::SetDrive(drive));
+            h.run_steps(2);
+        }
+        for _ in 0..50 {
+            let before = h.state().sim().portrait_omega2_rad_per_s();
+            let t0 = Instant::now();
+            h.step();
+            times.push(t0.elapsed().as_secs_f64() * 1e3);
+            if drive == ramp {
+                assert_ne!(
+                    before,
+                    h.state().sim().portrait_omega2_rad_per_s(),
+                    "the portrait follows ω2(t) every frame"
+                );
+            }
+        }
+    }
+    for times in [&mut ramp_times, &mut constant_times] {
+        times.sort_by(f64::total_cmp);
+    }
+    let (ramp_median, constant_median) = (
+        percentile(&ramp_times, 0.5),
+        percentile(&constant_times, 0.5),
+    );
+    println!(
+        "app frame under a ramp (standard layout, 50 trajectories, the instantaneous portrait made every frame): median {ramp_median:.3} ms, p95 {:.3} ms; at constant speed median {constant_median:.3} ms, p95 {:.3} ms; the portrait's share {:.3} ms a frame",
+        percentile(&ramp_times, 0.95),
+        percentile(&constant_times, 0.95),
+        ramp_median - constant_median
+    );
+    // The Poincaré view (a tab of the standard layout) of a modulated drive.
+    h.state_mut().set_layout(
+        NamedLayout::Standard
+            .layout()
+            .with_shown(ViewKind::Poincare),
+    );
+    h.state_mut().push_intent(Intent::SetDrive(Drive::Modulated {
+        depth: 0.01,
+        omega_rad_per_s: 10.0,
+    }));
+    let (mut times, mut work, t0) = (Vec::new(), Vec::new(), Instant::now());
+    while !h.state().poincare_view().is_complete() && times.len() < 20_000 {
+        let t = Instant::now();
+        h.step();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+        work.push(h.state().poincare_view().last_work_s() * 1e3);
+    }
+    let total_s = t0.elapsed().as_secs_f64();
+    let points = h
+        .state()
+        .poincare_view()
+        .job()
+        .map_or(0, |j| j.points_done());
+    times.sort_by(f64::total_cmp);
+    work.sort_by(f64::total_cmp);
+    println!(
+        "Poincaré view filling ({points} points: 24 starts × 300 periods, ε = 0.01, Ω = 10 rad/s, budget {:.1} ms a frame): {} frames, {total_s:.3} s, frame median {:.3} ms, p95 {:.3} ms; section work a frame median {:.3} ms, max {:.3} ms",
+        1e3 * h.state().poincare_view().frame_budget_s(),
+        times.len(),
+        percentile(&times, 0.5),
+        percentile(&times, 0.95),
+        percentile(&work, 0.5),
+        work[work.len() - 1]
+    );
+    let mut times = Vec::new();
+    for _ in 0..300 {
+        let t = Instant::now();
+        h.step();
+        times.push(t.elapsed().as_secs_f64() * 1e3);
+    }
+    times.sort_by(f64::total_cmp);
+    println!(
+        "app frame with the complete section shown ({points} points drawn), 50 trajectories: median {:.3} ms, p95 {:.3} ms",
+        percentile(&times, 0.5),
+        percentile(&times, 0.95)
+    );
+    h.state_mut().push_intent(Intent::SetDrive(Drive::Constant));
+    h.run_steps(2);
 }
