@@ -419,10 +419,12 @@ fn the_spin_up_preset_travels_by_name_in_links_and_set() {
 
 #[test]
 fn the_omega2_slider_follows_the_programme_while_the_parameter_stays() {
-    let mut settings = Settings::default();
-    settings.params = DrivePreset::SpinUp.params();
-    settings.drive = RAMP;
-    settings.initial_conditions = vec![State::new(0.01, 0.0)];
+    let settings = Settings {
+        params: DrivePreset::SpinUp.params(),
+        drive: RAMP,
+        initial_conditions: vec![State::new(0.01, 0.0)],
+        ..Settings::default()
+    };
     let mut h = Harness::builder()
         .with_size([1600.0, 1000.0])
         .with_step_dt(1.0 / 60.0)
