@@ -225,10 +225,11 @@ fn drive(h: &mut Harness<'_, GyrorotorApp>, params: &Params) {
             .layout()
             .with_shown(ViewKind::Poincare),
     );
-    h.state_mut().push_intent(Intent::SetDrive(Drive::Modulated {
-        depth: 0.01,
-        omega_rad_per_s: 10.0,
-    }));
+    h.state_mut()
+        .push_intent(Intent::SetDrive(Drive::Modulated {
+            depth: 0.01,
+            omega_rad_per_s: 10.0,
+        }));
     let (mut times, mut work, t0) = (Vec::new(), Vec::new(), Instant::now());
     while !h.state().poincare_view().is_complete() && times.len() < 20_000 {
         let t = Instant::now();

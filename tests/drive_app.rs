@@ -454,3 +454,60 @@ fn slider_values(h: &Harness<'_, GyrorotorApp>) -> Vec<f64> {
         .filter_map(|n| n.accesskit_node().numeric_value())
         .collect()
 }
+
+#[test]
+fn a_trajectory_added_mid_programme_joins_it_where_it_stands() {
+    // The support is one: a start added 4 s into the ramp starts at ω2(4 s), and its motion
+    // is the equation's from t = 4 s on, not a ramp of its own from t = 0.
+    let params = DrivePreset::SpinUp.params();
+    let mut s = Sim::new(params, &[State::new(0.01, 0.0)]);
+    s.apply(Intent::SetDrive(RAMP));
+    s.apply(Intent::SetRunning(false));
+    for _ in 0..400 {
+        s.apply(Intent::Step);
+    }
+    assert_eq!(s.programme_tick(), 4000);
+    let before = s.omega2_now_rad_per_s();
+    let y0 = State::new(-0.3, 0.5);
+    s.apply(Intent::AddTrajectory(y0));
+    assert_eq!(s.selected(), Some(1));
+    assert_eq!(
+        s.omega2_now_rad_per_s(),
+        before,
+        "the read-out does not jump back"
+    );
+    assert_eq!(s.trajectories()[1].start_tick(), 4000);
+    for _ in 0..300 {
+        s.apply(Intent::Step);
+    }
+    let late = &s.trajectories()[1];
+    assert_eq!(late.t_s(), 3.0);
+    assert_eq!(late.programme_t_s(), 7.0);
+    let d = DrivenCoefficients::new(&params, RAMP).unwrap();
+    let mut dop = Dop853::new(d, 4.0, y0, AdaptiveOptions::with_tolerance(1e-13)).unwrap();
+    let exact = dop.advance_to(7.0).unwrap();
+    let live = late.state();
+    let off = (live.phi_rad - exact.phi_rad)
+        .abs()
+        .max((live.dphi_rad_per_s - exact.dphi_rad_per_s).abs());
+    println!("joined at 4 s, after 3 s: live vs DOP853 from t = 4 s {off:.1e}");
+    assert!(off < 1e-6, "{off:e}");
+    // Its energy is of the instantaneous potential at its place in the programme.
+    let e_now = late.energy_now(&s.portrait().coefficients);
+    assert!((e_now - d.energy_at(7.0, live)).abs() < 1e-12 * d.coefficients_at(7.0).scale());
+    // The first one's motion is untouched by the second's arrival.
+    let first = s.trajectories()[0].state();
+    let exact = reference(&params, RAMP, State::new(0.01, 0.0), 7.0);
+    assert!((first.phi_rad - exact.phi_rad).abs() < 1e-6);
+    // Reset: the programme from t = 0 for both.
+    s.apply(Intent::Reset);
+    assert_eq!(s.programme_tick(), 0);
+    assert!(s.trajectories().iter().all(|t| t.start_tick() == 0));
+    assert_eq!(s.omega2_now_rad_per_s(), 20.0);
+    // The support's angle is ∫ ω2 dt: after the whole ramp and 2 s more, 20·12 + 30·(12 − 5).
+    for _ in 0..1200 {
+        s.apply(Intent::Step);
+    }
+    let angle = s.support_angle_now_rad();
+    assert!((angle - (240.0 + 30.0 * 7.0)).abs() < 1e-9, "{angle}");
+}

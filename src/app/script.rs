@@ -83,8 +83,11 @@ pub struct ScriptState {
     /// The speed programme, `{kind: "constant"}` or e.g. `{kind: "ramp",
     /// omega2_end_rad_per_s, duration_s}` / `{kind: "modulated", depth, omega_rad_per_s}`.
     pub drive: crate::physics::Drive,
-    /// ω2(t) [rad/s] at the selected trajectory's time (the parameters' ω2 at constant speed).
+    /// ω2(t) [rad/s] now (the parameters' ω2 at constant speed).
     pub omega2_now: f64,
+    /// Under a programme: its time now [s] (one clock for every trajectory, from the last
+    /// restart; a trajectory added later joined it there) (else null).
+    pub programme_t: Option<f64>,
     /// Under a programme: E(t) of the instantaneous potential of the selected trajectory
     /// [1/s²] (else null).
     pub energy_now: Option<f64>,
@@ -153,6 +156,7 @@ impl ScriptState {
             support: sim.support().name(),
             drive: sim.drive(),
             omega2_now: sim.omega2_now_rad_per_s(),
+            programme_t: (!sim.drive().is_constant()).then(|| sim.programme_now_s()),
             energy_now: sim.energy_and_rate_now().map(|(e, _)| e),
             energy_rate: sim.energy_and_rate_now().map(|(_, r)| r),
             tilt_k_a: sim.tilts_now().map(|t| t.k_a),

@@ -231,6 +231,39 @@ impl Drive {
         self.omega2_and_rate_at(omega2_rad_per_s, t_s).1
     }
 
+    /// The support's angle φ2(t) = ∫₀ᵗ ω2 dt [rad] (0 at t = 0; before t = 0 at the starting
+    /// speed): ω2 t at constant speed; for the ramp ω2 t + (ω2_end − ω2) T (u³ − u⁴/2) during
+    /// it (u = t/T) and ω2 t + (ω2_end − ω2)(t − T/2) after; for the modulation
+    /// ω2 (t + ε (1 − cos Ω t)/Ω).
+    pub fn support_angle_at(&self, omega2_rad_per_s: f64, t_s: f64) -> f64 {
+        match *self {
+            Self::Constant => omega2_rad_per_s * t_s,
+            Self::Ramp {
+                omega2_end_rad_per_s,
+                duration_s,
+            } => {
+                let delta = omega2_end_rad_per_s - omega2_rad_per_s;
+                let u = t_s / duration_s;
+                let extra = if u <= 0.0 {
+                    0.0
+                } else if u >= 1.0 {
+                    delta * (t_s - 0.5 * duration_s)
+                } else {
+                    delta * duration_s * (u * u * u * (1.0 - 0.5 * u))
+                };
+                omega2_rad_per_s * t_s + extra
+            }
+            Self::Modulated {
+                depth,
+                omega_rad_per_s,
+            } => {
+                // 1 − cos x = 2 sin²(x/2): no cancellation for small Ω t.
+                let half = super::trig::sin_cos(0.5 * omega_rad_per_s * t_s).0;
+                omega2_rad_per_s * (t_s + depth * 2.0 * half * half / omega_rad_per_s)
+            }
+        }
+    }
+
     /// The largest |ω2(t)| over all t ≥ 0 [rad/s].
     pub fn max_abs_omega2(&self, omega2_rad_per_s: f64) -> f64 {
         match *self {
@@ -598,6 +631,44 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
+
+    #[test]
+    fn the_support_angle_is_the_integral_of_the_speed() {
+        let programmes = [
+            Drive::Constant,
+            Drive::Ramp {
+                omega2_end_rad_per_s: -35.0,
+                duration_s: 2.5,
+            },
+            Drive::Modulated {
+                depth: 0.3,
+                omega_rad_per_s: 7.0,
+            },
+        ];
+        for drive in programmes {
+            let w0 = 20.0;
+            // Simpson's rule on a fine grid against the closed form, and continuity at T.
+            let n = 20_000;
+            let t_end = 4.0;
+            let h = t_end / n as f64;
+            let mut integral = 0.0;
+            for k in 0..n {
+                let (a, b) = (k as f64 * h, (k + 1) as f64 * h);
+                integral += h / 6.0
+                    * (drive.omega2_at(w0, a)
+                        + 4.0 * drive.omega2_at(w0, 0.5 * (a + b))
+                        + drive.omega2_at(w0, b));
+                if k % 1000 == 999 {
+                    let exact = drive.support_angle_at(w0, b);
+                    assert!(
+                        (integral - exact).abs() < 1e-9 * exact.abs().max(1.0),
+                        "{drive:?} at {b}: {integral} vs {exact}"
+                    );
+                }
+            }
+            assert_eq!(drive.support_angle_at(w0, 0.0), 0.0);
+        }
+    }
     use crate::physics::{ParamValues, Preset};
 
     #[test]

@@ -101,17 +101,25 @@ pub struct Overlays {
 /// oldest first; the support is turned by ω2 t (or not at all in the rotating frame), as
 /// the view turns it. Thinned evenly to at most [`MAX_TRAIL_POINTS`] (the newest kept).
 pub fn centre_trail(p: &Params, samples: &[(f64, f64)], rotating_frame: bool) -> Vec<DVec3> {
+    let omega2 = p.omega2_rad_per_s();
+    let turned: Vec<(f64, f64)> = samples
+        .iter()
+        .map(|&(t_s, phi_rad)| (if rotating_frame { 0.0 } else { omega2 * t_s }, phi_rad))
+        .collect();
+    centre_trail_at_angles(p, &turned)
+}
+
+/// The positions of C [m, world] along a stretch of history given as (the support's angle φ2
+/// [rad], φ [rad]), oldest first (under a programmed speed φ2 = ∫ ω2 dt). Thinned evenly to
+/// at most [`MAX_TRAIL_POINTS`] (the newest kept).
+pub fn centre_trail_at_angles(p: &Params, samples: &[(f64, f64)]) -> Vec<DVec3> {
     let stride = samples.len().div_ceil(MAX_TRAIL_POINTS).max(1);
     let newest = samples.len().saturating_sub(1);
-    let omega2 = p.omega2_rad_per_s();
     samples
         .iter()
         .enumerate()
         .filter(|(i, _)| (newest - i).is_multiple_of(stride))
-        .map(|(_, &(t_s, phi_rad))| {
-            let phi2 = if rotating_frame { 0.0 } else { omega2 * t_s };
-            centre_in_world(p, phi_rad, phi2)
-        })
+        .map(|(_, &(phi2_rad, phi_rad))| centre_in_world(p, phi_rad, phi2_rad))
         .collect()
 }
 

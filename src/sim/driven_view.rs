@@ -27,25 +27,56 @@ pub struct Tilts {
 }
 
 impl Sim {
-    /// The selected trajectory's own time [s] (each trajectory's clock starts at its start or
-    /// restart); 0 without a selection.
+    /// The selected trajectory's own time [s] (since its start or restart); 0 without a
+    /// selection.
     pub fn selected_time_s(&self) -> f64 {
         self.selected_trajectory().map_or(0.0, |t| t.t_s())
     }
 
-    /// ω2(t) [rad/s] at the selected trajectory's time under the programme (the parameters'
-    /// ω2 at constant speed or without a selection).
+    /// The programme's time of the views [s]: the selected trajectory's place in the
+    /// programme (the programme's clock, [`Sim::programme_time_s`], between ticks; it differs
+    /// only while a tick too big for one frame is in progress), or the programme's clock
+    /// without a selection.
+    pub fn programme_now_s(&self) -> f64 {
+        self.selected_trajectory()
+            .map_or(self.programme_time_s(), |t| t.programme_t_s())
+    }
+
+    /// ω2(t) [rad/s] now under the programme (the parameters' ω2 at constant speed).
     pub fn omega2_now_rad_per_s(&self) -> f64 {
         match &self.driven {
-            Some(d) => d.omega2_at(self.selected_time_s()),
+            Some(d) => d.omega2_at(self.programme_now_s()),
             None => self.params.omega2_rad_per_s(),
         }
     }
 
-    /// The two tilts at the selected trajectory's time, under a programme (else `None`).
+    /// The support's angle now [rad]: ∫ ω2 dt over the programme so far (ω2 t of the
+    /// selected trajectory's time at constant speed).
+    pub fn support_angle_now_rad(&self) -> f64 {
+        match &self.driven {
+            Some(d) => d
+                .drive()
+                .support_angle_at(d.omega2_start_rad_per_s(), self.programme_now_s()),
+            None => self.params.omega2_rad_per_s() * self.selected_time_s(),
+        }
+    }
+
+    /// The support's angle [rad] at time `own_t_s` of trajectory `t` (since its start): ω2 t
+    /// at constant speed, ∫ ω2 dt up to its place in the programme under one.
+    pub fn support_angle_of(&self, t: &super::Trajectory, own_t_s: f64) -> f64 {
+        match (&self.driven, t.drive()) {
+            (Some(d), Some(_)) => d.drive().support_angle_at(
+                d.omega2_start_rad_per_s(),
+                t.start_tick() as f64 * super::DT_S + own_t_s,
+            ),
+            _ => self.params.omega2_rad_per_s() * own_t_s,
+        }
+    }
+
+    /// The two tilts now, under a programme (else `None`).
     pub fn tilts_now(&self) -> Option<Tilts> {
         let d = self.driven.as_ref()?;
-        let t = self.selected_time_s();
+        let t = self.programme_now_s();
         let w = d.omega2_at(t);
         Some(Tilts {
             k_a: w * w * d.kappa_a(),
@@ -58,7 +89,7 @@ impl Sim {
     pub fn energy_and_rate_now(&self) -> Option<(f64, f64)> {
         let d = self.driven.as_ref()?;
         let traj = self.selected_trajectory()?;
-        let t = traj.t_s();
+        let t = traj.programme_t_s();
         let y: State = traj.state();
         Some((d.energy_at(t, y), d.energy_rate_at(t, y)))
     }
@@ -71,7 +102,7 @@ impl Sim {
             self.instant = None;
             return false;
         };
-        let t = self.selected_time_s();
+        let t = self.programme_now_s();
         let w = d.omega2_at(t);
         if self
             .instant

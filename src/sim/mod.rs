@@ -101,6 +101,9 @@ pub struct Sim {
     /// Steps taken by the clock since the start (history points fall on multiples of
     /// [`HISTORY_EVERY_STEPS`]).
     clock_steps: u64,
+    /// `clock_steps` at the programme's t = 0 (the last restart of every trajectory): the
+    /// programme's clock, shared by every trajectory, is `clock_steps − programme_origin`.
+    programme_origin: u64,
     /// Scratch for stepping all trajectories in lockstep (no allocation per frame).
     scratch: Vec<StateWithForce>,
     /// The last frame's slowdown, where the frame budget capped it.
@@ -131,6 +134,7 @@ impl Sim {
             clock: Clock::default(),
             notice: None,
             clock_steps: 0,
+            programme_origin: 0,
             scratch: Vec::new(),
             slowdown: None,
             driven: None,
@@ -182,7 +186,8 @@ impl Sim {
                 }
                 let mut t = Trajectory::new(ic, self.next_color, &self.portrait.coefficients);
                 if let Some(d) = &self.driven {
-                    t.restart_driven(d);
+                    // It joins the programme where it stands (the support is one).
+                    t.restart_driven(d, self.programme_tick());
                 }
                 self.next_color += 1;
                 self.trajectories.push(t);
@@ -194,8 +199,9 @@ impl Sim {
                     && to.dphi_rad_per_s.is_finite()
                 {
                     t.initial = to;
+                    let now = self.clock_steps - self.programme_origin;
                     match &self.driven {
-                        Some(d) => t.restart_driven(d),
+                        Some(d) => t.restart_driven(d, now),
                         None => t.restart(&self.portrait.coefficients),
                     }
                 }
@@ -260,14 +266,28 @@ impl Sim {
     fn restart_all(&mut self) {
         // At t = 0 the instantaneous portrait is the parameters' (made again on refresh).
         self.instant = None;
+        self.programme_origin = self.clock_steps;
         let c = self.portrait.coefficients;
         for t in &mut self.trajectories {
             match &self.driven {
-                Some(d) => t.restart_driven(d),
+                Some(d) => t.restart_driven(d, 0),
                 None => t.restart(&c),
             }
         }
         self.clock.reset();
+    }
+
+    /// The programme's clock in ticks of [`DT_S`]: since the last restart of every
+    /// trajectory (Reset, new parameters, a new programme or support). It runs while the
+    /// simulation runs, with or without trajectories; a trajectory added or moved joins the
+    /// programme at this tick.
+    pub fn programme_tick(&self) -> u64 {
+        self.clock_steps - self.programme_origin
+    }
+
+    /// The programme's time [s] ([`Self::programme_tick`] · [`DT_S`]).
+    pub fn programme_time_s(&self) -> f64 {
+        self.programme_tick() as f64 * DT_S
     }
 
     /// The programme of the support speed (constant unless set by [`Intent::SetDrive`]).
@@ -424,7 +444,8 @@ impl Sim {
     /// together, in lockstep (usually all of them at once).
     fn step_trajectories(&mut self, ticks: u64) {
         let c = self.portrait.coefficients;
-        // Under a programmed speed each trajectory has its own clock: one by one.
+        // Under a programmed speed each trajectory steps at its own place in the programme
+        // (started at another tick): one by one.
         let mut remaining = self.trajectories.len();
         for t in &mut self.trajectories {
             if t.step_ticks_driven(ticks) {

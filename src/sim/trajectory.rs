@@ -49,10 +49,15 @@ pub struct Trajectory {
     energy0: f64,
     /// Recent points, oldest first.
     history: VecDeque<HistoryPoint>,
-    /// A programmed support speed ω2(t) other than the constant one, on the trajectory's own
-    /// clock (t = 0 at its start): it then steps with [`DrivenForceGradient4`], one by one
-    /// rather than in lockstep. `None`: the constant speed of the coefficients.
+    /// A programmed support speed ω2(t) other than the constant one, on the programme's
+    /// clock (shared by every trajectory: see [`Self::start_tick`]): it then steps with
+    /// [`DrivenForceGradient4`], one by one rather than in lockstep. `None`: the constant
+    /// speed of the coefficients.
     drive: Option<DrivenCoefficients>,
+    /// The programme's tick at the trajectory's start: a trajectory started later in a
+    /// programme starts at that moment of it (its own time 0 is the programme's
+    /// `start_tick · DT_S`).
+    start_tick: u64,
 }
 
 impl Trajectory {
@@ -72,19 +77,21 @@ impl Trajectory {
             energy0: 0.0,
             history: VecDeque::with_capacity(HISTORY_CAPACITY),
             drive: None,
+            start_tick: 0,
         };
         t.restart(coefficients);
         t
     }
 
-    /// Back to the initial condition under a programmed support speed (the constant
-    /// programme is [`Self::restart`] with its coefficients, bit for bit). The programme's
-    /// t = 0 is the trajectory's start.
-    pub fn restart_driven(&mut self, driven: &DrivenCoefficients) {
+    /// Back to the initial condition under a programmed support speed, at the programme's
+    /// tick `start_tick` (the constant programme is [`Self::restart`] with its coefficients,
+    /// bit for bit).
+    pub fn restart_driven(&mut self, driven: &DrivenCoefficients, start_tick: u64) {
         if driven.drive().is_constant() {
             self.restart(&driven.coefficients_at(0.0));
             return;
         }
+        self.start_tick = start_tick;
         self.steps = 0;
         self.substeps_in_tick = 0;
         let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
@@ -95,8 +102,9 @@ impl Trajectory {
         );
         self.substeps = step_size::substeps_for_driven_orbit(driven, self.initial, DT_S);
         self.drive = Some(*driven);
-        self.state = DrivenForceGradient4::new(*driven, self.step_s()).prepare(0.0, start);
-        self.energy0 = driven.energy_at(0.0, self.initial);
+        let t0_s = self.programme_t_s();
+        self.state = DrivenForceGradient4::new(*driven, self.step_s()).prepare(t0_s, start);
+        self.energy0 = driven.energy_at(t0_s, self.initial);
         self.history.clear();
         self.record();
     }
@@ -114,8 +122,9 @@ impl Trajectory {
         };
         let integrator = DrivenForceGradient4::new(driven, self.step_s());
         let per_tick = u64::from(self.substeps);
-        let first = self.steps * per_tick + u64::from(self.substeps_in_tick);
-        let last = (self.steps + ticks) * per_tick;
+        let ticks_done = self.start_tick + self.steps;
+        let first = ticks_done * per_tick + u64::from(self.substeps_in_tick);
+        let last = (ticks_done + ticks) * per_tick;
         for k in first..last {
             self.state = integrator.step(k, self.state);
         }
@@ -127,6 +136,7 @@ impl Trajectory {
     /// Back to the initial condition (under possibly new coefficients).
     pub fn restart(&mut self, coefficients: &Coefficients) {
         self.drive = None;
+        self.start_tick = 0;
         self.steps = 0;
         self.substeps_in_tick = 0;
         let k = (self.initial.phi_rad / std::f64::consts::TAU).round();
@@ -166,7 +176,8 @@ impl Trajectory {
         let n = left.min(budget);
         if let Some(driven) = self.drive {
             let integrator = DrivenForceGradient4::new(driven, self.step_s());
-            let first = self.steps * u64::from(self.substeps) + u64::from(self.substeps_in_tick);
+            let first = (self.start_tick + self.steps) * u64::from(self.substeps)
+                + u64::from(self.substeps_in_tick);
             for k in first..first + n {
                 self.state = integrator.step(k, self.state);
             }
@@ -248,6 +259,17 @@ impl Trajectory {
         self.steps as f64 * DT_S
     }
 
+    /// The programme's time now [s]: its tick at the trajectory's start plus the ticks since
+    /// (= [`Self::t_s`] for a trajectory started with the programme, and at constant speed).
+    pub fn programme_t_s(&self) -> f64 {
+        (self.start_tick + self.steps) as f64 * DT_S
+    }
+
+    /// The programme's tick at the trajectory's start (0 at constant speed).
+    pub fn start_tick(&self) -> u64 {
+        self.start_tick
+    }
+
     /// Ticks of [`DT_S`] since the start.
     pub fn steps(&self) -> u64 {
         self.steps
@@ -262,7 +284,7 @@ impl Trajectory {
     /// V(φ; ω2(t)), else that of `coefficients`.
     pub fn energy_now(&self, coefficients: &Coefficients) -> f64 {
         match &self.drive {
-            Some(driven) => driven.energy_at(self.t_s(), self.state.state),
+            Some(driven) => driven.energy_at(self.programme_t_s(), self.state.state),
             None => coefficients.energy(self.state.state),
         }
     }
@@ -273,7 +295,7 @@ impl Trajectory {
     /// with the drive, not an error of the integrator.
     pub fn energy_drift(&self, coefficients: &Coefficients) -> f64 {
         if let Some(driven) = &self.drive {
-            let t = self.t_s();
+            let t = self.programme_t_s();
             let scale = driven.coefficients_at(t).scale();
             if scale == 0.0 {
                 return 0.0;

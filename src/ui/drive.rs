@@ -211,7 +211,7 @@ fn readout_ui(ui: &mut egui::Ui, sim: &Sim) {
     if sim.drive().is_constant() {
         return;
     }
-    let t = sim.selected_time_s();
+    let t = sim.programme_now_s();
     ui.label(format!(
         "ω2(t) = {:.3} rad/s at t = {t:.2} s (parameter ω2 = {} rad/s)",
         sim.omega2_now_rad_per_s(),

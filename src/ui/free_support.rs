@@ -206,7 +206,8 @@ pub fn driven_only_ui(ui: &mut egui::Ui, what: &str) {
 /// What the 3D view draws: the parameters, the disc's (φ1, φ1') and the support's angle.
 /// With a free support the angle is the selected trajectory's φ2 (0 in the rotating frame)
 /// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the bearing reaction;
-/// with a driven one the angle is ω2 t.
+/// with a driven one the angle is ω2 t, under a programme ∫ ω2 dt with ω2(t) in the
+/// parameters.
 pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
     let p = *sim.params();
     if let Some(f) = sim.selected_free() {
@@ -221,15 +222,25 @@ pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
         let phi2 = if rotating_frame { 0.0 } else { y.phi2_rad };
         return (params, State::new(y.phi1_rad, y.dphi1_rad_per_s), phi2);
     }
-    let (y, t_s) = sim
+    let y = sim
         .selected_trajectory()
-        .map_or((State::default(), 0.0), |t| (t.state(), t.t_s()));
+        .map_or(State::default(), |t| t.state());
     let phi2 = if rotating_frame {
         0.0
     } else {
-        p.omega2_rad_per_s() * t_s
+        sim.support_angle_now_rad()
     };
-    (p, y, phi2)
+    let range = ParamField::Omega2.range();
+    let params = if sim.drive().is_constant() {
+        p
+    } else {
+        p.with(
+            ParamField::Omega2,
+            sim.omega2_now_rad_per_s().clamp(range.min, range.max),
+        )
+        .unwrap_or(p)
+    };
+    (params, y, phi2)
 }
 
 /// The reduced system's vector field at (φ1, φ1'): (φ1', φ1'') with φ2' = p2/K − J12 φ1'/K.

@@ -12,7 +12,7 @@ use crate::physics::geometry::inertia_about_shaft;
 use crate::physics::{PhasePortrait, State};
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
-use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail};
+use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail_at_angles};
 use crate::scene::placement::scene_pose;
 use crate::scene::renderer::frame_from_pose;
 use crate::sim::Sim;
@@ -233,9 +233,16 @@ fn scene_ui(
                 .history()
                 .iter()
                 .filter(|h| h.t_s >= since_s)
-                .map(|h| (h.t_s, h.phi_rad))
+                .map(|h| {
+                    let phi2 = if view.scene_rotating_frame {
+                        0.0
+                    } else {
+                        sim.support_angle_of(t, h.t_s)
+                    };
+                    (phi2, h.phi_rad)
+                })
                 .collect();
-            centre_trail(&p, &samples, view.scene_rotating_frame)
+            centre_trail_at_angles(&p, &samples)
         }
         _ => Vec::new(),
     };
