@@ -322,6 +322,7 @@ impl GyrorotorApp {
             period_energy: s.period_energy.transform().map(|t| *t.frame()),
             bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
             atlas: s.atlas.transform().map(|t| *t.frame()),
+            poincare: s.poincare.transform().map(|t| *t.frame()),
             tiles: self
                 .views
                 .shown()

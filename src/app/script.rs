@@ -115,6 +115,21 @@ pub struct ScriptState {
     /// How much of the regime atlas is computed, in [0, 1], where the atlas is shown (else
     /// null).
     pub atlas_progress: Option<f64>,
+    /// The Poincaré section, where its view is shown with the modulated drive (else null).
+    pub poincare: Option<PoincareEntry>,
+}
+
+/// The Poincaré section's progress as `state()` reports it.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct PoincareEntry {
+    /// How much is computed, in [0, 1].
+    pub progress: f64,
+    /// Points computed so far.
+    pub points: usize,
+    /// Starts (along φ' = 0 and added by clicks).
+    pub starts: usize,
+    /// Periods per start.
+    pub periods: u64,
 }
 
 impl ScriptState {
@@ -123,6 +138,16 @@ impl ScriptState {
         let link = app.query().to_owned();
         let atlas = app.atlas_view();
         let atlas_progress = atlas.transform().map(|_| atlas.progress());
+        let section = app.poincare_view();
+        let poincare = section
+            .transform()
+            .and(section.job())
+            .map(|job| PoincareEntry {
+                progress: job.progress(),
+                points: job.points_done(),
+                starts: job.starts().len(),
+                periods: job.periods(),
+            });
         let sim = app.sim();
         let coefficients = sim.portrait().coefficients;
         let free = sim.free_mode();
@@ -191,6 +216,7 @@ impl ScriptState {
             frame,
             link,
             atlas_progress,
+            poincare,
         }
     }
 }
@@ -239,6 +265,8 @@ pub struct Layout {
     pub bifurcation: Option<egui::Rect>,
     /// The regime atlas' plotting area (where it is shown).
     pub atlas: Option<egui::Rect>,
+    /// The Poincaré section's plotting area (where it is shown with the modulated drive).
+    pub poincare: Option<egui::Rect>,
     /// Every view shown, by name, with its whole tile (tab bar excluded), in drawing order.
     pub tiles: Vec<(&'static str, egui::Rect)>,
     /// The layout in its text form (a named layout's name, or the arrangement).
@@ -266,6 +294,9 @@ pub struct LayoutEntry {
     pub bifurcation: Option<RectEntry>,
     /// The regime atlas' plotting area, where it is shown (a click sets both parameters).
     pub atlas: Option<RectEntry>,
+    /// The Poincaré section's plotting area, where it is shown with the modulated drive (a
+    /// click adds a start).
+    pub poincare: Option<RectEntry>,
     /// Every view shown, by name (`scene`, `phase_plane`, …), with its tile.
     pub tiles: BTreeMap<&'static str, RectEntry>,
     /// The layout: `standard`, `lecture`, `analysis`, `all`, or the arrangement
@@ -289,6 +320,7 @@ impl Layout {
             period_energy: f(self.period_energy),
             bifurcation: f(self.bifurcation),
             atlas: f(self.atlas),
+            poincare: f(self.poincare),
             tiles: self
                 .tiles
                 .iter()

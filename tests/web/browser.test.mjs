@@ -325,7 +325,10 @@ test('?layout=all renders the four parameter-space views; frame rate with and wi
     const r = l[view];
     assert.ok(r && r.width > 50 && r.height > 50, `layout().${view}: ${JSON.stringify(r)}`);
   }
-  assert.equal(Object.keys(l.tiles).length, 8);
+  // The Poincaré section's tile (at constant speed it offers the modulation: no plot).
+  assert.ok(l.tiles.poincare && l.tiles.poincare.width > 50, JSON.stringify(l.tiles.poincare));
+  assert.equal(l.poincare, null);
+  assert.equal(Object.keys(l.tiles).length, 9);
   // The atlas fills progressively; a changed a (not on an axis? it is: ω2 × a) or e restarts it.
   const rate = async (ms) => {
     const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
@@ -345,6 +348,33 @@ test('?layout=all renders the four parameter-space views; frame rate with and wi
       `${filled.toFixed(1)} frames/s once it is complete`,
   );
   assert.ok(filling > 0 && filled > 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('?layout=poincare with the modulated drive fills the section in over frames; a click adds a start', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?layout=poincare&drive=modulated&mod_depth=0.01&mod_omega=10');
+  const l = await layout(page);
+  const r = l.poincare;
+  assert.ok(r && r.width > 300 && r.height > 300, `layout().poincare: ${JSON.stringify(r)}`);
+  await page.waitForFunction(() => (window.gyrorotor.state().poincare?.points ?? 0) > 0, null, { timeout: 30_000 });
+  const early = (await state(page)).poincare;
+  const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  await page.waitForFunction(() => window.gyrorotor.state().poincare?.progress === 1, null, { timeout: 180_000 });
+  const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+  const done = (await state(page)).poincare;
+  console.log(
+    `Poincaré section on the page: ${early.points} points at the first look (${(100 * early.progress).toFixed(0)} %), ` +
+      `the rest in ${((t1 - t0) / 1000).toFixed(1)} s over ${f1 - f0} frames (${((1000 * (f1 - f0)) / (t1 - t0)).toFixed(1)} frames/s)`,
+  );
+  assert.ok(early.progress < 1, `filled in over frames: ${JSON.stringify(early)}`);
+  assert.deepEqual(done, { progress: 1, points: 24 * 300, starts: 24, periods: 300 });
+  // A click inside the plot (away from its axes) adds a start and computes its points.
+  await page.mouse.click(r.x + 0.6 * r.width, r.y + 0.35 * r.height);
+  await page.waitForFunction(() => window.gyrorotor.state().poincare?.starts === 25, null, { timeout: 10_000 });
+  await page.waitForFunction(() => window.gyrorotor.state().poincare?.progress === 1, null, { timeout: 60_000 });
+  assert.equal((await state(page)).poincare.points, 25 * 300);
   assert.deepEqual(errors, []);
   await context.close();
 });
