@@ -1090,3 +1090,62 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
     assert_eq!(names, ["constant.png", "few.png", "many.png", "ramp.png"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn figure_poincare_csv_is_the_section_gyrorotor_poincare_prints() {
+    let dir = scratch_dir("figure-section");
+    let out_path = dir.join("section.csv");
+    let drive = ["--mod-depth", "0.1", "--mod-omega", "10"];
+    let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+    args.extend(drive);
+    args.extend([
+        "--starts",
+        "6",
+        "--periods",
+        "12",
+        "--out",
+        out_path.to_str().unwrap(),
+    ]);
+    let out = json(&args);
+    assert_eq!(
+        (out["view"].as_str(), out["data"].as_str()),
+        (Some("poincare"), Some("section"))
+    );
+    let text = std::fs::read_to_string(&out_path).unwrap();
+    assert_eq!(num(&out["bytes"]) as usize, text.len());
+    let mut args = vec!["poincare", "--starts", "6", "--periods", "12"];
+    args.extend(drive);
+    let points = json(&args)["points"].as_array().unwrap().clone();
+    let rows: Vec<Vec<&str>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').collect())
+        .collect();
+    assert_eq!(text.lines().next(), Some(figure::SECTION_HEADER));
+    assert_eq!(rows.len(), points.len());
+    assert_eq!(rows.len(), 6 * 12);
+    for (r, p) in rows.iter().zip(&points) {
+        assert_eq!(r[0].parse::<f64>().unwrap(), num(&p["start"]));
+        assert_eq!(r[3].parse::<f64>().unwrap(), num(&p["phi"]), "bit for bit");
+        assert_eq!(r[4].parse::<f64>().unwrap(), num(&p["dphi"]));
+    }
+    let bad = |extra: &[&str]| {
+        let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+        args.extend(drive);
+        args.extend(extra);
+        refused(&args)
+    };
+    let csv = out_path.to_str().unwrap();
+    assert!(bad(&["--data", "equilibria", "--out", csv]).contains("allowed: section"));
+    assert!(bad(&["--scale", "2", "--out", csv]).contains("--scale"));
+    assert!(bad(&["--support", "free", "--out", csv]).contains("--support free"));
+    let svg = dir.join("s.svg");
+    assert!(bad(&["--out", svg.to_str().unwrap()]).contains("FILE.csv"));
+    let err = refused(&["figure", "poincare", "--out", csv]);
+    assert!(err.contains("'--drive modulated'"), "{err}");
+    let err = refused(&["figure", "phase-plane", "--data", "section", "--out", csv]);
+    assert!(err.contains("poincare"), "{err}");
+    // The refused runs left the first file as it was.
+    assert_eq!(std::fs::read_to_string(&out_path).unwrap(), text);
+    std::fs::remove_dir_all(&dir).unwrap();
+}

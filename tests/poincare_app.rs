@@ -327,3 +327,70 @@ fn without_the_modulated_drive_the_view_offers_one() {
     assert!(h.state().poincare_view().job().is_some());
     assert!(h.state().poincare_view().progress() > 0.0);
 }
+
+#[test]
+fn the_view_s_csv_is_its_section_and_other_views_refuse_it() {
+    use gyrorotor::figure::{DataKind, SECTION_HEADER, section_csv};
+    use gyrorotor::ui::export::{ExportFormat, ExportRequest, ExportTarget};
+    let drive = modulated(0.05, 11.0);
+    let mut h = harness(drive);
+    h.run_steps(1);
+    h.state_mut().poincare_view_mut().set_counts(4, 20);
+    run_until_complete(&mut h, 5000);
+    // The script's export('poincare', 'csv'): the section by default.
+    let request = ExportRequest::parse("poincare", "csv", &serde_json::Value::Null).unwrap();
+    assert_eq!(
+        request.format,
+        ExportFormat::Csv {
+            data: DataKind::Section,
+            selected_only: false
+        }
+    );
+    let id = h.state_mut().export_for_script(request);
+    let mut file = None;
+    for _ in 0..50 {
+        h.run_steps(1);
+        if let Some((k, f)) = h.state_mut().take_script_exports().into_iter().next() {
+            assert_eq!(k, id);
+            file = Some(f.unwrap());
+            break;
+        }
+    }
+    let file = file.unwrap();
+    assert!(file.name.ends_with("-section.csv"), "{}", file.name);
+    let text = String::from_utf8(file.bytes).unwrap();
+    let job = h.state().poincare_view().job().unwrap();
+    assert_eq!(text, section_csv(job));
+    let mut lines = text.lines();
+    assert_eq!(lines.next(), Some(SECTION_HEADER));
+    // One row per point; the energy is E of the instantaneous potential at t_k, which is the
+    // parameters' (ω2(t_k) = ω2).
+    let c = h.state().sim().portrait().coefficients;
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 4 * 20);
+    let period_s = drive.period_s().unwrap();
+    for r in &rows {
+        let (i, k) = (r[0] as usize, r[1] as usize);
+        let y = job.points(i)[k - 1];
+        assert_eq!((r[3], r[4]), (y.phi_rad, y.dphi_rad_per_s));
+        assert_eq!(r[2], k as f64 * period_s);
+        let e = c.energy(y);
+        assert!((r[5] - e).abs() <= 1e-12 * c.scale(), "{} vs {e}", r[5]);
+    }
+    // Another view's section is refused with the reason.
+    let e = ExportRequest::parse(
+        "phase_plane",
+        "csv",
+        &serde_json::json!({"data": "section"}),
+    )
+    .unwrap_err();
+    assert!(e.contains("poincare view"), "{e}");
+    assert_eq!(
+        ExportRequest::parse("poincare", "png", &serde_json::Value::Null)
+            .unwrap()
+            .target,
+        ExportTarget::View(ViewKind::Poincare)
+    );
+}

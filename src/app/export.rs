@@ -482,6 +482,20 @@ impl GyrorotorApp {
                 DataKind::Equilibria.name().to_owned(),
                 figure::equilibria_csv(self.sim.portrait()),
             ),
+            ExportFormat::Csv {
+                data: DataKind::Section,
+                ..
+            } => {
+                let job = self.views.states.poincare.job().ok_or_else(|| {
+                    "no Poincaré section: it is the modulated drive's (ω2(t): modulated), \
+                     computed where the poincare view is shown"
+                        .to_owned()
+                })?;
+                (
+                    DataKind::Section.name().to_owned(),
+                    figure::section_csv(job),
+                )
+            }
             ExportFormat::Png { .. } => return Err("a PNG is not text".to_owned()),
         };
         Ok(ExportedFile {

@@ -202,13 +202,27 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         }
     };
     let cli_view = args.view;
+    if cli_view == CliView::AppOnly(ViewKind::Poincare) && format == Format::Csv {
+        if args.scale != 1 {
+            return Err(UsageError(format!(
+                "error: invalid value '{}' for '--scale <K>': applies to a .png --out only",
+                args.scale
+            )));
+        }
+        return section_csv(params, args);
+    }
     let view = match (cli_view, format) {
         (CliView::Plot(v), _) => v,
         (_, Format::Png) => FigureView::PhasePlane,
         (other, _) => {
             return Err(bad_out(format!(
-                "the view {} is made as a PNG only (FILE.png)",
-                other.name()
+                "the view {} is made as a PNG only (FILE.png){}",
+                other.name(),
+                if other == CliView::AppOnly(ViewKind::Poincare) {
+                    ", or its points as FILE.csv"
+                } else {
+                    ""
+                }
             )));
         }
     };
@@ -262,6 +276,12 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         format == Format::Csv,
         "a .csv --out",
     )?;
+    only(
+        "--data section",
+        args.data == Some(DataKind::Section),
+        false,
+        "poincare --out FILE.csv",
+    )?;
     let support = args.support.resolve()?;
     only(
         "--support free",
@@ -294,19 +314,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     only("--starts", args.starts.is_some(), section, "poincare")?;
     only("--periods", args.periods.is_some(), section, "poincare")?;
     let poincare_counts = if section {
-        use crate::ui::poincare::{DEFAULT_PERIODS, DEFAULT_STARTS, MAX_POINTS};
-        let counts = (
-            args.starts.unwrap_or(DEFAULT_STARTS),
-            args.periods.unwrap_or(DEFAULT_PERIODS),
-        );
-        if counts.0 as u64 * counts.1 > MAX_POINTS {
-            return Err(UsageError(format!(
-                "error: invalid value '{}' for '--periods <K>': starts × periods = {} points; at most {MAX_POINTS} allowed",
-                counts.1,
-                counts.0 as u64 * counts.1
-            )));
-        }
-        Some(counts)
+        Some(section_counts(args)?)
     } else {
         None
     };
@@ -399,6 +407,8 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     let text = match data {
         Some(DataKind::Trajectories) => figure::trajectories_csv(&sim, args.trajectory),
         Some(DataKind::Equilibria) => figure::equilibria_csv(sim.portrait()),
+        // Refused above: the section is `section_csv`'s.
+        Some(DataKind::Section) => String::new(),
         None => {
             let options = FigureOptions {
                 width_px: args.width,
@@ -427,6 +437,94 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         width_px: None,
         height_px: None,
         data: data.map(DataKind::name),
+        bytes: text.len(),
+    })
+    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    line.push('\n');
+    Ok(line)
+}
+
+/// `--starts` and `--periods` of the view poincare (its defaults where not given), at most
+/// [`crate::ui::poincare::MAX_POINTS`] points.
+fn section_counts(args: &FigureArgs) -> Result<(usize, u64), UsageError> {
+    use crate::ui::poincare::{DEFAULT_PERIODS, DEFAULT_STARTS, MAX_POINTS};
+    let counts = (
+        args.starts.unwrap_or(DEFAULT_STARTS),
+        args.periods.unwrap_or(DEFAULT_PERIODS),
+    );
+    let points = counts.0 as u64 * counts.1;
+    if points > MAX_POINTS {
+        return Err(UsageError(format!(
+            "error: invalid value '{}' for '--periods <K>': starts × periods = {points} points; at most {MAX_POINTS} allowed",
+            counts.1
+        )));
+    }
+    Ok(counts)
+}
+
+/// `figure poincare --out FILE.csv`: the view's section (its starts along φ' = 0, its
+/// integrator and tolerance), computed to the end, as [`figure::section_csv`].
+fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError> {
+    let out = &args.out;
+    let bad_out = |why: String| {
+        UsageError(format!(
+            "error: invalid value '{}' for '--out <FILE>': {why}",
+            out.display()
+        ))
+    };
+    match args.data {
+        None | Some(DataKind::Section) => {}
+        Some(other) => {
+            return Err(UsageError(format!(
+                "error: invalid value '{}' for '--data <KIND>': the view poincare's CSV is its section; allowed: section",
+                other.name()
+            )));
+        }
+    }
+    if args.support.resolve()? != crate::physics::free_support::Support::Driven {
+        return Err(UsageError(
+            "error: unexpected argument '--support free' for view poincare: the section is the driven support's modulated programme".into(),
+        ));
+    }
+    let drive = args.drive.resolve()?;
+    if !matches!(drive, crate::physics::Drive::Modulated { .. }) {
+        return Err(UsageError(
+            "error: the view poincare needs '--drive modulated' with '--mod-depth EPS' and '--mod-omega RAD_PER_S' (the section samples once per period 2π/Ω)".into(),
+        ));
+    }
+    let d = super::drive::driven(params, drive)?;
+    let (starts, periods) = section_counts(args)?;
+    let mut file =
+        AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
+    let options = crate::physics::integrators::AdaptiveOptions::with_tolerance(
+        crate::ui::poincare::TOLERANCE,
+    );
+    let mut job = crate::sim::PoincareJob::new(
+        d,
+        crate::physics::poincare::section_starts(starts),
+        periods,
+        options,
+    )
+    .map_err(|e| UsageError(format!("error: cannot compute the section: {e}")))?;
+    while !job.is_complete() {
+        job.work(usize::MAX);
+    }
+    if let Some((i, e)) = job.error() {
+        return Err(UsageError(format!(
+            "error: integration failed for start {i} ({e})"
+        )));
+    }
+    let text = figure::section_csv(&job);
+    file.write_all(text.as_bytes())
+        .and_then(|()| file.commit())
+        .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
+    let mut line = serde_json::to_string(&FigureOut {
+        out: out.to_string_lossy().into_owned(),
+        view: "poincare",
+        format: "csv",
+        width_px: None,
+        height_px: None,
+        data: Some(DataKind::Section.name()),
         bytes: text.len(),
     })
     .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;

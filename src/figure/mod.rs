@@ -24,7 +24,10 @@ use crate::physics::{ParamField, Params, Preset};
 use crate::sim::Sim;
 
 pub use chart::{PlotMapping, caption_lines, trajectory_color_rgb};
-pub use csv::{DataKind, EQUILIBRIA_HEADER, TRAJECTORIES_HEADER, equilibria_csv, trajectories_csv};
+pub use csv::{
+    DataKind, EQUILIBRIA_HEADER, SECTION_HEADER, TRAJECTORIES_HEADER, equilibria_csv, section_csv,
+    trajectories_csv,
+};
 
 /// Default figure width [SVG user units = px].
 pub const DEFAULT_WIDTH_PX: u32 = 800;

@@ -125,6 +125,15 @@ impl ExportRequest {
                 "{name} has no vector figure (svg is made of phase_plane, potential, \
                  time_series, bifurcation and period_energy); export it as png"
             )),
+            (
+                target,
+                ExportFormat::Csv {
+                    data: DataKind::Section,
+                    ..
+                },
+            ) if target != ExportTarget::View(ViewKind::Poincare) => Err(format!(
+                "data section: the Poincaré section's points are the poincare view's csv, not {name}'s"
+            )),
             (_, ExportFormat::Svg | ExportFormat::Csv { .. }) => Ok(self),
         }
     }
@@ -160,10 +169,9 @@ impl ExportRequest {
             "csv" => {
                 let data = match option("data") {
                     None => default_data(target),
-                    Some(v) => v
-                        .as_str()
-                        .and_then(DataKind::from_name)
-                        .ok_or_else(|| format!("data {v}: one of trajectories, equilibria"))?,
+                    Some(v) => v.as_str().and_then(DataKind::from_name).ok_or_else(|| {
+                        format!("data {v}: one of trajectories, equilibria, section")
+                    })?,
                 };
                 let selected_only = match option("selected") {
                     None => false,
@@ -194,6 +202,7 @@ pub fn default_data(target: ExportTarget) -> DataKind {
         Some(view) => view.default_data(),
         None => match target {
             ExportTarget::View(ViewKind::Scene) => DataKind::Trajectories,
+            ExportTarget::View(ViewKind::Poincare) => DataKind::Section,
             _ => DataKind::Equilibria,
         },
     }
