@@ -7,15 +7,19 @@
 mod common;
 
 use common::params::any_params;
-use gyrorotor::physics::integrators::ForceGradient4;
 use gyrorotor::physics::integrators::step_size::{
     ACCEPTED_H_OMEGA, ENERGY_ERROR_GOAL, STABILITY_H_OMEGA, largest_accepted_step_s,
     stiffness_bound, substeps_for_orbit,
 };
+use gyrorotor::physics::integrators::{
+    ForceGradient4, StateWithForce, integrate_symplectic_samples,
+};
 use gyrorotor::physics::{
     Coefficients, ParamField, ParamValues, Params, PhasePortrait, Preset, State,
 };
-use gyrorotor::sim::{DT_S, Intent, MAX_SUBSTEPS_PER_FRAME, Sim};
+use gyrorotor::sim::{
+    DT_S, HISTORY_EVERY_STEPS, Intent, MAX_SUBSTEPS_PER_FRAME, REDUCE_EVERY_SUBSTEPS, Sim,
+};
 use proptest::prelude::*;
 
 /// Half the trace of the scheme's one-step matrix for φ'' = −ω² φ at h ω = x (in the
@@ -70,21 +74,49 @@ fn stability_limit_is_two_root_three() {
 }
 
 /// The worst relative energy error |E − E0| / (|k_g| + |k_c| + |k_a|) over `ticks` ticks of
-/// 1 ms at the step the sim and the CLI choose for this orbit.
-fn energy_error_at_chosen_step(c: Coefficients, y0: State, ticks: u64) -> f64 {
+/// 1 ms at the step the sim and the CLI choose for this orbit, taking whole turns out of φ
+/// where the live simulation does (every [`REDUCE_EVERY_SUBSTEPS`] sub-steps of a tick and
+/// at every history point), or, with `reduce` false, never.
+fn energy_error_at_chosen_step_reducing(
+    c: Coefficients,
+    y0: State,
+    ticks: u64,
+    reduce: bool,
+) -> (f64, State) {
+    use std::f64::consts::{PI, TAU};
     let n = substeps_for_orbit(&c, y0, DT_S);
     let fg = ForceGradient4::new(c, DT_S / f64::from(n));
     let e0 = c.energy(y0);
     let scale = c.scale();
     let mut y = fg.prepare(y0);
+    let mut turns = 0.0;
+    let mut take_turns_out = |y: &mut StateWithForce| {
+        if reduce && y.state.phi_rad.abs() > PI {
+            let k = (y.state.phi_rad / TAU).round();
+            y.state.phi_rad -= k * TAU;
+            turns += k;
+        }
+    };
     let mut worst: f64 = 0.0;
-    for _ in 0..ticks {
-        for _ in 0..n {
+    for tick in 1..=ticks {
+        for k in 1..=n {
             y = fg.step(y);
+            if k % REDUCE_EVERY_SUBSTEPS == 0 && k < n {
+                take_turns_out(&mut y);
+            }
         }
         worst = worst.max((c.energy(y.state) - e0).abs() / scale);
+        if tick % HISTORY_EVERY_STEPS == 0 {
+            take_turns_out(&mut y);
+        }
     }
-    worst
+    let end = State::new(y.state.phi_rad + TAU * turns, y.state.dphi_rad_per_s);
+    (worst, end)
+}
+
+/// [`energy_error_at_chosen_step_reducing`] as the live simulation runs it.
+fn energy_error_at_chosen_step(c: Coefficients, y0: State, ticks: u64) -> f64 {
+    energy_error_at_chosen_step_reducing(c, y0, ticks, true).0
 }
 
 /// Starts covering each kind of orbit of a portrait: near each centre, halfway and close to
@@ -146,6 +178,126 @@ proptest! {
         let ticks = ((20.0 * std::f64::consts::TAU / omega / DT_S) as u64).clamp(10, 50_000);
         let err = energy_error_at_chosen_step(c, y0, ticks);
         prop_assert!(err <= ENERGY_ERROR_GOAL, "{:?} {:?}: {:e}", p, y0, err);
+    }
+}
+
+/// The case a random run of the property test found (before φ was reduced inside a tick): a
+/// 1.33 µm disc far off the axis at the top speed, turning at 6.95e8 rad/s, 7.7e6 sub-steps a
+/// tick. Unreduced, φ reached 7.7e6 rad over the 10 ticks, and its rounding (ulp ≈ 1e-9 rad,
+/// a random energy error of k_a · 1e-9 a step over 7.7e7 steps) gave a relative energy error
+/// of 2.5e-6 against the 1e-6 goal; the step itself is right (the error at it, reduced, is
+/// 5.8e-8, and 16× smaller at half the step: fourth order).
+#[test]
+fn the_fast_rotation_a_random_run_found_keeps_the_goal() {
+    let params = Params::new(ParamValues {
+        e_m: 1.33e-6,
+        r_m: 1e-6,
+        beta_deg: 90.0,
+        a_m: 1000.0,
+        omega2_rad_per_s: 1e4,
+        g_m_per_s2: 0.0,
+        ..Preset::FigureEight.params().values()
+    })
+    .unwrap();
+    let c = Coefficients::from_params(&params);
+    let y0 = State::new(0.0, 6.95e8);
+    let n = substeps_for_orbit(&c, y0, DT_S);
+    assert!(n > 100 * REDUCE_EVERY_SUBSTEPS, "{n} sub-steps a tick");
+    let ticks = 10;
+    let (reduced, end) = energy_error_at_chosen_step_reducing(c, y0, ticks, true);
+    assert!(reduced <= 0.1 * ENERGY_ERROR_GOAL, "{reduced:e}");
+    // The cause, for the record: the same sub-steps without the reductions lose the goal.
+    let (unreduced, _) = energy_error_at_chosen_step_reducing(c, y0, ticks, false);
+    assert!(unreduced > ENERGY_ERROR_GOAL, "{unreduced:e}");
+    // The live simulation (each tick spread over frames) takes the same sub-steps, reduced at
+    // the same places: the same state, bit for bit, and the goal.
+    let mut sim = Sim::new(params, &[y0]);
+    while sim.trajectories()[0].steps() < ticks {
+        sim.advance(1.0 / 60.0);
+    }
+    let t = &sim.trajectories()[0];
+    assert_eq!(t.steps(), ticks);
+    assert_eq!(t.state(), end);
+    assert!(
+        t.energy_drift(&c) <= 0.1 * ENERGY_ERROR_GOAL,
+        "{:e}",
+        t.energy_drift(&c)
+    );
+    println!("reduced {reduced:.2e}, unreduced {unreduced:.2e}");
+}
+
+/// Fast rotations at stiff parameters, a few thousand sub-steps a tick: the lockstep path
+/// (whole ticks, four trajectories at a time) and the path that spreads a tick over frames
+/// (taken when all the trajectories' sub-steps of one tick exceed a frame's budget) reduce φ at
+/// the same sub-steps: the same motion bit for bit, within the energy goal, with the whole
+/// turns counted (φ continuous, as far as the speed carries it).
+#[test]
+fn fast_rotations_with_many_sub_steps_are_the_same_on_both_paths() {
+    let params = Params::new(ParamValues {
+        e_m: 1e-4,
+        r_m: 1e-4,
+        beta_deg: 90.0,
+        a_m: 0.01,
+        omega2_rad_per_s: 1e4,
+        g_m_per_s2: 9.81,
+        ..Preset::FigureEight.params().values()
+    })
+    .unwrap();
+    let c = Coefficients::from_params(&params);
+    let omega = stiffness_bound(&c).sqrt();
+    let fast: Vec<State> = (0..5)
+        .map(|k| State::new(0.3 * k as f64, (2.0 + 0.5 * k as f64) * omega))
+        .collect();
+    let per_trajectory: Vec<u32> = fast
+        .iter()
+        .map(|y| substeps_for_orbit(&c, *y, DT_S))
+        .collect();
+    assert!(
+        per_trajectory.iter().all(|&n| n > REDUCE_EVERY_SUBSTEPS)
+            && per_trajectory.iter().sum::<u32>() < 20_000,
+        "{per_trajectory:?}"
+    );
+    // Enough slow company to make one tick more than a frame may take.
+    let mut crowded = fast.clone();
+    crowded.extend((0..60).map(|k| State::new(0.01 * f64::from(k), 2.0 * omega)));
+    let ticks = 40;
+    let run = |ics: &[State]| {
+        let mut sim = Sim::new(params, ics);
+        while sim.trajectories()[0].steps() < ticks {
+            sim.advance(DT_S); // a tick a call (or part of one)
+        }
+        sim
+    };
+    let lockstep = run(&fast);
+    let spread = run(&crowded);
+    assert!(
+        spread.substeps_per_tick() > MAX_SUBSTEPS_PER_FRAME,
+        "one tick fits a frame"
+    );
+    for (k, (a, b)) in lockstep
+        .trajectories()
+        .iter()
+        .zip(spread.trajectories())
+        .enumerate()
+    {
+        assert_eq!(a.steps(), b.steps());
+        assert_eq!(a.state(), b.state(), "trajectory {k}");
+        assert!(
+            a.energy_drift(&c) <= ENERGY_ERROR_GOAL,
+            "{:e}",
+            a.energy_drift(&c)
+        );
+        // φ continuous, every turn counted: the CLI's sampled run (its own reductions, every
+        // 1024 steps from the start) at the same step ends at the same angle.
+        let mut samples = Vec::new();
+        integrate_symplectic_samples(c, fast[k], a.t_s(), 2, a.step_s(), &mut samples);
+        let reference = samples[1].state;
+        assert!(reference.phi_rad.abs() > 1e3, "{reference:?}");
+        assert!(
+            (a.state().phi_rad - reference.phi_rad).abs() < 1e-6,
+            "{:?} against {reference:?}",
+            a.state()
+        );
     }
 }
 

@@ -12,7 +12,7 @@ use crate::physics::reduced::ReducedSystem;
 
 use super::clock::DT_S;
 use super::portrait::{CONTOUR_LEVELS, POINTS_PER_TURN, PortraitCurves};
-use super::trajectory::{HISTORY_EVERY_STEPS, HISTORY_SPAN_S};
+use super::trajectory::{HISTORY_EVERY_STEPS, HISTORY_SPAN_S, REDUCE_EVERY_SUBSTEPS};
 
 const HISTORY_CAPACITY: usize = (HISTORY_SPAN_S / (DT_S * HISTORY_EVERY_STEPS as f64)) as usize;
 
@@ -134,20 +134,37 @@ impl FreeTrajectory {
     pub fn advance(&mut self, ticks: u64) {
         let integrator = Gauss4::new(self.support, DT_S / f64::from(self.substeps));
         for _ in 0..ticks {
-            self.state = integrator.steps(self.state, u64::from(self.substeps));
+            // φ1 and φ2 reduced inside a tick too, as for the fixed support
+            // (`REDUCE_EVERY_SUBSTEPS`: a fast rotation's angle grows large between history
+            // points otherwise, and its rounding feeds the energy error).
+            let mut in_tick = 0;
+            while in_tick < self.substeps {
+                let chunk = (self.substeps - in_tick).min(REDUCE_EVERY_SUBSTEPS);
+                self.state = integrator.steps(self.state, u64::from(chunk));
+                in_tick += chunk;
+                if in_tick < self.substeps {
+                    self.take_turns_out();
+                }
+            }
             self.steps += 1;
             if self.steps.is_multiple_of(HISTORY_EVERY_STEPS) {
-                for (i, angle) in [&mut self.state.q.phi1_rad, &mut self.state.q.phi2_rad]
-                    .into_iter()
-                    .enumerate()
-                {
-                    if angle.abs() > PI {
-                        let k = (*angle / TAU).round();
-                        *angle -= k * TAU;
-                        self.turns[i] += k;
-                    }
-                }
+                self.take_turns_out();
                 self.record();
+            }
+        }
+    }
+
+    /// Takes whole turns out of φ1 and φ2 (into `turns`) where they are more than half a turn
+    /// from 0.
+    fn take_turns_out(&mut self) {
+        for (i, angle) in [&mut self.state.q.phi1_rad, &mut self.state.q.phi2_rad]
+            .into_iter()
+            .enumerate()
+        {
+            if angle.abs() > PI {
+                let k = (*angle / TAU).round();
+                *angle -= k * TAU;
+                self.turns[i] += k;
             }
         }
     }

@@ -23,7 +23,7 @@ pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
 pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
-pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, Trajectory};
+pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, REDUCE_EVERY_SUBSTEPS, Trajectory};
 pub use transition_curves::{TransitionCurve, TransitionCurvesJob};
 
 /// Most trajectories at once.
@@ -453,7 +453,29 @@ impl Sim {
                     .map(|t| t.integrator_state()),
             );
             let integrator = ForceGradient4::new(c, DT_S / f64::from(substeps));
-            integrator.steps_batch(&mut self.scratch, ticks * u64::from(substeps));
+            if substeps <= REDUCE_EVERY_SUBSTEPS {
+                integrator.steps_batch(&mut self.scratch, ticks * u64::from(substeps));
+            } else {
+                // As `Trajectory::step_within_tick` does: φ reduced at the same sub-steps.
+                for _ in 0..ticks {
+                    let mut in_tick = 0;
+                    while in_tick < substeps {
+                        let chunk = (substeps - in_tick).min(REDUCE_EVERY_SUBSTEPS);
+                        integrator.steps_batch(&mut self.scratch, u64::from(chunk));
+                        in_tick += chunk;
+                        if in_tick < substeps {
+                            for (t, s) in self
+                                .trajectories
+                                .iter_mut()
+                                .filter(group)
+                                .zip(self.scratch.iter_mut())
+                            {
+                                t.take_turns_out_of(s);
+                            }
+                        }
+                    }
+                }
+            }
             for (t, s) in self
                 .trajectories
                 .iter_mut()

@@ -11,6 +11,16 @@ use super::clock::DT_S;
 
 /// History is recorded every this many steps of the sim's clock (10 ms at 1 ms steps).
 pub const HISTORY_EVERY_STEPS: u64 = 10;
+/// Sub-steps within a tick between reductions of φ to within a turn of 0 (at the tick's
+/// sub-step indices 1024, 2048, …; the history points reduce it too). Where a tick takes
+/// more sub-steps than this (stiff parameters and a fast rotation), φ would otherwise grow by
+/// up to 0.1 rad a sub-step until the next history point, 10⁶ rad and more, and its rounding
+/// ulp(φ) would feed the energy a random error every step: at e = 1.33 µm, r = 1 µm,
+/// β = 90°, a = 1000 m, ω2 = 10⁴ rad/s, φ' = 6.95e8 rad/s the relative energy error over
+/// 10 ticks was 2.5e-6 unreduced against 5.8e-8 reduced. Reducing at fixed indices of the
+/// tick keeps the motion independent of how frames split the work; at 1024 sub-steps
+/// |φ| < π + 103 rad, whose rounding costs < 1e-10 of the scale over 10⁸ steps.
+pub const REDUCE_EVERY_SUBSTEPS: u32 = 1024;
 /// Longest history kept [s].
 pub const HISTORY_SPAN_S: f64 = 60.0;
 const HISTORY_CAPACITY: usize = (HISTORY_SPAN_S / (DT_S * HISTORY_EVERY_STEPS as f64)) as usize;
@@ -113,14 +123,10 @@ impl Trajectory {
             return false;
         };
         let integrator = DrivenForceGradient4::new(driven, self.step_s());
-        let per_tick = u64::from(self.substeps);
-        let first = self.steps * per_tick + u64::from(self.substeps_in_tick);
-        let last = (self.steps + ticks) * per_tick;
-        for k in first..last {
-            self.state = integrator.step(k, self.state);
+        for _ in 0..ticks {
+            self.take_substeps(self.substeps_left_in_tick(), |k, y| integrator.step(k, y));
+            self.finish_tick();
         }
-        self.substeps_in_tick = 0;
-        self.steps += ticks;
         true
     }
 
@@ -162,23 +168,52 @@ impl Trajectory {
     /// to the lockstep path); returns how many it took. The tick itself is counted by
     /// [`Self::finish_tick`] once every trajectory has taken all of its sub-steps.
     pub(super) fn step_within_tick(&mut self, coefficients: &Coefficients, budget: u64) -> u64 {
-        let left = u64::from(self.substeps - self.substeps_in_tick);
-        let n = left.min(budget);
+        let n = self.substeps_left_in_tick().min(budget);
         if let Some(driven) = self.drive {
             let integrator = DrivenForceGradient4::new(driven, self.step_s());
-            let first = self.steps * u64::from(self.substeps) + u64::from(self.substeps_in_tick);
-            for k in first..first + n {
-                self.state = integrator.step(k, self.state);
-            }
+            self.take_substeps(n, |k, y| integrator.step(k, y));
         } else {
             let integrator = ForceGradient4::new(*coefficients, self.step_s());
-            for _ in 0..n {
-                self.state = integrator.step(self.state);
+            self.take_substeps(n, |_, y| integrator.step(y));
+        }
+        n
+    }
+
+    /// Takes `n` (≤ the sub-steps left in the tick) sub-steps of the tick in progress with
+    /// `step` (given the sub-step's index counted from the start, and the state), reducing φ
+    /// at the tick's multiples of [`REDUCE_EVERY_SUBSTEPS`] short of its end.
+    fn take_substeps(&mut self, n: u64, step: impl Fn(u64, StateWithForce) -> StateWithForce) {
+        let per_tick = u64::from(self.substeps);
+        let mut left = n;
+        while left > 0 {
+            let in_tick = u64::from(self.substeps_in_tick);
+            let reduce = u64::from(REDUCE_EVERY_SUBSTEPS);
+            let chunk = left.min(reduce - in_tick % reduce);
+            let first = self.steps * per_tick + in_tick;
+            for k in first..first + chunk {
+                self.state = step(k, self.state);
+            }
+            // chunk ≤ left ≤ the sub-steps left in the tick ≤ u32::MAX.
+            self.substeps_in_tick += chunk as u32;
+            left -= chunk;
+            if self.substeps_in_tick.is_multiple_of(REDUCE_EVERY_SUBSTEPS)
+                && self.substeps_in_tick < self.substeps
+            {
+                self.take_turns_out();
             }
         }
-        // n ≤ left ≤ u32::MAX.
-        self.substeps_in_tick += n as u32;
-        n
+    }
+
+    /// Takes whole turns out of φ (into `turns`) where it is more than half a turn from 0.
+    /// The force is 2π-periodic: the cached value stays valid.
+    fn take_turns_out(&mut self) {
+        self.turns += take_turns_out(&mut self.state);
+    }
+
+    /// Takes whole turns out of `state` (a lockstep copy of this trajectory's integrator
+    /// state, inside a tick) into this trajectory's turns.
+    pub(super) fn take_turns_out_of(&mut self, state: &mut StateWithForce) {
+        self.turns += take_turns_out(state);
     }
 
     /// Sub-steps still to take in the tick in progress.
@@ -207,13 +242,7 @@ impl Trajectory {
     /// whole turns out of φ and records the point. Doing both only at these global instants
     /// keeps the numbers independent of how frames split the steps.
     pub(super) fn checkpoint(&mut self) {
-        let phi = self.state.state.phi_rad;
-        if phi.abs() > std::f64::consts::PI {
-            let k = (phi / std::f64::consts::TAU).round();
-            // The force is 2π-periodic: the cached value stays valid.
-            self.state.state.phi_rad -= k * std::f64::consts::TAU;
-            self.turns += k;
-        }
+        self.take_turns_out();
         self.record();
     }
 
@@ -319,5 +348,17 @@ impl Trajectory {
             }
             self.history.push_back(p);
         }
+    }
+}
+
+/// Takes whole turns out of φ where it is more than half a turn from 0; returns them.
+fn take_turns_out(state: &mut StateWithForce) -> f64 {
+    let phi = state.state.phi_rad;
+    if phi.abs() > std::f64::consts::PI {
+        let k = (phi / std::f64::consts::TAU).round();
+        state.state.phi_rad -= k * std::f64::consts::TAU;
+        k
+    } else {
+        0.0
     }
 }
