@@ -11,8 +11,10 @@ use gyrorotor::app::script::SetCommand;
 use gyrorotor::app::{GyrorotorApp, Settings, settings_from_storage};
 use gyrorotor::physics::free_support::Support;
 use gyrorotor::physics::integrators::{AdaptiveOptions, Dop853};
+use gyrorotor::physics::reactions::driven_bearing_reactions;
 use gyrorotor::physics::{
     Drive, DrivePreset, DrivenCoefficients, ParamField, Params, PhasePortrait, State,
+    bearing_reactions,
 };
 use gyrorotor::sim::{Intent, PortraitCurves, Sim};
 
@@ -361,4 +363,28 @@ fn the_bifurcation_marker_follows_omega2_t() {
     h.state_mut().push_intent(Intent::SetDrive(Drive::Constant));
     h.run_steps(2);
     assert_eq!(h.state().bifurcation_view().drive_marker_rad_per_s(), None);
+}
+
+/// Under a programmed speed the 3D view's reaction is that at ω2(t) and ω2'(t) of the
+/// selected trajectory's clock (`driven_bearing_reactions`), not the steady one at the
+/// starting ω2.
+#[test]
+fn the_3d_view_s_reaction_follows_the_programme() {
+    let params = Params::default();
+    let mut s = Sim::new(params, &[State::new(0.01, 0.0)]);
+    s.apply(Intent::SetDrive(RAMP));
+    s.apply(Intent::SetRunning(false));
+    for _ in 0..300 {
+        s.apply(Intent::Step);
+    }
+    let t = s.selected_trajectory().unwrap();
+    let driven = t.drive().unwrap();
+    assert!(driven.domega2_at(t.t_s()) > 0.0);
+    let shown = gyrorotor::ui::free_support::scene_reactions(&s);
+    assert_eq!(
+        shown,
+        driven_bearing_reactions(&params, driven, t.t_s(), t.state())
+    );
+    let steady = bearing_reactions(&params, t.state());
+    assert!((shown.force_n - steady.force_n).length() > 1e-3 * shown.force_n.length());
 }

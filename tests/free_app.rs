@@ -18,11 +18,12 @@ use gyrorotor::physics::free_support::{
 };
 use gyrorotor::physics::geometry::world_from_support;
 use gyrorotor::physics::integrators::AdaptiveOptions;
+use gyrorotor::physics::reactions::free_bearing_reactions;
 use gyrorotor::physics::reduced::ReducedSystem;
-use gyrorotor::physics::{ParamField, Params, Preset, State};
-use gyrorotor::scene::placement::{Part, scene_pose};
+use gyrorotor::physics::{ParamField, Params, Preset, State, bearing_reactions};
+use gyrorotor::scene::placement::{Part, scene_pose, scene_pose_with_reactions};
 use gyrorotor::sim::{FreeTrajectory, Intent, Sim, reduced_portrait_curves};
-use gyrorotor::ui::free_support::scene_inputs;
+use gyrorotor::ui::free_support::{scene_inputs, scene_reactions};
 
 const SIZE: [f32; 2] = [1600.0, 1000.0];
 
@@ -343,6 +344,39 @@ fn the_3d_view_turns_the_support_at_phi2() {
         scene_inputs(&driven, false).2,
         params.omega2_rad_per_s() * t_s
     );
+}
+
+/// The 3D view's reaction with a free support counts the support's acceleration φ2'' (§7):
+/// it is `free_bearing_reactions` at the selected state, and differs from the formula at a
+/// steady ω2 = φ2' by the Euler terms m φ2'' (−(a + d sin φ), x0 + e cos β, 0) where so
+/// light a support swings.
+#[test]
+fn the_3d_view_s_reaction_counts_the_support_s_acceleration() {
+    let params = Preset::FigureEight
+        .params()
+        .with(ParamField::A, 0.05)
+        .unwrap();
+    let mut sim = Sim::new(params, &[State::new(1.0, 0.0)]);
+    sim.apply(Intent::SetSupport(free(0.001)));
+    for _ in 0..45 {
+        sim.advance(1.0 / 60.0);
+    }
+    let f = sim.selected_free().unwrap();
+    let y = f.state();
+    let (_, ddphi2) = f.support().accelerations(&y);
+    assert!(ddphi2.abs() > 1.0, "φ2'' = {ddphi2}");
+    let shown = scene_reactions(&sim);
+    assert_eq!(shown, free_bearing_reactions(f.support(), &y));
+    let (p, disc, phi2) = scene_inputs(&sim, false);
+    let steady = bearing_reactions(&p, disc);
+    let euler = (shown.force_n - steady.force_n).length();
+    assert!(
+        euler > 1e-3 * shown.force_n.length(),
+        "{shown:?} vs {steady:?}"
+    );
+    // The arrow's size is the reaction shown.
+    let pose = scene_pose_with_reactions(&p, disc, phi2, &shown);
+    assert!((pose.reaction_n - shown.force_n.length()).abs() <= 1e-12 * pose.reaction_n);
 }
 
 #[test]

@@ -7,7 +7,7 @@ use super::dimensions::{Dimensions, arrow_length_sizes};
 use crate::physics::geometry::{
     centre_in_world, disc_from_body, world_from_disc, world_from_support,
 };
-use crate::physics::{Params, State, bearing_reactions};
+use crate::physics::{Params, Reactions, State, bearing_reactions};
 
 /// One placed part: which mesh, and its world-from-mesh transform.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -82,8 +82,20 @@ fn stretched(part: Part, from: DVec3, to: DVec3, radius: f64) -> Placed {
     }
 }
 
-/// The scene for parameters `p`, state `y` (φ, φ') and support angle `phi2_rad` = ω2 t.
+/// The scene for parameters `p`, state `y` (φ, φ') and support angle `phi2_rad` = ω2 t, the
+/// reaction arrow that of the support turning steadily at the parameters' ω2.
 pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
+    scene_pose_with_reactions(p, y, phi2_rad, &bearing_reactions(p, y))
+}
+
+/// [`scene_pose`] with the reaction arrow drawn for `reactions` (support-frame components:
+/// e.g. those of a free support or of a programmed speed, `physics::reactions`).
+pub fn scene_pose_with_reactions(
+    p: &Params,
+    y: State,
+    phi2_rad: f64,
+    reactions: &Reactions,
+) -> ScenePose {
     let r = p.r_m();
     let dims = Dimensions::new(p);
     let size = dims.size_m;
@@ -142,7 +154,7 @@ pub fn scene_pose(p: &Params, y: State, phi2_rad: f64) -> ScenePose {
     parts.push(sphere(Part::RimMarker, rim, dims.rim_marker_radius_m));
     // The bearing reaction at P, in world components: m g draws half a size, larger
     // forces a bounded, logarithmic length (`arrow_length_sizes`).
-    let reactions = bearing_reactions(p, y).to_world(phi2_rad);
+    let reactions = reactions.to_world(phi2_rad);
     let force = reactions.force_n;
     let weight_n = p.m_kg() * p.g_m_per_s2();
     let force_over_weight = force.length() / weight_n.max(f64::MIN_POSITIVE);

@@ -11,8 +11,12 @@ use egui_plot::{HLine, Line, MarkerShape, Plot, PlotBounds, PlotPoints, Points, 
 use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
+use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
 use crate::physics::reduced::{ReducedOrbit, ReducedSystem};
-use crate::physics::{EquilibriumKind, ParamField, Params, State, parse_finite, wrap_angle};
+use crate::physics::{
+    EquilibriumKind, ParamField, Params, Reactions, State, bearing_reactions, parse_finite,
+    wrap_angle,
+};
 use crate::sim::{FreeMode, Intent, Sim};
 
 /// The label of J2's slider and box.
@@ -205,8 +209,8 @@ pub fn driven_only_ui(ui: &mut egui::Ui, what: &str) {
 
 /// What the 3D view draws: the parameters, the disc's (φ1, φ1') and the support's angle.
 /// With a free support the angle is the selected trajectory's φ2 (0 in the rotating frame)
-/// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the bearing reaction;
-/// with a driven one the angle is ω2 t.
+/// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the overlays (the
+/// bearing reaction is [`scene_reactions`]'s); with a driven one the angle is ω2 t.
 pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
     let p = *sim.params();
     if let Some(f) = sim.selected_free() {
@@ -230,6 +234,23 @@ pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
         p.omega2_rad_per_s() * t_s
     };
     (p, y, phi2)
+}
+
+/// The bearing reactions (support-frame components) at the state the 3D view draws: with a
+/// free support at its φ2' and φ2'' (§7's accelerations), under a programmed speed at ω2(t)
+/// and ω2'(t) on the selected trajectory's clock, else at the constant ω2.
+pub fn scene_reactions(sim: &Sim) -> Reactions {
+    if let Some(f) = sim.selected_free() {
+        return free_bearing_reactions(f.support(), &f.state());
+    }
+    let p = sim.params();
+    match sim.selected_trajectory() {
+        Some(t) => match t.drive() {
+            Some(driven) => driven_bearing_reactions(p, driven, t.t_s(), t.state()),
+            None => bearing_reactions(p, t.state()),
+        },
+        None => bearing_reactions(p, State::default()),
+    }
 }
 
 /// The reduced system's vector field at (φ1, φ1'): (φ1', φ1'') with φ2' = p2/K − J12 φ1'/K.

@@ -13,7 +13,7 @@ use crate::physics::{PhasePortrait, State};
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
 use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail};
-use crate::scene::placement::scene_pose;
+use crate::scene::placement::scene_pose_with_reactions;
 use crate::scene::renderer::frame_from_pose;
 use crate::sim::Sim;
 
@@ -212,7 +212,8 @@ fn scene_ui(
         *orbit = Orbit::default();
     }
     let (p, y, phi2) = super::free_support::scene_inputs(sim, view.scene_rotating_frame);
-    let pose = scene_pose(&p, y, phi2);
+    let reactions = super::free_support::scene_reactions(sim);
+    let pose = scene_pose_with_reactions(&p, y, phi2, &reactions);
     let mut camera = Camera::for_scene(&p, &pose);
     camera.yaw_rad += f64::from(orbit.yaw_rad);
     camera.pitch_rad = (camera.pitch_rad + f64::from(orbit.pitch_rad)).clamp(-1.45, 1.45);
@@ -276,9 +277,16 @@ fn scene_ui(
         ui.horizontal_wrapped(|ui| {
             ui.label(reaction_label(pose.reaction_n, pose.weight_n))
                 .on_hover_text(if sim.free_mode().is_some() {
-                    "The bearing reaction at P, by the driven support's formula at ω2 = φ2' \
-                     (the support's angular acceleration left out). The arrow's length is \
+                    "The bearing reaction at P, with the support turning at φ2' and \
+                     speeding up at φ2'' (from the free motion). The arrow's length is \
                      linear up to the weight m g, logarithmic above it."
+                } else if sim
+                    .selected_trajectory()
+                    .is_some_and(|t| t.drive().is_some())
+                {
+                    "The bearing reaction at P, with the support at the programme's ω2(t) and \
+                     speeding up at its ω2'(t). The arrow's length is linear up to the weight \
+                     m g, logarithmic above it."
                 } else {
                     "The bearing reaction at P. The arrow's length is linear up to the \
                      weight m g, logarithmic above it."
