@@ -379,6 +379,26 @@ fn the_3d_view_s_reaction_counts_the_support_s_acceleration() {
     assert!((pose.reaction_n - shown.force_n.length()).abs() <= 1e-12 * pose.reaction_n);
 }
 
+/// With a free support the potential view shows U_eff(φ) [J], and its tab says so; back on
+/// the driven support it is V(φ) again. The layout's names are untouched.
+#[test]
+fn the_potential_tab_is_titled_by_what_it_shows() {
+    let mut h = harness(Settings::default());
+    h.run_steps(2);
+    assert!(h.query_by_label("Potential V(φ)").is_some());
+    assert!(h.query_by_label("Effective potential U_eff(φ)").is_none());
+    h.get_by_label("free").click();
+    h.run_steps(3);
+    assert!(h.state().sim().free_mode().is_some());
+    assert!(h.query_by_label("Effective potential U_eff(φ)").is_some());
+    assert!(h.query_by_label("Potential V(φ)").is_none());
+    h.get_by_label("driven").click();
+    h.run_steps(3);
+    assert!(h.state().sim().free_mode().is_none());
+    assert!(h.query_by_label("Potential V(φ)").is_some());
+    assert!(h.query_by_label("Effective potential U_eff(φ)").is_none());
+}
+
 #[test]
 fn links_carry_the_support() {
     let base = Settings::default();

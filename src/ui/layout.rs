@@ -83,6 +83,16 @@ impl ViewKind {
             Self::Bookmarks => "Bookmarks",
         }
     }
+
+    /// The title on its tab with the support free (`free_support`) or driven: with a free
+    /// support the potential view shows the reduced system's U_eff(φ) [J], and says so; every
+    /// other title is [`Self::title`]. (Layout names and links keep their own names.)
+    pub fn tab_title(self, free_support: bool) -> &'static str {
+        match self {
+            Self::Potential if free_support => "Effective potential U_eff(φ)",
+            _ => self.title(),
+        }
+    }
 }
 
 /// Direction of a split.

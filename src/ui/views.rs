@@ -256,18 +256,19 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
     }
 
     fn tab_title_for_pane(&mut self, kind: &ViewKind) -> egui::WidgetText {
-        kind.title().into()
+        kind.tab_title(self.sim.free_mode().is_some()).into()
     }
 
     fn tab_title_for_tile(&mut self, tiles: &Tiles<ViewKind>, tile_id: TileId) -> egui::WidgetText {
+        let free = self.sim.free_mode().is_some();
         match tiles.get(tile_id) {
-            Some(egui_tiles::Tile::Pane(kind)) => kind.title().into(),
+            Some(egui_tiles::Tile::Pane(kind)) => kind.tab_title(free).into(),
             // A split dragged into a tab group: named by its views.
             Some(egui_tiles::Tile::Container(c)) => {
                 let titles: Vec<&str> = c
                     .children()
                     .filter_map(|id| match tiles.get(*id) {
-                        Some(egui_tiles::Tile::Pane(k)) => Some(k.title()),
+                        Some(egui_tiles::Tile::Pane(k)) => Some(k.tab_title(free)),
                         _ => None,
                     })
                     .collect();
