@@ -226,6 +226,49 @@ fn the_fast_rotation_a_random_run_found_keeps_the_goal() {
     println!("reduced {reduced:.2e}, unreduced {unreduced:.2e}");
 }
 
+/// Rotations much faster than √max|V''| at the stiff edge, where the step follows the top speed:
+/// a rotation sees V's harmonics at |φ'| (k_g, k_a) and 2|φ'| (k_c's sin 2φ), and the error at
+/// the chosen step is largest where k_c dominates (measured over p/ω from 0.3 to 100 and each
+/// shape of V: 2.8e-7 with k_c alone against 7e-8 with k_a alone), still within the goal.
+#[test]
+fn fast_rotations_keep_the_goal_at_the_stiff_edge() {
+    let stiff = |e_m: f64, beta_deg: f64, a_m: f64| {
+        Params::new(ParamValues {
+            e_m,
+            beta_deg,
+            a_m,
+            omega2_rad_per_s: 1e4,
+            ..Preset::FigureEight.params().values()
+        })
+        .unwrap()
+    };
+    // k_c > 0 dominating, k_c < 0 alone (e = 0, β = 0: k_c = −ω2²), k_a dominating.
+    let mut worst: f64 = 0.0;
+    for params in [
+        stiff(0.04, 90.0, 0.0),
+        stiff(0.0, 0.0, 0.0),
+        stiff(0.04, 90.0, 0.5),
+    ] {
+        let c = Coefficients::from_params(&params);
+        let omega = stiffness_bound(&c).sqrt();
+        assert!(omega > 1e3, "{c:?}");
+        for rel in [1.5, 3.0, 10.0, 30.0] {
+            for phi in [0.0, 0.8, 2.1, -1.3] {
+                for sign in [1.0, -1.0] {
+                    let y0 = State::new(phi, sign * rel * omega);
+                    // At least 40 turns (and 2 ticks).
+                    let turns_s = 40.0 * std::f64::consts::TAU / (rel * omega);
+                    let ticks = ((turns_s / DT_S).ceil() as u64).max(2);
+                    let err = energy_error_at_chosen_step(c, y0, ticks);
+                    assert!(err <= 0.5 * ENERGY_ERROR_GOAL, "{params:?} {y0:?}: {err:e}");
+                    worst = worst.max(err);
+                }
+            }
+        }
+    }
+    println!("worst relative energy error of fast rotations at the stiff edge: {worst:.2e}");
+}
+
 /// Fast rotations at stiff parameters, a few thousand sub-steps a tick: the lockstep path
 /// (whole ticks, four trajectories at a time) and the path that spreads a tick over frames
 /// (taken when all the trajectories' sub-steps of one tick exceed a frame's budget) reduce φ at

@@ -25,8 +25,14 @@ pub const ACCEPTED_H_OMEGA: f64 = 1.0;
 /// The h ω (ω the larger of √max|V''| and the orbit's top speed) at which the relative energy
 /// error |ΔE| / (|k_g| + |k_c| + |k_a|) stays ≤ [`ENERGY_ERROR_GOAL`] over every kind of orbit.
 /// Measured as above: worst 1.9e-8 at 0.05, 3.0e-7 at 0.1, 4.9e-6 at 0.2 (the error is
-/// O((h ω)⁴)); 0.1 keeps a factor 3 below the goal. `tests/step_size.rs` checks the goal over
-/// the whole allowed range.
+/// O((h ω)⁴)); 0.1 keeps a factor 3 below the goal. A rotation faster than √max|V''| sees V's
+/// harmonics at |φ'| and, from k_c's sin 2φ, at 2|φ'|; measured at this rule's step over
+/// rotations up to 100 √max|V''| and every shape of V, the error levels off at 2.8e-7 where
+/// k_c dominates (7e-8 where k_a does): the top speed itself, not twice it, keeps the goal.
+/// Over 2000 cases of the property test's generator (the whole allowed range) the worst is
+/// 2.8e-7. (This needs φ kept within a few hundred radians, as the live simulation and the
+/// CLI keep it, reducing it every 1024 sub-steps: at 10⁶ rad its rounding alone costs 2.5e-6.)
+/// `tests/step_size.rs` checks the goal over the whole allowed range.
 pub const ACCURATE_H_OMEGA: f64 = 0.1;
 
 /// The relative energy error the chosen step keeps to.
