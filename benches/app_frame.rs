@@ -78,7 +78,7 @@ fn main() {
         let t = Instant::now();
         h.step();
         times.push(t.elapsed().as_secs_f64() * 1e3);
-        work.push(h.state().atlas_view().last_work_s() * 1e3);
+        work.push(h.state().atlas_view().budget.last_work_s() * 1e3);
     }
     let total_s = t0.elapsed().as_secs_f64();
     let work_s: f64 = work.iter().sum::<f64>() * 1e-3;
@@ -86,7 +86,7 @@ fn main() {
     work.sort_by(f64::total_cmp);
     println!(
         "atlas filling from scratch (257 × 257 cells and their transition curves, budget {:.1} ms a frame): {} frames, {total_s:.3} s ({work_s:.3} s of atlas work), frame median {:.3} ms, p95 {:.3} ms, max {:.3} ms; atlas work a frame median {:.3} ms, max {:.3} ms",
-        1e3 * h.state().atlas_view().frame_budget_s(),
+        1e3 * h.state().atlas_view().budget.budget_s(),
         times.len(),
         percentile(&times, 0.5),
         percentile(&times, 0.95),
@@ -147,7 +147,7 @@ fn measure(
             times.push(t0.elapsed().as_secs_f64() * 1e3);
             let atlas = h.state().atlas_view();
             if atlas.transform().is_some() {
-                atlas_work.push(atlas.last_work_s() * 1e3);
+                atlas_work.push(atlas.budget.last_work_s() * 1e3);
             }
         }
         assert_eq!(h.state().sim().trajectories().len(), 50);
@@ -235,7 +235,7 @@ fn drive(h: &mut Harness<'_, GyrorotorApp>, params: &Params) {
         let t = Instant::now();
         h.step();
         times.push(t.elapsed().as_secs_f64() * 1e3);
-        work.push(h.state().poincare_view().last_work_s() * 1e3);
+        work.push(h.state().poincare_view().budget.last_work_s() * 1e3);
     }
     let total_s = t0.elapsed().as_secs_f64();
     let points = h
@@ -247,7 +247,7 @@ fn drive(h: &mut Harness<'_, GyrorotorApp>, params: &Params) {
     work.sort_by(f64::total_cmp);
     println!(
         "Poincaré view filling ({points} points: 24 starts × 300 periods, ε = 0.01, Ω = 10 rad/s, budget {:.1} ms a frame): {} frames, {total_s:.3} s, frame median {:.3} ms, p95 {:.3} ms; section work a frame median {:.3} ms, max {:.3} ms",
-        1e3 * h.state().poincare_view().frame_budget_s(),
+        1e3 * h.state().poincare_view().budget.budget_s(),
         times.len(),
         percentile(&times, 0.5),
         percentile(&times, 0.95),

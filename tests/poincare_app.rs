@@ -57,7 +57,7 @@ fn the_view_shows_the_section_gyrorotor_poincare_computes() {
     let mut h = harness(drive);
     h.run_steps(1);
     h.state_mut().poincare_view_mut().set_counts(6, 40);
-    h.state_mut().poincare_view_mut().set_frame_budget_s(5e-4);
+    h.state_mut().poincare_view_mut().budget.set_budget_s(5e-4);
     let frames = run_until_complete(&mut h, 5000);
     assert!(frames > 1, "filled in over {frames} frames");
     let app = h.state();
@@ -238,7 +238,7 @@ fn the_section_fills_in_over_frames_and_starts_again_on_a_change() {
     let mut h = harness(modulated(0.1, 10.0));
     h.run_steps(1);
     h.state_mut().poincare_view_mut().set_counts(200, 1000);
-    h.state_mut().poincare_view_mut().set_frame_budget_s(1e-3);
+    h.state_mut().poincare_view_mut().budget.set_budget_s(1e-3);
     let mut last = 0.0;
     for _ in 0..3 {
         h.run_steps(1);

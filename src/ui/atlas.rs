@@ -18,6 +18,7 @@ use crate::sim::atlas_work::{AtlasWork, WorkRates};
 use crate::sim::{AtlasAxis, Intent, Sim, TransitionCurve};
 
 use super::field_label;
+use super::frame_budget::FrameBudget;
 use super::params::{MOTION_FIELDS, slider_range};
 use super::theme::Palette;
 
@@ -32,13 +33,6 @@ pub use legend::{regime_color, regime_label};
 /// Cells along each axis: 2⁸ + 1, so that the middle of a symmetric range (a = 0, where the
 /// pitchfork is perfect) is a grid value and every coarse level ends on the last cell.
 pub const CELLS_PER_AXIS: usize = 257;
-
-/// Time the atlas may take in one frame [s] (natively; the slice is shared among the cores).
-#[cfg(not(target_arch = "wasm32"))]
-pub const FRAME_BUDGET_S: f64 = 0.004;
-/// Time the atlas may take in one frame [s] (on the web, one core, frames of ~30 ms).
-#[cfg(target_arch = "wasm32")]
-pub const FRAME_BUDGET_S: f64 = 0.002;
 
 /// What an atlas is computed for: the axes, their ranges, and every other parameter (the
 /// shown two, and m and x0, which do not enter the motion, set to fixed values).
@@ -133,7 +127,8 @@ pub struct AtlasView {
     pub x_field: ParamField,
     /// The parameter along y (default a; another than x).
     pub y_field: ParamField,
-    budget_s: f64,
+    /// The time it may take per frame, and took.
+    pub budget: FrameBudget,
     layer: Option<Layer>,
     /// The previous atlas, shown until `layer` is coarse but whole (same axes only).
     previous: Option<Layer>,
@@ -144,7 +139,6 @@ pub struct AtlasView {
     uploaded: Option<u64>,
     layers_started: u64,
     rates: WorkRates,
-    last_work_s: f64,
     transform: Option<egui_plot::PlotTransform>,
 }
 
@@ -153,7 +147,7 @@ impl Default for AtlasView {
         Self {
             x_field: ParamField::Omega2,
             y_field: ParamField::A,
-            budget_s: FRAME_BUDGET_S,
+            budget: FrameBudget::default(),
             layer: None,
             previous: None,
             zoomed: None,
@@ -161,7 +155,6 @@ impl Default for AtlasView {
             uploaded: None,
             layers_started: 0,
             rates: WorkRates::default(),
-            last_work_s: 0.0,
             transform: None,
         }
     }
@@ -197,21 +190,6 @@ impl AtlasView {
     /// Marks the view as not shown this frame (it does no work while hidden).
     pub fn hidden(&mut self) {
         self.transform = None;
-    }
-
-    /// The time the atlas may take per frame [s] ([`FRAME_BUDGET_S`] unless set).
-    pub fn frame_budget_s(&self) -> f64 {
-        self.budget_s
-    }
-
-    /// Sets the time the atlas may take per frame [s] (at least 0.1 ms).
-    pub fn set_frame_budget_s(&mut self, budget_s: f64) {
-        self.budget_s = budget_s.max(1e-4);
-    }
-
-    /// The time the atlas took in the last frame it was shown [s].
-    pub fn last_work_s(&self) -> f64 {
-        self.last_work_s
     }
 
     /// How many atlases were started (one per change of the axes or of another parameter).
@@ -316,7 +294,8 @@ impl AtlasView {
         let Some(layer) = self.layer.as_mut() else {
             return;
         };
-        self.last_work_s = layer.work.work_for(self.budget_s, &mut self.rates);
+        let work_s = layer.work.work_for(self.budget.budget_s(), &mut self.rates);
+        self.budget.worked(work_s);
         layer.paint();
         if layer.work.picture_ready() && layer.work.curves_ready() {
             self.previous = None;

@@ -7,6 +7,7 @@ pub mod bookmarks;
 pub mod controls;
 pub mod drive;
 pub mod export;
+pub mod frame_budget;
 pub mod free_support;
 pub mod help;
 pub mod lambda_psi;

@@ -16,6 +16,7 @@ use std::f64::consts::{PI, TAU};
 use eframe::egui::{self, Color32};
 use egui_plot::{Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, Points};
 
+use super::frame_budget::FrameBudget;
 use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use crate::physics::integrators::{AdaptiveError, AdaptiveOptions};
@@ -43,13 +44,6 @@ pub const MAX_ADDED: usize = 50;
 /// How close [points] a right-click must be to an added start to remove it.
 const REMOVE_RADIUS: f32 = 16.0;
 
-/// Time the section may take in one frame [s] (natively; shared among the cores).
-#[cfg(not(target_arch = "wasm32"))]
-pub const FRAME_BUDGET_S: f64 = 0.004;
-/// Time the section may take in one frame [s] (on the web, one core).
-#[cfg(target_arch = "wasm32")]
-pub const FRAME_BUDGET_S: f64 = 0.002;
-
 /// What a section is computed for.
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Key {
@@ -73,8 +67,8 @@ pub struct PoincareView {
     refused: Option<String>,
     /// The last note on a clamped number.
     note: Option<String>,
-    budget_s: f64,
-    last_work_s: f64,
+    /// The time it may take per frame, and took.
+    pub budget: FrameBudget,
     transform: Option<PlotTransform>,
 }
 
@@ -88,8 +82,7 @@ impl Default for PoincareView {
             job: None,
             refused: None,
             note: None,
-            budget_s: FRAME_BUDGET_S,
-            last_work_s: 0.0,
+            budget: FrameBudget::default(),
             transform: None,
         }
     }
@@ -205,21 +198,6 @@ impl PoincareView {
         }
     }
 
-    /// The time budget per frame [s].
-    pub fn frame_budget_s(&self) -> f64 {
-        self.budget_s
-    }
-
-    /// Sets the time budget per frame [s] (at least 0.1 ms).
-    pub fn set_frame_budget_s(&mut self, budget_s: f64) {
-        self.budget_s = budget_s.max(1e-4);
-    }
-
-    /// The time the last frame's work took [s].
-    pub fn last_work_s(&self) -> f64 {
-        self.last_work_s
-    }
-
     /// The last frame's transform (screen ↔ (φ, φ')); `None` where not shown.
     pub fn transform(&self) -> Option<PlotTransform> {
         self.transform
@@ -275,7 +253,7 @@ impl PoincareView {
         };
         self.update(sim);
         if let Some(job) = &mut self.job {
-            self.last_work_s = job.work_for(self.budget_s);
+            self.budget.worked(job.work_for(self.budget.budget_s()));
             if !job.is_complete() {
                 ui.ctx().request_repaint();
             }
