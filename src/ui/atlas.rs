@@ -290,11 +290,12 @@ impl AtlasView {
     }
 
     /// Computes cells and curves for at most the frame budget, and paints what arrived.
-    fn work(&mut self) {
+    fn work(&mut self, frame_interval_s: f64) {
         let Some(layer) = self.layer.as_mut() else {
             return;
         };
-        let work_s = layer.work.work_for(self.budget.budget_s(), &mut self.rates);
+        let budget_s = self.budget.for_frame_s(frame_interval_s);
+        let work_s = layer.work.work_for(budget_s, &mut self.rates);
         self.budget.worked(work_s);
         layer.paint();
         if layer.work.picture_ready() && layer.work.curves_ready() {
@@ -362,7 +363,7 @@ impl AtlasView {
         let params = *sim.params();
         self.controls_ui(ui);
         self.update(&params);
-        self.work();
+        self.work(f64::from(ui.input(|i| i.stable_dt)));
         self.upload(ui.ctx());
         if !self.is_complete() {
             ui.ctx().request_repaint();

@@ -253,7 +253,10 @@ impl PoincareView {
         };
         self.update(sim);
         if let Some(job) = &mut self.job {
-            self.budget.worked(job.work_for(self.budget.budget_s()));
+            let budget_s = self
+                .budget
+                .for_frame_s(f64::from(ui.input(|i| i.stable_dt)));
+            self.budget.worked(job.work_for(budget_s));
             if !job.is_complete() {
                 ui.ctx().request_repaint();
             }

@@ -559,7 +559,8 @@ test('a crafted link of 10⁵ keys loads quickly and shows a handful of warnings
   const beforeMs = await stateMs();
   const warnings = await page.evaluate(() => window.gyrorotor.set({ preset: 'x'.repeat(5e7) }));
   assert.equal(warnings.length, 1);
-  assert.ok(warnings[0].length < 200, `${warnings[0].length} characters`);
+  // A short prefix and the allowed names (the seven presets), not the 50 MB.
+  assert.ok(warnings[0].length < 300, `${warnings[0].length} characters`);
   await page.waitForFunction((f) => window.gyrorotor.state().frame > f + 2, (await state(page)).frame);
   const afterMs = await stateMs();
   console.log(`state(): ${beforeMs.toFixed(2)} ms per call before a 50 MB set(), ${afterMs.toFixed(2)} ms after`);
