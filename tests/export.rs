@@ -437,3 +437,37 @@ fn a_free_support_s_svg_and_csv_are_refused_with_the_reason_and_its_png_is_made(
     let png = script_export(&mut h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
     assert!(colours(&png_rgba(&png.bytes).2) > 20);
 }
+
+#[test]
+fn under_a_programme_the_constant_speed_figures_are_refused_and_the_png_is_made() {
+    use gyrorotor::physics::Drive;
+    let mut h = running_app(None);
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetDrive(Drive::Ramp {
+            omega2_end_rad_per_s: 50.0,
+            duration_s: 10.0,
+        }));
+    h.run_steps(5);
+    let target = ExportTarget::View(ViewKind::PhasePlane);
+    for format in [
+        ExportFormat::Svg,
+        ExportFormat::Csv {
+            data: gyrorotor::figure::DataKind::Trajectories,
+            selected_only: false,
+        },
+        ExportFormat::Csv {
+            data: gyrorotor::figure::DataKind::Equilibria,
+            selected_only: false,
+        },
+    ] {
+        let why = script_export(&mut h, request(target, format)).unwrap_err();
+        assert!(why.contains("ω2(t): ramp") && why.contains("PNG"), "{why}");
+    }
+    let png = script_export(&mut h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
+    assert!(colours(&png_rgba(&png.bytes).2) > 20);
+    // Back at constant speed the figure is made again.
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetDrive(Drive::Constant));
+    h.run_steps(2);
+    assert!(script_export(&mut h, request(target, ExportFormat::Svg)).is_ok());
+}

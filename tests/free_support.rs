@@ -56,9 +56,13 @@ fn disc_mass_matrix(p: &Params, phi1: f64) -> [[f64; 2]; 2] {
     [[m11, m12], [m12, m22]]
 }
 
-/// d/dφ of f at x, by Richardson-extrapolated central differences (error O(h⁴)).
+/// The step of [`derivative`].
+const FD_STEP: f64 = 1e-3;
+
+/// d/dφ of f at x, by Richardson-extrapolated central differences (error O(h⁴); rounding:
+/// each of f's values off by ε |f| gives about 3 ε |f| / h).
 fn derivative(f: impl Fn(f64) -> f64, x: f64) -> f64 {
-    let h = 1e-3;
+    let h = FD_STEP;
     let central = |h: f64| (f(x + h) - f(x - h)) / (2.0 * h);
     (4.0 * central(0.5 * h) - central(h)) / 3.0
 }
@@ -137,8 +141,18 @@ proptest! {
         let k_g = free.mgd_j() / inertia.i11;
         let scale1 = a1.abs() + k_g + (w1 * w1 + w2 * w2) * (inertia.jzz_d1.abs() + inertia.j12_d1.abs()) / inertia.i11;
         let scale2 = a2.abs() + (w1 * w1 + w2 * w2) * (inertia.jzz_d1.abs() + inertia.j12_d1.abs()) / inertia.k + scale1 * inertia.j12.abs() / inertia.k;
-        prop_assert!((a1 - l1).abs() <= 1e-9 * scale1, "φ1'' {a1} vs {l1} (scale {scale1})");
-        prop_assert!((a2 - l2).abs() <= 1e-9 * scale2, "φ2'' {a2} vs {l2} (scale {scale2})");
+        // The reference's own error: its derivatives of the mass matrix carry the rounding of
+        // the matrix itself, 3 ε |M| / h each (times 2 for f's own rounding), where |M| may be
+        // far larger than its φ-dependent part (a disc far out on a long shaft): the
+        // accelerations' share of it. (A case found at random: e = 1.6 mm, r = 1 m, β = 84°,
+        // x0 = 0.75 m, φ1 = 0.0011, φ2' = 31.3: φ1'' −5.4554042037e-3 here, the reference
+        // −5.4554040840e-3 at h = 1e-3, −5.4554042119e-3 at h = 1e-2: the reference moves.)
+        let m_max = mass_matrix(&p, 0.0, phi1).iter().flatten().fold(0.0f64, |a, x| a.max(x.abs()));
+        let fd = (w1 * w1 + w2 * w2) * 6.0 * f64::EPSILON * m_max / FD_STEP;
+        let tol1 = 1e-9 * scale1 + fd / inertia.i11;
+        let tol2 = 1e-9 * scale2 + fd / inertia.k + tol1 * inertia.j12.abs() / inertia.k;
+        prop_assert!((a1 - l1).abs() <= tol1, "φ1'' {a1} vs {l1} (scale {scale1}, tolerance {tol1})");
+        prop_assert!((a2 - l2).abs() <= tol2, "φ2'' {a2} vs {l2} (scale {scale2}, tolerance {tol2})");
         // The energy and p2 are the Lagrangian's.
         let m = mass_matrix(&p, free.j2_kg_m2(), phi1);
         let p2 = m[0][1] * w1 + m[1][1] * w2;
@@ -745,4 +759,40 @@ fn relative_equilibria_of_a_tiny_fast_disc_follow_the_criterion() {
     let free = FreeSupport::new(p, 10f64.powf(-7.046_653_733_292_996)).unwrap();
     let reduced = ReducedSystem::through(free, &FreeState::start(&p, 0.0, -8.061_316_281_844_848));
     assert!(check_relative_equilibria(free, &reduced) > 0);
+}
+
+/// The case a random run found: the reference's rounding, not the equations (see the
+/// property test above), at the test's tolerance.
+#[test]
+fn a_disc_far_out_on_a_long_shaft_matches_the_lagrangian_within_the_reference_s_error() {
+    let p = Params::new(ParamValues {
+        e_m: 0.0015907242163670312,
+        r_m: 1.0,
+        beta_deg: 84.34844014092754,
+        a_m: 0.0,
+        omega2_rad_per_s: 0.0,
+        g_m_per_s2: 0.0,
+        m_kg: 1.0,
+        x0_m: 0.748155198283449,
+    })
+    .unwrap();
+    let free = FreeSupport::new(p, 1.0).unwrap();
+    let (phi1, w1, w2) = (0.0011408262092768673, 0.0, 31.3320573117332);
+    let y = FreeState::new(phi1, 0.7, w1, w2);
+    let (a1, _) = free.accelerations(&y);
+    let (l1, _) = lagrangian_accelerations(&p, free.j2_kg_m2(), &y);
+    let m_max = mass_matrix(&p, 0.0, phi1)
+        .iter()
+        .flatten()
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let fd = w2 * w2 * 6.0 * f64::EPSILON * m_max / FD_STEP / free.inertia(phi1).i11;
+    assert!(
+        (a1 - l1).abs() <= fd,
+        "{a1} vs {l1}: {:e} > {fd:e}",
+        a1 - l1
+    );
+    assert!(
+        (a1 - l1).abs() > 1e-11,
+        "the reference's error is there to see"
+    );
 }

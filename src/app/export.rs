@@ -428,6 +428,27 @@ impl GyrorotorApp {
                     .to_owned(),
             );
         }
+        // Under a programme they would be the constant speed's (its portrait, its energies):
+        // not made; the section's points are the programme's own.
+        let section = matches!(
+            request.format,
+            ExportFormat::Csv {
+                data: DataKind::Section,
+                ..
+            }
+        );
+        if !self.sim.drive().is_constant()
+            && !section
+            && matches!(request.format, ExportFormat::Svg | ExportFormat::Csv { .. })
+        {
+            return Err(format!(
+                "under the programme ω2(t): {} the SVG figures and the CSV are not made (they \
+                 draw the constant speed); export a PNG (it shows the instantaneous portrait), \
+                 or use `gyrorotor simulate --drive {}`",
+                self.sim.drive().name(),
+                self.sim.drive().name()
+            ));
+        }
         let (stem, text) = match request.format {
             ExportFormat::LectureJson => {
                 let name = format!("gyrorotor-lecture-{}.json", slug(&self.lecture.title));
