@@ -392,6 +392,17 @@ fn the_potential_tab_is_titled_by_what_it_shows() {
     assert!(h.state().sim().free_mode().is_some());
     assert!(h.query_by_label("Effective potential U_eff(φ)").is_some());
     assert!(h.query_by_label("Potential V(φ)").is_none());
+    // The Views menu names it so too.
+    h.get_by_label("views").click();
+    h.run_steps(2);
+    assert_eq!(
+        h.query_all_by_label("Effective potential U_eff(φ)").count(),
+        2,
+        "the tab and the menu's check box"
+    );
+    assert!(h.query_by_label("Potential V(φ)").is_none());
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
     h.get_by_label("driven").click();
     h.run_steps(3);
     assert!(h.state().sim().free_mode().is_none());

@@ -46,10 +46,13 @@ pub struct Menus<'a> {
 }
 
 /// Each view, to open (beside the others) or close.
-fn views_menu_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
+fn views_menu_ui(ui: &mut egui::Ui, view: &mut ViewOptions, free_support: bool) {
     for kind in ViewKind::ALL {
         let mut open = view.layout.contains(kind);
-        if ui.checkbox(&mut open, kind.title()).changed() {
+        if ui
+            .checkbox(&mut open, kind.tab_title(free_support))
+            .changed()
+        {
             view.layout = view.layout.toggled(kind);
         }
     }
@@ -129,12 +132,20 @@ pub fn controls_ui(
                 view.layout = named.layout();
             }
         }
-        ui.menu_button("views", |ui| views_menu_ui(ui, view))
-            .response
-            .on_hover_text("Open or close each view; drag a view by its tab to move or split");
+        ui.menu_button("views", |ui| {
+            views_menu_ui(ui, view, sim.free_mode().is_some());
+        })
+        .response
+        .on_hover_text("Open or close each view; drag a view by its tab to move or split");
         ui.separator();
         ui.menu_button("Export", |ui| {
-            export_menu_ui(ui, shown_views, sim.selected().is_some(), exports);
+            export_menu_ui(
+                ui,
+                shown_views,
+                sim.selected().is_some(),
+                sim.free_mode().is_some(),
+                exports,
+            );
         })
         .response
         .on_hover_text("Save the window or a view as PNG, a plot as SVG, the numbers as CSV");

@@ -209,7 +209,12 @@ pub fn default_data(target: ExportTarget) -> DataKind {
 }
 
 /// The entries for one view: PNG at each scale, SVG where it has a figure, its CSV.
-fn view_entries_ui(ui: &mut egui::Ui, kind: ViewKind, requests: &mut Vec<ExportRequest>) {
+fn view_entries_ui(
+    ui: &mut egui::Ui,
+    kind: ViewKind,
+    title: &str,
+    requests: &mut Vec<ExportRequest>,
+) {
     let target = ExportTarget::View(kind);
     let ask = |requests: &mut Vec<ExportRequest>, format| {
         requests.push(ExportRequest { target, format });
@@ -219,10 +224,7 @@ fn view_entries_ui(ui: &mut egui::Ui, kind: ViewKind, requests: &mut Vec<ExportR
         for scale in PNG_SCALES {
             if ui
                 .small_button(format!("{scale}×"))
-                .on_hover_text(format!(
-                    "{} drawn {scale} times finer than on screen",
-                    kind.title()
-                ))
+                .on_hover_text(format!("{title} drawn {scale} times finer than on screen"))
                 .clicked()
             {
                 ask(requests, ExportFormat::Png { scale });
@@ -267,6 +269,7 @@ pub fn export_menu_ui(
     ui: &mut egui::Ui,
     shown: &[ViewKind],
     has_selection: bool,
+    free_support: bool,
     requests: &mut Vec<ExportRequest>,
 ) {
     ui.horizontal(|ui| {
@@ -290,7 +293,8 @@ pub fn export_menu_ui(
         if kind == ViewKind::Bookmarks {
             continue;
         }
-        ui.menu_button(kind.title(), |ui| view_entries_ui(ui, kind, requests));
+        let title = kind.tab_title(free_support);
+        ui.menu_button(title, |ui| view_entries_ui(ui, kind, title, requests));
     }
     ui.separator();
     let csv = |data, selected_only| ExportRequest {
@@ -340,9 +344,15 @@ pub fn export_menu_ui(
     }
 }
 
-/// The "export" button in a view's tab bar: that view's entries.
-pub fn view_export_button_ui(ui: &mut egui::Ui, kind: ViewKind, requests: &mut Vec<ExportRequest>) {
-    ui.menu_button("export", |ui| view_entries_ui(ui, kind, requests))
+/// The "export" button in a view's tab bar (`title`: the view's, as its tab shows it): that
+/// view's entries.
+pub fn view_export_button_ui(
+    ui: &mut egui::Ui,
+    kind: ViewKind,
+    title: &str,
+    requests: &mut Vec<ExportRequest>,
+) {
+    ui.menu_button("export", |ui| view_entries_ui(ui, kind, title, requests))
         .response
-        .on_hover_text(format!("Save {} as PNG, SVG or CSV", kind.title()));
+        .on_hover_text(format!("Save {title} as PNG, SVG or CSV"));
 }

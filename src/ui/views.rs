@@ -303,7 +303,8 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
         let active = tabs.active.and_then(|id| tiles.get(id));
         if let Some(egui_tiles::Tile::Pane(kind)) = active {
             ui.add_space(4.0);
-            export::view_export_button_ui(ui, *kind, self.exports);
+            let title = kind.tab_title(self.sim.free_mode().is_some());
+            export::view_export_button_ui(ui, *kind, title, self.exports);
         }
     }
 
