@@ -423,18 +423,32 @@ fn a_free_support_s_svg_and_csv_are_refused_with_the_reason_and_its_png_is_made(
         }));
     h.run_steps(5);
     assert!(h.state().sim().free_mode().is_some());
+    constant_speed_files_are_refused_and_the_png_made(&mut h, "free support");
+}
+
+/// The phase plane's SVG and CSV files are refused with a reason containing `why_contains`;
+/// its PNG is made.
+fn constant_speed_files_are_refused_and_the_png_made(
+    h: &mut Harness<'_, GyrorotorApp>,
+    why_contains: &str,
+) {
     let target = ExportTarget::View(ViewKind::PhasePlane);
-    for format in [
-        ExportFormat::Svg,
-        ExportFormat::Csv {
-            data: gyrorotor::figure::DataKind::Trajectories,
-            selected_only: false,
-        },
+    for data in [
+        gyrorotor::figure::DataKind::Trajectories,
+        gyrorotor::figure::DataKind::Equilibria,
     ] {
-        let why = script_export(&mut h, request(target, format)).unwrap_err();
-        assert!(why.contains("free support"), "{why}");
+        for format in [
+            ExportFormat::Svg,
+            ExportFormat::Csv {
+                data,
+                selected_only: false,
+            },
+        ] {
+            let why = script_export(h, request(target, format)).unwrap_err();
+            assert!(why.contains(why_contains) && why.contains("PNG"), "{why}");
+        }
     }
-    let png = script_export(&mut h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
+    let png = script_export(h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
     assert!(colours(&png_rgba(&png.bytes).2) > 20);
 }
 
@@ -448,24 +462,9 @@ fn under_a_programme_the_constant_speed_figures_are_refused_and_the_png_is_made(
             duration_s: 10.0,
         }));
     h.run_steps(5);
-    let target = ExportTarget::View(ViewKind::PhasePlane);
-    for format in [
-        ExportFormat::Svg,
-        ExportFormat::Csv {
-            data: gyrorotor::figure::DataKind::Trajectories,
-            selected_only: false,
-        },
-        ExportFormat::Csv {
-            data: gyrorotor::figure::DataKind::Equilibria,
-            selected_only: false,
-        },
-    ] {
-        let why = script_export(&mut h, request(target, format)).unwrap_err();
-        assert!(why.contains("ω2(t): ramp") && why.contains("PNG"), "{why}");
-    }
-    let png = script_export(&mut h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
-    assert!(colours(&png_rgba(&png.bytes).2) > 20);
+    constant_speed_files_are_refused_and_the_png_made(&mut h, "ω2(t): ramp");
     // Back at constant speed the figure is made again.
+    let target = ExportTarget::View(ViewKind::PhasePlane);
     h.state_mut()
         .push_intent(gyrorotor::sim::Intent::SetDrive(Drive::Constant));
     h.run_steps(2);
