@@ -5,6 +5,7 @@
 //! nothing.
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
+#![allow(clippy::disallowed_types)] // native-only tests: std::time::Instant bounds a wait here
 
 mod common;
 
@@ -51,13 +52,18 @@ fn script_export(
     request: ExportRequest,
 ) -> Result<ExportedFile, String> {
     let id = h.state_mut().export_for_script(request);
-    for _ in 0..200 {
+    // A PNG is read back over frames, as the GPU finishes it: on a software rasterizer
+    // shared with other tests that may take many (quick) frames, so the bound is a minute,
+    // not a count of frames.
+    let started = std::time::Instant::now();
+    while started.elapsed() < std::time::Duration::from_secs(60) {
         h.run_steps(1);
         let done = h.state_mut().take_script_exports();
         if let Some((k, file)) = done.into_iter().next() {
             assert_eq!(k, id);
             return file;
         }
+        std::thread::sleep(std::time::Duration::from_millis(2));
     }
     panic!("the export of {request:?} never finished");
 }
