@@ -427,3 +427,131 @@ fn bad_poincare_input_names_the_flag_and_the_bound() {
         assert!(err.contains(allowed), "{args:?}: {err}");
     }
 }
+
+/// The three numbers of a JSON array.
+fn vec3(v: &serde_json::Value) -> [f64; 3] {
+    let a = v.as_array().unwrap();
+    [num(&a[0]), num(&a[1]), num(&a[2])]
+}
+
+#[test]
+fn reactions_under_a_programme_and_with_a_free_support() {
+    use gyrorotor::physics::free_support::{FreeState, FreeSupport};
+    use gyrorotor::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
+    use gyrorotor::physics::{Drive, DrivenCoefficients, Preset, State};
+    let params = Preset::FigureEight.params();
+    let y = State::new(0.5, 2.0);
+    // At constant speed: the keys as always.
+    let plain = json(&["reactions", "--phi", "0.5", "--dphi", "2"]);
+    assert_eq!(keys(&plain), ["F", "F_kin", "M", "M_kin", "tau_drive"]);
+    // Under a ramp, at t = 5 s of 40 → 50 rad/s over 10 s: ω2 = 45, ω2' = 1.5.
+    let ramp = json(&[
+        "reactions",
+        "--phi",
+        "0.5",
+        "--dphi",
+        "2",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+        "--t",
+        "5",
+    ]);
+    assert_eq!((num(&ramp["omega2"]), num(&ramp["domega2"])), (45.0, 1.5));
+    let d = DrivenCoefficients::new(
+        &params,
+        Drive::Ramp {
+            omega2_end_rad_per_s: 50.0,
+            duration_s: 10.0,
+        },
+    )
+    .unwrap();
+    let expected = driven_bearing_reactions(&params, &d, 5.0, y);
+    assert_eq!(vec3(&ramp["F"]), expected.force_n.to_array());
+    assert_eq!(vec3(&ramp["M"]), expected.moment_n_m.to_array());
+    assert_eq!(num(&ramp["tau_drive"]), expected.tau_drive_n_m);
+    // M_x = 0: φ'' is the programme's.
+    assert!(vec3(&ramp["M"])[0].abs() < 1e-12);
+    // A free support at φ2' = 40: §7's accelerations; the drive's torque is −J2 φ2''.
+    for j2 in ["0.01", "1e6"] {
+        let free = json(&[
+            "reactions",
+            "--phi",
+            "0.5",
+            "--dphi",
+            "2",
+            "--support",
+            "free",
+            "--j2",
+            j2,
+            "--dphi2",
+            "40",
+        ]);
+        let support = FreeSupport::new(params, j2.parse().unwrap()).unwrap();
+        let state = FreeState::new(0.5, 0.0, 2.0, 40.0);
+        let expected = free_bearing_reactions(&support, &state);
+        assert_eq!(vec3(&free["F"]), expected.force_n.to_array());
+        let (_, ddphi2) = support.accelerations(&state);
+        assert_eq!(num(&free["domega2"]), ddphi2);
+        let tau = num(&free["tau_drive"]);
+        assert!(
+            (tau + support.j2_kg_m2() * ddphi2).abs() <= 1e-9 * tau.abs().max(1e-12),
+            "J2 = {j2}: τ {tau} vs −J2 φ2'' {}",
+            -support.j2_kg_m2() * ddphi2
+        );
+        // A heavy support barely changes speed: the driven reactions at ω2 = 40.
+        if j2 == "1e6" {
+            let f = vec3(&free["F"]);
+            let p = vec3(&plain["F"]);
+            for k in 0..3 {
+                assert!(
+                    (f[k] - p[k]).abs() <= 1e-6 * p[k].abs().max(1.0),
+                    "{f:?} vs {p:?}"
+                );
+            }
+        }
+    }
+    // Bad input: one line naming the flag.
+    let err = refused(&["reactions", "--phi", "0.5", "--dphi", "2", "--t", "3"]);
+    assert!(err.contains("'--t'") && err.contains("--drive"), "{err}");
+    let err = refused(&["reactions", "--phi", "0.5", "--dphi", "2", "--dphi2", "3"]);
+    assert!(
+        err.contains("'--dphi2'") && err.contains("--support free"),
+        "{err}"
+    );
+    let err = refused(&[
+        "reactions",
+        "--phi",
+        "0.5",
+        "--dphi",
+        "2",
+        "--support",
+        "free",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+    ]);
+    assert!(err.contains("--drive"), "{err}");
+    let err = refused(&[
+        "reactions",
+        "--phi",
+        "0.5",
+        "--dphi",
+        "2",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+        "--t",
+        "-1",
+    ]);
+    assert!(err.contains("--t"), "{err}");
+}

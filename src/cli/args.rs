@@ -32,7 +32,7 @@ pub enum Command {
     /// Orbit type and period of the orbit through an initial condition.
     Period(InitialCondition),
     /// Bearing reactions (kinetic pressures) at a state, in the support frame.
-    Reactions(StateArgs),
+    Reactions(ReactionsArgs),
     /// The period–energy families T(E): every orbit family, its energy range and samples.
     PeriodEnergy(super::period_energy::PeriodEnergyArgs),
     /// Render a picture without a window (software Vulkan where there is no GPU).
@@ -190,6 +190,28 @@ pub struct StateArgs {
     /// Rate φ' [rad/s].
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi: f64,
+}
+
+/// `reactions`' arguments: the state, and how the support moves.
+#[derive(Debug, Args)]
+pub struct ReactionsArgs {
+    /// The disc's state.
+    #[command(flatten)]
+    pub state: StateArgs,
+    /// A programmed support speed ω2(t): the reactions at --t of it, at ω2(t) and with its
+    /// angular acceleration ω2'(t).
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
+    /// With --drive ramp|modulated: the programme's time t [s], in [0, 1e5] (default 0).
+    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_time)]
+    pub t: Option<f64>,
+    /// The support: driven, or free (--support free --j2 KG_M2: the reactions with the
+    /// support's angular acceleration φ2'' of physics.md §7).
+    #[command(flatten)]
+    pub support: super::free_support::SupportArgs,
+    /// With --support free: the support's rate φ2' [rad/s] (default --omega2).
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
+    pub dphi2: Option<f64>,
 }
 
 /// Integration method.

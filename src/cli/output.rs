@@ -75,6 +75,12 @@ struct ReactionsOut {
     #[serde(rename = "M_kin")]
     moment_kinetic: [f64; 3],
     tau_drive: f64,
+    /// Under a programme or with a free support: the support's rate ω2 [rad/s] and angular
+    /// acceleration ω2' [rad/s²] the reactions are for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    omega2: Option<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    domega2: Option<f64>,
 }
 
 pub(super) fn execute(command: &Command, params: &Params) -> Result<String, UsageError> {
@@ -96,7 +102,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         },
         Command::Poincare(args) => super::poincare::poincare(params, args),
         Command::Period(ic) => json(&period(coefficients, State::new(ic.phi0, ic.dphi0))),
-        Command::Reactions(s) => json(&reactions(params, State::new(s.phi, s.dphi))),
+        Command::Reactions(args) => reactions(params, args),
         Command::Snapshot(args) => super::snapshot::snapshot(params, args),
         Command::Atlas(args) => super::atlas::atlas(params, args),
         Command::PeriodEnergy(args) => super::period_energy::period_energy(coefficients, args),
@@ -248,13 +254,69 @@ fn period(c: Coefficients, y0: State) -> PeriodOut {
     }
 }
 
-fn reactions(params: &Params, y: State) -> ReactionsOut {
-    let r = bearing_reactions(params, y);
-    ReactionsOut {
+/// `reactions`: at constant speed §6's closed form; under a programme at --t of it (ω2(t),
+/// ω2'(t), §9's φ''); with a free support at φ2' = --dphi2 with §7's φ1'' and φ2''.
+fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<String, UsageError> {
+    use crate::physics::free_support::{FreeState, FreeSupport};
+    use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
+    let y = State::new(args.state.phi, args.state.dphi);
+    let drive = args.drive.resolve()?;
+    let support = args.support.resolve()?;
+    let refuse = |flag: &str, why: &str| {
+        Err(UsageError(format!(
+            "error: unexpected argument '{flag}': {why}"
+        )))
+    };
+    let (r, rates) = match support {
+        Support::Driven => {
+            if args.dphi2.is_some() {
+                return refuse(
+                    "--dphi2",
+                    "the support's rate is a degree of freedom only with '--support free'",
+                );
+            }
+            if drive.is_constant() {
+                if args.t.is_some() {
+                    return refuse(
+                        "--t",
+                        "it is the time of a programme: give '--drive ramp|modulated' with it",
+                    );
+                }
+                (bearing_reactions(params, y), None)
+            } else {
+                let d = super::drive::driven(params, drive)?;
+                let t = args.t.unwrap_or(0.0);
+                (
+                    driven_bearing_reactions(params, &d, t, y),
+                    Some((d.omega2_at(t), d.domega2_at(t))),
+                )
+            }
+        }
+        Support::Free { j2_kg_m2 } => {
+            if !drive.is_constant() {
+                return Err(UsageError(format!(
+                    "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
+                    drive.name()
+                )));
+            }
+            if args.t.is_some() {
+                return refuse("--t", "a free support has no programme");
+            }
+            let free = FreeSupport::new(*params, j2_kg_m2)
+                .map_err(|e| UsageError(format!("error: invalid value for '--j2': {e}")))?;
+            let w2 = args.dphi2.unwrap_or(params.omega2_rad_per_s());
+            let state = FreeState::new(y.phi_rad, 0.0, y.dphi_rad_per_s, w2);
+            let (_, ddphi2) = free.accelerations(&state);
+            (free_bearing_reactions(&free, &state), Some((w2, ddphi2)))
+        }
+    };
+    json(&ReactionsOut {
         force: r.force_n.to_array(),
         moment: r.moment_n_m.to_array(),
         force_kinetic: r.force_kinetic_n.to_array(),
         moment_kinetic: r.moment_kinetic_n_m.to_array(),
         tau_drive: r.tau_drive_n_m,
-    }
+        omega2: rates.map(|(w, _)| w),
+        domega2: rates.map(|(_, a)| a),
+    })
 }
