@@ -33,7 +33,8 @@ const MAX_IC_ABS: f64 = 1.0e6;
 #[derive(Debug, Args)]
 pub struct FigureArgs {
     /// The view: phase-plane, potential, time-series, bifurcation, period-energy (SVG, PNG
-    /// or CSV); scene (the 3D view), atlas, lambda-psi or app (the whole window) (PNG only).
+    /// or CSV); scene (the 3D view), atlas, lambda-psi or app (the whole window) (PNG only);
+    /// poincare (with --drive modulated: PNG, or its points as CSV).
     #[arg(value_name = "VIEW", value_parser = parse_view)]
     pub view: CliView,
     /// PNG only: pixels per point, a whole number in [1, 8]: the picture has
@@ -82,8 +83,9 @@ pub struct FigureArgs {
     /// app's free mode, the phase plane showing the reduced system).
     #[command(flatten)]
     pub support: super::free_support::SupportArgs,
-    /// PNG only: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers;
-    /// the view poincare needs --drive modulated).
+    /// A programmed support speed ω2(t) (--drive ramp|modulated and its numbers): for a PNG
+    /// (the app under the programme) and for the view poincare, which needs --drive
+    /// modulated (PNG, or its points as CSV).
     #[command(flatten)]
     pub drive: super::drive::DriveArgs,
     /// poincare: starts along φ' = 0, in [2, 200] (default 24).
