@@ -300,18 +300,13 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     )?;
     if !drive.is_constant() {
         if support != crate::physics::free_support::Support::Driven {
-            return Err(UsageError(format!(
-                "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
-                drive.name()
-            )));
+            super::free_support::refuse_programme(drive)?;
         }
         super::drive::driven(params, drive)?;
     }
     let section = cli_view == CliView::AppOnly(ViewKind::Poincare);
     if section && !matches!(drive, crate::physics::Drive::Modulated { .. }) {
-        return Err(UsageError(
-            "error: the view poincare needs '--drive modulated' with '--mod-depth EPS' and '--mod-omega RAD_PER_S' (the section samples once per period 2π/Ω)".into(),
-        ));
+        return Err(needs_modulation());
     }
     only("--starts", args.starts.is_some(), section, "poincare")?;
     only("--periods", args.periods.is_some(), section, "poincare")?;
@@ -446,6 +441,13 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     Ok(line)
 }
 
+/// The view poincare without `--drive modulated`.
+fn needs_modulation() -> UsageError {
+    UsageError(
+        "error: the view poincare needs '--drive modulated' with '--mod-depth EPS' and '--mod-omega RAD_PER_S' (the section samples once per period 2π/Ω)".into(),
+    )
+}
+
 /// `--starts` and `--periods` of the view poincare (its defaults where not given), at most
 /// [`crate::ui::poincare::MAX_POINTS`] points.
 fn section_counts(args: &FigureArgs) -> Result<(usize, u64), UsageError> {
@@ -490,9 +492,7 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
     }
     let drive = args.drive.resolve()?;
     if !matches!(drive, crate::physics::Drive::Modulated { .. }) {
-        return Err(UsageError(
-            "error: the view poincare needs '--drive modulated' with '--mod-depth EPS' and '--mod-omega RAD_PER_S' (the section samples once per period 2π/Ω)".into(),
-        ));
+        return Err(needs_modulation());
     }
     let d = super::drive::driven(params, drive)?;
     let (starts, periods) = section_counts(args)?;

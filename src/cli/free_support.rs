@@ -17,7 +17,7 @@ use crate::physics::integrators::{
     AdaptiveOptions, free_substeps_per_tick, integrate_free_symplectic_samples,
 };
 use crate::physics::reduced::ReducedSystem;
-use crate::physics::{EquilibriumKind, Params};
+use crate::physics::{Drive, EquilibriumKind, Params};
 use crate::sim::DT_S as LIVE_TICK_S;
 
 /// The adaptive tolerance `simulate --support free` uses unless `--tol` is given: the free
@@ -72,18 +72,15 @@ fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageErro
 
 /// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined
 /// with a free φ2: any drive other than `constant` with `--support free` is refused, naming
-/// both flags.
-fn refuse_programmed_drive(args: &SimulateArgs) -> Result<(), UsageError> {
-    match args.drive.drive {
-        super::drive::DriveKind::Constant => Ok(()),
-        other => Err(UsageError(format!(
-            "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
-            match other {
-                super::drive::DriveKind::Ramp => "ramp",
-                _ => "modulated",
-            }
-        ))),
+/// both flags (`simulate`, `figure`, `reactions` alike).
+pub(super) fn refuse_programme(drive: Drive) -> Result<(), UsageError> {
+    if drive.is_constant() {
+        return Ok(());
     }
+    Err(UsageError(format!(
+        "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
+        drive.name()
+    )))
 }
 
 #[derive(Serialize)]
@@ -119,7 +116,7 @@ pub(super) fn simulate_free(
     args: &SimulateArgs,
     j2_kg_m2: f64,
 ) -> Result<String, UsageError> {
-    refuse_programmed_drive(args)?;
+    refuse_programme(args.drive.resolve()?)?;
     let free = free_support(params, j2_kg_m2)?;
     let y0 = FreeState::start(params, args.initial.phi0, args.initial.dphi0);
     let n = usize::try_from(args.samples)

@@ -293,12 +293,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
             }
         }
         Support::Free { j2_kg_m2 } => {
-            if !drive.is_constant() {
-                return Err(UsageError(format!(
-                    "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
-                    drive.name()
-                )));
-            }
+            super::free_support::refuse_programme(drive)?;
             if args.t.is_some() {
                 return refuse("--t", "a free support has no programme");
             }

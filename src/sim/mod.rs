@@ -194,12 +194,12 @@ impl Sim {
                 self.selected = Some(self.trajectories.len() - 1);
             }
             Intent::MoveInitial { index, to } => {
+                let now = self.programme_tick();
                 if let Some(t) = self.trajectories.get_mut(index)
                     && to.phi_rad.is_finite()
                     && to.dphi_rad_per_s.is_finite()
                 {
                     t.initial = to;
-                    let now = self.clock_steps - self.programme_origin;
                     match &self.driven {
                         Some(d) => t.restart_driven(d, now),
                         None => t.restart(&self.portrait.coefficients),
