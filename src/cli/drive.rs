@@ -8,7 +8,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{DEFAULT_DRIVEN_TOL, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use super::args::{DEFAULT_DRIVEN_TOL, Format, Method, SimulateArgs};
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
@@ -179,23 +179,11 @@ pub(super) fn simulate_driven(
         }
         Method::Symplectic => {
             let dt = driven_step_s(&d, y0, args.dt)?;
-            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
-                return Err(UsageError(format!(
-                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
-                    args.t_end / dt
-                )));
-            }
+            super::output::check_symplectic_steps(args.t_end, dt)?;
             integrate_driven_symplectic_samples(d, y0, args.t_end, n, dt, &mut samples);
         }
     }
-    if let Some(bad) = samples.iter().find(|s| {
-        !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
-    }) {
-        return Err(UsageError(format!(
-            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
-            bad.t_s
-        )));
-    }
+    super::output::check_finite(&samples)?;
     let rows = samples.iter().map(|s| DrivenSampleOut {
         t: s.t_s,
         phi: s.state.phi_rad,

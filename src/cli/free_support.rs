@@ -7,7 +7,7 @@ use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use super::args::{Format, Method, SimulateArgs};
 use super::output::json;
 use crate::physics::free_support::{
     DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
@@ -139,12 +139,7 @@ pub(super) fn simulate_free(
                 Some(dt) => dt,
                 None => LIVE_TICK_S / f64::from(free_substeps_per_tick(&free, &y0, LIVE_TICK_S)),
             };
-            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
-                return Err(UsageError(format!(
-                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
-                    args.t_end / dt
-                )));
-            }
+            super::output::check_symplectic_steps(args.t_end, dt)?;
             let converged =
                 integrate_free_symplectic_samples(free, y0, args.t_end, n, dt, &mut samples);
             if !converged {

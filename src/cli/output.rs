@@ -172,23 +172,11 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
         }
         Method::Symplectic => {
             let dt = symplectic_step_s(&c, y0, args)?;
-            if args.t_end / dt > MAX_SYMPLECTIC_STEPS {
-                return Err(UsageError(format!(
-                    "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
-                    args.t_end / dt
-                )));
-            }
+            check_symplectic_steps(args.t_end, dt)?;
             integrate_symplectic_samples(c, y0, args.t_end, n, dt, &mut samples);
         }
     }
-    if let Some(bad) = samples.iter().find(|s| {
-        !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
-    }) {
-        return Err(UsageError(format!(
-            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
-            bad.t_s
-        )));
-    }
+    check_finite(&samples)?;
     match args.format {
         Format::Json => json(&SamplesOut {
             samples: samples
@@ -314,4 +302,28 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
         omega2: rates.map(|(w, _)| w),
         domega2: rates.map(|(_, a)| a),
     })
+}
+
+/// A fixed-step run of `t_end / dt` steps, at most [`MAX_SYMPLECTIC_STEPS`].
+pub(super) fn check_symplectic_steps(t_end_s: f64, dt_s: f64) -> Result<(), UsageError> {
+    if t_end_s / dt_s > MAX_SYMPLECTIC_STEPS {
+        return Err(UsageError(format!(
+            "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
+            t_end_s / dt_s
+        )));
+    }
+    Ok(())
+}
+
+/// Every sample finite, else the time where the fixed-step integration diverged.
+pub(super) fn check_finite(samples: &[Sample]) -> Result<(), UsageError> {
+    if let Some(bad) = samples.iter().find(|s| {
+        !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
+    }) {
+        return Err(UsageError(format!(
+            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
+            bad.t_s
+        )));
+    }
+    Ok(())
 }
