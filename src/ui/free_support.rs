@@ -6,7 +6,7 @@
 use std::f64::consts::PI;
 
 use eframe::egui::{self, Color32};
-use egui_plot::{HLine, Line, MarkerShape, Plot, PlotBounds, PlotPoints, Points, VLine};
+use egui_plot::{Line, Plot, PlotBounds, PlotPoints, VLine};
 
 use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
@@ -328,58 +328,18 @@ pub fn u_eff_ui(
             .width(palette.line_width + 0.5),
         );
         for e in r.equilibria().iter() {
-            let (shape, filled) = match e.kind {
-                EquilibriumKind::Center => (MarkerShape::Circle, false),
-                EquilibriumKind::Saddle => (MarkerShape::Cross, true),
-                EquilibriumKind::Degenerate => (MarkerShape::Diamond, false),
-            };
-            let mut pts = vec![[e.phi_rad, e.energy_j]];
-            if (e.phi_rad + PI).abs() < 1e-9 {
-                pts.push([PI, e.energy_j]);
-            }
-            plot_ui.points(
-                Points::new("", pts)
-                    .shape(shape)
-                    .filled(filled)
-                    .radius(palette.marker_radius + 1.5)
-                    .color(palette.equilibrium),
-            );
+            super::potential::equilibrium_marker(plot_ui, palette, e.kind, e.phi_rad, e.energy_j);
         }
         if let (Some(f), Some(t)) = (sim.selected_free(), sim.selected_trajectory()) {
-            let color = palette.trajectory(t.color_index);
-            plot_ui.hline(HLine::new("E [J]", f.energy0_j()).color(color).width(1.0));
-            let phi = wrap_angle(f.state().phi1_rad);
-            plot_ui.points(
-                Points::new("", vec![[phi, r.u_eff(phi)]])
-                    .shape(MarkerShape::Circle)
-                    .filled(true)
-                    .radius(palette.marker_radius + 2.5)
-                    .color(color),
-            );
-            if let Some(t_hover) = hover_t_s
-                && let Some(h) = t
-                    .history()
-                    .iter()
-                    .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
-            {
-                let x = wrap_angle(h.phi_rad);
-                plot_ui.points(
-                    Points::new("cursor", vec![[x, r.u_eff(x)]])
-                        .shape(MarkerShape::Diamond)
-                        .radius(palette.marker_radius + 2.0)
-                        .color(Color32::WHITE),
-                );
-            }
+            let marks = super::potential::SelectedMarks {
+                energy_label: "E [J]",
+                energy: f.energy0_j(),
+                phi_now_rad: wrap_angle(f.state().phi1_rad),
+            };
+            marks.draw(plot_ui, palette, t, hover_t_s, |x| r.u_eff(x));
         }
     });
-    let resp = &response.response;
-    if resp.clicked()
-        && let Some(pos) = resp.interact_pointer_pos()
-    {
-        let p = response.transform.value_from_position(pos);
-        intents.push(Intent::AddTrajectory(State::new(wrap_angle(p.x), 0.0)));
-    }
-    resp.rect
+    super::potential::release_on_click(&response, intents)
 }
 
 /// Plot id of φ2'(t).

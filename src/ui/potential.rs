@@ -12,7 +12,7 @@ use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use super::{ViewOptions, field_label};
 use crate::physics::{Coefficients, EquilibriumKind, ParamField, State, wrap_angle};
-use crate::sim::{Intent, Sim};
+use crate::sim::{Intent, Sim, Trajectory};
 
 /// Plot id.
 pub const PLOT_ID: &str = "potential";
@@ -100,50 +100,105 @@ pub fn potential_ui(
             .width(palette.line_width + 0.5),
         );
         for e in sim.portrait_now().equilibria.iter() {
-            let (shape, filled) = match e.kind {
-                EquilibriumKind::Center => (MarkerShape::Circle, false),
-                EquilibriumKind::Saddle => (MarkerShape::Cross, true),
-                EquilibriumKind::Degenerate => (MarkerShape::Diamond, false),
-            };
-            let mut pts = vec![[e.phi_rad, e.energy]];
-            if (e.phi_rad + PI).abs() < 1e-9 {
-                pts.push([PI, e.energy]);
-            }
-            plot_ui.points(
-                Points::new("", pts)
-                    .shape(shape)
-                    .filled(filled)
-                    .radius(palette.marker_radius + 1.5)
-                    .color(palette.equilibrium),
-            );
+            equilibrium_marker(plot_ui, palette, e.kind, e.phi_rad, e.energy);
         }
         if let Some(t) = sim.selected_trajectory() {
-            let color = palette.trajectory(t.color_index);
-            plot_ui.hline(HLine::new("E", t.energy0()).color(color).width(1.0));
-            let s = t.wrapped_state();
-            plot_ui.points(
-                Points::new("", vec![[s.phi_rad, c.potential(s.phi_rad)]])
-                    .shape(MarkerShape::Circle)
-                    .filled(true)
-                    .radius(palette.marker_radius + 2.5)
-                    .color(color),
-            );
-            if let Some(t_hover) = hover_t_s
-                && let Some(h) = t
-                    .history()
-                    .iter()
-                    .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
-            {
-                let x = wrap_angle(h.phi_rad);
-                plot_ui.points(
-                    Points::new("cursor", vec![[x, c.potential(x)]])
-                        .shape(MarkerShape::Diamond)
-                        .radius(palette.marker_radius + 2.0)
-                        .color(Color32::WHITE),
-                );
-            }
+            let marks = SelectedMarks {
+                energy_label: "E",
+                energy: t.energy0(),
+                phi_now_rad: t.wrapped_state().phi_rad,
+            };
+            marks.draw(plot_ui, palette, t, hover_t_s, |x| c.potential(x));
         }
     });
+    release_on_click(&response, intents)
+}
+
+/// An equilibrium on a curve of energy against φ: ○ a centre, × a saddle, ◇ a degenerate one,
+/// at (φ*, its energy); a saddle at −π also at +π.
+pub(super) fn equilibrium_marker(
+    plot_ui: &mut egui_plot::PlotUi<'_>,
+    palette: &Palette,
+    kind: EquilibriumKind,
+    phi_rad: f64,
+    energy: f64,
+) {
+    let (shape, filled) = match kind {
+        EquilibriumKind::Center => (MarkerShape::Circle, false),
+        EquilibriumKind::Saddle => (MarkerShape::Cross, true),
+        EquilibriumKind::Degenerate => (MarkerShape::Diamond, false),
+    };
+    let mut pts = vec![[phi_rad, energy]];
+    if (phi_rad + PI).abs() < 1e-9 {
+        pts.push([PI, energy]);
+    }
+    plot_ui.points(
+        Points::new("", pts)
+            .shape(shape)
+            .filled(filled)
+            .radius(palette.marker_radius + 1.5)
+            .color(palette.equilibrium),
+    );
+}
+
+/// The selected trajectory on a curve of energy against φ: its energy as a line, its ball at
+/// φ now, and the time series' cursor.
+pub(super) struct SelectedMarks {
+    /// The energy line's name.
+    pub energy_label: &'static str,
+    /// Its energy (in the curve's units).
+    pub energy: f64,
+    /// φ now, wrapped [rad].
+    pub phi_now_rad: f64,
+}
+
+impl SelectedMarks {
+    /// Draws them on the curve `curve` (φ → energy) for trajectory `t`.
+    pub(super) fn draw(
+        &self,
+        plot_ui: &mut egui_plot::PlotUi<'_>,
+        palette: &Palette,
+        t: &Trajectory,
+        hover_t_s: Option<f64>,
+        curve: impl Fn(f64) -> f64,
+    ) {
+        let color = palette.trajectory(t.color_index);
+        plot_ui.hline(
+            HLine::new(self.energy_label, self.energy)
+                .color(color)
+                .width(1.0),
+        );
+        let phi = self.phi_now_rad;
+        plot_ui.points(
+            Points::new("", vec![[phi, curve(phi)]])
+                .shape(MarkerShape::Circle)
+                .filled(true)
+                .radius(palette.marker_radius + 2.5)
+                .color(color),
+        );
+        if let Some(t_hover) = hover_t_s
+            && let Some(h) = t
+                .history()
+                .iter()
+                .min_by(|a, b| (a.t_s - t_hover).abs().total_cmp(&(b.t_s - t_hover).abs()))
+        {
+            let x = wrap_angle(h.phi_rad);
+            plot_ui.points(
+                Points::new("cursor", vec![[x, curve(x)]])
+                    .shape(MarkerShape::Diamond)
+                    .radius(palette.marker_radius + 2.0)
+                    .color(Color32::WHITE),
+            );
+        }
+    }
+}
+
+/// A click on a curve of energy against φ releases a trajectory from rest at that φ.
+/// Returns the plot's rectangle.
+pub(super) fn release_on_click(
+    response: &egui_plot::PlotResponse<()>,
+    intents: &mut Vec<Intent>,
+) -> egui::Rect {
     let r = &response.response;
     if r.clicked()
         && let Some(pos) = r.interact_pointer_pos()
