@@ -165,6 +165,9 @@ impl ForceGradient4 {
 /// shortened step from the last full step before it (so the main run is never perturbed).
 /// Whole turns are taken out of φ as it goes (φ is reported continuous), so that a long
 /// rotation is integrated as accurately as a fresh one. `out` is cleared first.
+///
+/// This is [`super::integrate_driven_symplectic_samples`] of the constant speed: its steps
+/// are [`ForceGradient4`]'s to the bit there.
 pub fn integrate_symplectic_samples(
     coefficients: Coefficients,
     y0: State,
@@ -173,47 +176,7 @@ pub fn integrate_symplectic_samples(
     dt_s: f64,
     out: &mut Vec<Sample>,
 ) {
-    use std::f64::consts::{PI, TAU};
-    out.clear();
-    out.reserve(n_samples);
-    let integrator = ForceGradient4::new(coefficients, dt_s);
-    let turns0 = (y0.phi_rad / TAU).round();
-    let mut turns = turns0;
-    let mut y = integrator.prepare(State::new(y0.phi_rad - turns0 * TAU, y0.dphi_rad_per_s));
-    let mut steps_done: u64 = 0;
-    for k in 0..n_samples {
-        let t = sample_time(t_end_s, n_samples, k);
-        // Whole steps up to t, then a partial step to land on t exactly.
-        let whole = (t / dt_s).floor() as u64;
-        while steps_done < whole {
-            let chunk = (whole - steps_done).min(1024);
-            for _ in 0..chunk {
-                y = integrator.step(y);
-            }
-            steps_done += chunk;
-            if y.state.phi_rad.abs() > PI {
-                let shift = (y.state.phi_rad / TAU).round();
-                y.state.phi_rad -= shift * TAU;
-                turns += shift;
-            }
-        }
-        let rest = t - steps_done as f64 * dt_s;
-        let at = if rest > 0.0 {
-            ForceGradient4::new(coefficients, rest).step(y).state
-        } else {
-            y.state
-        };
-        let continuous = if k == 0 {
-            y0
-        } else {
-            State::new(at.phi_rad + turns * TAU, at.dphi_rad_per_s)
-        };
-        out.push(Sample {
-            t_s: t,
-            state: continuous,
-            energy: coefficients.energy(at),
-        });
-    }
+    super::integrate_driven_symplectic_samples(coefficients, y0, t_end_s, n_samples, dt_s, out);
 }
 
 /// The k-th of n ≥ 2 sample times evenly spaced over [0, t_end], the last exactly t_end
