@@ -459,8 +459,8 @@ impl PhasePortrait {
     pub fn level_curve(&self, energy: f64, n_per_turn: usize, out: &mut Vec<SeparatrixBranch>) {
         let c = &self.coefficients;
         let n_per_turn = n_per_turn.max(8);
-        // Arc ends: the turning points and the saddles at this energy.
-        let mut ends: Vec<f64> = self
+        // Arc ends: the turning points (the saddles at this energy join them).
+        let ends: Vec<f64> = self
             .coefficients
             .kinetic_poly(energy)
             .roots()
@@ -468,48 +468,88 @@ impl PhasePortrait {
             .iter()
             .map(|r| r.phi_rad)
             .collect();
-        let band = SEPARATRIX_BAND_REL * c.scale();
-        for eq in self.equilibria.iter() {
-            if (eq.energy - energy).abs() <= band
-                && !ends
-                    .iter()
-                    .any(|&e| wrap_angle(e - eq.phi_rad).abs() < 1e-9)
-            {
-                ends.push(eq.phi_rad);
-            }
-        }
-        ends.sort_by(f64::total_cmp);
         let kinetic = |phi: f64| (2.0 * (energy - c.potential(phi))).max(0.0).sqrt();
-        let arcs: Vec<(f64, f64)> = if ends.is_empty() {
-            // Above every maximum: the whole turn.
-            if energy > self.max_potential().unwrap_or(f64::NEG_INFINITY) {
-                vec![(-PI, PI)]
-            } else {
-                Vec::new()
-            }
+        level_curve_branches(
+            LevelSet {
+                energy,
+                ends,
+                equilibria: self.equilibria.iter().map(|e| (e.phi_rad, e.energy)),
+                band: SEPARATRIX_BAND_REL * c.scale(),
+                above_every_maximum: energy > self.max_potential().unwrap_or(f64::NEG_INFINITY),
+            },
+            |phi| c.potential(phi),
+            kinetic,
+            n_per_turn,
+            out,
+        );
+    }
+}
+
+/// A level set's energy and what bounds its arcs.
+pub(super) struct LevelSet<I> {
+    /// The energy.
+    pub energy: f64,
+    /// The turning points at this energy.
+    pub ends: Vec<f64>,
+    /// The equilibria, (φ*, energy): those within `band` of the energy end arcs too.
+    pub equilibria: I,
+    /// How close an equilibrium's energy counts as this one.
+    pub band: f64,
+    /// Whether the energy is above every maximum of the potential (then, without ends, the
+    /// whole turn is one arc).
+    pub above_every_maximum: bool,
+}
+
+/// The branches φ' = ±`kinetic`(φ) of a level set over the arcs between its ends (turning
+/// points and the saddles at this energy) where `potential` is below the energy, each arc
+/// sampled at `n_per_turn` points per 2π (at least 4 a branch), split at the seam ±π.
+pub(super) fn level_curve_branches<I: Iterator<Item = (f64, f64)>>(
+    level: LevelSet<I>,
+    potential: impl Fn(f64) -> f64,
+    kinetic: impl Fn(f64) -> f64,
+    n_per_turn: usize,
+    out: &mut Vec<SeparatrixBranch>,
+) {
+    let LevelSet {
+        energy,
+        mut ends,
+        equilibria,
+        band,
+        above_every_maximum,
+    } = level;
+    for (phi_eq, energy_eq) in equilibria {
+        if (energy_eq - energy).abs() <= band
+            && !ends.iter().any(|&e| wrap_angle(e - phi_eq).abs() < 1e-9)
+        {
+            ends.push(phi_eq);
+        }
+    }
+    ends.sort_by(f64::total_cmp);
+    let arcs: Vec<(f64, f64)> = if ends.is_empty() {
+        // Above every maximum: the whole turn.
+        if above_every_maximum {
+            vec![(-PI, PI)]
         } else {
-            (0..ends.len())
-                .map(|i| {
-                    let a = ends[i];
-                    let b = if i + 1 < ends.len() {
-                        ends[i + 1]
-                    } else {
-                        ends[0] + TAU
-                    };
-                    (a, b)
-                })
-                .filter(|&(a, b)| b > a && energy - c.potential(0.5 * (a + b)) > 0.0)
-                .collect()
-        };
-        for (a, b) in arcs {
-            let n = ((n_per_turn as f64 * (b - a) / TAU).ceil() as usize).max(4);
-            for sign in [1.0, -1.0] {
-                let points = (0..=n).map(|k| {
-                    let phi = a + (b - a) * k as f64 / n as f64;
-                    [phi, sign * kinetic(phi)]
-                });
-                split_at_seam(energy, points, &kinetic, sign, out);
-            }
+            Vec::new()
+        }
+    } else {
+        (0..ends.len())
+            .map(|i| {
+                let a = ends[i];
+                let b = ends.get(i + 1).copied().unwrap_or(ends[0] + TAU);
+                (a, b)
+            })
+            .filter(|&(a, b)| b > a && energy - potential(0.5 * (a + b)) > 0.0)
+            .collect()
+    };
+    for (a, b) in arcs {
+        let n = ((n_per_turn as f64 * (b - a) / TAU).ceil() as usize).max(4);
+        for sign in [1.0, -1.0] {
+            let points = (0..=n).map(|k| {
+                let phi = a + (b - a) * k as f64 / n as f64;
+                [phi, sign * kinetic(phi)]
+            });
+            split_at_seam(energy, points, &kinetic, sign, out);
         }
     }
 }

@@ -613,44 +613,18 @@ impl ReducedSystem {
     /// branches' `energy` is E in J.
     pub fn level_curve(&self, energy_j: f64, n_per_turn: usize, out: &mut Vec<SeparatrixBranch>) {
         let n_per_turn = n_per_turn.max(8);
-        let mut ends: Vec<f64> = self.turning_points(energy_j).as_slice().to_vec();
-        let band = SEPARATRIX_BAND_REL * self.scale_j;
-        for eq in self.equilibria.iter() {
-            if (eq.energy_j - energy_j).abs() <= band
-                && !ends
-                    .iter()
-                    .any(|&e| wrap_angle(e - eq.phi_rad).abs() < 1e-9)
-            {
-                ends.push(eq.phi_rad);
-            }
-        }
-        ends.sort_by(f64::total_cmp);
-        let kinetic = |phi: f64| self.dphi_on_level(phi, energy_j).unwrap_or(0.0);
-        let arcs: Vec<(f64, f64)> = if ends.is_empty() {
-            if energy_j > self.max_potential_j().unwrap_or(f64::NEG_INFINITY) {
-                vec![(-PI, PI)]
-            } else {
-                Vec::new()
-            }
-        } else {
-            (0..ends.len())
-                .map(|i| {
-                    let a = ends[i];
-                    let b = ends.get(i + 1).copied().unwrap_or(ends[0] + TAU);
-                    (a, b)
-                })
-                .filter(|&(a, b)| b > a && energy_j - self.u_eff(0.5 * (a + b)) > 0.0)
-                .collect()
-        };
-        for (a, b) in arcs {
-            let n = ((n_per_turn as f64 * (b - a) / TAU).ceil() as usize).max(4);
-            for sign in [1.0, -1.0] {
-                let points = (0..=n).map(|k| {
-                    let phi = a + (b - a) * k as f64 / n as f64;
-                    [phi, sign * kinetic(phi)]
-                });
-                super::orbits::split_at_seam(energy_j, points, &kinetic, sign, out);
-            }
-        }
+        super::orbits::level_curve_branches(
+            super::orbits::LevelSet {
+                energy: energy_j,
+                ends: self.turning_points(energy_j).as_slice().to_vec(),
+                equilibria: self.equilibria.iter().map(|e| (e.phi_rad, e.energy_j)),
+                band: SEPARATRIX_BAND_REL * self.scale_j,
+                above_every_maximum: energy_j > self.max_potential_j().unwrap_or(f64::NEG_INFINITY),
+            },
+            |phi| self.u_eff(phi),
+            |phi: f64| self.dphi_on_level(phi, energy_j).unwrap_or(0.0),
+            n_per_turn,
+            out,
+        );
     }
 }
