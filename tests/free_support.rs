@@ -313,8 +313,11 @@ fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usiz
         let m = free.inertia(phi);
         assert!((w - reduced.p2() / m.k).abs() <= 1e-14 * w.abs().max(1e-300));
         let c = free.driven_coefficients(w);
+        // V'(φ*; W) is a sum of terms up to I11 (|k_g| + |k_a| + |k_c|) at W, which at a fast
+        // W is far above U_eff's scale: its rounding (16 ε of that) counts too.
+        let v1_rounding = 16.0 * f64::EPSILON * m.i11 * (c.k_g.abs() + c.k_a.abs() + c.k_c.abs());
         assert!(
-            c.potential_d1(phi).abs() * m.i11 <= 1e-11 * scale,
+            c.potential_d1(phi).abs() * m.i11 <= 1e-11 * scale + v1_rounding,
             "not a §4 equilibrium at ω2 = W: {eq:?}"
         );
         let criterion = ReducedSystem::stability_criterion(&free, phi, w);
@@ -795,4 +798,33 @@ fn a_disc_far_out_on_a_long_shaft_matches_the_lagrangian_within_the_reference_s_
         (a1 - l1).abs() > 1e-11,
         "the reference's error is there to see"
     );
+}
+
+/// A case found at random: relative equilibria at W = 7.2e5 rad/s (a big, skewed disc far
+/// off the axis on a light support), where V'(φ*; W) sums terms of 2.3e12 J and its rounding
+/// alone is ~1e-4 J — more than 1e-11 of U_eff's scale; U_eff' itself is 2e-6 there.
+#[test]
+fn relative_equilibria_of_a_fast_support_follow_the_criterion() {
+    let p = Params::new(ParamValues {
+        e_m: 1.6448442898438418,
+        r_m: 0.016744092357978326,
+        beta_deg: 89.87863834119044,
+        a_m: 1.0503822263395015,
+        omega2_rad_per_s: 59.62062151057389,
+        g_m_per_s2: 3.2928689788384666,
+        m_kg: 1.0,
+        x0_m: -0.0033771392256179765,
+    })
+    .unwrap();
+    let free = FreeSupport::new(p, 10f64.powf(-4.672655648618694)).unwrap();
+    let reduced = ReducedSystem::through(free, &FreeState::start(&p, 0.0, 0.0));
+    assert!(
+        reduced
+            .equilibria()
+            .iter()
+            .any(|e| e.omega2_rad_per_s.abs() > 1e5),
+        "{:?}",
+        reduced.equilibria().as_slice()
+    );
+    assert_eq!(check_relative_equilibria(free, &reduced), 4);
 }
