@@ -305,17 +305,20 @@ fn check_relative_equilibria(free: FreeSupport, reduced: &ReducedSystem) -> usiz
     let scale = reduced.scale_j();
     for eq in reduced.equilibria().iter() {
         let phi = eq.phi_rad;
-        assert!(
-            reduced.u_eff_d1(phi).abs() <= 1e-11 * scale,
-            "U_eff' at {eq:?}"
-        );
         let w = eq.omega2_rad_per_s;
         let m = free.inertia(phi);
-        assert!((w - reduced.p2() / m.k).abs() <= 1e-14 * w.abs().max(1e-300));
         let c = free.driven_coefficients(w);
-        // V'(φ*; W) is a sum of terms up to I11 (|k_g| + |k_a| + |k_c|) at W, which at a fast
-        // W is far above U_eff's scale: its rounding (16 ε of that) counts too.
+        // V'(φ*; W) (and U_eff' = I11 V'(φ; W) there) is a sum of terms up to
+        // I11 (|k_g| + |k_a| + |k_c|) at W, which at a fast W is far above U_eff's scale: its
+        // rounding (16 ε of that) counts too, and so does the root's own limit, one ulp of φ*
+        // (|U_eff''| ε |φ*|, a few times over).
         let v1_rounding = 16.0 * f64::EPSILON * m.i11 * (c.k_g.abs() + c.k_a.abs() + c.k_c.abs());
+        let root_limit = 4.0 * f64::EPSILON * eq.u_eff_d2.abs() * phi.abs().max(1.0);
+        assert!(
+            reduced.u_eff_d1(phi).abs() <= 1e-11 * scale + v1_rounding + root_limit,
+            "U_eff' at {eq:?}"
+        );
+        assert!((w - reduced.p2() / m.k).abs() <= 1e-14 * w.abs().max(1e-300));
         assert!(
             c.potential_d1(phi).abs() * m.i11 <= 1e-11 * scale + v1_rounding,
             "not a §4 equilibrium at ω2 = W: {eq:?}"
@@ -827,4 +830,19 @@ fn relative_equilibria_of_a_fast_support_follow_the_criterion() {
         reduced.equilibria().as_slice()
     );
     assert_eq!(check_relative_equilibria(free, &reduced), 4);
+    // Another: W = 1.6e5 rad/s, where U_eff' at the root found is at its rounding limit.
+    let p = Params::new(ParamValues {
+        e_m: 1.0,
+        r_m: 0.008318844963133148,
+        beta_deg: 89.97523679799994,
+        a_m: -0.40941075900364743,
+        omega2_rad_per_s: -47.05232311879499,
+        g_m_per_s2: 0.0,
+        m_kg: 1.0,
+        x0_m: 0.0,
+    })
+    .unwrap();
+    let free = FreeSupport::new(p, 10f64.powf(-4.484979993664334)).unwrap();
+    let reduced = ReducedSystem::through(free, &FreeState::start(&p, 0.0, 0.0));
+    assert!(check_relative_equilibria(free, &reduced) >= 2);
 }
