@@ -12,7 +12,8 @@ use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::{Closure, JsValue};
 
 use crate::app::export::{ExportedFile, FileStore, OpenOutcome, SaveOutcome};
-use crate::app::script::{Layout, ScriptState, SetCommand};
+use crate::app::script::{Layout, ScriptState, SetCommand, SetTarget};
+use crate::app::warnings::Warnings;
 use crate::app::{GyrorotorApp, LECTURE_KEY, SETTINGS_KEY};
 use crate::ui::export::ExportRequest;
 
@@ -37,8 +38,8 @@ struct Shared {
     layout: Layout,
     /// CSS pixels per egui point.
     css_px_per_point: f64,
-    /// `set()` calls not yet applied.
-    commands: Vec<SetCommand>,
+    /// `set()` calls not yet applied, each with the warnings its call returned.
+    commands: Vec<(SetCommand, Vec<String>)>,
     /// Warnings from the address and from `set()`.
     warnings: Vec<String>,
     /// To wake the app when a script calls `set()`.
@@ -123,8 +124,11 @@ impl eframe::App for WebApp {
                 std::mem::take(&mut shared.opened_files),
             )
         };
-        for command in &commands {
-            self.app.apply_script(command);
+        for (command, warnings) in &commands {
+            // Refused at the call already, against the state it will meet; a refusal found
+            // only now (the state moved on) reaches `state().warnings` and the notice line.
+            let refused = self.app.apply_script(command, warnings);
+            push_warnings(&mut self.shared.borrow_mut(), refused);
         }
         for (name, bytes) in files {
             match bytes {
@@ -377,10 +381,21 @@ fn install_api(window: &web_sys::Window, shared: &SharedRef) -> Result<(), JsVal
             .as_deref()
             .and_then(|t| serde_json::from_str::<serde_json::Value>(t).ok())
             .unwrap_or(serde_json::Value::Null);
-        let (command, warnings) = SetCommand::parse(&value);
+        let (mut command, mut warnings) = SetCommand::parse(&value);
         let mut shared = s.borrow_mut();
-        shared.commands.push(command);
+        // What cannot apply to the state this call will meet (the last frame's, after the
+        // calls queued before it) is refused now, so that the call's result says so.
+        let target = shared.commands.iter().fold(
+            shared.state.as_ref().map(SetTarget::of_state),
+            |target, (earlier, _)| {
+                target.map(|t| earlier.clone().refuse_for(&t, &mut Warnings::new()))
+            },
+        );
+        if let Some(target) = target {
+            command.refuse_for(&target, &mut warnings);
+        }
         let lines = warnings.lines();
+        shared.commands.push((command, lines.clone()));
         push_warnings(&mut shared, lines.clone());
         if let Some(ctx) = &shared.ctx {
             ctx.request_repaint();

@@ -536,7 +536,7 @@ fn set_and_state_carry_the_support() {
     let mut app = GyrorotorApp::from_settings(Settings::default(), None);
     let (cmd, warnings) = SetCommand::parse(&serde_json::json!({"support": "free", "j2": 0.02}));
     assert!(warnings.is_empty(), "{warnings:?}");
-    app.apply_script(&cmd);
+    app.apply_script(&cmd, &[]);
     let mut h = Harness::builder()
         .with_size(SIZE)
         .with_step_dt(1.0 / 60.0)

@@ -269,3 +269,32 @@ fn presentation_mode_shows_the_caption_and_arrows_that_step() {
     assert_eq!(h.state().current_bookmark(), Some(0));
     assert_eq!(h.state().sim().params(), &Preset::HeavyPendulum.params());
 }
+
+#[test]
+fn a_lecture_link_with_state_keys_says_the_lecture_won() {
+    let (app, warnings) = GyrorotorApp::from_storage_and_query(
+        None,
+        "?lecture=paper&preset=double-figure-eight&paused=1",
+    );
+    let paper = Lecture::paper();
+    assert_eq!(
+        warnings.lines(),
+        vec![format!(
+            "preset=double-figure-eight, paused=1 ignored: the lecture opens at its first \
+             bookmark (\"{}\"), which sets the whole state",
+            paper.bookmarks[0].name
+        )]
+    );
+    assert!(app.notice().unwrap().contains("preset=double-figure-eight"));
+    let mut h = harness(app);
+    settle(&mut h);
+    let first = paper.bookmarks[0]
+        .link_state(&Settings::default())
+        .0
+        .settings;
+    assert_eq!(h.state().sim().params(), &first.params, "the lecture won");
+    // Alone, neither warns; an unknown key is warned about once, as an unknown key.
+    let (_, warnings) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper&fbclid=x");
+    assert_eq!(warnings.len(), 1, "{}", warnings.joined());
+    assert!(warnings.joined().contains("unknown key"));
+}

@@ -260,7 +260,8 @@ fn set_command_validates_each_part() {
         Some(NamedPreset::Params(Preset::DoubleFigureEight))
     );
     assert_eq!(cmd.fields, vec![(ParamField::Omega2, 20.0)]);
-    assert_eq!(cmd.add, vec![State::new(0.5, -1.0)]);
+    // A list with an unusable entry is left out whole (the trajectories stay as they are).
+    assert!(cmd.add.is_empty(), "{:?}", cmd.add);
     assert_eq!(cmd.running, None);
     let expected = [
         "set: params.e = \"x\" ignored: not a number; allowed range is [0, 1000] m",

@@ -9,6 +9,15 @@ use crate::physics::{Drive, DriveField};
 
 use super::warnings::{Warnings, quote};
 
+/// Why a programme is left out on a free support, as links and scripts say it (`prefix` goes
+/// before it, e.g. "set: ").
+pub fn free_support_refuses(drive: Drive, prefix: &str) -> String {
+    format!(
+        "{prefix}drive={} ignored: a free support has no programme",
+        drive.name()
+    )
+}
+
 /// The four numbers of the programmes, in the command line's order.
 pub const DRIVE_FIELDS: [DriveField; 4] = [
     DriveField::Omega2End,

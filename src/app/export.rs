@@ -358,13 +358,13 @@ impl GyrorotorApp {
                     format!(" \u{201c}{}\u{201d}", lecture.title)
                 };
                 self.set_lecture(lecture, false);
-                self.notice = Some(format!(
+                self.post_notice(format!(
                     "Opened the lecture{title} from {name}: {n} bookmarks (PageDown steps through them)."
                 ));
                 true
             }
             Err(why) => {
-                self.notice = Some(format!(
+                self.post_notice(format!(
                     "Could not open {name}: {why}. Nothing was changed."
                 ));
                 false
@@ -374,7 +374,7 @@ impl GyrorotorApp {
 
     /// Says that a file the user gave could not be read (nothing changes).
     pub fn file_unreadable(&mut self, name: &str, why: &str) {
-        self.notice = Some(format!(
+        self.post_notice(format!(
             "Could not read {name} ({why}). Nothing was changed."
         ));
     }
@@ -560,7 +560,7 @@ impl GyrorotorApp {
                 let file = match file {
                     Ok(file) => file,
                     Err(why) => {
-                        self.notice = Some(format!("Could not export: {why}."));
+                        self.post_notice(format!("Could not export: {why}."));
                         return;
                     }
                 };
@@ -568,7 +568,7 @@ impl GyrorotorApp {
                     Some(store) => store.save(&file),
                     None => SaveOutcome::Failed("this window cannot save files".to_owned()),
                 };
-                self.notice = Some(match outcome {
+                self.post_notice(match outcome {
                     SaveOutcome::Saved(place) => {
                         format!("Saved {} ({}) to {place}.", file.name, file.size_text())
                     }
@@ -598,7 +598,7 @@ impl GyrorotorApp {
                 }
                 OpenOutcome::Later | OpenOutcome::Cancelled => {}
                 OpenOutcome::Failed(why) => {
-                    self.notice = Some(format!("Could not open a lecture: {why}."));
+                    self.post_notice(format!("Could not open a lecture: {why}."));
                 }
             }
         }

@@ -29,7 +29,9 @@ use crate::ui::layout::{Layout, allowed_layouts};
 use crate::ui::time_series::WINDOWS_S;
 
 use super::Settings;
-use super::drive_keys::{DRIVE_FIELDS, drive_pairs, given_from_text, resolve_drive};
+use super::drive_keys::{
+    DRIVE_FIELDS, drive_pairs, free_support_refuses, given_from_text, resolve_drive,
+};
 use super::warnings::{Warnings, list, quote};
 
 /// Largest |φ0| [rad] and |φ'0| [rad/s] a link may carry (the command line's range).
@@ -56,6 +58,38 @@ fn is_physics_key(key: &str) -> bool {
         "preset" | "beta_rad" | "ic" | "support" | "j2" | "drive"
     ) || ParamField::ALL.iter().any(|f| f.name() == key)
         || DRIVE_FIELDS.iter().any(|f| f.name() == key)
+}
+
+/// The keys of the view options and playback a link carries.
+const VIEW_KEYS: [&str; 11] = [
+    "frame",
+    "unwrapped",
+    "field",
+    "contours",
+    "dphi",
+    "presentation",
+    "paused",
+    "window",
+    "rate",
+    "overlay",
+    "layout",
+];
+
+/// The `key=value` pairs of a query string that describe the state (the physics, the view
+/// options, playback), as given (percent-decoded), in order, the last of a repeated key:
+/// what a lecture's first bookmark overrides.
+pub fn state_pairs(query: &str) -> Vec<(String, String)> {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let mut pairs: Vec<(String, String)> = Vec::new();
+    for part in query.split('&').filter(|p| !p.is_empty()) {
+        let (key, value) = part.split_once('=').unwrap_or((part, ""));
+        let key = percent_decode(key);
+        if is_physics_key(&key) || VIEW_KEYS.contains(&key.as_str()) {
+            pairs.retain(|(k, _)| *k != key);
+            pairs.push((key, percent_decode(value)));
+        }
+    }
+    pairs
 }
 
 /// The value of `lecture=` in a query string (the last one), percent-decoded: a lecture
@@ -187,13 +221,10 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     if !drive_given && let Some(d) = named.and_then(NamedPreset::drive) {
         drive = Some(d);
     }
-    if matches!(support, Some(Support::Free { .. })) && drive.is_some_and(|d| !d.is_constant()) {
-        warnings.push_with(|| {
-            format!(
-                "drive={} ignored: a free support has no programme",
-                drive.map_or("", |d| d.name())
-            )
-        });
+    if matches!(support, Some(Support::Free { .. }))
+        && let Some(d) = drive.filter(|d| !d.is_constant())
+    {
+        warnings.push(free_support_refuses(d, ""));
         drive = None;
     }
 

@@ -94,6 +94,14 @@ pub enum Start {
     At(Params),
 }
 
+/// A notice of the app's, and how many notices the sim had posted when it came: a notice the
+/// sim posts later is newer and shows instead.
+#[derive(Clone, Debug, PartialEq)]
+struct AppNotice {
+    text: String,
+    over_sim: u64,
+}
+
 /// The app.
 pub struct GyrorotorApp {
     sim: Sim,
@@ -105,7 +113,12 @@ pub struct GyrorotorApp {
     /// Whether the help overlay is open.
     help_open: bool,
     pending: Vec<Intent>,
-    notice: Option<String>,
+    /// The app's notice (load failures, exports, refused script input), shown while it is
+    /// newer than the sim's.
+    notice: Option<AppNotice>,
+    /// The state the `set()` calls of this frame lead to (each refuses what cannot apply
+    /// there); reset when the frame's intents are applied.
+    script_target: Option<script::SetTarget>,
     applied_presentation: Option<bool>,
     /// Whether the scene's GPU objects are installed (absent in tests without a renderer),
     /// or were turned off after a GPU error.
@@ -182,6 +195,10 @@ impl GyrorotorApp {
         sim.apply(Intent::SetSupport(settings.support));
         sim.apply(Intent::SetDrive(settings.drive));
         sim.refresh_instantaneous();
+        let notice = notice.map(|text| AppNotice {
+            text,
+            over_sim: sim.notices_posted(),
+        });
         Self {
             sim,
             view: settings.view,
@@ -189,6 +206,7 @@ impl GyrorotorApp {
             param_text: params::ParamEditor::default(),
             help_open: false,
             pending: Vec::new(),
+            script_target: None,
             notice,
             applied_presentation: None,
             scene_gpu: SceneGpu::Absent,
@@ -233,8 +251,25 @@ impl GyrorotorApp {
         let (saved, notice) = settings_from_storage(stored);
         let (state, mut warnings) = link::parse_query(query, &saved);
         let lecture = link::lecture_value(query).map(|v| lecture::Lecture::from_link_value(&v));
-        if let Some(Err(why)) = &lecture {
-            warnings.push(format!("lecture ignored: {why}"));
+        match &lecture {
+            Some(Err(why)) => warnings.push(format!("lecture ignored: {why}")),
+            // The lecture opens at its first bookmark, whose state replaces the link's.
+            Some(Ok(l)) if !l.bookmarks.is_empty() => {
+                let given = link::state_pairs(query);
+                if !given.is_empty() {
+                    let pairs: Vec<String> = given
+                        .iter()
+                        .map(|(k, v)| format!("{k}={}", warnings::quote(v)))
+                        .collect();
+                    warnings.push(format!(
+                        "{} ignored: the lecture opens at its first bookmark (\"{}\"), which \
+                         sets the whole state",
+                        pairs.join(", "),
+                        warnings::quote(&l.bookmarks[0].name)
+                    ));
+                }
+            }
+            _ => {}
         }
         let mut app = Self::from_link(state, &warnings, notice);
         if let Some(Ok(lecture)) = lecture {
@@ -255,10 +290,11 @@ impl GyrorotorApp {
             }
             Err(why) => {
                 let line = format!("The saved lecture could not be read: {why}.");
-                self.notice = Some(match self.notice.take() {
-                    Some(n) => format!("{n} {line}"),
+                let text = match self.notice.take() {
+                    Some(n) => format!("{} {line}", n.text),
                     None => line,
-                });
+                };
+                self.post_notice(text);
             }
         }
     }
@@ -299,8 +335,26 @@ impl GyrorotorApp {
         })
     }
 
-    /// Queues what a script asked for (applied in the next `logic`, against that frame's state).
-    pub fn apply_script(&mut self, command: &script::SetCommand) {
+    /// Queues what a script asked for (applied in the next `logic`, against that frame's
+    /// state, after the earlier calls of the frame). What cannot apply to that state is left
+    /// out ([`script::SetCommand::refuse_for`]); those warnings are returned, and shown with
+    /// `earlier` (the warnings of reading the call) in the notice line.
+    pub fn apply_script(
+        &mut self,
+        command: &script::SetCommand,
+        earlier: &[String],
+    ) -> Vec<String> {
+        let mut command = command.clone();
+        let target = self
+            .script_target
+            .unwrap_or_else(|| script::SetTarget::of(&self.sim));
+        let mut refused = warnings::Warnings::new();
+        self.script_target = Some(command.refuse_for(&target, &mut refused));
+        let refused = refused.lines();
+        let shown: Vec<&str> = earlier.iter().chain(&refused).map(String::as_str).collect();
+        if !shown.is_empty() {
+            self.post_notice(format!("{}.", shown.join("; ")));
+        }
         let intents = command.intents(self.sim.params());
         self.pending
             .extend(command.support_intent(self.sim.support()));
@@ -308,6 +362,7 @@ impl GyrorotorApp {
         if let Some(layout) = &command.layout {
             self.view.layout = layout.clone();
         }
+        refused
     }
 
     /// The views' rectangles of the last frame, in egui points, and the layout.
@@ -381,7 +436,7 @@ impl GyrorotorApp {
             1 => String::new(),
             n => format!(" (and {} more)", n - 1),
         };
-        self.notice = Some(format!(
+        self.post_notice(format!(
             "The 3D view is off after a GPU error{more}: {}",
             shortened(first, NOTICE_ERROR_CHARS)
         ));
@@ -551,7 +606,7 @@ impl GyrorotorApp {
         };
         let (state, warnings) = bookmark.link_state(&Settings::default());
         if !warnings.is_empty() {
-            self.notice = Some(format!(
+            self.post_notice(format!(
                 "Bookmark \"{}\": {}.",
                 bookmark.name,
                 warnings.joined()
@@ -643,9 +698,23 @@ impl GyrorotorApp {
         }
     }
 
-    /// The notice line, if any (load failures, limits).
+    /// The notice line, if any (load failures, limits, refused input): the newest of the
+    /// app's and the sim's.
     pub fn notice(&self) -> Option<&str> {
-        self.notice.as_deref().or(self.sim.notice())
+        let sim = self.sim.notice();
+        match &self.notice {
+            Some(n) if sim.is_none() || n.over_sim >= self.sim.notices_posted() => Some(&n.text),
+            _ => sim,
+        }
+    }
+
+    /// Shows `text` in the notice line (until replaced, dismissed or outranked by a newer
+    /// notice of the sim's).
+    fn post_notice(&mut self, text: String) {
+        self.notice = Some(AppNotice {
+            text,
+            over_sim: self.sim.notices_posted(),
+        });
     }
 
     /// The view options.
@@ -737,6 +806,7 @@ impl eframe::App for GyrorotorApp {
         for intent in self.pending.drain(..) {
             self.sim.apply(intent);
         }
+        self.script_target = None;
         // Wall time of the frame; a long stall counts as at most 0.1 s.
         let dt = f64::from(ctx.input(|i| i.stable_dt)).clamp(0.0, 0.1);
         self.sim.advance(dt);
@@ -761,16 +831,13 @@ impl eframe::App for GyrorotorApp {
         let palette = Palette::new(self.view.presentation);
         self.screen_size_pt = ctx.content_rect().size();
         let shown: Vec<ViewKind> = self.views.shown().iter().map(|(k, _)| *k).collect();
+        let notice = self.notice().map(str::to_owned);
         let mut export_requests = Vec::new();
         self.views.begin_frame();
         let sim = &self.sim;
         let view = &mut self.view;
         let intents = &mut self.pending;
 
-        let notice = self
-            .notice
-            .clone()
-            .or_else(|| sim.notice().map(str::to_owned));
         let chrome = self.chrome;
         if let Some(text) = notice.filter(|_| chrome) {
             egui::Panel::top("notice")
@@ -926,7 +993,7 @@ impl eframe::App for GyrorotorApp {
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         match serde_json::to_string(&self.settings()) {
             Ok(json) => storage.set_string(SETTINGS_KEY, json),
-            Err(e) => self.notice = Some(format!("Could not save the settings: {e}")),
+            Err(e) => self.post_notice(format!("Could not save the settings: {e}")),
         }
         storage.set_string(LECTURE_KEY, self.lecture.to_json());
     }

@@ -7,11 +7,15 @@ use std::collections::BTreeMap;
 use eframe::egui;
 
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
-use crate::physics::{Coefficients, NamedPreset, ParamField, Params, PhasePortrait, State};
+use crate::physics::{
+    Coefficients, Drive, DriveField, NamedPreset, ParamField, Params, PhasePortrait, State,
+};
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
 
 use super::GyrorotorApp;
-use super::drive_keys::{DRIVE_FIELDS, Given, given_from_json, resolve_drive};
+use super::drive_keys::{
+    DRIVE_FIELDS, Given, free_support_refuses, given_from_json, resolve_drive,
+};
 use super::link::{MAX_IC_ABS, is_initial_condition};
 use super::warnings::{Warnings, quote, quote_json};
 
@@ -349,6 +353,8 @@ pub struct SetCommand {
     pub trajectories: Option<Vec<State>>,
     /// Add these trajectories.
     pub add: Vec<State>,
+    /// Select this trajectory (by its index, after the trajectories are replaced or added).
+    pub selected: Option<usize>,
     /// Play or pause.
     pub running: Option<bool>,
     /// The layout of the views (a named layout or an arrangement, as `layout=` in links).
@@ -363,8 +369,39 @@ pub struct SetCommand {
 }
 
 /// The keys `set` accepts.
-pub const SET_KEYS: &str = "preset, params, trajectories, add, running, layout, support, j2, \
-                            drive, omega2_end, ramp_s, mod_depth, mod_omega";
+pub const SET_KEYS: &str = "preset, params, trajectories, add, selected, running, layout, \
+                            support, j2, drive, omega2_end, ramp_s, mod_depth, mod_omega";
+
+/// The keys of `state()` that describe what follows from the settable ones (or the page's
+/// progress): `set` passes over them in silence, so that `set(state())` restores a state.
+pub const STATE_ONLY_KEYS: [&str; 16] = [
+    "equilibria",
+    "reduced_p2",
+    "relative_equilibria",
+    "omega2_now",
+    "programme_t",
+    "energy_now",
+    "energy_rate",
+    "tilt_k_a",
+    "tilt_euler",
+    "t",
+    "step_s",
+    "warnings",
+    "frame",
+    "link",
+    "atlas_progress",
+    "poincare",
+];
+
+/// A programme's number by the name `state().drive` gives it ([`Drive`]'s serde names).
+fn state_name(field: DriveField) -> &'static str {
+    match field {
+        DriveField::Omega2End => "omega2_end_rad_per_s",
+        DriveField::RampDuration => "duration_s",
+        DriveField::ModDepth => "depth",
+        DriveField::ModOmega => "omega_rad_per_s",
+    }
+}
 
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
@@ -384,6 +421,8 @@ impl SetCommand {
         let mut drive_kind: Option<String> = None;
         let mut drive_values: [Given; 4] = [None, None, None, None];
         let mut drive_given = false;
+        // An unknown key inside `drive: {…}` leaves the programme out whole.
+        let mut drive_unknown_key = false;
         for (key, v) in object {
             if let Some(i) = DRIVE_FIELDS.iter().position(|f| f.name() == key) {
                 drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], v));
@@ -402,15 +441,19 @@ impl SetCommand {
                                         Some(kind) => drive_kind = Some(kind.to_owned()),
                                         None => drive_kind = Some(quote_json(x)),
                                     }
-                                } else if let Some(i) =
-                                    DRIVE_FIELDS.iter().position(|f| f.name() == name)
+                                } else if let Some(i) = DRIVE_FIELDS
+                                    .iter()
+                                    .position(|&f| f.name() == name || state_name(f) == name)
                                 {
                                     drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], x));
                                 } else {
+                                    drive_unknown_key = true;
                                     warnings.push_with(|| {
                                         format!(
                                             "set: drive.{} ignored: unknown key; allowed: kind, \
-                                             omega2_end, ramp_s, mod_depth, mod_omega",
+                                             omega2_end, ramp_s, mod_depth, mod_omega (or \
+                                             state()'s omega2_end_rad_per_s, duration_s, depth, \
+                                             omega_rad_per_s); the programme is left as it is",
                                             quote(name)
                                         )
                                     });
@@ -461,10 +504,21 @@ impl SetCommand {
                         )
                     }),
                 },
-                "trajectories" => {
-                    cmd.trajectories = Some(initial_conditions(key, v, &mut warnings))
-                }
-                "add" => cmd.add = initial_conditions(key, v, &mut warnings),
+                "trajectories" => cmd.trajectories = initial_conditions(key, v, &mut warnings),
+                "add" => cmd.add = initial_conditions(key, v, &mut warnings).unwrap_or_default(),
+                "selected" => match v {
+                    serde_json::Value::Null => {}
+                    _ => match v.as_u64().and_then(|i| usize::try_from(i).ok()) {
+                        Some(i) => cmd.selected = Some(i),
+                        None => warnings.push_with(|| {
+                            format!(
+                                "set: selected = {} ignored: expected a trajectory's index \
+                                 (0, 1, …) or null",
+                                quote_json(v)
+                            )
+                        }),
+                    },
+                },
                 "running" => match v.as_bool() {
                     Some(b) => cmd.running = Some(b),
                     None => warnings.push_with(|| {
@@ -495,6 +549,8 @@ impl SetCommand {
                         )
                     }),
                 },
+                // `state()` gives null where the support is driven.
+                "j2" if v.is_null() => {}
                 "j2" => match v.as_f64() {
                     Some(x) if (J2_RANGE_KG_M2.min..=J2_RANGE_KG_M2.max).contains(&x) => {
                         cmd.j2_kg_m2 = Some(x)
@@ -514,6 +570,9 @@ impl SetCommand {
                         )
                     }),
                 },
+                // What `state()` reports but a script cannot set: `set(state())` restores
+                // the state without a warning.
+                k if STATE_ONLY_KEYS.contains(&k) => {}
                 _ => warnings.push_with(|| {
                     format!(
                         "set: {} ignored: unknown key; allowed: {SET_KEYS}",
@@ -523,7 +582,8 @@ impl SetCommand {
             }
         }
         if drive_given {
-            cmd.drive = resolve_drive(drive_kind.as_deref(), drive_values, "set: ", &mut warnings);
+            cmd.drive = resolve_drive(drive_kind.as_deref(), drive_values, "set: ", &mut warnings)
+                .filter(|_| !drive_unknown_key);
         }
         if let (Some(false), Some(j2)) = (cmd.support_free, cmd.j2_kg_m2) {
             cmd.j2_kg_m2 = None;
@@ -554,9 +614,8 @@ impl SetCommand {
         (support != current).then_some(Intent::SetSupport(support))
     }
 
-    /// The intents that carry the command out on a simulation at `current`.
-    pub fn intents(&self, current: &Params) -> Vec<Intent> {
-        let mut intents = Vec::new();
+    /// The parameters after the command, on a simulation at `current`.
+    fn params_over(&self, current: &Params) -> Params {
         let mut params = self.preset.map_or(*current, NamedPreset::params);
         for &(field, value) in &self.fields {
             // The values were checked against the field's range when parsed.
@@ -564,22 +623,88 @@ impl SetCommand {
                 params = p;
             }
         }
+        params
+    }
+
+    /// The trajectories that replace every one (`trajectories`, or a preset's), at the
+    /// parameters `params` the command leads to.
+    fn replacement(&self, params: &Params) -> Option<Vec<State>> {
+        match (&self.trajectories, self.preset) {
+            (Some(ics), _) => Some(ics.clone()),
+            (None, Some(p)) => Some(p.initial_conditions().unwrap_or_else(|| {
+                showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(params)))
+            })),
+            (None, None) => None,
+        }
+    }
+
+    /// Leaves out, with a warning each, what cannot apply to a state like `target` (the same
+    /// words as a link's): a programme (given, or a preset's) on a free support, trajectories
+    /// added beyond [`MAX_TRAJECTORIES`], a selection of a trajectory that will not exist.
+    /// Returns the state after the command (for a command that follows in the same frame).
+    pub fn refuse_for(&mut self, target: &SetTarget, warnings: &mut Warnings) -> SetTarget {
+        let support_free = self
+            .support_free
+            .or(self.j2_kg_m2.map(|_| true))
+            .unwrap_or(target.support_free);
+        if support_free {
+            let programme = match self.drive {
+                Some(d) => Some(d),
+                None => self.preset.and_then(NamedPreset::drive),
+            };
+            if let Some(d) = programme.filter(|d| !d.is_constant()) {
+                warnings.push(free_support_refuses(d, "set: "));
+                // What a free support has: no programme (a preset's is not taken either).
+                self.drive = Some(Drive::Constant);
+            }
+        }
+        let params = self.params_over(&target.params);
+        let kept = self
+            .replacement(&params)
+            .map_or(target.trajectories, |ics| ics.len());
+        let room = MAX_TRAJECTORIES.saturating_sub(kept);
+        if self.add.len() > room {
+            warnings.push(format!(
+                "set: add ignored: {kept} trajectories and {} more would be over the limit; at \
+                 most {MAX_TRAJECTORIES} trajectories",
+                self.add.len()
+            ));
+            self.add.clear();
+        }
+        let trajectories = kept + self.add.len();
+        if let Some(i) = self.selected.filter(|&i| i >= trajectories) {
+            warnings.push(match trajectories {
+                0 => format!("set: selected = {i} ignored: there are no trajectories"),
+                n => format!(
+                    "set: selected = {i} ignored: there are {n} trajectories (0 to {})",
+                    n - 1
+                ),
+            });
+            self.selected = None;
+        }
+        SetTarget {
+            params,
+            support_free,
+            trajectories,
+        }
+    }
+
+    /// The intents that carry the command out on a simulation at `current`.
+    pub fn intents(&self, current: &Params) -> Vec<Intent> {
+        let mut intents = Vec::new();
+        let params = self.params_over(current);
         if params != *current {
             intents.push(Intent::SetParams(params));
         }
-        let replace = match (&self.trajectories, self.preset) {
-            (Some(ics), _) => Some(ics.clone()),
-            (None, Some(p)) => Some(p.initial_conditions().unwrap_or_else(|| {
-                showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(&params)))
-            })),
-            (None, None) => None,
-        };
-        if let Some(ics) = replace {
+        if let Some(ics) = self.replacement(&params) {
             intents.push(Intent::Clear);
             intents.extend(ics.into_iter().map(Intent::AddTrajectory));
             intents.push(Intent::Select(0));
         }
         intents.extend(self.add.iter().copied().map(Intent::AddTrajectory));
+        if let Some(i) = self.selected {
+            intents.push(Intent::Select(i));
+        }
         if let Some(drive) = self
             .drive
             .or_else(|| self.preset.and_then(NamedPreset::drive))
@@ -593,35 +718,101 @@ impl SetCommand {
     }
 }
 
-fn initial_conditions(key: &str, v: &serde_json::Value, warnings: &mut Warnings) -> Vec<State> {
+/// What a `set()` must know of the state it applies to, to refuse what cannot apply there
+/// ([`SetCommand::refuse_for`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SetTarget {
+    /// The parameters.
+    pub params: Params,
+    /// Whether the support is free.
+    pub support_free: bool,
+    /// How many trajectories there are.
+    pub trajectories: usize,
+}
+
+impl SetTarget {
+    /// The simulation's state now.
+    pub fn of(sim: &crate::sim::Sim) -> Self {
+        Self {
+            params: *sim.params(),
+            support_free: sim.free_mode().is_some(),
+            trajectories: sim.trajectories().len(),
+        }
+    }
+
+    /// The state a page saw at its last frame.
+    pub fn of_state(state: &ScriptState) -> Self {
+        Self {
+            params: state.params,
+            // `j2` is reported where the support is free, and only there.
+            support_free: state.j2.is_some(),
+            trajectories: state.trajectories.len(),
+        }
+    }
+}
+
+/// The initial conditions of `trajectories` or `add`: every entry usable, at most
+/// [`MAX_TRAJECTORIES`] of them, or `None` with one warning that says why the list is left out
+/// whole (the trajectories then stay as they are: a field applies whole or not at all).
+fn initial_conditions(
+    key: &str,
+    v: &serde_json::Value,
+    warnings: &mut Warnings,
+) -> Option<Vec<State>> {
     let Some(items) = v.as_array() else {
         warnings.push_with(|| {
             format!(
-                "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {}",
+                "set: {key} ignored: expected an array of {{phi0, dphi0}}, got {}; {LEFT_AS_THEY_ARE}",
                 quote_json(v)
             )
         });
-        return Vec::new();
+        return None;
     };
-    let mut out = Vec::new();
-    for (n, item) in items.iter().enumerate() {
-        let get = |name: &str| item.get(name).and_then(serde_json::Value::as_f64);
-        let ic = match (get("phi0"), get("dphi0")) {
-            (Some(phi), Some(dphi)) => {
-                Some(State::new(phi, dphi)).filter(|&ic| is_initial_condition(ic))
-            }
-            _ => None,
-        };
-        match ic {
-            Some(ic) if out.len() < MAX_TRAJECTORIES => out.push(ic),
-            Some(_) => warnings.push_with(|| {
-                format!("set: {key}[{n}] ignored: at most {MAX_TRAJECTORIES} trajectories")
-            }),
-            None => warnings.push_with(|| format!(
-                "set: {key}[{n}] = {} ignored: expected {{phi0, dphi0}} with numbers in [-{MAX_IC_ABS}, {MAX_IC_ABS}]",
-                quote_json(item)
-            )),
-        }
+    if items.len() > MAX_TRAJECTORIES {
+        warnings.push_with(|| {
+            format!(
+                "set: {key} ignored: {} entries, at most {MAX_TRAJECTORIES} trajectories; \
+                 {LEFT_AS_THEY_ARE}",
+                items.len()
+            )
+        });
+        return None;
     }
-    out
+    let read = |item: &serde_json::Value| {
+        let get = |name: &str| item.get(name).and_then(serde_json::Value::as_f64);
+        let (phi, dphi) = (get("phi0")?, get("dphi0")?);
+        Some(State::new(phi, dphi)).filter(|&ic| is_initial_condition(ic))
+    };
+    let mut out = Vec::with_capacity(items.len());
+    let mut bad = items
+        .iter()
+        .enumerate()
+        .filter_map(|(n, item)| match read(item) {
+            Some(ic) => {
+                out.push(ic);
+                None
+            }
+            None => Some((n, item)),
+        });
+    let first_bad = bad.next();
+    let more_bad = bad.count();
+    let Some((n, item)) = first_bad else {
+        return Some(out);
+    };
+    warnings.push_with(|| {
+        let more = match more_bad {
+            0 => String::new(),
+            1 => " (and 1 more entry)".to_owned(),
+            k => format!(" (and {k} more entries)"),
+        };
+        format!(
+            "set: {key}[{n}] = {} ignored: expected {{phi0, dphi0}} with numbers in \
+             [-{MAX_IC_ABS}, {MAX_IC_ABS}]{more}, so {key} is ignored whole; {LEFT_AS_THEY_ARE}",
+            quote_json(item)
+        )
+    });
+    None
 }
+
+/// How a refused list of trajectories ends its warning.
+const LEFT_AS_THEY_ARE: &str = "the trajectories are left as they are";

@@ -170,7 +170,13 @@ impl super::Sim {
             return;
         }
         match support {
-            Support::Driven => self.free = None,
+            Support::Driven => {
+                self.free = None;
+                // A notice about the free support ends with it.
+                if self.notice.as_ref().is_some_and(|n| n.while_free) {
+                    self.notice = None;
+                }
+            }
             Support::Free { j2_kg_m2 } => {
                 let ics = self.initial_conditions();
                 match FreeMode::new(self.params, j2_kg_m2, &ics) {
@@ -178,15 +184,16 @@ impl super::Sim {
                         self.free = Some(mode);
                         // A free support has no programme: the drive goes back to constant.
                         if self.driven.take().is_some() {
-                            self.notice = Some(
-                                "The support is free: its speed programme is off (a free \
-                                 support turns as the disc lets it)."
+                            self.post(super::Notice {
+                                text: "The support is free: its speed programme is off (a \
+                                       free support turns as the disc lets it)."
                                     .into(),
-                            );
+                                while_free: true,
+                            });
                         }
                     }
                     Err(e) => {
-                        self.notice = Some(format!("Support left as it is: {e}."));
+                        self.post_notice(format!("Support left as it is: {e}."));
                         return;
                     }
                 }
@@ -213,7 +220,7 @@ impl super::Sim {
                 match FreeMode::new(params, free.j2_kg_m2(), &ics) {
                     Ok(mode) => *free = mode,
                     // J2 was valid and does not depend on the parameters.
-                    Err(e) => self.notice = Some(e.to_string()),
+                    Err(e) => self.post_notice(e.to_string()),
                 }
             }
             Intent::AddTrajectory(ic) if self.trajectories.len() > before => free.add(ic),

@@ -85,6 +85,14 @@ pub enum Intent {
     SetSupport(Support),
 }
 
+/// A notice of the sim's: about an event, or about the free support's state (then it ends
+/// when the support is driven again: a notice does not outlive its cause).
+#[derive(Clone, Debug, PartialEq)]
+struct Notice {
+    text: String,
+    while_free: bool,
+}
+
 /// The live simulation.
 #[derive(Clone, Debug)]
 pub struct Sim {
@@ -96,8 +104,12 @@ pub struct Sim {
     selected: Option<usize>,
     running: bool,
     clock: Clock,
-    /// A one-line notice for the user (e.g. the trajectory limit), until replaced.
-    notice: Option<String>,
+    /// A one-line notice for the user (e.g. the trajectory limit), until replaced, dismissed
+    /// or, for one about a state, until that state ends.
+    notice: Option<Notice>,
+    /// How many notices were posted since the start (a newer notice of the app's outranks
+    /// an older one of the sim's, and the other way round).
+    notices_posted: u64,
     /// Steps taken by the clock since the start (history points fall on multiples of
     /// [`HISTORY_EVERY_STEPS`]).
     clock_steps: u64,
@@ -133,6 +145,7 @@ impl Sim {
             running: true,
             clock: Clock::default(),
             notice: None,
+            notices_posted: 0,
             clock_steps: 0,
             programme_origin: 0,
             scratch: Vec::new(),
@@ -175,11 +188,11 @@ impl Sim {
             }
             Intent::AddTrajectory(ic) => {
                 if !(ic.phi_rad.is_finite() && ic.dphi_rad_per_s.is_finite()) {
-                    self.notice = Some("Ignored an initial condition that is not finite.".into());
+                    self.post_notice("Ignored an initial condition that is not finite.");
                     return;
                 }
                 if self.trajectories.len() >= MAX_TRAJECTORIES {
-                    self.notice = Some(format!(
+                    self.post_notice(format!(
                         "At most {MAX_TRAJECTORIES} trajectories; remove some to add more."
                     ));
                     return;
@@ -236,10 +249,9 @@ impl Sim {
             }
             Intent::Reset => self.restart_all(),
             Intent::SetDrive(drive) if self.free.is_some() && !drive.is_constant() => {
-                self.notice = Some(
+                self.post_notice(
                     "Ignored the drive: a free support turns as the disc lets it and has no \
-                     programme (switch the support to driven first)."
-                        .into(),
+                     programme (switch the support to driven first).",
                 );
             }
             Intent::SetDrive(drive) => match DrivenCoefficients::new(&self.params, drive) {
@@ -250,7 +262,7 @@ impl Sim {
                         self.restart_all();
                     }
                 }
-                Err(e) => self.notice = Some(format!("Ignored the drive: {e}.")),
+                Err(e) => self.post_notice(format!("Ignored the drive: {e}.")),
             },
             Intent::DismissNotice => self.notice = None,
             Intent::SetSupport(support) => self.set_support(support),
@@ -548,7 +560,22 @@ impl Sim {
     }
     /// The current notice, if any.
     pub fn notice(&self) -> Option<&str> {
-        self.notice.as_deref()
+        self.notice.as_ref().map(|n| n.text.as_str())
+    }
+    /// How many notices were posted since the start (also counting replaced ones).
+    pub fn notices_posted(&self) -> u64 {
+        self.notices_posted
+    }
+    /// Shows a notice about an event (until replaced or dismissed).
+    fn post_notice(&mut self, text: impl Into<String>) {
+        self.post(Notice {
+            text: text.into(),
+            while_free: false,
+        });
+    }
+    fn post(&mut self, notice: Notice) {
+        self.notice = Some(notice);
+        self.notices_posted += 1;
     }
     /// Clears the notice.
     pub fn clear_notice(&mut self) {

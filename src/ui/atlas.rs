@@ -140,6 +140,8 @@ pub struct AtlasView {
     layers_started: u64,
     rates: WorkRates,
     transform: Option<egui_plot::PlotTransform>,
+    /// The legend's height at the last frame [points] (its rows follow the tile's width).
+    legend_height_pt: Option<f32>,
 }
 
 impl Default for AtlasView {
@@ -156,6 +158,7 @@ impl Default for AtlasView {
             layers_started: 0,
             rates: WorkRates::default(),
             transform: None,
+            legend_height_pt: None,
         }
     }
 }
@@ -408,6 +411,14 @@ impl AtlasView {
                         for f in MOTION_FIELDS {
                             ui.selectable_value(field, f, field_label(f));
                         }
+                    })
+                    .response
+                    .widget_info(|| {
+                        super::combo_info(if salt == "atlas_x" {
+                            "atlas x parameter"
+                        } else {
+                            "atlas y parameter"
+                        })
                     });
             }
             if let Some(l) = &self.layer
@@ -443,7 +454,11 @@ impl AtlasView {
         let (hx, hy) = (half_cell(x_lo, x_hi), half_cell(y_lo, y_hi));
         let shown = self.shown();
         let texture = self.texture.as_ref().map(egui::TextureHandle::id);
-        let legend_height = 3.0 * ui.text_style_height(&egui::TextStyle::Body);
+        // The legend's height at the last frame (its rows depend on the tile's width), three
+        // rows before the first.
+        let legend_height = self
+            .legend_height_pt
+            .unwrap_or(3.0 * ui.text_style_height(&egui::TextStyle::Body));
         // One plot memory per pair of axes: each keeps its own zoom.
         Plot::new(("regime_atlas", x_field, y_field))
             .height((ui.available_height() - legend_height).max(120.0))
@@ -539,9 +554,15 @@ impl AtlasView {
     }
 
     /// The colours of the regimes seen in the shown atlas, and the lines' styles.
-    fn legend_ui(&self, ui: &mut egui::Ui) {
+    fn legend_ui(&mut self, ui: &mut egui::Ui) {
         let seen = self.shown().map_or(0, |l| l.seen);
         let symmetric = !symmetric_lines(self.x_field, self.y_field).is_empty();
-        ui.horizontal_wrapped(|ui| legend::classes_ui(ui, seen, symmetric));
+        let rows = ui.horizontal_wrapped(|ui| legend::classes_ui(ui, seen, symmetric));
+        let height = rows.response.rect.height() + ui.spacing().item_spacing.y;
+        if self.legend_height_pt != Some(height) {
+            self.legend_height_pt = Some(height);
+            // The plot takes what the legend leaves: the next frame lays it out at this height.
+            ui.ctx().request_repaint();
+        }
     }
 }

@@ -143,7 +143,9 @@ impl BifurcationView {
                     for f in MOTION_FIELDS {
                         ui.selectable_value(&mut self.field, f, field_label(f));
                     }
-                });
+                })
+                .response
+                .widget_info(|| super::combo_info("bifurcation parameter"));
             ui.checkbox(&mut self.show_separatrix_energies, "E_sep(p)")
                 .on_hover_text("The separatrix energies against the parameter, under the diagram");
             ui.weak("click or drag: set it");

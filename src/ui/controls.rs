@@ -111,7 +111,9 @@ pub fn controls_ui(
                 for r in RATES {
                     ui.selectable_value(&mut rate, r, rate_label(r));
                 }
-            });
+            })
+            .response
+            .widget_info(|| super::combo_info("playback rate"));
         if rate != sim.rate() {
             intents.push(Intent::SetRate(rate));
         }

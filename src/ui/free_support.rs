@@ -207,6 +207,17 @@ pub fn driven_only_ui(ui: &mut egui::Ui, what: &str) {
     });
 }
 
+/// The disc's angle and rate as every view names them: φ, φ' with a driven support (the
+/// paper's one degree of freedom), φ1, φ1' with a free one (physics.md §7, beside the
+/// support's φ2).
+pub fn disc_angle_names(sim: &Sim) -> (&'static str, &'static str) {
+    if sim.free_mode().is_some() {
+        ("φ1", "φ1'")
+    } else {
+        ("φ", "φ'")
+    }
+}
+
 /// What the 3D view draws: the parameters, the disc's (φ1, φ1') and the support's angle.
 /// With a free support the angle is the selected trajectory's φ2 (0 in the rotating frame)
 /// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the overlays (the
@@ -360,6 +371,7 @@ pub fn dphi2_plot_ui(
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .x_axis_label("t [s]")
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(super::axes::time_grid_steps))
         .y_axis_label("φ2' [rad/s]")
         .legend(egui_plot::Legend::default())
         .show_with_background(ui, |plot_ui| {

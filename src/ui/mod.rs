@@ -2,6 +2,7 @@
 //! and emit [`Intent`](crate::sim::Intent)s; they never change the simulation themselves.
 
 pub mod atlas;
+pub mod axes;
 pub mod bifurcation;
 pub mod bookmarks;
 pub mod controls;
@@ -25,6 +26,11 @@ pub mod time_series;
 pub mod views;
 
 use crate::physics::ParamField;
+
+/// What a screen reader (and a test's query) calls a combo box that shows only its value.
+pub fn combo_info(name: &str) -> eframe::egui::WidgetInfo {
+    eframe::egui::WidgetInfo::labeled(eframe::egui::WidgetType::ComboBox, true, name)
+}
 
 /// View options the user chose (persisted with the settings).
 #[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]

@@ -60,12 +60,13 @@ impl PhasePlaneView {
         intents: &mut Vec<Intent>,
     ) {
         let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
+        let (phi, dphi) = super::free_support::disc_angle_names(sim);
         let plot = Plot::new(PLOT_ID)
             .allow_drag(false)
             .allow_boxed_zoom(false)
             .allow_double_click_reset(false)
-            .x_axis_label("φ [rad]")
-            .y_axis_label("φ' [rad/s]")
+            .x_axis_label(format!("{phi} [rad]"))
+            .y_axis_label(format!("{dphi} [rad/s]"))
             .height((ui.available_height() - status_height).max(120.0))
             .show_crosshair(false);
         let fitted = (!self.manual_bounds).then(|| fitted_bounds(sim, view.unwrapped));

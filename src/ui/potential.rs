@@ -56,7 +56,9 @@ pub fn potential_ui(
                 for f in super::params::MOTION_FIELDS {
                     ui.selectable_value(&mut view.overlay, Some(f), field_label(f));
                 }
-            });
+            })
+            .response
+            .widget_info(|| super::combo_info("overlay parameter"));
     });
     let c = sim.portrait_now().coefficients;
     let overlay = view.overlay;

@@ -62,18 +62,21 @@ impl SceneOverlays {
     }
 }
 
-/// The energy of a state split for the bar, measured from the lowest point of V (units
-/// 1/s², as E; times I11 they are joules).
+/// The energy of a state split for the bar, measured from the lowest point of the potential:
+/// of V with a driven support (units 1/s², as E; times I11 they are joules), of U_eff with a
+/// free one (joules, as the reduced system's E).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EnergySplit {
-    /// φ'²/2 [1/s²].
+    /// φ'²/2 [1/s²] (driven), ½ μ(φ1) φ1'² [J] (free).
     pub kinetic: f64,
-    /// V(φ) − min V [1/s²].
+    /// V(φ) − min V [1/s²] (driven), U_eff(φ1) − min U_eff [J] (free).
     pub potential: f64,
-    /// max V − min V, the top of the potential [1/s²] (`None` where V is constant).
+    /// The top of the potential above its bottom, in the same unit (`None` where it is
+    /// constant).
     pub top: Option<f64>,
-    /// I11, the moment of inertia about the shaft [kg m²]: I11 · E is in joules.
-    pub i11_kg_m2: f64,
+    /// I11, the moment of inertia about the shaft [kg m²], where the energies are in 1/s²
+    /// (I11 · E is in joules); `None` where they are in joules already (a free support).
+    pub i11_kg_m2: Option<f64>,
 }
 
 impl EnergySplit {
@@ -94,7 +97,27 @@ impl EnergySplit {
             kinetic: 0.5 * y.dphi_rad_per_s * y.dphi_rad_per_s,
             potential: potential.max(0.0),
             top: top.map(|t| t.max(0.0)),
-            i11_kg_m2,
+            i11_kg_m2: Some(i11_kg_m2),
+        }
+    }
+
+    /// The split of the disc's (φ1, φ1') = `y` in the reduced system of a free support:
+    /// ½ μ φ1'² + U_eff(φ1) = E [J], from the lowest relative equilibrium.
+    pub fn reduced(reduced: &crate::physics::reduced::ReducedSystem, y: State) -> Self {
+        let lowest = reduced
+            .equilibria()
+            .iter()
+            .map(|e| e.energy_j)
+            .min_by(f64::total_cmp);
+        let potential = lowest.map_or(0.0, |min| reduced.u_eff(y.phi_rad) - min);
+        let top = lowest
+            .zip(reduced.max_potential_j())
+            .map(|(min, max)| max - min);
+        Self {
+            kinetic: 0.5 * reduced.mu(y.phi_rad) * y.dphi_rad_per_s * y.dphi_rad_per_s,
+            potential: potential.max(0.0),
+            top: top.map(|t| t.max(0.0)),
+            i11_kg_m2: None,
         }
     }
 
@@ -272,7 +295,13 @@ fn scene_ui(
     if chosen.energy_bar
         && let Some(t) = selected
     {
-        let split = EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p));
+        let split = match (sim.free_mode(), sim.selected_free()) {
+            (Some(mode), Some(f)) => {
+                let y = f.state();
+                EnergySplit::reduced(mode.reduced(), State::new(y.phi1_rad, y.dphi1_rad_per_s))
+            }
+            _ => EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p)),
+        };
         energy_bar_ui(ui, rect, &split, &palette);
     }
     // Overlay: the reaction's size, the frame choice, the overlays' toggles.
@@ -327,8 +356,10 @@ fn overlays_menu_ui(ui: &mut egui::Ui, o: &mut SceneOverlays) {
             "ω1 = φ' along the shaft (at P), ω2 along the vertical; lengths linear up to the \
          natural rate √(|k_g| + |k_c| + |k_a|), logarithmic above",
         );
-    ui.checkbox(&mut o.energy_bar, "energy bar")
-        .on_hover_text("φ'²/2 and V(φ) − min V of the selected trajectory, in 1/s² and J");
+    ui.checkbox(&mut o.energy_bar, "energy bar").on_hover_text(
+        "φ'²/2 and V(φ) − min V of the selected trajectory, in 1/s² and J (with a free \
+             support ½μφ1'² and U_eff(φ1) − min U_eff, in J)",
+    );
 }
 
 /// Where a world point appears in the view's rectangle, if in front of the camera.
@@ -386,42 +417,56 @@ fn energy_bar_ui(ui: &egui::Ui, rect: egui::Rect, split: &EnergySplit, palette: 
     let kinetic_color = egui::Color32::from_rgb(255, 150, 30);
     let full = split.full_scale();
     let text = |t: String, f: &egui::FontId, c| painter.layout_no_wrap(t, f.clone(), c);
+    // The names and unit of the potential the other views show: V [1/s²] with a driven
+    // support, U_eff [J] of the reduced system with a free one.
+    let (v, kinetic, unit) = match split.i11_kg_m2 {
+        Some(_) => ("V", "φ'²/2", "1/s²"),
+        None => ("U_eff", "½μφ1'²", "J"),
+    };
     let title = text(
-        "energy from the bottom of V [1/s²]".to_owned(),
+        format!("energy from the bottom of {v} [{unit}]"),
         &font,
         text_color,
     );
     let values = [
         text(
-            format!("V − min V = {}", significant(split.potential)),
+            format!("{v} − min {v} = {}", significant(split.potential)),
             &font,
             potential_color,
         ),
         text(
-            format!("   φ'²/2 = {}", significant(split.kinetic)),
+            format!("   {kinetic} = {}", significant(split.kinetic)),
             &font,
             kinetic_color,
         ),
         text(
-            format!("   E − min V = {}", significant(split.total())),
+            format!("   E − min {v} = {}", significant(split.total())),
             &font,
             text_color,
         ),
     ];
     let top = match split.top {
-        Some(t) if t <= full => format!(" · top of V {} (white mark)", significant(t)),
-        Some(t) => format!(" · top of V {} (above E: it swings)", significant(t)),
+        Some(t) if t <= full => format!("top of {v} {} (white mark)", significant(t)),
+        Some(t) => format!("top of {v} {} (above E: it swings)", significant(t)),
         None => String::new(),
     };
-    let joules = text(
-        format!(
-            "× I11 = {} kg m²: {} J{top}",
-            significant(split.i11_kg_m2),
-            significant(split.i11_kg_m2 * split.total())
-        ),
-        &small,
-        ui.visuals().weak_text_color(),
-    );
+    let small_line = match split.i11_kg_m2 {
+        Some(i11) => {
+            let top = if top.is_empty() {
+                top
+            } else {
+                format!(" · {top}")
+            };
+            format!(
+                "× I11 = {} kg m²: {} J{top}",
+                significant(i11),
+                significant(i11 * split.total())
+            )
+        }
+        None if top.is_empty() => "reduced at the support's p2".to_owned(),
+        None => format!("{top} · reduced at the support's p2"),
+    };
+    let joules = text(small_line, &small, ui.visuals().weak_text_color());
     let values_width: f32 = values.iter().map(|g| g.size().x).sum();
     let line_h = font.size * 1.3;
     let bar_h = font.size * 0.9;

@@ -24,8 +24,9 @@ pub fn time_series_ui(
     hover_t_s: Option<f64>,
     palette: &Palette,
 ) -> (egui::Rect, Option<f64>) {
+    let (phi_name, dphi_name) = super::free_support::disc_angle_names(sim);
     ui.horizontal_wrapped(|ui| {
-        ui.checkbox(&mut view.show_dphi, "φ'(t)");
+        ui.checkbox(&mut view.show_dphi, format!("{dphi_name}(t)"));
         ui.label("window");
         for w in WINDOWS_S {
             ui.selectable_value(&mut view.time_window_s, w, format!("{w} s"));
@@ -47,6 +48,7 @@ pub fn time_series_ui(
         .allow_scroll(false)
         .allow_boxed_zoom(false)
         .x_axis_label("t [s]")
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(super::axes::time_grid_steps))
         .legend(Legend::default())
         .show_with_background(ui, |plot_ui| {
             let t0 = (now - window).max(0.0);
@@ -55,7 +57,7 @@ pub fn time_series_ui(
                 let recent = || t.history().iter().filter(move |h| h.t_s >= t0);
                 let phi: PlotPoints<'_> = recent().map(|h| [h.t_s, h.phi_rad]).collect();
                 plot_ui.line(
-                    Line::new("φ [rad]", phi)
+                    Line::new(format!("{phi_name} [rad]"), phi)
                         .color(color)
                         .width(palette.line_width),
                 );
@@ -63,7 +65,7 @@ pub fn time_series_ui(
                     let dphi: PlotPoints<'_> =
                         recent().map(|h| [h.t_s, h.dphi_rad_per_s]).collect();
                     plot_ui.line(
-                        Line::new("φ' [rad/s]", dphi)
+                        Line::new(format!("{dphi_name} [rad/s]"), dphi)
                             .color(color.gamma_multiply(0.6))
                             .width(palette.line_width * 0.8),
                     );

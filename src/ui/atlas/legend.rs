@@ -82,16 +82,19 @@ pub fn regime_label(r: &Regime) -> &'static str {
 }
 
 /// The colours of the classes in `seen` (a bit per class), each named, and the lines' styles
-/// (the symmetric line's where `symmetric`).
+/// (the symmetric line's where `symmetric`). Each entry (its swatch and its name) is kept
+/// whole on one row, so that the rows of a narrow tile wrap between entries and never
+/// overlap.
 pub(super) fn classes_ui(ui: &mut egui::Ui, seen: u32, symmetric: bool) {
     let side = ui.text_style_height(&egui::TextStyle::Small);
+    let square = egui::vec2(side, side);
     for (k, (color, name)) in CLASSES.iter().enumerate() {
         if seen & (1 << k) == 0 {
             continue;
         }
-        let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
-        ui.painter().rect_filled(rect, 2.0, *color);
-        ui.small(*name);
+        entry_ui(ui, square, name, |painter, rect| {
+            painter.rect_filled(rect, 2.0, *color);
+        });
     }
     let lines = [
         ("fold", false, Color32::from_gray(15)),
@@ -99,33 +102,27 @@ pub(super) fn classes_ui(ui: &mut egui::Ui, seen: u32, symmetric: bool) {
         ("a = 0: symmetric", true, Color32::from_gray(200)),
     ];
     for (name, dashed, color) in lines.into_iter().take(if symmetric { 3 } else { 2 }) {
-        {
-            let (rect, _) =
-                ui.allocate_exact_size(egui::vec2(2.0 * side, side), egui::Sense::hover());
+        entry_ui(ui, egui::vec2(2.0 * side, side), name, |painter, rect| {
             let y = rect.center().y;
             // A light backing, so that the dark fold line shows on the dark panel.
-            ui.painter()
-                .rect_filled(rect.shrink2(egui::vec2(0.0, 2.0)), 2.0, CLASSES[8].0);
+            painter.rect_filled(rect.shrink2(egui::vec2(0.0, 2.0)), 2.0, CLASSES[8].0);
             let stroke = egui::Stroke::new(2.0, color);
             let (a, b) = (rect.left(), rect.right());
             if dashed {
                 let mut x = a;
                 while x < b {
-                    ui.painter()
+                    painter
                         .line_segment([egui::pos2(x, y), egui::pos2((x + 3.0).min(b), y)], stroke);
                     x += 6.0;
                 }
             } else {
-                ui.painter()
-                    .line_segment([egui::pos2(a, y), egui::pos2(b, y)], stroke);
+                painter.line_segment([egui::pos2(a, y), egui::pos2(b, y)], stroke);
             }
-            ui.small(name);
-        }
+        });
     }
-    {
-        let (rect, _) = ui.allocate_exact_size(egui::vec2(side, side), egui::Sense::hover());
+    entry_ui(ui, square, "pitchfork point", |painter, rect| {
         let (c, r) = (rect.center(), 0.45 * side);
-        ui.painter().add(egui::Shape::convex_polygon(
+        painter.add(egui::Shape::convex_polygon(
             vec![
                 c + egui::vec2(0.0, -r),
                 c + egui::vec2(r, 0.0),
@@ -135,6 +132,34 @@ pub(super) fn classes_ui(ui: &mut egui::Ui, seen: u32, symmetric: bool) {
             Color32::WHITE,
             egui::Stroke::NONE,
         ));
-        ui.small("pitchfork point");
-    }
+    });
+}
+
+/// One legend entry, allocated whole (a wrapping row moves it to the next row entire): a
+/// swatch of size `swatch` drawn by `paint`, then `name` in small text, never wrapped.
+fn entry_ui(
+    ui: &mut egui::Ui,
+    swatch: egui::Vec2,
+    name: &str,
+    paint: impl FnOnce(&egui::Painter, egui::Rect),
+) {
+    let font = egui::TextStyle::Small.resolve(ui.style());
+    let color = ui.visuals().text_color();
+    let galley = ui.painter().layout_no_wrap(name.to_owned(), font, color);
+    let gap = ui.spacing().item_spacing.x;
+    let size = egui::vec2(
+        swatch.x + gap + galley.size().x,
+        swatch.y.max(galley.size().y),
+    );
+    let (rect, _) = ui.allocate_exact_size(size, egui::Sense::hover());
+    let swatch_rect = egui::Rect::from_min_size(
+        egui::pos2(rect.left(), rect.center().y - 0.5 * swatch.y),
+        swatch,
+    );
+    paint(ui.painter(), swatch_rect);
+    let text_at = egui::pos2(
+        swatch_rect.right() + gap,
+        rect.center().y - 0.5 * galley.size().y,
+    );
+    ui.painter().galley(text_at, galley, color);
 }
