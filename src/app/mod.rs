@@ -722,68 +722,51 @@ impl GyrorotorApp {
         &self.view
     }
 
+    /// The keys pressed this frame, as the keymap ([`help::KEYMAP`]) binds them.
     fn shortcuts(&mut self, ctx: &egui::Context) {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        use egui::Key;
-        let pressed = |k: Key| ctx.input(|i| i.key_pressed(k));
-        if pressed(Key::Space) {
-            self.pending
-                .push(Intent::SetRunning(!self.sim.is_running()));
+        for action in help::pressed_actions(ctx) {
+            self.perform(action);
         }
-        if pressed(Key::Period) && !self.sim.is_running() {
-            self.pending.push(Intent::Step);
-        }
-        if pressed(Key::R) {
-            self.pending.push(Intent::Reset);
-        }
-        if pressed(Key::C) {
-            self.pending.push(Intent::Clear);
-        }
-        if pressed(Key::Delete)
-            && let Some(i) = self.sim.selected()
-        {
-            self.pending.push(Intent::Remove(i));
-        }
-        if pressed(Key::OpenBracket) || pressed(Key::CloseBracket) {
-            let rate = crate::sim::next_rate(self.sim.rate(), pressed(Key::CloseBracket));
-            self.pending.push(Intent::SetRate(rate));
-        }
-        if pressed(Key::U) {
-            self.view.unwrapped = !self.view.unwrapped;
-        }
-        if pressed(Key::D) {
-            self.view.direction_field = !self.view.direction_field;
-        }
-        if pressed(Key::P) {
-            self.view.presentation = !self.view.presentation;
-        }
-        // Presentation clickers send PageDown/PageUp (some the arrow keys).
-        if pressed(Key::PageDown) || pressed(Key::ArrowRight) || pressed(Key::ArrowDown) {
-            self.step_bookmark(true);
-        }
-        if pressed(Key::PageUp) || pressed(Key::ArrowLeft) || pressed(Key::ArrowUp) {
-            self.step_bookmark(false);
-        }
-        if pressed(Key::F1) || pressed(Key::Questionmark) {
-            self.help_open = !self.help_open;
-        }
-        if pressed(Key::Escape) {
-            self.help_open = false;
-        }
-        let digits = [
-            Key::Num1,
-            Key::Num2,
-            Key::Num3,
-            Key::Num4,
-            Key::Num5,
-            Key::Num6,
-        ];
-        for (key, preset) in digits.into_iter().zip(Preset::ALL) {
-            if pressed(key) {
-                params::apply_preset(preset, &mut self.pending);
+    }
+
+    /// Carries out what a key asks for.
+    fn perform(&mut self, action: help::Action) {
+        use help::Action;
+        match action {
+            Action::PlayPause => self
+                .pending
+                .push(Intent::SetRunning(!self.sim.is_running())),
+            Action::Step if !self.sim.is_running() => self.pending.push(Intent::Step),
+            Action::Step => {}
+            Action::Reset => self.pending.push(Intent::Reset),
+            Action::Clear => self.pending.push(Intent::Clear),
+            Action::RemoveSelected => {
+                if let Some(i) = self.sim.selected() {
+                    self.pending.push(Intent::Remove(i));
+                }
             }
+            Action::Slower | Action::Faster => {
+                let rate = crate::sim::next_rate(self.sim.rate(), action == Action::Faster);
+                self.pending.push(Intent::SetRate(rate));
+            }
+            Action::ToggleUnwrapped => self.view.unwrapped = !self.view.unwrapped,
+            Action::ToggleDirectionField => {
+                self.view.direction_field = !self.view.direction_field;
+            }
+            Action::TogglePresentation => self.view.presentation = !self.view.presentation,
+            Action::NextBookmark => self.step_bookmark(true),
+            Action::PreviousBookmark => self.step_bookmark(false),
+            Action::ToggleHelp => self.help_open = !self.help_open,
+            Action::CloseHelp => self.help_open = false,
+            Action::Preset(i) => {
+                if let Some(&preset) = Preset::ALL.get(i) {
+                    params::apply_preset(preset, &mut self.pending);
+                }
+            }
+            Action::Egui => {}
         }
     }
 }

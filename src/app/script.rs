@@ -112,6 +112,8 @@ pub struct ScriptState {
     pub step_s: f64,
     /// Warnings so far: ignored link values, refused `set` values (oldest first).
     pub warnings: Vec<String>,
+    /// The notice line as it reads now (null where none is shown).
+    pub notice: Option<String>,
     /// Frames rendered since the start.
     pub frame: u64,
     /// The query string of the current state (what the address bar shows).
@@ -140,6 +142,7 @@ impl ScriptState {
     /// The app's state now (the link is made again only where the state changed).
     pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
         let link = app.query().to_owned();
+        let notice = app.notice().map(str::to_owned);
         let atlas = app.atlas_view();
         let atlas_progress = atlas.transform().map(|_| atlas.progress());
         let section = app.poincare_view();
@@ -217,6 +220,7 @@ impl ScriptState {
             t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
             step_s: sim.step_s(),
             warnings: warnings.to_vec(),
+            notice,
             frame,
             link,
             atlas_progress,
@@ -374,7 +378,7 @@ pub const SET_KEYS: &str = "preset, params, trajectories, add, selected, running
 
 /// The keys of `state()` that describe what follows from the settable ones (or the page's
 /// progress): `set` passes over them in silence, so that `set(state())` restores a state.
-pub const STATE_ONLY_KEYS: [&str; 16] = [
+pub const STATE_ONLY_KEYS: [&str; 17] = [
     "equilibria",
     "reduced_p2",
     "relative_equilibria",
@@ -387,6 +391,7 @@ pub const STATE_ONLY_KEYS: [&str; 16] = [
     "t",
     "step_s",
     "warnings",
+    "notice",
     "frame",
     "link",
     "atlas_progress",

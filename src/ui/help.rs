@@ -1,29 +1,187 @@
-//! The help overlay (F1 or ?): keyboard shortcuts and mouse actions.
+//! The keymap (every key of the app and what it does, one table for the shortcuts and the
+//! help) and the help overlay (F1 or ?): the keys and the mouse actions.
 
 use eframe::egui;
 
-/// Keyboard shortcuts, as listed in the overlay.
-pub const SHORTCUTS: [(&str, &str); 13] = [
-    ("Space", "play / pause"),
-    (".", "single step (10 ms) while paused"),
-    ("R", "reset every trajectory to its start"),
-    ("C", "clear all trajectories"),
-    ("Delete", "remove the selected trajectory"),
-    ("[ / ]", "slower / faster playback (×1/8 … ×8)"),
-    ("U", "toggle unwrapped φ"),
-    ("D", "toggle the direction field"),
-    (
+/// What a key does: the app carries it out ([`crate::app`]'s `shortcuts`), the overlay lists
+/// it, both from [`KEYMAP`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Action {
+    /// Play or pause.
+    PlayPause,
+    /// One step of 10 ms while paused.
+    Step,
+    /// Every trajectory back to its start.
+    Reset,
+    /// Remove every trajectory.
+    Clear,
+    /// Remove the selected trajectory.
+    RemoveSelected,
+    /// Slower playback.
+    Slower,
+    /// Faster playback.
+    Faster,
+    /// Toggle the unwrapped φ.
+    ToggleUnwrapped,
+    /// Toggle the direction field.
+    ToggleDirectionField,
+    /// Toggle presentation mode.
+    TogglePresentation,
+    /// The next bookmark of the lecture.
+    NextBookmark,
+    /// The previous bookmark of the lecture.
+    PreviousBookmark,
+    /// Open or close the help.
+    ToggleHelp,
+    /// Close the help.
+    CloseHelp,
+    /// The preset of this index (in the order of the preset buttons).
+    Preset(usize),
+    /// Done by egui itself (listed for the user).
+    Egui,
+}
+
+/// One line of the keymap: the keys, as the help writes them, and what they do.
+#[derive(Clone, Copy, Debug)]
+pub struct Binding {
+    /// The keys that do it (without modifiers; empty for egui's own).
+    pub keys: &'static [egui::Key],
+    /// The keys as the help writes them.
+    pub label: &'static str,
+    /// What they do, for the help.
+    pub what: &'static str,
+    /// What the app does.
+    pub action: Action,
+}
+
+const fn bind(
+    keys: &'static [egui::Key],
+    label: &'static str,
+    what: &'static str,
+    action: Action,
+) -> Binding {
+    Binding {
+        keys,
+        label,
+        what,
+        action,
+    }
+}
+
+use egui::Key;
+
+/// Every key of the app, in the order the help lists them: the one table the shortcuts and
+/// the help overlay are made from.
+pub const KEYMAP: [Binding; 21] = [
+    bind(&[Key::Space], "Space", "play / pause", Action::PlayPause),
+    bind(
+        &[Key::Period],
+        ".",
+        "single step (10 ms) while paused",
+        Action::Step,
+    ),
+    bind(
+        &[Key::R],
+        "R",
+        "reset every trajectory to its start",
+        Action::Reset,
+    ),
+    bind(&[Key::C], "C", "clear all trajectories", Action::Clear),
+    bind(
+        &[Key::Delete],
+        "Delete",
+        "remove the selected trajectory",
+        Action::RemoveSelected,
+    ),
+    bind(
+        &[Key::OpenBracket],
+        "[",
+        "slower playback (down to ×1/8)",
+        Action::Slower,
+    ),
+    bind(
+        &[Key::CloseBracket],
+        "]",
+        "faster playback (up to ×8)",
+        Action::Faster,
+    ),
+    bind(
+        &[Key::U],
+        "U",
+        "toggle unwrapped φ",
+        Action::ToggleUnwrapped,
+    ),
+    bind(
+        &[Key::D],
+        "D",
+        "toggle the direction field",
+        Action::ToggleDirectionField,
+    ),
+    bind(
+        &[Key::P],
         "P",
         "presentation mode (large text, thick lines, high contrast)",
+        Action::TogglePresentation,
     ),
-    (
+    bind(
+        &[Key::PageDown, Key::ArrowRight, Key::ArrowDown],
+        "PageDown, Right or Down arrow",
+        "next bookmark of the lecture (a presenter's clicker sends these)",
+        Action::NextBookmark,
+    ),
+    bind(
+        &[Key::PageUp, Key::ArrowLeft, Key::ArrowUp],
+        "PageUp, Left or Up arrow",
+        "previous bookmark of the lecture",
+        Action::PreviousBookmark,
+    ),
+    bind(
+        &[Key::F1, Key::Questionmark],
+        "F1 or ?",
+        "this help",
+        Action::ToggleHelp,
+    ),
+    bind(
+        &[Key::Escape],
+        "Escape",
+        "close this help",
+        Action::CloseHelp,
+    ),
+    bind(&[Key::Num1], "1", "preset", Action::Preset(0)),
+    bind(&[Key::Num2], "2", "preset", Action::Preset(1)),
+    bind(&[Key::Num3], "3", "preset", Action::Preset(2)),
+    bind(&[Key::Num4], "4", "preset", Action::Preset(3)),
+    bind(&[Key::Num5], "5", "preset", Action::Preset(4)),
+    bind(&[Key::Num6], "6", "preset", Action::Preset(5)),
+    bind(
+        &[],
         "Ctrl + / Ctrl − / Ctrl 0",
         "zoom the whole UI in / out / reset",
+        Action::Egui,
     ),
-    ("F1 or ?", "this help"),
-    ("Escape", "close this help"),
-    ("1 … 6", "presets, in the order of the preset buttons"),
 ];
+
+/// What the help says a binding does (a preset's key names the preset).
+pub fn binding_text(b: &Binding) -> String {
+    match b.action {
+        Action::Preset(i) => match crate::physics::Preset::ALL.get(i) {
+            Some(p) => format!("{} {}", b.what, p.name()),
+            None => b.what.to_owned(),
+        },
+        _ => b.what.to_owned(),
+    }
+}
+
+/// The actions of the keys pressed this frame, in the keymap's order.
+pub fn pressed_actions(ctx: &egui::Context) -> Vec<Action> {
+    ctx.input(|i| {
+        KEYMAP
+            .iter()
+            .filter(|b| b.keys.iter().any(|&k| i.key_pressed(k)))
+            .map(|b| b.action)
+            .collect()
+    })
+}
 
 /// The overlay window.
 pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
@@ -34,9 +192,9 @@ pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
         .anchor(egui::Align2::CENTER_CENTER, egui::Vec2::ZERO)
         .show(ctx, |ui| {
             egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                for (key, what) in SHORTCUTS {
-                    ui.strong(key);
-                    ui.label(what);
+                for b in KEYMAP {
+                    ui.strong(b.label);
+                    ui.label(binding_text(&b));
                     ui.end_row();
                 }
             });

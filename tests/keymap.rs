@@ -1,0 +1,95 @@
+//! One keymap drives the shortcuts and the help: every key of the table does what the help
+//! says, and the help lists every key (PageUp/PageDown and the arrows among them).
+
+#![allow(clippy::unwrap_used)] // tests may unwrap
+
+use eframe::egui;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use gyrorotor::app::{GyrorotorApp, Settings};
+use gyrorotor::physics::Preset;
+use gyrorotor::sim::Intent;
+use gyrorotor::ui::help::{Action, KEYMAP, binding_text};
+
+fn harness() -> Harness<'static, GyrorotorApp> {
+    let mut app = GyrorotorApp::from_settings(Settings::default(), None);
+    app.push_intent(Intent::SetRunning(false));
+    let mut h = Harness::builder()
+        .with_size([1600.0, 1000.0])
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| app);
+    h.run_steps(2);
+    h
+}
+
+#[test]
+fn the_help_lists_every_binding_of_the_keymap() {
+    let mut h = harness();
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    for b in KEYMAP {
+        h.get_by_label(b.label);
+        h.get_by_label(&binding_text(&b));
+    }
+    for key in ["PageDown, Right or Down arrow", "PageUp, Left or Up arrow"] {
+        h.get_by_label(key);
+    }
+    // Every preset has its key.
+    let presets = KEYMAP
+        .iter()
+        .filter(|b| matches!(b.action, Action::Preset(_)))
+        .count();
+    assert_eq!(presets, Preset::ALL.len());
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
+    assert!(h.query_by_label(KEYMAP[0].what).is_none(), "closed");
+}
+
+#[test]
+fn each_key_of_the_keymap_does_what_the_help_says() {
+    for b in KEYMAP {
+        for &key in b.keys {
+            let mut h = harness();
+            let before_running = h.state().sim().is_running();
+            let before_rate = h.state().sim().rate();
+            let before_view = h.state().view().clone();
+            let before_n = h.state().sim().trajectories().len();
+            let before_t = h.state().sim().selected_trajectory().unwrap().t_s();
+            if b.action == Action::Reset {
+                h.state_mut().push_intent(Intent::Step);
+                h.run_steps(1);
+            }
+            h.key_press(key);
+            h.run_steps(2);
+            let sim = h.state().sim();
+            let view = h.state().view();
+            let label = b.label;
+            match b.action {
+                Action::PlayPause => assert_ne!(sim.is_running(), before_running, "{label}"),
+                Action::Step => assert!(sim.selected_trajectory().unwrap().t_s() > before_t),
+                Action::Reset => assert_eq!(sim.selected_trajectory().unwrap().t_s(), 0.0),
+                Action::Clear => assert!(sim.trajectories().is_empty()),
+                Action::RemoveSelected => assert_eq!(sim.trajectories().len(), before_n - 1),
+                Action::Slower => assert!(sim.rate() < before_rate, "{label}"),
+                Action::Faster => assert!(sim.rate() > before_rate, "{label}"),
+                Action::ToggleUnwrapped => assert_ne!(view.unwrapped, before_view.unwrapped),
+                Action::ToggleDirectionField => {
+                    assert_ne!(view.direction_field, before_view.direction_field)
+                }
+                Action::TogglePresentation => {
+                    assert_ne!(view.presentation, before_view.presentation)
+                }
+                Action::NextBookmark | Action::PreviousBookmark | Action::CloseHelp => {
+                    // Without a lecture and with the help closed, nothing changes.
+                    assert_eq!(sim.is_running(), before_running, "{label}");
+                    assert_eq!(*view, before_view, "{label}");
+                }
+                Action::ToggleHelp => {
+                    h.get_by_label(KEYMAP[0].what);
+                }
+                Action::Preset(i) => assert_eq!(*sim.params(), Preset::ALL[i].params()),
+                Action::Egui => unreachable!("egui's own keys have no binding"),
+            }
+        }
+    }
+}
