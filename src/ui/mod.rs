@@ -29,7 +29,7 @@ use crate::physics::ParamField;
 
 /// What a screen reader (and a test's query) calls a combo box that shows only its value.
 pub fn combo_info(name: &str) -> eframe::egui::WidgetInfo {
-    eframe::egui::WidgetInfo::labeled(eframe::egui::WidgetType::ComboBox, true, name)
+    eframe::egui::WidgetInfo::labeled(eframe::egui::Role::ComboBox, true, name)
 }
 
 /// View options the user chose (persisted with the settings).
