@@ -9,6 +9,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{DEFAULT_DRIVEN_TOL, Format, Method, SimulateArgs};
+use super::output::StepChoice;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
@@ -36,7 +37,8 @@ pub struct DriveArgs {
     /// Ramp: final speed ω2_end [rad/s], in [-10000, 10000].
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2_end)]
     pub omega2_end: Option<f64>,
-    /// Ramp: duration T [s], in (0, 10000].
+    /// Ramp: duration T [s], in [0.001, 10000] (shorter ramps are too fast for the
+    /// integrators to resolve).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_ramp_s)]
     pub ramp_s: Option<f64>,
     /// Modulation: relative depth ε, in [0, 1).
@@ -179,7 +181,12 @@ pub(super) fn simulate_driven(
         }
         Method::Symplectic => {
             let dt = driven_step_s(&d, y0, args.dt)?;
-            super::output::check_symplectic_steps(args.t_end, dt)?;
+            let why = chosen_step_cause(&d, drive, y0);
+            let choice = match args.dt {
+                Some(_) => StepChoice::Given,
+                None => StepChoice::Chosen(&why),
+            };
+            super::output::check_symplectic_steps(args.t_end, dt, choice)?;
             integrate_driven_symplectic_samples(d, y0, args.t_end, n, dt, &mut samples);
         }
     }
@@ -211,6 +218,34 @@ pub(super) fn simulate_driven(
             Ok(out)
         }
     }
+}
+
+/// What made the chosen fixed step under a programme as small as it is: the programme's own
+/// rate (naming its flag as given: `--mod-omega Ω`, `--ramp-s T`) where that is the largest of
+/// the rates [`step_size::driven_rate_rad_per_s`] takes, else the stiffness or the orbit's speed.
+fn chosen_step_cause(d: &DrivenCoefficients, drive: Drive, y0: State) -> String {
+    let programme = drive.time_rate_rad_per_s();
+    let stiffness = d.stiffness_bound().sqrt();
+    let speed = d.top_speed_scale(y0);
+    let what = if programme >= stiffness && programme >= speed {
+        match drive {
+            Drive::Modulated {
+                omega_rad_per_s, ..
+            } => format!("the programme's rate, '--mod-omega {omega_rad_per_s}'"),
+            Drive::Ramp { duration_s, .. } => {
+                format!("the programme's rate π/T, '--ramp-s {duration_s}'")
+            }
+            Drive::Constant => "the programme's rate".to_owned(),
+        }
+    } else if stiffness >= speed {
+        "the stiffness of these parameters over the whole programme".to_owned()
+    } else {
+        "this orbit's speed".to_owned()
+    };
+    format!(
+        "1 ms split into equal sub-steps of h·ω = {} for {what}",
+        step_size::ACCURATE_H_OMEGA
+    )
 }
 
 /// The fixed step under a programme: `--dt` where given (refused beyond the largest accepted

@@ -8,7 +8,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{Format, Method, SimulateArgs};
-use super::output::json;
+use super::output::{StepChoice, json};
 use crate::physics::free_support::{
     DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
     invariant_drift, j2_allowed, parse_j2,
@@ -139,7 +139,13 @@ pub(super) fn simulate_free(
                 Some(dt) => dt,
                 None => LIVE_TICK_S / f64::from(free_substeps_per_tick(&free, &y0, LIVE_TICK_S)),
             };
-            super::output::check_symplectic_steps(args.t_end, dt)?;
+            let choice = match args.dt {
+                Some(_) => StepChoice::Given,
+                None => StepChoice::Chosen(
+                    "1 ms split into equal sub-steps for the stiffness and speed of this free motion",
+                ),
+            };
+            super::output::check_symplectic_steps(args.t_end, dt, choice)?;
             let converged =
                 integrate_free_symplectic_samples(free, y0, args.t_end, n, dt, &mut samples);
             if !converged {

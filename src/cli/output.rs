@@ -172,7 +172,13 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
         }
         Method::Symplectic => {
             let dt = symplectic_step_s(&c, y0, args)?;
-            check_symplectic_steps(args.t_end, dt)?;
+            let choice = match args.dt {
+                Some(_) => StepChoice::Given,
+                None => StepChoice::Chosen(
+                    "1 ms split into equal sub-steps for the stiffness of these parameters and this orbit's speed",
+                ),
+            };
+            check_symplectic_steps(args.t_end, dt, choice)?;
             integrate_symplectic_samples(c, y0, args.t_end, n, dt, &mut samples);
         }
     }
@@ -304,15 +310,39 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
     })
 }
 
-/// A fixed-step run of `t_end / dt` steps, at most [`MAX_SYMPLECTIC_STEPS`].
-pub(super) fn check_symplectic_steps(t_end_s: f64, dt_s: f64) -> Result<(), UsageError> {
-    if t_end_s / dt_s > MAX_SYMPLECTIC_STEPS {
-        return Err(UsageError(format!(
-            "error: invalid value for '--dt': t-end / dt = {:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed (raise --dt or lower --t-end)",
-            t_end_s / dt_s
-        )));
+/// Where a symplectic step came from: `--dt` as given, or chosen by the program (1 ms split
+/// into sub-steps) for a reason named in the error message.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum StepChoice<'a> {
+    /// `--dt` was given.
+    Given,
+    /// Chosen; the text says what made it this small ("the stiffness of these parameters").
+    Chosen(&'a str),
+}
+
+/// A fixed-step run of `t_end / dt` steps, at most [`MAX_SYMPLECTIC_STEPS`]; the error names
+/// the flag the user gave that is at fault: `--dt` where given (with the smallest step
+/// accepted for this `--t-end`), else `--t-end` (with the longest run accepted at the step
+/// chosen, and what made that step small).
+pub(super) fn check_symplectic_steps(
+    t_end_s: f64,
+    dt_s: f64,
+    choice: StepChoice<'_>,
+) -> Result<(), UsageError> {
+    let steps = t_end_s / dt_s;
+    if steps <= MAX_SYMPLECTIC_STEPS {
+        return Ok(());
     }
-    Ok(())
+    Err(UsageError(match choice {
+        StepChoice::Given => format!(
+            "error: invalid value '{dt_s}' for '--dt <S>': t-end / dt = {steps:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed, so with '--t-end {t_end_s}' the step must be at least {:e} s (or lower --t-end, or use '--method adaptive')",
+            t_end_s / MAX_SYMPLECTIC_STEPS
+        ),
+        StepChoice::Chosen(why) => format!(
+            "error: invalid value '{t_end_s}' for '--t-end <S>': the symplectic step chosen here is {dt_s:e} s ({why}), so t-end / step = {steps:e} steps; at most {MAX_SYMPLECTIC_STEPS:e} allowed: '--t-end' at most {:e} s here (or use '--method adaptive')",
+            MAX_SYMPLECTIC_STEPS * dt_s
+        ),
+    }))
 }
 
 /// Every sample finite, else the time where the fixed-step integration diverged.

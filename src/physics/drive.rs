@@ -18,6 +18,12 @@ use super::{Coefficients, ParamField, Params, State, parse_finite};
 
 /// Longest ramp [s].
 pub const MAX_RAMP_S: f64 = 1.0e4;
+/// Shortest ramp [s]. A ramp of T seconds has ω2' up to 1.5 |ω2_end − ω2| / T and ω2'' up to
+/// 6 |ω2_end − ω2| / T²: the integrators must resolve the time T (the live one takes steps of
+/// h ≤ 0.1 T/π, DOP853 needs steps below T). Shorter ramps failed (DOP853's step underflows
+/// at T = 1e-300: "step size too small") or took the live simulation u32::MAX sub-steps a tick;
+/// 1 ms is also the app's tick, and the shortest value the app's typed box clamps to.
+pub const MIN_RAMP_S: f64 = 1.0e-3;
 /// Largest modulation frequency Ω [rad/s].
 pub const MAX_MOD_OMEGA_RAD_PER_S: f64 = 1.0e4;
 
@@ -34,7 +40,7 @@ pub enum Drive {
     Ramp {
         /// Final speed ω2_end [rad/s], in the range of [`ParamField::Omega2`].
         omega2_end_rad_per_s: f64,
-        /// Duration T [s], in (0, [`MAX_RAMP_S`]].
+        /// Duration T [s], in [[`MIN_RAMP_S`], [`MAX_RAMP_S`]].
         duration_s: f64,
     },
     /// ω2(t) = ω2 (1 + ε sin Ω t).
@@ -80,7 +86,7 @@ impl DriveField {
                 let r = ParamField::Omega2.range();
                 (r.min..=r.max).contains(&value)
             }
-            Self::RampDuration => value > 0.0 && value <= MAX_RAMP_S,
+            Self::RampDuration => (MIN_RAMP_S..=MAX_RAMP_S).contains(&value),
             Self::ModDepth => (0.0..1.0).contains(&value),
             Self::ModOmega => value > 0.0 && value <= MAX_MOD_OMEGA_RAD_PER_S,
         }
@@ -90,7 +96,7 @@ impl DriveField {
     pub fn allowed(self) -> String {
         match self {
             Self::Omega2End => ParamField::Omega2.allowed(),
-            Self::RampDuration => format!("allowed range is (0, {MAX_RAMP_S}] s"),
+            Self::RampDuration => format!("allowed range is [{MIN_RAMP_S}, {MAX_RAMP_S}] s"),
             Self::ModDepth => "allowed range is [0, 1) (relative)".to_string(),
             Self::ModOmega => {
                 format!("allowed range is (0, {MAX_MOD_OMEGA_RAD_PER_S}] rad/s")
