@@ -61,8 +61,8 @@ pub enum View {
 /// `snapshot`'s arguments.
 #[derive(Debug, Args)]
 pub struct SnapshotArgs {
-    /// Output PNG file.
-    #[arg(long, value_name = "FILE.png")]
+    /// Output PNG file (a name that starts with '-' is a file name here).
+    #[arg(long, value_name = "FILE.png", allow_hyphen_values = true)]
     pub out: std::path::PathBuf,
     /// What to render.
     #[arg(long, value_enum, default_value_t = View::App)]
@@ -411,6 +411,24 @@ pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
         ParamField::M => "--m",
         ParamField::X0 => "--x0",
     }
+}
+
+/// A sweep's ends in order, `from` < `to`, else the one wording every sweep (`bifurcation`'s
+/// `--from`/`--to`, `atlas`' `--x-from`/`--x-to` and `--y-from`/`--y-to`) refuses it with:
+/// "invalid value 'TO' for 'TO_FLAG <V>': must be greater than FROM_FLAG (FROM)".
+pub(super) fn check_ascending(
+    from_flag: &str,
+    from: f64,
+    to_flag: &str,
+    to_value_name: &str,
+    to: f64,
+) -> Result<(), super::UsageError> {
+    if from < to {
+        return Ok(());
+    }
+    Err(super::UsageError(format!(
+        "error: invalid value '{to}' for '{to_flag} <{to_value_name}>': must be greater than {from_flag} ({from})"
+    )))
 }
 
 /// A whole number in [min, max] (as [`parse_count`] reads them, any lower bound).

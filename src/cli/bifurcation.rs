@@ -69,12 +69,7 @@ pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<Str
             )));
         }
     }
-    if args.from >= args.to {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--to <Y>': must be greater than --from ({})",
-            args.to, args.from
-        )));
-    }
+    super::args::check_ascending("--from", args.from, "--to", "Y", args.to)?;
     let sweep = ParamSweep::new(*params, field).map_err(sweep_error)?;
     let n = usize::try_from(args.samples)
         .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
