@@ -112,10 +112,12 @@ impl Coefficients {
     pub fn from_params(p: &Params) -> Self {
         let f = ShapeFactors::of(p);
         let w2 = p.omega2_rad_per_s() * p.omega2_rad_per_s();
+        // `+ 0.0`: a product of zeros with a negative factor (a < 0 with e = 0, N < 0 with
+        // ω2 = 0, a = −0.0) is −0.0; the coefficient is zero, without a sign.
         Self {
-            k_g: p.g_m_per_s2() * f.geometric_per_m,
-            k_c: w2 * f.n / f.d,
-            k_a: w2 * p.a_m() * f.geometric_per_m,
+            k_g: p.g_m_per_s2() * f.geometric_per_m + 0.0,
+            k_c: w2 * f.n / f.d + 0.0,
+            k_a: w2 * p.a_m() * f.geometric_per_m + 0.0,
         }
     }
 
@@ -158,13 +160,15 @@ impl Coefficients {
 
     /// The paper's λ = k_g / k_c (dimensionless); `None` where k_c vanishes.
     pub fn lambda(&self) -> Option<f64> {
-        self.omega_sq().map(|k_c| self.k_g / k_c)
+        // `+ 0.0`: 0 / (k_c < 0) is −0.0 (e = 0 or β = 0 with N < 0); λ is then plain 0.
+        self.omega_sq().map(|k_c| self.k_g / k_c + 0.0)
     }
 
     /// The paper's ψ = k_a / k_c (dimensionless, corrected: physics.md §2);
     /// `None` where k_c vanishes.
     pub fn psi(&self) -> Option<f64> {
-        self.omega_sq().map(|k_c| self.k_a / k_c)
+        // `+ 0.0`: 0 / (k_c < 0) is −0.0; ψ is then plain 0.
+        self.omega_sq().map(|k_c| self.k_a / k_c + 0.0)
     }
 
     /// Coefficients from the paper's Ω², λ, ψ: k_c = Ω², k_g = λ Ω², k_a = ψ Ω².

@@ -406,7 +406,7 @@ impl ReducedSystem {
         if constant || self.scale_j == 0.0 {
             return;
         }
-        for &phi in roots.as_slice() {
+        for &phi in self.exact_symmetric_roots(roots, zero).as_slice() {
             let e = self.equilibrium_at(phi);
             self.equilibria.push(e);
         }
@@ -421,6 +421,36 @@ impl ReducedSystem {
             }
         }
         self.separatrix_energies[..self.separatrix_count].sort_by(f64::total_cmp);
+    }
+
+    /// With a = 0, U_eff is even in φ (Jzz and z_C are), so U_eff' is odd and vanishes exactly
+    /// at 0 and −π: those roots are listed exactly there, in place of any the search found
+    /// within rounding of them (bisection ends anywhere in the band where U_eff' rounds to
+    /// 0 or changes sign, e.g. at 3.4e-64 for 0). Other parameters: the roots as found.
+    fn exact_symmetric_roots(&self, found: PeriodicRoots, zero: f64) -> PeriodicRoots {
+        if self.support.params().a_m() != 0.0 {
+            return found;
+        }
+        let mut out = PeriodicRoots::default();
+        let exact = [-PI, 0.0];
+        for x in exact {
+            out.push(x);
+        }
+        for &r in found.as_slice() {
+            let at_exact = exact.iter().any(|&x| {
+                let d = wrap_angle(r - x);
+                // The same root where U_eff' stays at rounding level between them.
+                d.abs() <= 1e-3
+                    && [0.25, 0.5, 0.75, 1.0]
+                        .iter()
+                        .all(|&w| self.u_eff_d1(x + w * d).abs() <= zero)
+            });
+            if !at_exact {
+                out.push(r);
+            }
+        }
+        out.sort();
+        out
     }
 
     /// The relative equilibrium at a root φ* of U_eff'.

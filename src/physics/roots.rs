@@ -163,11 +163,46 @@ impl TrigPoly2 {
             };
         }
         let roots = &mut roots[..n_clusters];
+        if self.is_odd() {
+            self.exact_odd_roots(roots, noise);
+        }
         roots.sort_by(|x, y| x.phi_rad.total_cmp(&y.phi_rad));
         for &root in roots.iter() {
+            // Two clusters taken to the same exact root are one root.
+            if let Some(last) = out.len.checked_sub(1).map(|i| &mut out.roots[i])
+                && last.phi_rad == root.phi_rad
+            {
+                last.multiplicity = last.multiplicity.saturating_add(root.multiplicity);
+                continue;
+            }
             out.push(root);
         }
         out
+    }
+
+    /// Whether f is odd, f = sin φ (b1 + 2 b2 cos φ) (a0 = a1 = a2 = 0: V' where k_a = 0).
+    fn is_odd(&self) -> bool {
+        self.a0 == 0.0 && self.a1 == 0.0 && self.a2 == 0.0
+    }
+
+    /// For an odd f, 0 and −π are exact roots: a cluster that is the same root as one of them
+    /// (f within rounding between) is reported exactly there, not at the midpoint of the
+    /// points Newton's method stopped at (at a triple root, the pitchfork, these spread over
+    /// ~1e-9 rad and need not straddle it symmetrically).
+    fn exact_odd_roots(&self, roots: &mut [TrigRoot], noise: f64) {
+        for root in roots.iter_mut() {
+            for exact in [0.0, -PI] {
+                let d = wrap_angle(root.phi_rad - exact);
+                let (lo, hi) = if d < 0.0 {
+                    (exact + d, exact)
+                } else {
+                    (exact, exact + d)
+                };
+                if d.abs() <= 1e-3 && self.same_root(lo, hi, noise) {
+                    root.phi_rad = exact;
+                }
+            }
+        }
     }
 
     /// Newton's method on f from `start`; `Some(root)` if it converges to a point where f
@@ -346,4 +381,42 @@ fn polynomial_root_args(coeffs: &[Complex; 5], out: &mut [f64; 4]) -> usize {
         *o = zk.arg();
     }
     degree
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// V' = k_g sin φ − (k_c/2) sin 2φ (k_a = 0): 0 and −π exactly, also at and beside the
+    /// pitchfork k_g = k_c, where 0 is a triple root and Newton's points spread round it.
+    #[test]
+    fn an_odd_polynomial_has_its_roots_at_0_and_minus_pi_exactly() {
+        let k_c: f64 = 64.00000000000016;
+        for k_g in [
+            k_c,
+            k_c.next_up(),
+            k_c.next_down(),
+            k_c * (1.0 + 1e-10),
+            45.3,
+            70.0,
+        ] {
+            let f = TrigPoly2 {
+                a0: 0.0,
+                a1: -0.0,
+                b1: k_g,
+                a2: 0.0,
+                b2: -0.5 * k_c,
+            };
+            let roots = f.roots();
+            let phis: Vec<f64> = roots.as_slice().iter().map(|r| r.phi_rad).collect();
+            assert!(phis.contains(&0.0), "k_g = {k_g}: {phis:?}");
+            assert_eq!(phis[0], -PI, "k_g = {k_g}: {phis:?}");
+            // Nothing else within rounding of 0: the other roots (past the pitchfork) are
+            // ±acos(k_g/k_c), well apart.
+            assert!(
+                phis.iter().all(|&p| p == 0.0 || p == -PI || p.abs() > 1e-6),
+                "k_g = {k_g}: {phis:?}"
+            );
+        }
+    }
 }
