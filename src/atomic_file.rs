@@ -7,18 +7,65 @@
 //! before the rename, or the [`AtomicFile`] is dropped without [`AtomicFile::commit`], the
 //! temporary file is removed and the target is untouched.
 //!
+//! Every temporary file not yet renamed or removed is listed ([`remove_pending`]): the command
+//! line's Ctrl-C (and SIGTERM, SIGHUP) handler removes them before the process ends, so an
+//! interrupted command leaves neither a partial file nor its temporary file.
+//!
 //! Limits, by design: the new file gets fresh permissions (the old file's mode is not copied);
 //! a symbolic link at the target is replaced by the file, not followed; a process killed by a
-//! signal between creating and renaming leaves its hidden temporary file
-//! (`.NAME.PID-N.tmp`) behind.
+//! signal it cannot handle (SIGKILL) between creating and renaming leaves its hidden temporary
+//! file (`.NAME.PID-N.tmp`) behind.
 
 use std::fs::{File, OpenOptions};
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::{Mutex, MutexGuard, PoisonError};
 
 /// Distinguishes the temporary files of one process.
 static NEXT_TEMP: AtomicU64 = AtomicU64::new(0);
+
+/// The temporary files of this process not yet renamed over their targets nor removed.
+/// Held while a temporary file is renamed, so that [`remove_pending`] sees each either
+/// before its rename (and removes it) or after (and leaves the complete target).
+static PENDING: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// The list of pending temporary files (a panic elsewhere while it was held leaves a list
+/// that is still right: every change to it is one push or one removal).
+fn pending() -> MutexGuard<'static, Vec<PathBuf>> {
+    PENDING.lock().unwrap_or_else(PoisonError::into_inner)
+}
+
+/// Drops `temp` from the pending list.
+fn forget(list: &mut Vec<PathBuf>, temp: &Path) {
+    list.retain(|p| p != temp);
+}
+
+/// Removes every pending temporary file of this process (those of [`AtomicFile`]s neither
+/// committed nor dropped yet), and returns the list's lock: whoever ends the process on an
+/// interrupt holds it until the end, so that no file is created or renamed after this.
+/// Returns how many files were removed with the guard.
+pub fn remove_pending() -> (usize, MutexGuard<'static, Vec<PathBuf>>) {
+    remove_pending_where(|_| true)
+}
+
+/// [`remove_pending`] for the temporary files that `which` selects (the tests' own).
+fn remove_pending_where(
+    which: impl Fn(&Path) -> bool,
+) -> (usize, MutexGuard<'static, Vec<PathBuf>>) {
+    let mut list = pending();
+    let mut removed = 0;
+    list.retain(|temp| {
+        if !which(temp) {
+            return true;
+        }
+        if std::fs::remove_file(temp).is_ok() {
+            removed += 1;
+        }
+        false
+    });
+    (removed, list)
+}
 
 /// Tries of fresh temporary names before giving up (another process would have to hold them).
 const TEMP_NAME_TRIES: u32 = 16;
@@ -48,8 +95,11 @@ impl AtomicFile {
             temp_name.push(format!(".{}-{n}.tmp", std::process::id()));
             let temp = dir.join(temp_name);
             // `create_new`: never open (and so never clobber) a file that is already there.
+            // Listed as pending from before it exists until it is renamed or removed.
+            let mut list = pending();
             match OpenOptions::new().write(true).create_new(true).open(&temp) {
                 Ok(file) => {
+                    list.push(temp.clone());
                     return Ok(Self {
                         target: target.to_path_buf(),
                         temp,
@@ -76,7 +126,21 @@ impl AtomicFile {
         let Some(writer) = self.writer.take() else {
             return Err(io::Error::other("the file was already committed"));
         };
-        let result = finish(writer).and_then(|()| std::fs::rename(&self.temp, &self.target));
+        let result = finish(writer).and_then(|()| {
+            let mut list = pending();
+            if !list.contains(&self.temp) {
+                // Removed by `remove_pending` (the process is being interrupted).
+                return Err(io::Error::new(
+                    io::ErrorKind::Interrupted,
+                    "interrupted: the temporary file was removed",
+                ));
+            }
+            let renamed = std::fs::rename(&self.temp, &self.target);
+            if renamed.is_ok() {
+                forget(&mut list, &self.temp);
+            }
+            renamed
+        });
         if let Err(e) = result {
             // `remove_temp` reports its own failure inside the returned error.
             return Err(self.remove_temp(e));
@@ -87,6 +151,12 @@ impl AtomicFile {
     /// Removes the temporary file after `cause`; returns `cause`, with the removal's own
     /// failure added to its message if the file could not be removed.
     fn remove_temp(&self, cause: io::Error) -> io::Error {
+        let mut list = pending();
+        if !list.contains(&self.temp) {
+            // Already removed (an interrupt).
+            return cause;
+        }
+        forget(&mut list, &self.temp);
         match std::fs::remove_file(&self.temp) {
             Ok(()) => cause,
             Err(e) => io::Error::new(
@@ -123,7 +193,11 @@ impl Drop for AtomicFile {
             drop(writer);
             // Nothing can be returned from `drop`; the error that made the caller abandon the
             // file is the one it reports, and a leftover hidden file is all that can remain.
-            let _ = std::fs::remove_file(&self.temp);
+            let mut list = pending();
+            if list.contains(&self.temp) {
+                forget(&mut list, &self.temp);
+                let _ = std::fs::remove_file(&self.temp);
+            }
         }
     }
 }
@@ -224,6 +298,35 @@ mod tests {
         assert!(!err.to_string().is_empty());
         assert_eq!(entries(&dir), ["figure.png"]);
         assert_eq!(std::fs::read(target.join("inside")).unwrap(), b"kept");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn pending_temporary_files_are_removed_on_an_interrupt() {
+        // What the Ctrl-C handler does: every file being written loses its temporary file,
+        // a committed one is kept, and a commit after the interrupt writes nothing.
+        let dir = scratch("interrupt");
+        let done = dir.join("done.csv");
+        write_atomically(&done, b"complete").unwrap();
+        let mut a = AtomicFile::create(&dir.join("a.csv")).unwrap();
+        a.write_all(b"half").unwrap();
+        let b = AtomicFile::create(&dir.join("b.svg")).unwrap();
+        assert_eq!(
+            entries(&dir).len(),
+            3,
+            "two temporary files beside done.csv"
+        );
+        // Only this test's files: the other tests of this process run beside it.
+        let (removed, guard) = remove_pending_where(|p| p.starts_with(&dir));
+        drop(guard);
+        assert_eq!(removed, 2);
+        assert_eq!(entries(&dir), ["done.csv"]);
+        let err = a.commit().unwrap_err();
+        assert_eq!(err.kind(), io::ErrorKind::Interrupted);
+        drop(b);
+        assert_eq!(entries(&dir), ["done.csv"]);
+        assert_eq!(std::fs::read(&done).unwrap(), b"complete");
+        assert!(!pending().iter().any(|p| p.starts_with(&dir)));
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

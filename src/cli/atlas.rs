@@ -5,11 +5,14 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{flag_of, parse_any_finite, parse_count, parse_motion_param};
+use super::progress::Progress;
 use crate::physics::regime::atlas_parallel;
 use crate::physics::{ParamField, Params, Regime, linspace};
 
 /// Most grid values along one axis.
 pub const MAX_AXIS_SAMPLES: u64 = 4096;
+/// Rows classified between two updates of the progress bar (at least one per core).
+const ROWS_PER_BLOCK: usize = 8;
 
 /// `atlas`'s arguments.
 #[derive(Debug, Args)]
@@ -75,6 +78,7 @@ fn axis(
     to: f64,
     n: u64,
     flags: [&str; 2],
+    value_name: &str,
 ) -> Result<Vec<f64>, UsageError> {
     let range = field.range();
     for (flag, v) in flags.into_iter().zip([from, to]) {
@@ -85,12 +89,7 @@ fn axis(
             )));
         }
     }
-    if from >= to {
-        return Err(UsageError(format!(
-            "error: invalid value '{to}' for '{}': must be above {} = {from}",
-            flags[1], flags[0]
-        )));
-    }
+    super::args::check_ascending(flags[0], from, flags[1], value_name, to)?;
     // n ≤ MAX_AXIS_SAMPLES: fits usize.
     Ok(linspace(from, to, n as usize))
 }
@@ -108,6 +107,7 @@ pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageEr
         args.x_to,
         args.nx,
         ["--x-from", "--x-to"],
+        "X",
     )?;
     let ys = axis(
         args.y,
@@ -115,13 +115,24 @@ pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageEr
         args.y_to,
         args.ny,
         ["--y-from", "--y-to"],
+        "Y",
     )?;
-    let cells = atlas_parallel(params, args.x, &xs, args.y, &ys).map_err(|e| {
-        UsageError(format!(
-            "error: invalid value for '{}': {e}",
-            flag_of(e.field, true)
-        ))
-    })?;
+    // Rows a few at a time (each cell is classified on its own: the grid is the same), so
+    // that the progress bar moves.
+    let progress = Progress::new("atlas", (xs.len() * ys.len()) as u64, "cells");
+    let rows_per_block = ROWS_PER_BLOCK.max(crate::physics::parallel::available_threads());
+    let mut cells = Vec::with_capacity(xs.len() * ys.len());
+    for rows in ys.chunks(rows_per_block) {
+        let block = atlas_parallel(params, args.x, &xs, args.y, rows).map_err(|e| {
+            UsageError(format!(
+                "error: invalid value for '{}': {e}",
+                flag_of(e.field, true)
+            ))
+        })?;
+        progress.inc(block.len() as u64);
+        cells.extend(block);
+    }
+    drop(progress);
     let grid = |f: &dyn Fn(&Regime) -> u8| -> Vec<Vec<u8>> {
         cells
             .chunks(xs.len())

@@ -14,6 +14,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::parse_motion_param;
+use super::progress::Progress;
 use crate::app::Settings;
 use crate::app::offscreen::{self, AppPicture};
 use crate::atomic_file::AtomicFile;
@@ -43,8 +44,8 @@ pub struct FigureArgs {
     #[arg(long, value_name = "K", default_value = "1", allow_hyphen_values = true, value_parser = parse_scale)]
     pub scale: u32,
     /// Output file: FILE.svg (the figure), FILE.png (the app's pixels) or FILE.csv (its
-    /// data: see --data).
-    #[arg(long, value_name = "FILE")]
+    /// data: see --data). A name that starts with '-' is a file name here (`--out -.svg`).
+    #[arg(long, value_name = "FILE", allow_hyphen_values = true)]
     pub out: PathBuf,
     /// Width of the figure [px = SVG user units], in [240, 8192].
     #[arg(long, value_name = "PX", default_value = "800", allow_hyphen_values = true, value_parser = parse_size)]
@@ -88,11 +89,16 @@ pub struct FigureArgs {
     /// modulated (PNG, or its points as CSV).
     #[command(flatten)]
     pub drive: super::drive::DriveArgs,
-    /// poincare: starts along φ' = 0, in [2, 200] (default 24).
+    /// poincare: starts along φ' = 0 (default 24, as the app's view). Its points (FILE.csv)
+    /// take `gyrorotor poincare`'s limits: [1, 1000]. The picture (FILE.png) is the app's
+    /// view, which draws [2, 200] (its slider's range).
     #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = parse_starts)]
-    pub starts: Option<usize>,
-    /// poincare: periods sampled per start, in [10, 5000] (default 300; starts × periods at
-    /// most 200000).
+    pub starts: Option<u64>,
+    /// poincare: periods sampled per start (default 300, as the app's view). Its points
+    /// (FILE.csv) take `gyrorotor poincare`'s limits: [1, 100000], starts × periods at most
+    /// 1000000, periods × 2π/Ω at most 1e5 s. The picture (FILE.png) is the app's view, which
+    /// draws [10, 5000] periods and at most 200000 points (its sliders' ranges: the points it
+    /// redraws every frame).
     #[arg(long, value_name = "K", allow_hyphen_values = true, value_parser = parse_periods)]
     pub periods: Option<u64>,
 }
@@ -305,13 +311,11 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         super::drive::driven(params, drive)?;
     }
     let section = cli_view == CliView::AppOnly(ViewKind::Poincare);
-    if section && !matches!(drive, crate::physics::Drive::Modulated { .. }) {
-        return Err(needs_modulation());
-    }
     only("--starts", args.starts.is_some(), section, "poincare")?;
     only("--periods", args.periods.is_some(), section, "poincare")?;
+    // The view's ranges, then '--drive modulated', then the section's size.
     let poincare_counts = if section {
-        Some(section_counts(args)?)
+        Some(section_counts(args, drive, true)?)
     } else {
         None
     };
@@ -396,7 +400,10 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     if let Some(n) = args.trajectory {
         sim.apply(Intent::Select(n));
     }
-    run_for(&mut sim, args.t);
+    {
+        let progress = Progress::new("figure: simulating", ticks_for(&sim, args.t), "ticks");
+        run_for_with(&mut sim, args.t, |n| progress.inc(n));
+    }
     let data = match format {
         Format::Csv => Some(args.data.unwrap_or(view.default_data())),
         Format::Svg | Format::Png => None,
@@ -448,22 +455,51 @@ fn needs_modulation() -> UsageError {
     )
 }
 
-/// `--starts` and `--periods` of the view poincare (its defaults where not given), at most
-/// [`crate::ui::poincare::MAX_POINTS`] points.
-fn section_counts(args: &FigureArgs) -> Result<(usize, u64), UsageError> {
-    use crate::ui::poincare::{DEFAULT_PERIODS, DEFAULT_STARTS, MAX_POINTS};
-    let counts = (
-        args.starts.unwrap_or(DEFAULT_STARTS),
-        args.periods.unwrap_or(DEFAULT_PERIODS),
-    );
-    let points = counts.0 as u64 * counts.1;
-    if points > MAX_POINTS {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--periods <K>': starts × periods = {points} points; at most {MAX_POINTS} allowed",
-            counts.1
-        )));
+/// `--starts` and `--periods` of the view poincare (the view's defaults where not given).
+/// Its points (`--out FILE.csv`) take `gyrorotor poincare`'s limits
+/// ([`super::poincare::check_section_size`]); its picture (`--out FILE.png`) is the app's
+/// view, whose ranges are its sliders' ([`crate::ui::poincare::STARTS_RANGE`],
+/// [`crate::ui::poincare::PERIODS_RANGE`], [`crate::ui::poincare::MAX_POINTS`]: what it
+/// redraws every frame), so a picture outside them is refused with the reason.
+fn section_counts(
+    args: &FigureArgs,
+    drive: crate::physics::Drive,
+    picture: bool,
+) -> Result<(usize, u64), UsageError> {
+    use crate::ui::poincare::{
+        DEFAULT_PERIODS, DEFAULT_STARTS, MAX_POINTS, PERIODS_RANGE, STARTS_RANGE,
+    };
+    let starts = args.starts.unwrap_or(DEFAULT_STARTS as u64);
+    let periods = args.periods.unwrap_or(DEFAULT_PERIODS);
+    if picture {
+        let refuse = |flag: &str, value: u64, allowed: String| {
+            Err(UsageError(format!(
+                "error: invalid value '{value}' for '{flag}': the picture (.png) is the app's Poincaré view, which draws {allowed} (its sliders' ranges: the points it redraws every frame); its points as --out FILE.csv, or `gyrorotor poincare`, take more"
+            )))
+        };
+        let (s_min, s_max) = (STARTS_RANGE.0 as u64, STARTS_RANGE.1 as u64);
+        if !(s_min..=s_max).contains(&starts) {
+            return refuse("--starts <N>", starts, format!("[{s_min}, {s_max}] starts"));
+        }
+        if !(PERIODS_RANGE.0..=PERIODS_RANGE.1).contains(&periods) {
+            return refuse(
+                "--periods <K>",
+                periods,
+                format!("[{}, {}] periods", PERIODS_RANGE.0, PERIODS_RANGE.1),
+            );
+        }
+        if starts * periods > MAX_POINTS {
+            return refuse(
+                "--periods <K>",
+                periods,
+                format!("at most {MAX_POINTS} points (starts × periods)"),
+            );
+        }
     }
-    Ok(counts)
+    let period_s = drive.period_s().ok_or_else(needs_modulation)?;
+    super::poincare::check_section_size(starts, periods, period_s)?;
+    // starts ≤ MAX_STARTS (1000): fits usize.
+    Ok((starts as usize, periods))
 }
 
 /// `figure poincare --out FILE.csv`: the view's section (its starts along φ' = 0, its
@@ -495,7 +531,7 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
         return Err(needs_modulation());
     }
     let d = super::drive::driven(params, drive)?;
-    let (starts, periods) = section_counts(args)?;
+    let (starts, periods) = section_counts(args, drive, false)?;
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
     let options = crate::physics::integrators::AdaptiveOptions::with_tolerance(
@@ -508,9 +544,13 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
         options,
     )
     .map_err(|e| UsageError(format!("error: cannot compute the section: {e}")))?;
+    let progress = Progress::new("figure poincare", starts as u64 * periods, "points");
     while !job.is_complete() {
+        let before = job.points_done();
         job.work(usize::MAX);
+        progress.inc((job.points_done() - before) as u64);
     }
+    drop(progress);
     if let Some((i, e)) = job.error() {
         return Err(UsageError(format!(
             "error: integration failed for start {i} ({e})"
@@ -537,6 +577,11 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
 /// Runs the live simulation for `t_s` seconds: ⌊t_s / DT_S⌉ ticks, in frames as the app
 /// takes them (each within its frame budget; the motion does not depend on the frames).
 pub fn run_for(sim: &mut Sim, t_s: f64) {
+    run_for_with(sim, t_s, |_| {});
+}
+
+/// [`run_for`], reporting the ticks of each frame to `done_ticks` (the progress bar).
+fn run_for_with(sim: &mut Sim, t_s: f64, mut done_ticks: impl FnMut(u64)) {
     if sim.trajectories().is_empty() {
         return;
     }
@@ -545,7 +590,18 @@ pub fn run_for(sim: &mut Sim, t_s: f64) {
     let mut done = 0;
     while done < ticks {
         let ask = (ticks - done).min(MAX_STEPS_PER_FRAME);
-        done += sim.advance(ask as f64 * DT_S);
+        let taken = sim.advance(ask as f64 * DT_S);
+        done_ticks(taken);
+        done += taken;
+    }
+}
+
+/// The ticks [`run_for`] takes for `t_s` seconds (none without trajectories).
+fn ticks_for(sim: &Sim, t_s: f64) -> u64 {
+    if sim.trajectories().is_empty() {
+        0
+    } else {
+        (t_s / DT_S).round() as u64
     }
 }
 
@@ -567,15 +623,12 @@ fn parse_view(s: &str) -> Result<CliView, String> {
         })
 }
 
-fn parse_starts(s: &str) -> Result<usize, String> {
-    use crate::ui::poincare::STARTS_RANGE;
-    // Within [2, 200]: exact.
-    super::args::parse_whole_in(s, STARTS_RANGE.0 as u64, STARTS_RANGE.1 as u64).map(|n| n as usize)
+fn parse_starts(s: &str) -> Result<u64, String> {
+    super::poincare::parse_starts(s)
 }
 
 fn parse_periods(s: &str) -> Result<u64, String> {
-    use crate::ui::poincare::PERIODS_RANGE;
-    super::args::parse_whole_in(s, PERIODS_RANGE.0, PERIODS_RANGE.1)
+    super::poincare::parse_periods(s)
 }
 
 fn parse_scale(s: &str) -> Result<u32, String> {

@@ -12,6 +12,7 @@ mod free_support;
 mod output;
 mod period_energy;
 mod poincare;
+mod progress;
 mod snapshot;
 
 use std::ffi::OsString;
@@ -23,6 +24,7 @@ use clap::error::ErrorKind;
 
 pub use args::{Cli, Command, Format, Method, ParamArgs};
 pub use figure::{FigureArgs, InitialConditions, MAX_FIGURE_T_S, run_for};
+pub use progress::INTERRUPTED_STATUS;
 
 /// What the command line asks for, once parsed and computed.
 #[derive(Debug)]
@@ -69,7 +71,10 @@ where
     match cli.command {
         None if cli.params.is_empty() => Ok(Outcome::OpenApp(crate::app::Start::Restore)),
         None => Ok(Outcome::OpenApp(crate::app::Start::At(params))),
-        Some(command) => output::execute(&command, &params).map(Outcome::Print),
+        Some(command) => {
+            progress::install_interrupt_handler();
+            output::execute(&command, &params).map(Outcome::Print)
+        }
     }
 }
 

@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::parse_count;
+use super::progress::Progress;
 use crate::physics::period_energy::{DEFAULT_SAMPLES, MAX_SAMPLES};
 use crate::physics::{Coefficients, FamilyKind, PhasePortrait};
 
@@ -59,6 +60,9 @@ pub(super) fn period_energy(
     let n = usize::try_from(args.samples)
         .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
     let portrait = PhasePortrait::new(c);
+    let families = portrait.orbit_families();
+    // Family by family: the samples of one family are one piece of work.
+    let progress = Progress::new("period-energy", (families.len() * n) as u64, "samples");
     let out = PeriodEnergyOut {
         separatrix_energies: portrait.separatrix_energies.as_slice().to_vec(),
         small_oscillation_periods: portrait
@@ -71,25 +75,29 @@ pub(super) fn period_energy(
                 })
             })
             .collect(),
-        families: portrait
-            .orbit_families()
+        families: families
             .iter()
-            .map(|f| FamilyOut {
-                kind: f.kind,
-                center_phi: f.center_phi_rad,
-                direction: f.direction,
-                energy_min: f.energy_min,
-                energy_max: f.energy_max,
-                samples: portrait
+            .map(|f| {
+                let samples = portrait
                     .period_energy_samples(f, n)
                     .iter()
                     .map(|s| SampleOut {
                         energy: s.energy,
                         period_s: s.period_s,
                     })
-                    .collect(),
+                    .collect();
+                progress.inc(n as u64);
+                FamilyOut {
+                    kind: f.kind,
+                    center_phi: f.center_phi_rad,
+                    direction: f.direction,
+                    energy_min: f.energy_min,
+                    energy_max: f.energy_max,
+                    samples,
+                }
             })
             .collect(),
     };
+    drop(progress);
     super::output::json(&out)
 }

@@ -8,8 +8,9 @@ use serde::Serialize;
 use super::UsageError;
 use super::args::{MAX_T_END_S, parse_whole_in};
 use super::drive::{driven, parse_mod_depth, parse_mod_omega};
-use crate::physics::integrators::AdaptiveOptions;
-use crate::physics::poincare::{section_starts, stroboscopic_section};
+use super::progress::Progress;
+use crate::physics::integrators::{AdaptiveError, AdaptiveOptions};
+use crate::physics::poincare::{SectionRun, section_starts};
 use crate::physics::{Drive, Params, State};
 
 /// Most starts.
@@ -18,6 +19,8 @@ pub const MAX_STARTS: u64 = 1000;
 pub const MAX_PERIODS: u64 = 100_000;
 /// Most points in all (starts × periods).
 pub const MAX_POINTS: u64 = 1_000_000;
+/// Integrator steps of one start between two updates of the progress bar.
+const STEPS_PER_UPDATE: u64 = 4096;
 
 /// `poincare`'s arguments.
 #[derive(Debug, Args)]
@@ -40,12 +43,6 @@ pub struct PoincareArgs {
     pub tol: f64,
 }
 
-fn parse_starts(s: &str) -> Result<u64, String> {
-    parse_whole_in(s, 1, MAX_STARTS)
-}
-fn parse_periods(s: &str) -> Result<u64, String> {
-    parse_whole_in(s, 1, MAX_PERIODS)
-}
 fn parse_tol(s: &str) -> Result<f64, String> {
     crate::physics::parse_in_range(s, 1e-14, 1e-2, "(relative)")
 }
@@ -73,14 +70,39 @@ struct PoincareOut {
     points: Vec<PointOut>,
 }
 
-pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, UsageError> {
-    if args.starts * args.periods > MAX_POINTS {
+/// The size of a section (`poincare`, and `figure poincare --out FILE.csv`, which takes the
+/// same limits): starts × periods at most [`MAX_POINTS`], periods × `period_s` at most
+/// [`MAX_T_END_S`]. (Starts and periods are each in range already: their flags' parsers.)
+pub(super) fn check_section_size(
+    starts: u64,
+    periods: u64,
+    period_s: f64,
+) -> Result<(), UsageError> {
+    if starts * periods > MAX_POINTS {
         return Err(UsageError(format!(
-            "error: invalid value '{}' for '--periods <K>': starts × periods = {} points; at most {MAX_POINTS} allowed (lower --starts or --periods)",
-            args.periods,
-            args.starts * args.periods
+            "error: invalid value '{periods}' for '--periods <K>': starts × periods = {} points; at most {MAX_POINTS} allowed (lower --starts or --periods)",
+            starts * periods
         )));
     }
+    let span_s = periods as f64 * period_s;
+    if span_s > MAX_T_END_S {
+        return Err(UsageError(format!(
+            "error: invalid value '{periods}' for '--periods <K>': periods × 2π/Ω = {span_s:e} s; at most {MAX_T_END_S:e} s allowed (lower --periods or raise --mod-omega)"
+        )));
+    }
+    Ok(())
+}
+
+/// `--starts`: a whole number in [1, [`MAX_STARTS`]].
+pub(super) fn parse_starts(s: &str) -> Result<u64, String> {
+    parse_whole_in(s, 1, MAX_STARTS)
+}
+/// `--periods`: a whole number in [1, [`MAX_PERIODS`]].
+pub(super) fn parse_periods(s: &str) -> Result<u64, String> {
+    parse_whole_in(s, 1, MAX_PERIODS)
+}
+
+pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, UsageError> {
     let d = driven(
         params,
         Drive::Modulated {
@@ -89,21 +111,28 @@ pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, U
         },
     )?;
     let period_s = std::f64::consts::TAU / args.mod_omega;
-    let span_s = args.periods as f64 * period_s;
-    if span_s > MAX_T_END_S {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--periods <K>': periods × 2π/Ω = {span_s:e} s; at most {MAX_T_END_S:e} s allowed (lower --periods or raise --mod-omega)",
-            args.periods
-        )));
-    }
+    check_section_size(args.starts, args.periods, period_s)?;
     // starts ≤ MAX_STARTS: fits usize.
     let starts = section_starts(args.starts as usize);
     let options = AdaptiveOptions::with_tolerance(args.tol);
-    let sections = crate::physics::parallel::map_each(&starts, 2, |&start| {
-        let mut points: Vec<State> = Vec::with_capacity(args.periods as usize);
-        stroboscopic_section(d, start, period_s, args.periods, options, &mut points)
-            .map(|()| points)
-    });
+    let progress = Progress::new("poincare", args.starts * args.periods, "points");
+    let sections = crate::physics::parallel::map_each(
+        &starts,
+        2,
+        |&start| -> Result<Vec<State>, AdaptiveError> {
+            let mut points: Vec<State> = Vec::with_capacity(args.periods as usize);
+            // The section of one start, in pieces for the progress bar (the same points as at
+            // once: `SectionRun` steps towards each sample time whatever the pieces).
+            let mut run = SectionRun::new(d, start, period_s, args.periods, options)?;
+            while !run.is_complete() {
+                let before = points.len();
+                run.advance(STEPS_PER_UPDATE, &mut points)?;
+                progress.inc((points.len() - before) as u64);
+            }
+            Ok(points)
+        },
+    );
+    drop(progress);
     let mut points = Vec::with_capacity((args.starts * args.periods) as usize);
     for (i, section) in sections.into_iter().enumerate() {
         let section = section.map_err(|e| {

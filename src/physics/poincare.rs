@@ -2,10 +2,12 @@
 //! speed of physics.md §9): the state (φ, φ') sampled once per period of the drive,
 //! t_k = k · 2π/Ω, k = 1 … K, φ wrapped into [−π, π) (the phase space is a cylinder).
 //!
-//! Each start is integrated by DOP853 (error control, dense output at the sample times)
-//! towards t_K, so its steps do not depend on where the sampling falls, nor on how a caller
-//! splits the run into pieces ([`SectionRun::advance`]): a section computed in slices over
-//! many frames is the one computed at once.
+//! Each start is integrated by DOP853 (error control) period by period: every step is taken
+//! towards the next sample time t_k and the last one lands on it exactly, so sample k is the
+//! integrator's own state there (no interpolation), and the steps up to t_k depend on nothing
+//! after it: the k-th point is the same whatever the number of periods asked for, and
+//! whatever how a caller splits the run into pieces ([`SectionRun::advance`]): a section
+//! computed in slices over many frames is the one computed at once.
 
 use std::f64::consts::{PI, TAU};
 
@@ -53,11 +55,11 @@ impl<F: EquationOfMotion> SectionRun<F> {
     /// Takes up to `max_steps` integrator steps (at least one where any is left), appending
     /// every sample reached to `out` (φ wrapped); returns the steps taken.
     pub fn advance(&mut self, max_steps: u64, out: &mut Vec<State>) -> Result<u64, AdaptiveError> {
-        let t_final = self.sample_time_s(self.periods);
         let mut taken = 0;
         while self.next <= self.periods {
             let t_k = self.sample_time_s(self.next);
             if self.solver.t_s() >= t_k {
+                // Stepped towards t_k, the last step ended on it exactly: the state itself.
                 let y = self.solver.dense_state(t_k);
                 out.push(State::new(wrap_angle(y.phi_rad), y.dphi_rad_per_s));
                 self.next += 1;
@@ -66,7 +68,8 @@ impl<F: EquationOfMotion> SectionRun<F> {
             if taken >= max_steps.max(1) {
                 break;
             }
-            self.solver.step(t_final)?;
+            // Never past the next sample: what follows t_k cannot change the steps before it.
+            self.solver.step(t_k)?;
             taken += 1;
         }
         Ok(taken)
