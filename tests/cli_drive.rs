@@ -174,12 +174,12 @@ fn bad_drive_input_names_the_flag_and_the_range() {
         (
             with(&["--drive", "ramp", "--omega2-end", "30", "--ramp-s", "0"]),
             "--ramp-s",
-            "(0, 10000] s",
+            "[0.001, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--omega2-end", "30", "--ramp-s", "1e5"]),
             "--ramp-s",
-            "(0, 10000] s",
+            "[0.001, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--omega2-end", "2e4", "--ramp-s", "1"]),
@@ -243,7 +243,7 @@ fn bad_drive_input_names_the_flag_and_the_range() {
         (
             with(&["--drive", "ramp", "--omega2-end", "30"]),
             "--ramp-s",
-            "(0, 10000] s",
+            "[0.001, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--ramp-s", "3"]),
@@ -554,4 +554,131 @@ fn reactions_under_a_programme_and_with_a_free_support() {
         "-1",
     ]);
     assert!(err.contains("--t"), "{err}");
+}
+
+/// Sample k of the section is the same whatever the number of periods asked for (issue 18):
+/// each start is integrated period by period, landing on every sample time.
+#[test]
+fn a_section_point_does_not_depend_on_the_run_s_length() {
+    let section = |periods: &str| {
+        json(&[
+            "poincare",
+            "--a",
+            "0.0005",
+            "--mod-depth",
+            "0.2",
+            "--mod-omega",
+            "30",
+            "--starts",
+            "2",
+            "--periods",
+            periods,
+        ])["points"]
+            .as_array()
+            .unwrap()
+            .clone()
+    };
+    let short = section("2");
+    let long = section("10");
+    let longer = section("37");
+    assert_eq!(short.len(), 4);
+    for start in 0..2 {
+        for k in 0..2 {
+            let p = &short[start * 2 + k];
+            for (other, periods) in [(&long, 10), (&longer, 37)] {
+                let q = &other[start * periods + k];
+                assert_eq!(p["start"], q["start"]);
+                // Bit for bit: the numbers' shortest decimal forms are the same.
+                assert_eq!(
+                    p["phi"].to_string(),
+                    q["phi"].to_string(),
+                    "start {start}, k {k}"
+                );
+                assert_eq!(p["dphi"].to_string(), q["dphi"].to_string());
+            }
+        }
+        for k in 0..10 {
+            assert_eq!(
+                long[start * 10 + k],
+                longer[start * 37 + k],
+                "start {start}, k {k}"
+            );
+        }
+    }
+}
+
+/// `figure poincare --out FILE.csv` takes `poincare`'s limits (the README's two starts and
+/// two periods included) and gives its points; a picture outside the app view's ranges is
+/// refused with the reason.
+#[test]
+fn figure_poincare_csv_takes_the_command_s_limits() {
+    let dir = common::cli::scratch_dir("section-limits");
+    let base = ["--a", "0.0005", "--mod-depth", "0.2", "--mod-omega", "30"];
+    for (starts, periods) in [("2", "2"), ("1", "3"), ("1000", "1")] {
+        let csv = dir.join(format!("s{starts}-{periods}.csv"));
+        let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+        args.extend(base);
+        args.extend(["--starts", starts, "--periods", periods, "--out"]);
+        args.push(csv.to_str().unwrap());
+        json(&args);
+        let mut args = vec!["poincare", "--starts", starts, "--periods", periods];
+        args.extend(base);
+        let points = json(&args)["points"].as_array().unwrap().clone();
+        let text = std::fs::read_to_string(&csv).unwrap();
+        let rows: Vec<Vec<&str>> = text
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').collect())
+            .collect();
+        assert_eq!(rows.len(), points.len());
+        for (r, p) in rows.iter().zip(&points) {
+            assert_eq!(r[3].parse::<f64>().unwrap(), num(&p["phi"]), "bit for bit");
+            assert_eq!(r[4].parse::<f64>().unwrap(), num(&p["dphi"]));
+        }
+    }
+    // The same bounds as `poincare`, the same words.
+    let csv = dir.join("bad.csv");
+    let csv = csv.to_str().unwrap();
+    for (extra, flag, allowed) in [
+        (["--starts", "1001"], "--starts", "[1, 1000]"),
+        (["--periods", "0"], "--periods", "[1, 100000]"),
+        (["--periods", "5000"], "--periods", "at most 1000000"),
+    ] {
+        let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+        args.extend(base);
+        args.extend(extra);
+        if flag == "--periods" && extra[1] == "5000" {
+            args.extend(["--starts", "1000"]);
+        }
+        args.extend(["--out", csv]);
+        let err = refused(&args);
+        assert!(
+            err.contains(flag) && err.contains(allowed),
+            "{args:?}: {err}"
+        );
+    }
+    // The picture is the app's view: its ranges, and why.
+    let png = dir.join("few.png");
+    let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+    args.extend(base);
+    args.extend([
+        "--starts",
+        "2",
+        "--periods",
+        "2",
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    let err = refused(&args);
+    assert!(
+        err.contains("'--periods <K>'")
+            && err.contains("[10, 5000] periods")
+            && err.contains("--out FILE.csv"),
+        "{err}"
+    );
+    assert_eq!(
+        common::cli::dir_entries(&dir),
+        ["s1-3.csv", "s1000-1.csv", "s2-2.csv"]
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -316,3 +316,285 @@ fn every_output_is_consistent_with_itself() {
         assert_eq!(v["potential_constant"] == true, n == 0, "{args:?}: {v}");
     }
 }
+
+// Issue 18, §6: the command line.
+
+/// The step chosen by the program is not the user's `--dt`: a run too long for it names
+/// `--t-end` (with the longest accepted) and what made the step small (`--mod-omega`).
+#[test]
+fn a_run_too_long_for_the_chosen_step_names_what_the_user_gave() {
+    let err = refused(&[
+        "simulate",
+        "--drive",
+        "modulated",
+        "--mod-depth",
+        "0.5",
+        "--mod-omega",
+        "10000",
+        "--phi0",
+        "0.1",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "100000",
+        "--method",
+        "symplectic",
+    ]);
+    assert!(
+        err.starts_with("error: invalid value '100000' for '--t-end <S>'"),
+        "{err}"
+    );
+    assert!(err.contains("'--mod-omega 10000'"), "{err}");
+    assert!(!err.contains("--dt"), "no --dt was given: {err}");
+    // The bound: t-end at most 1e9 steps of the chosen step (1 ms in 100 sub-steps here:
+    // h·ω = 0.1 at Ω = 1e4 rad/s).
+    let bound: f64 = err
+        .split("'--t-end' at most ")
+        .nth(1)
+        .and_then(|rest| rest.split(' ').next())
+        .and_then(|v| v.parse().ok())
+        .unwrap_or_else(|| panic!("no bound in {err}"));
+    let step = 1e-3 / (1e-3 * 1e4 / 0.1_f64).ceil();
+    assert!(
+        (bound - 1e9 * step).abs() <= 1e-9 * bound,
+        "{bound} vs {step}"
+    );
+    // Stiff parameters at constant speed: the stiffness, not a flag of the programme.
+    let err = refused(&[
+        "simulate",
+        "--omega2",
+        "10000",
+        "--beta-deg",
+        "90",
+        "--phi0",
+        "0.1",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "1e5",
+        "--method",
+        "symplectic",
+    ]);
+    assert!(
+        err.contains("'--t-end <S>'") && err.contains("stiffness"),
+        "{err}"
+    );
+    // A given --dt is named, with the smallest step accepted for this --t-end.
+    let err = refused(&[
+        "simulate",
+        "--phi0",
+        "0.1",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "1000",
+        "--method",
+        "symplectic",
+        "--dt",
+        "1e-7",
+    ]);
+    assert!(
+        err.starts_with("error: invalid value '0.0000001' for '--dt <S>'")
+            || err.starts_with("error: invalid value '1e-7' for '--dt <S>'"),
+        "{err}"
+    );
+    assert!(err.contains("at least 1e-6 s"), "{err}");
+}
+
+/// A ramp shorter than the integrators resolve is refused naming `--ramp-s` and its range;
+/// the shortest accepted ramp, at the largest speed change, integrates with either method.
+#[test]
+fn the_shortest_ramp_is_one_the_integrators_resolve() {
+    let ramp = |ramp_s: &str, method: &str| {
+        run(&[
+            "simulate",
+            "--omega2",
+            "-10000",
+            "--drive",
+            "ramp",
+            "--omega2-end",
+            "10000",
+            "--ramp-s",
+            ramp_s,
+            "--phi0",
+            "0.1",
+            "--dphi0",
+            "0",
+            "--t-end",
+            "0.01",
+            "--samples",
+            "3",
+            "--method",
+            method,
+        ])
+    };
+    for tiny in ["1e-300", "1e-4", "0.000999"] {
+        let err = refused(&[
+            "simulate",
+            "--drive",
+            "ramp",
+            "--omega2-end",
+            "50",
+            "--ramp-s",
+            tiny,
+            "--phi0",
+            "0.1",
+            "--dphi0",
+            "0",
+            "--t-end",
+            "1",
+        ]);
+        assert!(
+            err.starts_with(&format!(
+                "error: invalid value '{tiny}' for '--ramp-s <S>': out of range; allowed range is [0.001, 10000] s"
+            )),
+            "{err}"
+        );
+    }
+    for method in ["adaptive", "symplectic"] {
+        let out = ramp("0.001", method);
+        assert!(
+            out.status.success(),
+            "{method}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let last = &v["samples"][2];
+        assert_eq!(num(&last["omega2"]), 10000.0, "{method}: after the ramp");
+        assert!(num(&last["phi"]).is_finite() && num(&last["dphi"]).is_finite());
+    }
+}
+
+/// A file name that starts with '-' is a file name after `--out` (figure and snapshot).
+#[test]
+fn an_out_file_may_start_with_a_hyphen() {
+    let dir = common::cli::scratch_dir("hyphen-out");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_gyrorotor"))
+        .current_dir(&dir)
+        .args(["figure", "phase-plane", "--t", "0", "--out", "-.svg"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(v["out"], "-.svg");
+    assert!(
+        std::fs::read_to_string(dir.join("-.svg"))
+            .unwrap()
+            .starts_with("<svg")
+    );
+    assert_eq!(common::cli::dir_entries(&dir), ["-.svg"]);
+    // snapshot takes it as its file too: the error is the width's, not '-x'.
+    let err = refused(&["snapshot", "--out", "-x.png", "--width", "1"]);
+    assert!(err.contains("'--width <PX>'"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// Sweeps whose ends are the wrong way round: one wording, `bifurcation`'s and `atlas`'.
+#[test]
+fn reversed_sweep_ends_have_one_wording() {
+    let err = refused(&[
+        "atlas", "--x", "omega2", "--x-from", "80", "--x-to", "0", "--y", "a", "--y-from", "-0.02",
+        "--y-to", "0.02",
+    ]);
+    assert_eq!(
+        err.trim_end(),
+        "error: invalid value '0' for '--x-to <X>': must be greater than --x-from (80)"
+    );
+    let err = refused(&[
+        "atlas", "--x", "omega2", "--x-from", "0", "--x-to", "80", "--y", "a", "--y-from", "0.02",
+        "--y-to", "0.02",
+    ]);
+    assert_eq!(
+        err.trim_end(),
+        "error: invalid value '0.02' for '--y-to <Y>': must be greater than --y-from (0.02)"
+    );
+    let err = refused(&[
+        "bifurcation",
+        "--param",
+        "omega2",
+        "--from",
+        "40",
+        "--to",
+        "30",
+    ]);
+    assert_eq!(
+        err.trim_end(),
+        "error: invalid value '30' for '--to <Y>': must be greater than --from (40)"
+    );
+}
+
+/// What is exactly zero is printed as 0: λ = k_g/k_c with k_g = 0 and k_c < 0 is not −0.0;
+/// the equilibria sin φ = 0 of a symmetric portrait (k_a = 0) are exactly 0 and −π, also at
+/// the pitchfork itself; and so are the free support's relative equilibria with a = 0.
+#[test]
+fn exact_zeros_are_printed_as_zero() {
+    let out = run(&["equilibria", "--e", "0", "--beta-deg", "0"]);
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(
+        !text.contains("-0.0,") && !text.contains("-0.0\n"),
+        "{text}"
+    );
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    assert!(num(&v["coefficients"]["k_c"]) < 0.0);
+    assert_eq!(v["coefficients"]["lambda"].to_string(), "0.0");
+    assert_eq!(v["coefficients"]["psi"].to_string(), "0.0");
+    // a < 0 with e = 0: k_a = ω2² a · 0.
+    let v = json(&["equilibria", "--e", "0", "--a", "-0.01"]);
+    assert_eq!(v["coefficients"]["k_a"].to_string(), "0.0");
+
+    // The figure eight's pitchfork: a triple root at 0, exactly there.
+    let v = json(&["equilibria", "--omega2", "33.65651836049064"]);
+    let eq = v["equilibria"].as_array().unwrap();
+    let phis: Vec<f64> = eq.iter().map(|e| num(&e["phi"])).collect();
+    assert_eq!(phis, [-std::f64::consts::PI, 0.0], "{eq:?}");
+    assert_eq!(eq[1]["kind"], "degenerate");
+    assert_eq!(eq[1]["phi"].to_string(), "0.0");
+    // Beside it (10 ulps off on either side) still exactly 0.
+    for omega2 in ["33.656518360490675", "33.6565183604906"] {
+        let v = json(&["equilibria", "--omega2", omega2]);
+        let phis: Vec<f64> = v["equilibria"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| num(&e["phi"]))
+            .collect();
+        assert!(phis.contains(&0.0), "{omega2}: {phis:?}");
+        assert!(
+            phis.iter().all(|p| *p == 0.0 || p.abs() > 1e-6),
+            "{omega2}: {phis:?}"
+        );
+    }
+
+    // The free support, a = 0: 0 and −π are relative equilibria, exactly.
+    for args in [
+        vec!["equilibria", "--support", "free"],
+        vec!["equilibria", "--support", "free", "--j2", "0"],
+        vec![
+            "equilibria",
+            "--support",
+            "free",
+            "--preset",
+            "heavy-pendulum",
+        ],
+    ] {
+        let v = json(&args);
+        let phis: Vec<f64> = v["relative_equilibria"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| num(&e["phi"]))
+            .collect();
+        assert!(
+            phis.contains(&0.0) && phis.contains(&-std::f64::consts::PI),
+            "{args:?}: {phis:?}"
+        );
+        assert!(
+            phis.iter().all(|p| *p == 0.0 || p.abs() > 1e-6),
+            "{args:?}: {phis:?}"
+        );
+    }
+}
