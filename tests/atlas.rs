@@ -182,7 +182,10 @@ fn atlas_bad_input_names_the_flag() {
         let err = String::from_utf8(out.stderr).unwrap();
         assert_eq!(err.trim_end().lines().count(), 1, "{err}");
         assert!(err.contains(flag), "{args:?}: {err}");
-        assert!(err.contains("allowed") || err.contains("above"), "{err}");
+        assert!(
+            err.contains("allowed") || err.contains("greater than"),
+            "{err}"
+        );
     }
     let mut nx = base.to_vec();
     nx.extend_from_slice(&["--nx", "1"]);

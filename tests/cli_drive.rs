@@ -174,12 +174,12 @@ fn bad_drive_input_names_the_flag_and_the_range() {
         (
             with(&["--drive", "ramp", "--omega2-end", "30", "--ramp-s", "0"]),
             "--ramp-s",
-            "[0.001, 10000] s",
+            "[1e-8, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--omega2-end", "30", "--ramp-s", "1e5"]),
             "--ramp-s",
-            "[0.001, 10000] s",
+            "[1e-8, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--omega2-end", "2e4", "--ramp-s", "1"]),
@@ -243,7 +243,7 @@ fn bad_drive_input_names_the_flag_and_the_range() {
         (
             with(&["--drive", "ramp", "--omega2-end", "30"]),
             "--ramp-s",
-            "[0.001, 10000] s",
+            "[1e-8, 10000] s",
         ),
         (
             with(&["--drive", "ramp", "--ramp-s", "3"]),

@@ -421,14 +421,14 @@ fn the_shortest_ramp_is_one_the_integrators_resolve() {
             "--dphi0",
             "0",
             "--t-end",
-            "0.01",
+            "0.001",
             "--samples",
             "3",
             "--method",
             method,
         ])
     };
-    for tiny in ["1e-300", "1e-4", "0.000999"] {
+    for tiny in ["1e-300", "1e-9", "9.99e-9"] {
         let err = refused(&[
             "simulate",
             "--drive",
@@ -446,13 +446,13 @@ fn the_shortest_ramp_is_one_the_integrators_resolve() {
         ]);
         assert!(
             err.starts_with(&format!(
-                "error: invalid value '{tiny}' for '--ramp-s <S>': out of range; allowed range is [0.001, 10000] s"
+                "error: invalid value '{tiny}' for '--ramp-s <S>': out of range; allowed range is [1e-8, 10000] s"
             )),
             "{err}"
         );
     }
     for method in ["adaptive", "symplectic"] {
-        let out = ramp("0.001", method);
+        let out = ramp("1e-8", method);
         assert!(
             out.status.success(),
             "{method}: {}",

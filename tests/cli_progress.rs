@@ -8,7 +8,7 @@ mod common;
 
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 use common::cli::{dir_entries, run, scratch_dir};
 
@@ -108,8 +108,9 @@ fn without_a_terminal_long_commands_write_nothing_on_stderr() {
 
 /// Waits until `dir` holds a temporary file (`.NAME.PID-N.tmp`), at most `limit`.
 fn wait_for_temp_file(child: &mut Child, dir: &Path, limit: Duration) {
-    let start = Instant::now();
-    loop {
+    let poll = Duration::from_millis(20);
+    // Counted in polls (clippy.toml bans std::time::Instant, which panics on wasm32).
+    for _ in 0..=limit.as_millis() / poll.as_millis() {
         if dir_entries(dir).iter().any(|n| n.ends_with(".tmp")) {
             return;
         }
@@ -117,9 +118,20 @@ fn wait_for_temp_file(child: &mut Child, dir: &Path, limit: Duration) {
             child.try_wait().unwrap().is_none(),
             "the command ended before writing"
         );
-        assert!(start.elapsed() < limit, "no temporary file in {dir:?}");
-        std::thread::sleep(Duration::from_millis(20));
+        std::thread::sleep(poll);
     }
+    panic!("no temporary file in {dir:?} after {limit:?}");
+}
+
+/// Whether this test process ignores signal `number` (then so does every child it starts):
+/// `SigIgn` of /proc/self/status.
+fn ignored_here(number: i32) -> bool {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find_map(|l| l.strip_prefix("SigIgn:"))
+        .and_then(|m| u64::from_str_radix(m.trim(), 16).ok())
+        .is_some_and(|mask| mask & (1 << (number - 1)) != 0)
 }
 
 /// Sends `signal` (INT, TERM) to the child and waits for it.
@@ -138,7 +150,13 @@ fn an_interrupted_figure_leaves_no_partial_or_temporary_file() {
     let old = dir.join("old.csv");
     std::fs::write(&old, "the old file\n").unwrap();
     // Exit status 128 + the signal's number, as a shell reports a process it killed.
-    for (signal, status, target) in [("INT", 130, "new.csv"), ("TERM", 143, "old.csv")] {
+    for (signal, number, target) in [("INT", 2, "new.csv"), ("TERM", 15, "old.csv")] {
+        if ignored_here(number) {
+            // Run in the background of a shell (or under nohup for TERM): the command
+            // inherits the signal ignored, and keeps it so (the test below).
+            eprintln!("SIG{signal} is ignored by this test process: not sent");
+            continue;
+        }
         let out = dir.join(target);
         // A section of 200 000 points: about ten seconds, computed after the temporary file
         // beside the target is created (the place is checked first).
@@ -165,9 +183,8 @@ fn an_interrupted_figure_leaves_no_partial_or_temporary_file() {
             .unwrap();
         wait_for_temp_file(&mut child, &dir, Duration::from_secs(30));
         std::thread::sleep(Duration::from_millis(100));
-        let status_code = status;
         let status = interrupt(&mut child, signal);
-        assert_eq!(status.code(), Some(status_code), "{signal}: {status:?}");
+        assert_eq!(status.code(), Some(128 + number), "{signal}: {status:?}");
         let mut stderr = String::new();
         std::io::Read::read_to_string(&mut child.stderr.take().unwrap(), &mut stderr).unwrap();
         assert_eq!(stderr, "error: interrupted\n", "{signal}");

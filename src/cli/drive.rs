@@ -37,7 +37,7 @@ pub struct DriveArgs {
     /// Ramp: final speed ω2_end [rad/s], in [-10000, 10000].
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2_end)]
     pub omega2_end: Option<f64>,
-    /// Ramp: duration T [s], in [0.001, 10000] (shorter ramps are too fast for the
+    /// Ramp: duration T [s], in [1e-8, 10000] (shorter ramps are too fast for the
     /// integrators to resolve).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_ramp_s)]
     pub ramp_s: Option<f64>,

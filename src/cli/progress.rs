@@ -119,7 +119,12 @@ pub(super) fn install_interrupt_handler() {
 /// n − 1 for signal n); `None` where it cannot be read (not Linux).
 #[cfg(unix)]
 fn ignored_signals() -> Option<u64> {
-    let status = std::fs::read_to_string("/proc/self/status").ok()?;
+    sig_ign_mask(&std::fs::read_to_string("/proc/self/status").ok()?)
+}
+
+/// The `SigIgn:` mask of a /proc/PID/status text (hexadecimal).
+#[cfg(unix)]
+fn sig_ign_mask(status: &str) -> Option<u64> {
     let mask = status.lines().find_map(|l| l.strip_prefix("SigIgn:"))?;
     u64::from_str_radix(mask.trim(), 16).ok()
 }
@@ -141,15 +146,16 @@ fn interrupted(signal: i32) -> ! {
 mod tests {
     use super::*;
 
-    #[cfg(target_os = "linux")]
+    #[cfg(unix)]
     #[test]
     fn the_ignored_signals_are_read() {
-        // The test harness ignores none of these three (a shell's background job would
-        // ignore SIGINT, `nohup` SIGHUP).
-        let mask = ignored_signals().unwrap();
-        for s in [1, 2, 15] {
-            assert_eq!(mask & (1 << (s - 1)), 0, "signal {s}");
-        }
+        // As `nohup` leaves it (SIGHUP, bit 0) in a shell's background job (SIGINT, SIGQUIT:
+        // bits 1, 2).
+        let status = "Name:\tgyrorotor\nSigBlk:\t0000000000000000\nSigIgn:\t0000000000000007\nSigCgt:\t0000000000004000\n";
+        assert_eq!(sig_ign_mask(status), Some(0b111));
+        assert_eq!(sig_ign_mask("Name:\tx\n"), None);
+        #[cfg(target_os = "linux")]
+        assert!(ignored_signals().is_some());
     }
 
     #[test]

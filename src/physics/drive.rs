@@ -18,12 +18,15 @@ use super::{Coefficients, ParamField, Params, State, parse_finite};
 
 /// Longest ramp [s].
 pub const MAX_RAMP_S: f64 = 1.0e4;
-/// Shortest ramp [s]. A ramp of T seconds has ω2' up to 1.5 |ω2_end − ω2| / T and ω2'' up to
-/// 6 |ω2_end − ω2| / T²: the integrators must resolve the time T (the live one takes steps of
-/// h ≤ 0.1 T/π, DOP853 needs steps below T). Shorter ramps failed (DOP853's step underflows
-/// at T = 1e-300: "step size too small") or took the live simulation u32::MAX sub-steps a tick;
-/// 1 ms is also the app's tick, and the shortest value the app's typed box clamps to.
-pub const MIN_RAMP_S: f64 = 1.0e-3;
+/// Shortest ramp [s]: 10 ns. A ramp of T seconds has ω2' up to 1.5 |ω2_end − ω2| / T, so both
+/// integrators must resolve the time T. DOP853 lands on T and steps within it, and resolves
+/// it far below this (the motion converges to the impulse limit as T → 0: φ(1 s) of the
+/// default disc ramped to 50 rad/s differs by 2.6e-8 rad between T = 1e-8 s and 1e-10 s), but
+/// its step underflows between T = 1e-150 and 1e-200 s ("step size too small" at 1e-300).
+/// The live fixed step resolves it with h·π/T ≤ 0.1, i.e. 3.1e6 sub-steps a 1 ms tick at
+/// T = 1e-8 s (a tick spread over some 30 frames, `sim::MAX_SUBSTEPS_PER_FRAME`), and could
+/// not below 7.3e-12 s (more than u32::MAX sub-steps a tick).
+pub const MIN_RAMP_S: f64 = 1.0e-8;
 /// Largest modulation frequency Ω [rad/s].
 pub const MAX_MOD_OMEGA_RAD_PER_S: f64 = 1.0e4;
 
@@ -96,7 +99,7 @@ impl DriveField {
     pub fn allowed(self) -> String {
         match self {
             Self::Omega2End => ParamField::Omega2.allowed(),
-            Self::RampDuration => format!("allowed range is [{MIN_RAMP_S}, {MAX_RAMP_S}] s"),
+            Self::RampDuration => format!("allowed range is [{MIN_RAMP_S:e}, {MAX_RAMP_S}] s"),
             Self::ModDepth => "allowed range is [0, 1) (relative)".to_string(),
             Self::ModOmega => {
                 format!("allowed range is (0, {MAX_MOD_OMEGA_RAD_PER_S}] rad/s")
