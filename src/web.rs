@@ -1,7 +1,8 @@
 //! The WebAssembly front end: starts the same app on the page's canvas, restores the state
 //! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
 //! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`, `export()`; see the
-//! README), saves exports as downloads and opens lecture files (picked or dropped), and replaces
+//! README), saves exports as downloads and opens lecture files (picked or dropped), draws the
+//! canvas at the device's pixels with the layout in CSS pixels ([`fit_canvas`]), and replaces
 //! the loading message with a readable one when the app cannot start or stops on a panic.
 
 use std::cell::RefCell;
@@ -27,6 +28,14 @@ pub const STATUS_ID: &str = "gyrorotor_status";
 const ADDRESS_EVERY_S: f64 = 0.25;
 /// Most warnings `state()` keeps (the newest).
 const MAX_WARNINGS: usize = 50;
+/// The canvas' attribute that caps its device pixels per CSS pixel where the browser draws
+/// WebGL/WebGPU with the CPU (SwiftShader): a positive number (`index.html` gives 1).
+pub const SOFTWARE_RATIO_ATTRIBUTE: &str = "data-software-max-pixel-ratio";
+/// That cap where the attribute is absent or not a positive number: on a software rasterizer
+/// the time of a frame grows with the pixels drawn (3.3× at devicePixelRatio 2, 6.7× at 3,
+/// measured; README "High-density screens"), so there the picture is drawn at CSS pixels
+/// and the browser scales it up; the layout is in CSS pixels either way.
+const SOFTWARE_MAX_PIXELS_PER_CSS_PX: f32 = 1.0;
 
 /// What the page's scripts see, updated every frame, and what they asked for.
 #[derive(Default)]
@@ -35,7 +44,9 @@ struct Shared {
     state: Option<ScriptState>,
     /// The panels' rectangles at the last frame [egui points].
     layout: Layout,
-    /// CSS pixels per egui point.
+    /// CSS pixels per egui point: egui's zoom factor, as eframe maps the pointer (a point is
+    /// `zoom_factor` CSS pixels once the canvas is drawn at `devicePixelRatio`,
+    /// [`fit_canvas`]).
     css_px_per_point: f64,
     /// `set()` calls not yet applied.
     commands: Vec<SetCommand>,
@@ -63,6 +74,11 @@ fn push_warnings(shared: &mut Shared, warnings: Vec<String>) {
 struct WebApp {
     app: GyrorotorApp,
     shared: SharedRef,
+    /// The page's canvas (eframe draws into it; [`fit_canvas`] sizes its backing store).
+    canvas: web_sys::HtmlCanvasElement,
+    /// Whether the browser draws with the CPU (the canvas' pixels are then capped,
+    /// [`SOFTWARE_RATIO_ATTRIBUTE`]).
+    software: bool,
     frames: u64,
     /// The query string last written to the address bar, and when [egui time, s].
     written_query: Option<String>,
@@ -113,6 +129,30 @@ impl WebApp {
 }
 
 impl eframe::App for WebApp {
+    /// Draws the canvas at the device's pixels and lays the app out in CSS pixels, whatever
+    /// size eframe gave the canvas ([`fit_canvas`]).
+    fn raw_input_hook(&mut self, ctx: &egui::Context, raw_input: &mut egui::RawInput) {
+        let cap = if self.software {
+            software_cap(&self.canvas)
+        } else {
+            f32::INFINITY
+        };
+        let Some(pixels_per_css_px) = fit_canvas(&self.canvas, cap) else {
+            return;
+        };
+        // As eframe does it (`canvas_size_in_points`), from the canvas as it now is: a point is
+        // `zoom_factor` CSS pixels, which is how eframe maps the pointer and touches.
+        let pixels_per_point = ctx.zoom_factor() * pixels_per_css_px;
+        let size =
+            egui::vec2(self.canvas.width() as f32, self.canvas.height() as f32) / pixels_per_point;
+        raw_input.screen_rect = Some(egui::Rect::from_min_size(egui::Pos2::ZERO, size));
+        raw_input
+            .viewports
+            .entry(egui::ViewportId::ROOT)
+            .or_default()
+            .native_pixels_per_point = Some(pixels_per_css_px);
+    }
+
     fn logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
         self.frame_start_ms = now_ms();
         let (commands, exports, files) = {
@@ -455,6 +495,56 @@ fn web_options() -> eframe::WebOptions {
     }
 }
 
+/// Sizes the canvas' backing store to its CSS size times the page's `devicePixelRatio` (at
+/// most `max_pixels_per_css_px`), and returns the device pixels per CSS pixel it is drawn at;
+/// `None` where the page has no size or ratio to go by (eframe's sizing then stays).
+///
+/// eframe 0.37 sizes the canvas from the `ResizeObserver`'s `devicePixelContentBoxSize` but
+/// takes its pixels per point from `devicePixelRatio`. Where the two disagree — Chromium's
+/// device emulation (DevTools' device mode, CDP's `Emulation.setDeviceMetricsOverride`, which
+/// Playwright's `deviceScaleFactor` uses) reports that box in CSS pixels while
+/// `devicePixelRatio` is 2 or 3 — the canvas kept its CSS size in pixels, egui laid the app
+/// out in a window of 1/devicePixelRatio the size and drew it that many times too large, and
+/// the pointer (CSS pixels / zoom factor) landed at 1/devicePixelRatio of what was drawn.
+/// Where eframe's size is the product to within the browser's pixel snapping, it stays.
+fn fit_canvas(canvas: &web_sys::HtmlCanvasElement, max_pixels_per_css_px: f32) -> Option<f32> {
+    let ratio = web_sys::window()?.device_pixel_ratio() as f32;
+    if !(ratio.is_finite() && ratio > 0.0) {
+        return None;
+    }
+    let scale = ratio.min(max_pixels_per_css_px);
+    // The canvas has no border or padding (web/style.css): its box is its content box.
+    let rect = canvas.get_bounding_client_rect();
+    let css = [rect.width() as f32, rect.height() as f32];
+    if !css.iter().all(|&c| c.is_finite() && c > 0.0) {
+        return None;
+    }
+    let wanted = css.map(|c| (c * scale).round() as u32);
+    let have = [canvas.width(), canvas.height()];
+    // Snapping to device pixels may differ from the rounded product by a pixel or so.
+    let snapping = scale.ceil() as u32 + 1;
+    if have
+        .iter()
+        .zip(wanted)
+        .any(|(&h, w)| h.abs_diff(w) > snapping)
+    {
+        canvas.set_width(wanted[0]);
+        canvas.set_height(wanted[1]);
+    }
+    Some(scale)
+}
+
+/// The device pixels per CSS pixel a software rasterizer draws the canvas at, at most: the
+/// canvas' [`SOFTWARE_RATIO_ATTRIBUTE`] (read each frame: a page or a test may change it),
+/// else [`SOFTWARE_MAX_PIXELS_PER_CSS_PX`].
+fn software_cap(canvas: &web_sys::HtmlCanvasElement) -> f32 {
+    canvas
+        .get_attribute(SOFTWARE_RATIO_ATTRIBUTE)
+        .and_then(|text| text.trim().parse::<f32>().ok())
+        .filter(|cap| cap.is_finite() && *cap > 0.0)
+        .unwrap_or(SOFTWARE_MAX_PIXELS_PER_CSS_PX)
+}
+
 /// Starts the app on the page's canvas (called by the wasm binary's `main`).
 pub fn start() {
     wasm_bindgen_futures::spawn_local(async {
@@ -489,6 +579,7 @@ pub fn start() {
         let runner = eframe::WebRunner::new();
         install_panic_overlay();
         let app_shared = Rc::clone(&shared);
+        let app_canvas = canvas.clone();
         let result = runner
             .start(
                 canvas,
@@ -500,6 +591,9 @@ pub fn start() {
                     let lecture = cc.storage.and_then(|s| s.get_string(LECTURE_KEY));
                     app.restore_lecture(lecture.as_deref());
                     app.attach(cc);
+                    let software = cc.wgpu_render_state.as_ref().is_some_and(|rs| {
+                        rs.adapter.get_info().device_type == eframe::wgpu::DeviceType::Cpu
+                    });
                     app.set_link_base(base);
                     app.set_file_store(Box::new(PageFiles {
                         shared: Rc::clone(&app_shared),
@@ -512,6 +606,8 @@ pub fn start() {
                     Ok(Box::new(WebApp {
                         app,
                         shared: app_shared,
+                        canvas: app_canvas,
+                        software,
                         frames: 0,
                         written_query: None,
                         written_at_s: f64::NEG_INFINITY,

@@ -268,6 +268,136 @@ test('a finger tap on the phase plane adds one trajectory; a finger drags a slid
   await context.close();
 });
 
+/** Every rectangle of `layout()`, by name ("phase_plane", "tiles.scene", "sliders.omega2", …). */
+function rectangles(l) {
+  const out = {};
+  for (const [name, r] of Object.entries(l)) {
+    if (r && typeof r === 'object' && 'width' in r) out[name] = r;
+  }
+  for (const group of ['tiles', 'sliders']) {
+    for (const [name, r] of Object.entries(l[group] ?? {})) out[`${group}.${name}`] = r;
+  }
+  return out;
+}
+
+test('at devicePixelRatio 1, 2 and 3: the layout in CSS pixels, clicks and taps where drawn, the canvas at the capped or the device pixels', async () => {
+  // What DPR 1 gave, for the others to equal: the rectangles, the disc's place, ω2 after the
+  // click, the φ' axis' extent found from the tap.
+  let reference;
+  // On SwiftShader the canvas is drawn at 1 device pixel per CSS pixel (index.html's
+  // data-software-max-pixel-ratio); with the cap lifted to 3, at the device's pixels (as with a
+  // GPU), which makes a frame about 3 times as long at DPR 2.
+  const runs = [
+    { dpr: 1, cap: 1 },
+    { dpr: 2, cap: 1 },
+    { dpr: 3, cap: 1 },
+    { dpr: 2, cap: 3 },
+  ];
+  for (const { dpr, cap } of runs) {
+    const what = `DPR ${dpr}, software cap ${cap}`;
+    const started = performance.now();
+    const { context, page, errors } = await newPage({ deviceScaleFactor: dpr, hasTouch: true });
+    await open(page);
+    await page.evaluate((c) => document.getElementById('gyrorotor_canvas').setAttribute('data-software-max-pixel-ratio', c), String(cap));
+    // The frame rate (printed, no bound) at DPR 1 and at DPR 2, capped and not.
+    let fps = NaN;
+    if (dpr !== 3) {
+      await page.waitForFunction((f) => window.gyrorotor.state().frame > f + 1, (await state(page)).frame, { timeout: 30_000 });
+      const [f0, t0] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+      await page.waitForTimeout(1500);
+      const [f1, t1] = await page.evaluate(() => [window.gyrorotor.state().frame, performance.now()]);
+      fps = (1000 * (f1 - f0)) / (t1 - t0);
+    }
+
+    // A fixed pose (as in the first test): one trajectory at rest at φ = 0, paused at t = 0.
+    await page.evaluate(() => window.gyrorotor.set({ trajectories: [{ phi0: 0, dphi0: 0 }], running: false }));
+    await page.waitForFunction(() => {
+      const st = window.gyrorotor.state();
+      return !st.running && st.trajectories.length === 1 && st.t === 0;
+    });
+    await page.waitForTimeout(300);
+
+    // The canvas' backing store: its CSS size times the ratio drawn at (to a pixel's snapping).
+    const canvas = await page.evaluate(() => {
+      const c = document.getElementById('gyrorotor_canvas');
+      const r = c.getBoundingClientRect();
+      return { width: c.width, height: c.height, css: [r.width, r.height], ratio: devicePixelRatio };
+    });
+    assert.equal(canvas.ratio, dpr);
+    const drawn = Math.min(dpr, cap);
+    const l = await layout(page);
+    const rects = rectangles(l);
+    const scene = await regionStats(page, l.scene);
+    console.log(
+      `${what}: canvas ${canvas.width}×${canvas.height} for ${canvas.css.join('×')} CSS px, ` +
+        `phase plane ${l.phase_plane.width.toFixed(1)}×${l.phase_plane.height.toFixed(1)} at ` +
+        `(${l.phase_plane.x.toFixed(1)}, ${l.phase_plane.y.toFixed(1)})` +
+        (Number.isNaN(fps) ? '' : `, ${fps.toFixed(1)} frames/s (SwiftShader, running)`) +
+        ` (${((performance.now() - started) / 1000).toFixed(1)} s so far)`,
+    );
+    assert.ok(
+      Math.abs(canvas.width - drawn * canvas.css[0]) <= 1 && Math.abs(canvas.height - drawn * canvas.css[1]) <= 1,
+      `${what}: canvas ${canvas.width}×${canvas.height} for ${canvas.css.join('×')} CSS px`,
+    );
+    if (dpr === 1) {
+      assert.ok(scene.orange > 0.02 * scene.pixels, `DPR 1: the disc shows: ${JSON.stringify(scene)}`);
+    } else {
+      // The same rectangles, within a pixel.
+      assert.deepEqual(Object.keys(rects).sort(), Object.keys(reference.rects).sort());
+      for (const [name, r] of Object.entries(rects)) {
+        const r1 = reference.rects[name];
+        for (const k of ['x', 'y', 'width', 'height']) {
+          assert.ok(Math.abs(r[k] - r1[k]) <= 1, `${what}: layout().${name}.${k} ${r[k]} vs ${r1[k]} at DPR 1`);
+        }
+      }
+      // Drawn where layout() says: the disc at the same place in the 3D view's rectangle.
+      const [cx, cy] = scene.centroid ?? [NaN, NaN];
+      const [rx, ry] = reference.scene.centroid;
+      assert.ok(
+        Math.abs(cx - rx) < 0.02 && Math.abs(cy - ry) < 0.02 &&
+          Math.abs(scene.orange / scene.pixels - reference.scene.orange / reference.scene.pixels) < 0.01,
+        `${what}: disc at ${scene.centroid}, ${scene.orange} of ${scene.pixels} px; at DPR 1 ` +
+          `${reference.scene.centroid}, ${reference.scene.orange} of ${reference.scene.pixels}`,
+      );
+    }
+
+    // A tap on the phase plane, right of centre and above the axis: the trajectory starts at
+    // the tapped φ through the axis [−π, π] (the fitted bounds) and at the tapped φ'.
+    const pp = l.phase_plane;
+    const [x, y] = [Math.round(pp.x + 0.7 * pp.width), Math.round(pp.y + 0.3 * pp.height)];
+    await page.touchscreen.tap(x, y);
+    await waitForTrajectories(page, 2);
+    const added = (await state(page)).trajectories[1];
+    const phiPx = (2 * Math.PI) / pp.width;
+    const phiTapped = -Math.PI + (x - pp.x) * phiPx;
+    assert.ok(Math.abs(added.phi0 - phiTapped) <= phiPx, `${what}: φ0 ${added.phi0} vs tapped ${phiTapped}`);
+    // φ' is symmetric about the axis: φ' = E (1 − 2 (y − top) / height), E from this tap.
+    const vy = (y - pp.y) / pp.height;
+    const extent = added.dphi0 / (1 - 2 * vy);
+
+    // A click a quarter of the way along the ω2 slider's rail (0 to 80 rad/s).
+    const rail = l.sliders.omega2;
+    await page.mouse.click(Math.round(rail.x + 0.25 * rail.width), Math.round(rail.y + rail.height / 2));
+    await page.waitForFunction(() => window.gyrorotor.state().params.omega2 !== 40, null, { timeout: 10_000 });
+    const omega2 = (await state(page)).params.omega2;
+
+    if (dpr === 1) {
+      assert.ok(added.dphi0 > 0 && extent > 0, `DPR 1: tapped at ${JSON.stringify(added)}`);
+      assert.ok(omega2 > 10 && omega2 < 30, `DPR 1: ω2 ${omega2} after a click at a quarter of 0…80`);
+      reference = { rects, scene, omega2, extent, dphiPx: (2 * extent) / pp.height, omega2Px: 80 / rail.width };
+    } else {
+      // φ' through the same axis as at DPR 1, to a pixel's worth; ω2 as at DPR 1, to a pixel's.
+      assert.ok(
+        Math.abs((extent - reference.extent) * (1 - 2 * vy)) <= reference.dphiPx,
+        `${what}: φ'0 ${added.dphi0}, axis extent ${extent} vs ${reference.extent} at DPR 1`,
+      );
+      assert.ok(Math.abs(omega2 - reference.omega2) <= reference.omega2Px, `${what}: ω2 ${omega2} vs ${reference.omega2} at DPR 1`);
+    }
+    assert.deepEqual(errors, []);
+    await context.close();
+  }
+});
+
 test('the (λ, ψ) map is reported by layout(), and a click outside the astroid leaves two equilibria', async () => {
   const { context, page, errors } = await newPage();
   await open(page);
