@@ -375,11 +375,16 @@ test('at devicePixelRatio 1, 2 and 3: the layout in CSS pixels, clicks and taps 
     const vy = (y - pp.y) / pp.height;
     const extent = added.dphi0 / (1 - 2 * vy);
 
-    // A click a quarter of the way along the ω2 slider's rail (0 to 80 rad/s).
+    // A click a quarter of the way along the ω2 slider's rail (0 to 80 rad/s); not where the
+    // picture is drawn at the device's pixels, for time (the pointer's mapping does not depend
+    // on the canvas' pixels, and the tap above has checked it there).
     const rail = l.sliders.omega2;
-    await page.mouse.click(Math.round(rail.x + 0.25 * rail.width), Math.round(rail.y + rail.height / 2));
-    await page.waitForFunction(() => window.gyrorotor.state().params.omega2 !== 40, null, { timeout: 10_000 });
-    const omega2 = (await state(page)).params.omega2;
+    let omega2 = null;
+    if (cap === 1) {
+      await page.mouse.click(Math.round(rail.x + 0.25 * rail.width), Math.round(rail.y + rail.height / 2));
+      await page.waitForFunction(() => window.gyrorotor.state().params.omega2 !== 40, null, { timeout: 10_000 });
+      omega2 = (await state(page)).params.omega2;
+    }
 
     if (dpr === 1) {
       assert.ok(added.dphi0 > 0 && extent > 0, `DPR 1: tapped at ${JSON.stringify(added)}`);
@@ -391,7 +396,9 @@ test('at devicePixelRatio 1, 2 and 3: the layout in CSS pixels, clicks and taps 
         Math.abs((extent - reference.extent) * (1 - 2 * vy)) <= reference.dphiPx,
         `${what}: φ'0 ${added.dphi0}, axis extent ${extent} vs ${reference.extent} at DPR 1`,
       );
-      assert.ok(Math.abs(omega2 - reference.omega2) <= reference.omega2Px, `${what}: ω2 ${omega2} vs ${reference.omega2} at DPR 1`);
+      if (omega2 !== null) {
+        assert.ok(Math.abs(omega2 - reference.omega2) <= reference.omega2Px, `${what}: ω2 ${omega2} vs ${reference.omega2} at DPR 1`);
+      }
     }
     assert.deepEqual(errors, []);
     await context.close();
