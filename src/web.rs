@@ -32,8 +32,8 @@ const MAX_WARNINGS: usize = 50;
 /// WebGL/WebGPU with the CPU (SwiftShader): a positive number (`index.html` gives 1).
 pub const SOFTWARE_RATIO_ATTRIBUTE: &str = "data-software-max-pixel-ratio";
 /// That cap where the attribute is absent or not a positive number: on a software rasterizer
-/// the time of a frame grows with the pixels drawn (3.3× at devicePixelRatio 2, 6.7× at 3,
-/// measured; README "High-density screens"), so there the picture is drawn at CSS pixels
+/// the time of a frame grows with the pixels drawn (about 3–4× at devicePixelRatio 2, 7× at
+/// 3, measured; README "High-density screens"), so there the picture is drawn at CSS pixels
 /// and the browser scales it up; the layout is in CSS pixels either way.
 const SOFTWARE_MAX_PIXELS_PER_CSS_PX: f32 = 1.0;
 
