@@ -503,7 +503,8 @@ fn web_options() -> eframe::WebOptions {
 /// takes its pixels per point from `devicePixelRatio`. Where the two disagree — Chromium's
 /// device emulation (DevTools' device mode, CDP's `Emulation.setDeviceMetricsOverride`, which
 /// Playwright's `deviceScaleFactor` uses) reports that box in CSS pixels while
-/// `devicePixelRatio` is 2 or 3 — the canvas kept its CSS size in pixels, egui laid the app
+/// `devicePixelRatio` is 2 or 3 (microsoft/playwright#18591; with a real scale factor the box
+/// is in device pixels) — the canvas kept its CSS size in pixels, egui laid the app
 /// out in a window of 1/devicePixelRatio the size and drew it that many times too large, and
 /// the pointer (CSS pixels / zoom factor) landed at 1/devicePixelRatio of what was drawn.
 /// Where eframe's size is the product to within the browser's pixel snapping, it stays.
