@@ -761,3 +761,59 @@ test('without WebGL2 or WebGPU the page explains why instead of going blank', as
     await noGpu.close();
   }
 });
+
+/** Waits until the app has rendered `n` more frames. */
+async function nextFrames(page, n = 2) {
+  const now = (await state(page)).frame;
+  await page.waitForFunction((f) => window.gyrorotor.state().frame >= f, now + n);
+}
+
+test('set() changes nothing it ignores, returns every refusal, takes state() back; a notice ends with its cause', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?drive=modulated&mod_depth=0.01&mod_omega=10&paused=1');
+  const before = await state(page);
+  assert.equal(before.trajectories.length, 4, 'the showcase trajectories');
+  // An ignored list leaves the trajectories (and the link's ic) as they are.
+  for (const bad of [{ trajectories: [{ phi0: '0.5', dphi0: 0 }] }, { trajectories: { phi0: 0.5, dphi0: 0 } }]) {
+    const warnings = await page.evaluate((b) => window.gyrorotor.set(b), bad);
+    assert.equal(warnings.length, 1, JSON.stringify(warnings));
+    assert.match(warnings[0], /left as they are/);
+    await nextFrames(page);
+    const now = await state(page);
+    assert.deepEqual(now.trajectories.map((t) => [t.phi0, t.dphi0]), before.trajectories.map((t) => [t.phi0, t.dphi0]));
+    assert.equal(now.link, before.link);
+    assert.equal(now.notice, `${warnings[0]}.`, 'the notice line says it too');
+  }
+  // set(state()) restores without a warning, the programme included.
+  const saved = await state(page);
+  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ preset: 'tilted-eight' })), []);
+  await nextFrames(page);
+  assert.deepEqual(await page.evaluate((s) => window.gyrorotor.set(s), saved), []);
+  await nextFrames(page);
+  const back = await state(page);
+  assert.deepEqual(back.drive, saved.drive);
+  assert.deepEqual(back.params, saved.params);
+  assert.equal(back.link, saved.link);
+  // Freeing the support turns the programme off and says so; driving it again ends the notice.
+  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ support: 'free', j2: 0.01 })), []);
+  await nextFrames(page);
+  assert.match((await state(page)).notice ?? '', /programme is off/);
+  // A programme on the free support is refused in the call's result, with the link's words.
+  const refused = await page.evaluate(() => window.gyrorotor.set({ drive: 'ramp', omega2_end: 50, ramp_s: 10 }));
+  assert.deepEqual(refused, ['set: drive=ramp ignored: a free support has no programme']);
+  const preset = await page.evaluate(() => window.gyrorotor.set({ preset: 'spin-up-through-the-pitchfork' }));
+  assert.deepEqual(preset, ['set: drive=ramp ignored: a free support has no programme']);
+  await nextFrames(page);
+  assert.equal((await state(page)).drive.kind, 'constant');
+  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ support: 'driven' })), []);
+  await nextFrames(page);
+  assert.equal((await state(page)).notice, null, 'the notice about the free support ended with it');
+  // Two calls before a frame: the second meets the state the first leads to.
+  const pair = await page.evaluate(() => [
+    window.gyrorotor.set({ support: 'free' }),
+    window.gyrorotor.set({ drive: 'modulated', mod_depth: 0.1, mod_omega: 5 }),
+  ]);
+  assert.deepEqual(pair, [[], ['set: drive=modulated ignored: a free support has no programme']]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
