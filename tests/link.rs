@@ -10,6 +10,7 @@ use gyrorotor::app::link::{
 use gyrorotor::app::script::SetCommand;
 use gyrorotor::app::warnings::{MAX_QUOTED_CHARS, MAX_SHOWN, Warnings};
 use gyrorotor::app::{GyrorotorApp, Settings};
+use gyrorotor::physics::drive::{MAX_RAMP_S, MIN_RAMP_S};
 use gyrorotor::physics::{
     Coefficients, Drive, EquilibriumKind, NamedPreset, ParamField, PhasePortrait, Preset, State,
 };
@@ -26,7 +27,7 @@ fn drive_strategy() -> impl Strategy<Value = Drive> {
         Just(Drive::Constant),
         (
             prop_oneof![Just(-1.0e4), Just(1.0e4), -1.0e4f64..=1.0e4],
-            prop_oneof![Just(1.0e4), Just(f64::MIN_POSITIVE), 1.0e-9f64..=1.0e4],
+            prop_oneof![Just(MAX_RAMP_S), Just(MIN_RAMP_S), MIN_RAMP_S..=MAX_RAMP_S],
         )
             .prop_map(|(omega2_end_rad_per_s, duration_s)| Drive::Ramp {
                 omega2_end_rad_per_s,
