@@ -191,6 +191,7 @@ fn trajectories_added_beyond_the_limit_are_refused_whole_with_a_warning() {
     );
     assert_eq!(h.state().sim().initial_conditions(), before);
     assert!(h.state().notice().unwrap().starts_with("set: add ignored"));
+    // The next call's result replaces it: one with nothing to refuse ends it.
     // Replacing them first makes room, in the same call.
     let warnings = set(
         &mut h,
@@ -198,6 +199,7 @@ fn trajectories_added_beyond_the_limit_are_refused_whole_with_a_warning() {
     );
     assert!(warnings.is_empty(), "{warnings:?}");
     assert_eq!(h.state().sim().trajectories().len(), 6);
+    assert_eq!(h.state().notice(), None);
     // A selection of a trajectory that will not be there.
     let warnings = set(&mut h, serde_json::json!({"selected": 6}));
     assert_eq!(

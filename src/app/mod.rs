@@ -100,6 +100,9 @@ pub enum Start {
 struct AppNotice {
     text: String,
     over_sim: u64,
+    /// Whether it says what a `set()` call refused: the next call's result replaces it (a
+    /// call with nothing to refuse ends it).
+    from_script: bool,
 }
 
 /// The app.
@@ -198,6 +201,7 @@ impl GyrorotorApp {
         let notice = notice.map(|text| AppNotice {
             text,
             over_sim: sim.notices_posted(),
+            from_script: false,
         });
         Self {
             sim,
@@ -352,8 +356,16 @@ impl GyrorotorApp {
         self.script_target = Some(command.refuse_for(&target, &mut refused));
         let refused = refused.lines();
         let shown: Vec<&str> = earlier.iter().chain(&refused).map(String::as_str).collect();
-        if !shown.is_empty() {
+        if shown.is_empty() {
+            // What an earlier call refused is not news after this one.
+            if self.notice.as_ref().is_some_and(|n| n.from_script) {
+                self.notice = None;
+            }
+        } else {
             self.post_notice(format!("{}.", shown.join("; ")));
+            if let Some(n) = &mut self.notice {
+                n.from_script = true;
+            }
         }
         let intents = command.intents(self.sim.params());
         self.pending
@@ -714,6 +726,7 @@ impl GyrorotorApp {
         self.notice = Some(AppNotice {
             text,
             over_sim: self.sim.notices_posted(),
+            from_script: false,
         });
     }
 

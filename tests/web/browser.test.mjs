@@ -762,10 +762,18 @@ test('without WebGL2 or WebGPU the page explains why instead of going blank', as
   }
 });
 
-/** Waits until the app has rendered `n` more frames. */
-async function nextFrames(page, n = 2) {
-  const now = (await state(page)).frame;
-  await page.waitForFunction((f) => window.gyrorotor.state().frame >= f, now + n);
+/**
+ * `set(value)`, then waits for the frame that applies it (`set()` asks for one even while
+ * paused; the frame number is read before the call, so a frame drawn in between counts).
+ * Returns the call's result.
+ */
+async function setAndWait(page, value) {
+  const { warnings, frame } = await page.evaluate((v) => {
+    const frame = window.gyrorotor.state().frame;
+    return { warnings: window.gyrorotor.set(v), frame };
+  }, value);
+  await page.waitForFunction((f) => window.gyrorotor.state().frame > f, frame);
+  return warnings;
 }
 
 test('set() changes nothing it ignores, returns every refusal, takes state() back; a notice ends with its cause', async () => {
@@ -775,10 +783,9 @@ test('set() changes nothing it ignores, returns every refusal, takes state() bac
   assert.equal(before.trajectories.length, 4, 'the showcase trajectories');
   // An ignored list leaves the trajectories (and the link's ic) as they are.
   for (const bad of [{ trajectories: [{ phi0: '0.5', dphi0: 0 }] }, { trajectories: { phi0: 0.5, dphi0: 0 } }]) {
-    const warnings = await page.evaluate((b) => window.gyrorotor.set(b), bad);
+    const warnings = await setAndWait(page, bad);
     assert.equal(warnings.length, 1, JSON.stringify(warnings));
     assert.match(warnings[0], /left as they are/);
-    await nextFrames(page);
     const now = await state(page);
     assert.deepEqual(now.trajectories.map((t) => [t.phi0, t.dphi0]), before.trajectories.map((t) => [t.phi0, t.dphi0]));
     assert.equal(now.link, before.link);
@@ -786,27 +793,22 @@ test('set() changes nothing it ignores, returns every refusal, takes state() bac
   }
   // set(state()) restores without a warning, the programme included.
   const saved = await state(page);
-  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ preset: 'tilted-eight' })), []);
-  await nextFrames(page);
-  assert.deepEqual(await page.evaluate((s) => window.gyrorotor.set(s), saved), []);
-  await nextFrames(page);
+  assert.deepEqual(await setAndWait(page, { preset: 'tilted-eight' }), []);
+  assert.deepEqual(await setAndWait(page, saved), []);
   const back = await state(page);
   assert.deepEqual(back.drive, saved.drive);
   assert.deepEqual(back.params, saved.params);
   assert.equal(back.link, saved.link);
   // Freeing the support turns the programme off and says so; driving it again ends the notice.
-  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ support: 'free', j2: 0.01 })), []);
-  await nextFrames(page);
+  assert.deepEqual(await setAndWait(page, { support: 'free', j2: 0.01 }), []);
   assert.match((await state(page)).notice ?? '', /programme is off/);
   // A programme on the free support is refused in the call's result, with the link's words.
-  const refused = await page.evaluate(() => window.gyrorotor.set({ drive: 'ramp', omega2_end: 50, ramp_s: 10 }));
+  const refused = await setAndWait(page, { drive: 'ramp', omega2_end: 50, ramp_s: 10 });
   assert.deepEqual(refused, ['set: drive=ramp ignored: a free support has no programme']);
-  const preset = await page.evaluate(() => window.gyrorotor.set({ preset: 'spin-up-through-the-pitchfork' }));
+  const preset = await setAndWait(page, { preset: 'spin-up-through-the-pitchfork' });
   assert.deepEqual(preset, ['set: drive=ramp ignored: a free support has no programme']);
-  await nextFrames(page);
   assert.equal((await state(page)).drive.kind, 'constant');
-  assert.deepEqual(await page.evaluate(() => window.gyrorotor.set({ support: 'driven' })), []);
-  await nextFrames(page);
+  assert.deepEqual(await setAndWait(page, { support: 'driven' }), []);
   assert.equal((await state(page)).notice, null, 'the notice about the free support ended with it');
   // Two calls before a frame: the second meets the state the first leads to.
   const pair = await page.evaluate(() => [
