@@ -161,22 +161,7 @@ fn an_interrupted_figure_leaves_no_partial_or_temporary_file() {
         // A section of 200 000 points: about ten seconds, computed after the temporary file
         // beside the target is created (the place is checked first).
         let mut child = Command::new(BIN)
-            .args([
-                "figure",
-                "poincare",
-                "--drive",
-                "modulated",
-                "--mod-depth",
-                "0.1",
-                "--mod-omega",
-                "10",
-                "--starts",
-                "200",
-                "--periods",
-                "1000",
-                "--out",
-                out.to_str().unwrap(),
-            ])
+            .args(section_figure_args(200, &out))
             .stdout(Stdio::piped())
             .stderr(Stdio::piped())
             .spawn()
@@ -195,6 +180,31 @@ fn an_interrupted_figure_leaves_no_partial_or_temporary_file() {
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
+/// `figure poincare` of `starts` × 1000 periods of the modulated drive into `out` (a CSV):
+/// long enough to be interrupted while it computes.
+fn section_figure_args(starts: u32, out: &std::path::Path) -> Vec<String> {
+    let starts = starts.to_string();
+    let out = out.to_str().unwrap();
+    [
+        "figure",
+        "poincare",
+        "--drive",
+        "modulated",
+        "--mod-depth",
+        "0.1",
+        "--mod-omega",
+        "10",
+        "--starts",
+        &starts,
+        "--periods",
+        "1000",
+        "--out",
+        out,
+    ]
+    .map(str::to_owned)
+    .to_vec()
+}
+
 /// A signal the caller ignores stays ignored (`nohup`, a shell's background jobs): the
 /// command runs to the end and writes its file.
 #[test]
@@ -202,25 +212,8 @@ fn a_signal_the_caller_ignores_does_not_end_the_command() {
     let dir = scratch_dir("ignored-signal");
     let out = dir.join("s.csv");
     let mut child = Command::new("sh")
-        .args([
-            "-c",
-            r#"trap "" HUP; exec "$0" "$@""#,
-            BIN,
-            "figure",
-            "poincare",
-            "--drive",
-            "modulated",
-            "--mod-depth",
-            "0.1",
-            "--mod-omega",
-            "10",
-            "--starts",
-            "40",
-            "--periods",
-            "1000",
-            "--out",
-            out.to_str().unwrap(),
-        ])
+        .args(["-c", r#"trap "" HUP; exec "$0" "$@""#, BIN])
+        .args(section_figure_args(40, &out))
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
