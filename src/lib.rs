@@ -10,6 +10,7 @@ pub mod atomic_file;
 pub mod figure;
 pub mod frame_timing;
 pub mod physics;
+pub mod plots;
 pub mod scene;
 pub mod sim;
 pub mod ui;

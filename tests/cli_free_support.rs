@@ -253,11 +253,11 @@ fn bad_support_input_is_refused_naming_the_flag_and_range() {
 }
 
 #[test]
-fn figure_draws_the_free_support_as_a_png_only() {
+fn figure_draws_the_free_support_in_svg_and_csv_too() {
     let dir = std::env::temp_dir().join(format!("gyrorotor-free-figure-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let svg = dir.join("free.svg");
-    let err = refused(&[
+    let out = json(&[
         "figure",
         "phase-plane",
         "--support",
@@ -265,11 +265,10 @@ fn figure_draws_the_free_support_as_a_png_only() {
         "--out",
         svg.to_str().unwrap(),
     ]);
-    assert!(
-        err.contains("'--support free'") && err.contains(".png"),
-        "{err}"
-    );
-    assert!(!svg.exists());
+    assert_eq!(out["format"], "svg");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    assert!(text.contains("Phase plane (φ1, φ1"), "{text}");
+    assert!(text.contains("free support (no motor)"), "{text}");
     let err = refused(&["figure", "phase-plane", "--j2", "1", "--out", "x.png"]);
     assert!(
         err.contains("'--j2'") && err.contains("--support free"),

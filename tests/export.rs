@@ -420,7 +420,8 @@ fn the_script_api_reads_its_arguments_and_refuses_bad_ones() {
 }
 
 #[test]
-fn a_free_support_s_svg_and_csv_are_refused_with_the_reason_and_its_png_is_made() {
+fn a_free_support_s_files_are_its_own_in_every_format() {
+    use gyrorotor::figure::{FREE_EQUILIBRIA_HEADER, FREE_TRAJECTORIES_HEADER};
     use gyrorotor::physics::free_support::Support;
     let mut h = running_app(None);
     h.state_mut()
@@ -429,37 +430,91 @@ fn a_free_support_s_svg_and_csv_are_refused_with_the_reason_and_its_png_is_made(
         }));
     h.run_steps(5);
     assert!(h.state().sim().free_mode().is_some());
-    constant_speed_files_are_refused_and_the_png_made(&mut h, "free support");
+    let texts = every_motion_s_files_are_made(&mut h);
+    // The phase plane is the reduced system's in (φ1, φ1'), the potential its U_eff, φ(t)
+    // has φ2'(t) under it; the caption names the support.
+    assert!(
+        texts.svg[0].contains("Phase plane (φ1, φ1')"),
+        "phase plane"
+    );
+    assert!(texts.svg[0].contains("free support (no motor): J2 = 0.01 kg m²"));
+    assert!(texts.svg[1].contains("Effective potential U_eff(φ1)"));
+    assert!(texts.svg[2].contains("The support's rate φ2'(t)"));
+    assert_eq!(texts.trajectories_header, FREE_TRAJECTORIES_HEADER);
+    assert_eq!(texts.equilibria_header, FREE_EQUILIBRIA_HEADER);
+    // The reduced system's relative equilibria, one row each.
+    let sim = h.state().sim();
+    let reduced = sim.free_mode().unwrap().reduced();
+    assert_eq!(texts.equilibria_rows, reduced.equilibria().len());
+    assert!(texts.equilibria_rows >= 2);
 }
 
-/// The phase plane's SVG and CSV files are refused with a reason containing `why_contains`;
-/// its PNG is made.
-fn constant_speed_files_are_refused_and_the_png_made(
-    h: &mut Harness<'_, GyrorotorApp>,
-    why_contains: &str,
-) {
-    let target = ExportTarget::View(ViewKind::PhasePlane);
-    for data in [
-        gyrorotor::figure::DataKind::Trajectories,
-        gyrorotor::figure::DataKind::Equilibria,
+/// The SVG of the phase plane, the potential and φ(t), and the CSV of the trajectories and
+/// the equilibria, are made; the PNG of the phase plane too.
+struct MotionFiles {
+    svg: Vec<String>,
+    trajectories_header: String,
+    equilibria_header: String,
+    equilibria_rows: usize,
+}
+
+fn every_motion_s_files_are_made(h: &mut Harness<'_, GyrorotorApp>) -> MotionFiles {
+    // Paused: every file is of one state.
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetRunning(false));
+    h.run_steps(2);
+    let mut svg = Vec::new();
+    for kind in [
+        ViewKind::PhasePlane,
+        ViewKind::Potential,
+        ViewKind::TimeSeries,
     ] {
-        for format in [
-            ExportFormat::Svg,
-            ExportFormat::Csv {
-                data,
-                selected_only: false,
-            },
-        ] {
-            let why = script_export(h, request(target, format)).unwrap_err();
-            assert!(why.contains(why_contains) && why.contains("PNG"), "{why}");
-        }
+        let file = script_export(h, request(ExportTarget::View(kind), ExportFormat::Svg))
+            .unwrap_or_else(|e| panic!("{kind:?}: {e}"));
+        let text = file.script_value();
+        // The text of its <text> elements, one line each.
+        let doc = roxmltree::Document::parse(&text).unwrap();
+        let lines: Vec<&str> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("text"))
+            .filter_map(|n| n.text())
+            .collect();
+        svg.push(lines.join("\n"));
     }
+    let target = ExportTarget::View(ViewKind::PhasePlane);
+    let csv = |h: &mut Harness<'_, GyrorotorApp>, data| {
+        let format = ExportFormat::Csv {
+            data,
+            selected_only: false,
+        };
+        script_export(h, request(target, format))
+            .unwrap()
+            .script_value()
+    };
+    let trajectories = csv(h, gyrorotor::figure::DataKind::Trajectories);
+    let equilibria = csv(h, gyrorotor::figure::DataKind::Equilibria);
+    let header = |t: &str| t.lines().next().unwrap().to_owned();
+    let kept: usize = h
+        .state()
+        .sim()
+        .trajectories()
+        .iter()
+        .map(|t| t.history().len())
+        .sum();
+    assert_eq!(trajectories.lines().count(), 1 + kept, "every kept sample");
     let png = script_export(h, request(target, ExportFormat::Png { scale: 1 })).unwrap();
     assert!(colours(&png_rgba(&png.bytes).2) > 20);
+    MotionFiles {
+        svg,
+        trajectories_header: header(&trajectories),
+        equilibria_header: header(&equilibria),
+        equilibria_rows: equilibria.lines().count() - 1,
+    }
 }
 
 #[test]
-fn under_a_programme_the_constant_speed_figures_are_refused_and_the_png_is_made() {
+fn under_a_programme_the_files_show_the_instantaneous_portrait_and_the_programme() {
+    use gyrorotor::figure::{PROGRAMME_EQUILIBRIA_HEADER, PROGRAMME_TRAJECTORIES_HEADER};
     use gyrorotor::physics::Drive;
     let mut h = running_app(None);
     h.state_mut()
@@ -468,11 +523,62 @@ fn under_a_programme_the_constant_speed_figures_are_refused_and_the_png_is_made(
             duration_s: 10.0,
         }));
     h.run_steps(5);
-    constant_speed_files_are_refused_and_the_png_made(&mut h, "ω2(t): ramp");
-    // Back at constant speed the figure is made again.
+    let texts = every_motion_s_files_are_made(&mut h);
+    assert!(texts.svg[0].contains("Contours of the instantaneous potential at ω2(t)"));
+    assert!(texts.svg[0].contains("programmed support speed ω2(t): ramp from"));
+    assert!(texts.svg[1].contains("the instantaneous potential"));
+    assert!(texts.svg[2].contains("The programme ω2(t): ramp"));
+    assert!(texts.svg[2].contains("Energy E(t) of the instantaneous potential"));
+    assert_eq!(texts.trajectories_header, PROGRAMME_TRAJECTORIES_HEADER);
+    assert_eq!(texts.equilibria_header, PROGRAMME_EQUILIBRIA_HEADER);
+    assert_eq!(
+        texts.equilibria_rows,
+        h.state().sim().portrait_now().equilibria.len()
+    );
+    // Back at constant speed the constant speed's files.
     let target = ExportTarget::View(ViewKind::PhasePlane);
     h.state_mut()
         .push_intent(gyrorotor::sim::Intent::SetDrive(Drive::Constant));
     h.run_steps(2);
-    assert!(script_export(&mut h, request(target, ExportFormat::Svg)).is_ok());
+    let format = ExportFormat::Csv {
+        data: gyrorotor::figure::DataKind::Trajectories,
+        selected_only: false,
+    };
+    let csv = script_export(&mut h, request(target, format))
+        .unwrap()
+        .script_value();
+    assert_eq!(csv.lines().next(), Some(TRAJECTORIES_HEADER));
+}
+
+#[test]
+fn the_section_s_csv_is_made_though_its_view_was_never_shown() {
+    use gyrorotor::physics::Drive;
+    let mut h = running_app(None);
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetDrive(Drive::Modulated {
+            depth: 0.1,
+            omega_rad_per_s: 9.0,
+        }));
+    h.state_mut().poincare_view_mut().set_counts(3, 20);
+    h.run_steps(3);
+    assert!(
+        !h.state()
+            .shown_views()
+            .iter()
+            .any(|(k, _)| *k == ViewKind::Poincare),
+        "the default layout has no section"
+    );
+    assert!(h.state().poincare_view().job().is_none(), "not computed");
+    let format = ExportFormat::Csv {
+        data: gyrorotor::figure::DataKind::Section,
+        selected_only: false,
+    };
+    let target = ExportTarget::View(ViewKind::Poincare);
+    let csv = script_export(&mut h, request(target, format))
+        .unwrap()
+        .script_value();
+    let mut lines = csv.lines();
+    assert_eq!(lines.next(), Some(gyrorotor::figure::SECTION_HEADER));
+    // Every start, every period.
+    assert_eq!(lines.count(), 3 * 20);
 }

@@ -16,10 +16,13 @@ use gyrorotor::figure::{
     self, EQUILIBRIA_HEADER, FigureOptions, FigureView, TRAJECTORIES_HEADER, caption_lines,
     trajectory_color_rgb,
 };
+use gyrorotor::physics::free_support::Support;
 use gyrorotor::physics::{
-    Coefficients, EquilibriumKind, ParamField, ParamValues, Params, PhasePortrait, Preset, State,
+    Coefficients, Drive, EquilibriumKind, ParamField, ParamValues, Params, PhasePortrait, Preset,
+    State,
 };
-use gyrorotor::sim::{Sim, showcase_initial_conditions};
+use gyrorotor::plots::phase_plane::{SELECTED_WIDTH_PT, TRAJECTORY_WIDTH_PT};
+use gyrorotor::sim::{Intent, Sim, showcase_initial_conditions};
 
 /// The colour of equilibrium markers and transitions in the SVG.
 const EQUILIBRIUM_COLOR: &str = "#141414";
@@ -161,14 +164,16 @@ fn the_phase_plane_draws_the_trajectories_and_marks_the_equilibria() {
         let mut drawn = 0;
         for t in trajectories {
             let color = hex(trajectory_color_rgb(t.color_index));
-            // Its history's polylines: 1.5 px wide (2.5 px selected) in its colour; its
-            // start's □ is one of 1.2 px.
+            // Its history's polylines: 1.5 px wide (2.7 px selected, the app's widths) in its
+            // colour; its start's □ is one of 1.2 px.
             let mine: Vec<_> = polylines
                 .iter()
                 .filter(|n| n.attribute("stroke") == Some(color.as_str()))
                 .filter(|n| {
+                    // Written to 0.1 px.
                     let w = attr(n, "stroke-width") * k;
-                    (w - 1.5).abs() < 1e-9 || (w - 2.5).abs() < 1e-9
+                    (w - TRAJECTORY_WIDTH_PT).abs() < 1e-9
+                        || (w - (SELECTED_WIDTH_PT * 10.0).round() / 10.0).abs() < 1e-9
                 })
                 .collect();
             let squares = polylines
@@ -504,22 +509,17 @@ fn every_view_draws_at_the_edges_and_refuses_what_it_cannot() {
     ));
 }
 
-/// The figure module is at the level of the views: no egui, no app, no GPU.
-#[test]
-fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/figure");
+/// Every file of `src/<layer>` has none of `banned` in its code (comments aside); returns
+/// how many files there are.
+fn layer_avoids(layer: &str, banned: &[&str]) -> usize {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("src")
+        .join(layer);
     let mut n = 0;
     for entry in std::fs::read_dir(dir).unwrap() {
         let path = entry.unwrap().path();
         let text = std::fs::read_to_string(&path).unwrap();
-        for banned in [
-            "egui",
-            "eframe",
-            "wgpu",
-            "crate::app",
-            "crate::scene",
-            "crate::cli",
-        ] {
+        for banned in banned {
             for line in text.lines() {
                 let code = line.split("//").next().unwrap_or("");
                 assert!(!code.contains(banned), "{}: {line}", path.display());
@@ -527,7 +527,41 @@ fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
         }
         n += 1;
     }
-    assert!(n >= 7);
+    n
+}
+
+/// The figure module is at the level of the views, beside `ui`: no egui, no app, no GPU, and
+/// nothing of `ui` (both draw the plot models of `plots`).
+#[test]
+fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
+    let banned = [
+        "egui",
+        "eframe",
+        "wgpu",
+        "crate::app",
+        "crate::scene",
+        "crate::cli",
+        "crate::ui",
+    ];
+    assert!(layer_avoids("figure", &banned) >= 7);
+}
+
+/// The plot models know neither front end: no egui, no plotters, nothing of `ui`, `figure`,
+/// `app`, `scene` or the GPU.
+#[test]
+fn plot_models_know_no_front_end() {
+    let banned = [
+        "egui",
+        "eframe",
+        "plotters",
+        "wgpu",
+        "crate::app",
+        "crate::scene",
+        "crate::cli",
+        "crate::ui",
+        "crate::figure",
+    ];
+    assert!(layer_avoids("plots", &banned) >= 7);
 }
 
 // --- the command line ---
@@ -1022,9 +1056,9 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
     let (_, _, b) = png_rgba(&std::fs::read(&ramp).unwrap());
     let differ = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
     assert!(differ > 480 * 320 / 100, "{differ} pixels differ");
-    // Bad input: one line naming the flag.
+    // The vector figure under a programme is made too (the instantaneous portrait).
     let svg = path("p.svg");
-    let err = refused(&[
+    let out = json(&[
         "figure",
         "phase-plane",
         "--drive",
@@ -1036,10 +1070,13 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
         "--out",
         svg.as_str(),
     ]);
+    assert_eq!(out["format"], "svg");
+    let text = std::fs::read_to_string(&svg).unwrap();
     assert!(
-        err.contains("'--drive ramp'") && err.contains(".png"),
-        "{err}"
+        text.contains("programmed support speed ω2(t): ramp from"),
+        "{text}"
     );
+    // Bad input: one line naming the flag.
     let png = path("p.png");
     let err = refused(&["figure", "poincare", "--out", png.as_str()]);
     assert!(err.contains("'--drive modulated'"), "{err}");
@@ -1087,7 +1124,10 @@ fn figure_and_snapshot_draw_the_app_under_a_programme() {
     // Nothing written by the refused runs.
     let mut names = dir_entries(&dir);
     names.sort();
-    assert_eq!(names, ["constant.png", "few.png", "many.png", "ramp.png"]);
+    assert_eq!(
+        names,
+        ["constant.png", "few.png", "many.png", "p.svg", "ramp.png"]
+    );
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -1147,5 +1187,435 @@ fn figure_poincare_csv_is_the_section_gyrorotor_poincare_prints() {
     assert!(err.contains("poincare"), "{err}");
     // The refused runs left the first file as it was.
     assert_eq!(std::fs::read_to_string(&out_path).unwrap(), text);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// --- every motion of the support (issue 19) ---
+
+/// The showcase trajectories with a free support of `j2` (as `gyrorotor figure --support
+/// free --j2 J2` makes them) after `t_s`.
+fn free_sim_at(params: Params, j2_kg_m2: f64, t_s: f64) -> Sim {
+    let ics = showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(&params)));
+    let mut sim = Sim::new(params, &ics);
+    sim.apply(Intent::SetSupport(Support::Free { j2_kg_m2 }));
+    gyrorotor::cli::run_for(&mut sim, t_s);
+    sim
+}
+
+/// The showcase trajectories under `drive` after `t_s`, the portrait at that time.
+fn programme_sim_at(params: Params, drive: Drive, t_s: f64) -> Sim {
+    let ics = showcase_initial_conditions(&PhasePortrait::new(Coefficients::from_params(&params)));
+    let mut sim = Sim::new(params, &ics);
+    sim.apply(Intent::SetDrive(drive));
+    gyrorotor::cli::run_for(&mut sim, t_s);
+    sim.refresh_instantaneous();
+    sim
+}
+
+/// SVG px → plot coordinates, the inverse of the figure's mapping.
+fn to_plot(m: &figure::PlotMapping, (px, py): (f64, f64)) -> (f64, f64) {
+    let inv = |p: f64, (a, b): (f64, f64), (pa, pb): (f64, f64)| a + (p - pa) / (pb - pa) * (b - a);
+    (inv(px, m.x_range, m.x_px), inv(py, m.y_range, m.y_px))
+}
+
+/// The vertices (px) of a polyline.
+fn vertices(n: &roxmltree::Node<'_, '_>, k: f64) -> Vec<(f64, f64)> {
+    n.attribute("points")
+        .unwrap()
+        .split_whitespace()
+        .map(|p| {
+            let (x, y) = p.split_once(',').unwrap();
+            (x.parse::<f64>().unwrap() * k, y.parse::<f64>().unwrap() * k)
+        })
+        .collect()
+}
+
+/// The unfilled circles (the centres' markers) of a figure, in px.
+fn centre_marks(doc: &roxmltree::Document<'_>, k: f64) -> Vec<(f64, f64)> {
+    doc.descendants()
+        .filter(|n| {
+            n.has_tag_name("circle")
+                && n.attribute("fill") == Some("none")
+                && n.attribute("stroke") == Some(EQUILIBRIUM_COLOR)
+        })
+        .map(|n| (attr(&n, "cx") * k, attr(&n, "cy") * k))
+        .collect()
+}
+
+/// Every centre at φ* (one at −π also at +π) has a mark at (φ*, y) and there are no others.
+fn marks_the_centres(
+    doc: &roxmltree::Document<'_>,
+    m: &figure::PlotMapping,
+    centres: &[(f64, f64)],
+) {
+    let k = drawing_scale(doc);
+    let marks = centre_marks(doc, k);
+    let mut want: Vec<(f64, f64)> = centres.to_vec();
+    for &(phi, y) in centres {
+        if (phi + PI).abs() < 1e-9 {
+            want.push((PI, y));
+        }
+    }
+    assert_eq!(marks.len(), want.len(), "{marks:?} for {want:?}");
+    for (phi, y) in want {
+        let (x, py) = m.to_px(phi, y);
+        assert!(
+            marks
+                .iter()
+                .any(|&(cx, cy)| (cx - x).abs() <= 0.2 && (cy - py).abs() <= 0.2),
+            "centre at φ = {phi} ({x}, {py}) not in {marks:?}"
+        );
+    }
+}
+
+#[test]
+fn a_free_support_s_phase_plane_is_the_reduced_system_s_at_p2() {
+    let sim = free_sim_at(Preset::FigureEight.params(), 0.02, 3.0);
+    let free = sim.free_mode().unwrap();
+    let reduced = free.reduced();
+    let fig = figure::svg(FigureView::PhasePlane, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let t = texts(&doc);
+    assert!(t.iter().any(|s| s == "Phase plane (φ1, φ1')"), "{t:?}");
+    assert!(t.iter().any(|s| s == "φ1 [rad]") && t.iter().any(|s| s == "φ1' [rad/s]"));
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("free support (no motor): J2 = 0.02 kg m²")),
+        "{t:?}"
+    );
+    // The reduced system's relative centres on the φ1 axis, not the driven ones.
+    let centres: Vec<(f64, f64)> = reduced
+        .equilibria()
+        .centers()
+        .map(|e| (e.phi_rad, 0.0))
+        .collect();
+    assert!(!centres.is_empty());
+    marks_the_centres(&doc, &fig.mapping, &centres);
+    // Its separatrices are level curves of the reduced energy at a saddle's.
+    let k = drawing_scale(&doc);
+    let separatrix = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#E67800"))
+        .collect::<Vec<_>>();
+    assert!(!separatrix.is_empty());
+    let levels: Vec<f64> = reduced.equilibria().saddles().map(|e| e.energy_j).collect();
+    let scale = reduced.scale_j();
+    for n in &separatrix {
+        for &(px, py) in vertices(n, k).iter().step_by(7) {
+            let (phi, dphi) = to_plot(&fig.mapping, (px, py));
+            let e = reduced.energy_j(phi, dphi);
+            // Within what 0.1 px of rounding moves the energy.
+            let near = levels.iter().any(|&l| (e - l).abs() <= 0.02 * scale);
+            assert!(near, "E({phi}, {dphi}) = {e} not at a saddle's {levels:?}");
+        }
+    }
+}
+
+#[test]
+fn a_free_support_s_potential_is_u_eff_and_its_time_series_has_the_support_s_rate() {
+    let sim = free_sim_at(Preset::TiltedEight.params(), 0.05, 2.0);
+    let reduced = *sim.free_mode().unwrap().reduced();
+    let fig = figure::svg(FigureView::Potential, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let k = drawing_scale(&doc);
+    let t = texts(&doc);
+    assert!(
+        t.iter().any(|s| s == "Effective potential U_eff(φ1)"),
+        "{t:?}"
+    );
+    assert!(t.iter().any(|s| s == "U_eff [J]"));
+    // The curve (2 px, the potential's blue) is U_eff at every vertex.
+    let curve = doc
+        .descendants()
+        .find(|n| {
+            n.has_tag_name("polyline")
+                && n.attribute("stroke") == Some("#1F77B4")
+                && (attr(n, "stroke-width") * k - 2.0).abs() < 1e-9
+        })
+        .unwrap();
+    let points = vertices(&curve, k);
+    assert_eq!(points.len(), 600);
+    let (y0, y1) = fig.mapping.y_range;
+    let px_height = (fig.mapping.y_px.0 - fig.mapping.y_px.1).abs();
+    let px_width = (fig.mapping.x_px.1 - fig.mapping.x_px.0).abs();
+    for &(px, py) in &points {
+        let (phi, u) = to_plot(&fig.mapping, (px, py));
+        // Each coordinate is written to 0.1 px: U_eff within what that moves it.
+        let tol =
+            0.1 * (y1 - y0) / px_height + reduced.u_eff_d1(phi).abs() * 0.1 * 2.0 * PI / px_width;
+        let want = reduced.u_eff(phi);
+        assert!(
+            (u - want).abs() <= tol,
+            "U_eff({phi}) = {want}, drawn {u} (± {tol})"
+        );
+    }
+    let centres: Vec<(f64, f64)> = reduced
+        .equilibria()
+        .centers()
+        .map(|e| (e.phi_rad, e.energy_j))
+        .collect();
+    marks_the_centres(&doc, &fig.mapping, &centres);
+    // φ1(t) over φ2'(t), whose line has a vertex per kept sample.
+    let fig = figure::svg(FigureView::TimeSeries, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let t = texts(&doc);
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("Elongation φ1(t) of trajectory")),
+        "{t:?}"
+    );
+    assert!(t.iter().any(|s| s == "The support's rate φ2'(t)"), "{t:?}");
+    let f = sim.selected_free().unwrap();
+    let color = hex(trajectory_color_rgb(
+        sim.selected_trajectory().unwrap().color_index,
+    ));
+    let lines: Vec<usize> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(color.as_str()))
+        .map(|n| vertices(&n, k).len())
+        .collect();
+    // φ1(t) and φ2'(t) (a free trajectory's samples are its disc's too).
+    let whole = lines.iter().filter(|&&n| n == f.history().len()).count();
+    assert!(whole >= 2, "{lines:?} for {} samples", f.history().len());
+}
+
+#[test]
+fn under_a_programme_the_figures_show_the_instantaneous_portrait_and_the_programme() {
+    let params = Preset::FigureEight.params();
+    let drive = Drive::Ramp {
+        omega2_end_rad_per_s: 2.0 * params.omega2_rad_per_s(),
+        duration_s: 1.0,
+    };
+    let sim = programme_sim_at(params, drive, 2.0);
+    let now = sim.portrait_now();
+    let w = sim.portrait_omega2_rad_per_s();
+    assert_eq!(w, 2.0 * params.omega2_rad_per_s(), "past the ramp");
+    let fig = figure::svg(FigureView::PhasePlane, &sim, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let t = texts(&doc);
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("programmed support speed ω2(t): ramp from")),
+        "{t:?}"
+    );
+    assert!(
+        t.iter()
+            .any(|s| s.starts_with("Contours of the instantaneous potential"))
+    );
+    // The centres where V'(φ; ω2(t)) = 0 (an independent portrait at that speed), which
+    // are not the constant speed's.
+    let at_w = Coefficients::from_params(&params.with(ParamField::Omega2, w).unwrap());
+    let independent = PhasePortrait::new(at_w);
+    let centres: Vec<(f64, f64)> = independent
+        .equilibria
+        .centers()
+        .map(|e| (e.phi_rad, 0.0))
+        .collect();
+    assert_eq!(centres.len(), now.equilibria.centers().count());
+    for &(phi, _) in &centres {
+        assert!(at_w.potential_d1(phi).abs() <= 1e-9 * at_w.scale());
+    }
+    marks_the_centres(&doc, &fig.mapping, &centres);
+    let constant: Vec<f64> = sim
+        .portrait()
+        .equilibria
+        .centers()
+        .map(|e| e.phi_rad)
+        .collect();
+    assert!(
+        centres
+            .iter()
+            .zip(&constant)
+            .any(|(a, b)| (a.0 - b).abs() > 1e-3),
+        "{centres:?} vs {constant:?}"
+    );
+    // φ(t) over ω2(t) and E(t).
+    let fig = figure::svg(FigureView::TimeSeries, &sim, &FigureOptions::default()).unwrap();
+    let t = texts(&roxmltree::Document::parse(&fig.svg).unwrap());
+    for title in [
+        "The programme ω2(t): ramp",
+        "Energy E(t) of the instantaneous potential",
+    ] {
+        assert!(t.iter().any(|s| s == title), "{title} in {t:?}");
+    }
+    // The small size still draws three panels without a NaN.
+    let small = FigureOptions {
+        width_px: figure::MIN_SIZE_PX,
+        height_px: figure::MIN_SIZE_PX,
+        ..FigureOptions::default()
+    };
+    for view in [
+        FigureView::PhasePlane,
+        FigureView::Potential,
+        FigureView::TimeSeries,
+    ] {
+        let fig = figure::svg(view, &sim, &small).unwrap();
+        assert!(!fig.svg.contains("NaN"), "{view:?}");
+    }
+}
+
+#[test]
+fn the_csv_of_each_motion_has_its_columns_and_its_invariants() {
+    use gyrorotor::figure::{
+        FREE_EQUILIBRIA_HEADER, FREE_TRAJECTORIES_HEADER, PROGRAMME_EQUILIBRIA_HEADER,
+        PROGRAMME_TRAJECTORIES_HEADER,
+    };
+    let rows = |text: &str| -> Vec<Vec<String>> {
+        text.lines()
+            .skip(1)
+            .map(|l| l.split(',').map(str::to_owned).collect())
+            .collect()
+    };
+    let f = |s: &str| s.parse::<f64>().unwrap();
+    // Free support: p2 and the energy are conserved along each trajectory.
+    let sim = free_sim_at(Preset::FigureEight.params(), 0.02, 3.0);
+    let text = figure::trajectories_csv(&sim, None);
+    assert_eq!(text.lines().next(), Some(FREE_TRAJECTORIES_HEADER));
+    let free = sim.free_mode().unwrap();
+    let kept: usize = free.trajectories().iter().map(|t| t.history().len()).sum();
+    let all = rows(&text);
+    assert_eq!(all.len(), kept);
+    for (i, t) in free.trajectories().iter().enumerate() {
+        let mine: Vec<_> = all.iter().filter(|r| r[0] == i.to_string()).collect();
+        assert_eq!(mine.len(), t.history().len());
+        let (p2, e) = (f(&mine[0][7]), f(&mine[0][4]));
+        let scale = t.support().p2_scale(&t.initial);
+        for (r, h) in mine.iter().zip(t.history()) {
+            assert_eq!(r.len(), 8);
+            assert_eq!(f(&r[5]).to_bits(), h.state.phi2_rad.to_bits());
+            assert_eq!(f(&r[6]).to_bits(), h.state.dphi2_rad_per_s.to_bits());
+            assert!((f(&r[7]) - p2).abs() <= 1e-9 * scale, "p2 of {i}");
+            assert!((f(&r[4]) - e).abs() <= 1e-6 * e.abs().max(1e-9), "E of {i}");
+        }
+    }
+    let eq = figure::shown_equilibria_csv(&sim);
+    assert_eq!(eq.lines().next(), Some(FREE_EQUILIBRIA_HEADER));
+    let reduced = free.reduced();
+    for r in rows(&eq) {
+        let phi = f(&r[0]);
+        assert!(
+            reduced.u_eff_d1(phi).abs() <= 1e-9 * reduced.scale_j(),
+            "U_eff'({phi})"
+        );
+        assert_eq!(f(&r[5]).to_bits(), reduced.p2().to_bits());
+    }
+    // A programme: ω2(t) at each sample, E that of the instantaneous potential.
+    let params = Preset::TiltedEight.params();
+    let (w0, w1) = (params.omega2_rad_per_s(), 1.5 * params.omega2_rad_per_s());
+    let drive = Drive::Ramp {
+        omega2_end_rad_per_s: w1,
+        duration_s: 1.0,
+    };
+    let sim = programme_sim_at(params, drive, 2.0);
+    let text = figure::trajectories_csv(&sim, None);
+    assert_eq!(text.lines().next(), Some(PROGRAMME_TRAJECTORIES_HEADER));
+    let all = rows(&text);
+    assert!(
+        all.iter().any(|r| f(&r[1]) == 0.0 && f(&r[5]) == w0),
+        "ω2(0) = ω2"
+    );
+    let late: Vec<_> = all.iter().filter(|r| f(&r[1]) >= 1.0).collect();
+    assert!(!late.is_empty());
+    for r in late {
+        assert_eq!(f(&r[5]), w1, "past the ramp");
+        let c = Coefficients::from_params(&params.with(ParamField::Omega2, w1).unwrap());
+        let e = c.energy(State::new(f(&r[2]), f(&r[3])));
+        assert!(
+            (f(&r[4]) - e).abs() <= 1e-12 * c.scale().max(e.abs()),
+            "E {r:?}"
+        );
+    }
+    let eq = figure::shown_equilibria_csv(&sim);
+    assert_eq!(eq.lines().next(), Some(PROGRAMME_EQUILIBRIA_HEADER));
+    let c = Coefficients::from_params(&params.with(ParamField::Omega2, w1).unwrap());
+    let eq_rows = rows(&eq);
+    assert_eq!(eq_rows.len(), PhasePortrait::new(c).equilibria.len());
+    for r in eq_rows {
+        assert!(c.potential_d1(f(&r[0])).abs() <= 1e-9 * c.scale());
+        assert_eq!(f(&r[4]), w1);
+    }
+}
+
+#[test]
+fn the_cli_makes_every_motion_s_figures_and_data_as_the_library_does() {
+    let dir = scratch_dir("figure-motions");
+    let out = |name: &str| dir.join(name).to_str().unwrap().to_owned();
+    let free = ["--support", "free", "--j2", "0.02", "--t", "3"];
+    let params = Preset::FigureEight.params();
+    let free_sim = free_sim_at(params, 0.02, 3.0);
+    for view in [
+        FigureView::PhasePlane,
+        FigureView::Potential,
+        FigureView::TimeSeries,
+    ] {
+        let svg = out(&format!("{}.svg", view.name()));
+        let mut args = vec!["figure", view.name()];
+        args.extend(free);
+        args.extend(["--out", svg.as_str()]);
+        json(&args);
+        let lib = figure::svg(view, &free_sim, &FigureOptions::default())
+            .unwrap()
+            .svg;
+        assert_eq!(std::fs::read_to_string(&svg).unwrap(), lib, "{view:?}");
+    }
+    let csv = out("free.csv");
+    let mut args = vec!["figure", "phase-plane"];
+    args.extend(free);
+    args.extend(["--out", csv.as_str()]);
+    json(&args);
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        figure::trajectories_csv(&free_sim, None)
+    );
+    // A ramp of ω2: the instantaneous portrait at the export's time.
+    let ramp = [
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "1",
+        "--t",
+        "2",
+    ];
+    let sim = programme_sim_at(
+        params,
+        Drive::Ramp {
+            omega2_end_rad_per_s: 50.0,
+            duration_s: 1.0,
+        },
+        2.0,
+    );
+    let svg = out("ramp.svg");
+    let mut args = vec!["figure", "potential"];
+    args.extend(ramp);
+    args.extend(["--out", svg.as_str()]);
+    json(&args);
+    let lib = figure::svg(FigureView::Potential, &sim, &FigureOptions::default())
+        .unwrap()
+        .svg;
+    assert_eq!(std::fs::read_to_string(&svg).unwrap(), lib);
+    let csv = out("ramp.csv");
+    let mut args = vec!["figure", "potential"];
+    args.extend(ramp);
+    args.extend(["--out", csv.as_str()]);
+    json(&args);
+    assert_eq!(
+        std::fs::read_to_string(&csv).unwrap(),
+        figure::shown_equilibria_csv(&sim)
+    );
+    // The driven support's own views say why a free one has none.
+    for view in ["bifurcation", "period-energy"] {
+        let svg = out("no.svg");
+        let mut args = vec!["figure", view];
+        args.extend(free);
+        args.extend(["--out", svg.as_str()]);
+        let err = refused(&args);
+        assert!(
+            err.contains("'--support free'") && err.contains("driven support"),
+            "{err}"
+        );
+        assert!(!Path::new(&svg).exists());
+    }
     std::fs::remove_dir_all(&dir).unwrap();
 }

@@ -417,38 +417,6 @@ impl GyrorotorApp {
     fn text_file(&self, request: ExportRequest) -> Result<ExportedFile, String> {
         let params = self.sim.params();
         let target = request.target;
-        // The vector figures and the CSV are the driven support's (their energies, contours
-        // and equilibria are those of §2): not made of a free support's motion.
-        if self.sim.free_mode().is_some()
-            && matches!(request.format, ExportFormat::Svg | ExportFormat::Csv { .. })
-        {
-            return Err(
-                "with a free support the SVG figures and the CSV are not made (they draw the \
-                 driven support); export a PNG, or use `gyrorotor simulate --support free`"
-                    .to_owned(),
-            );
-        }
-        // Under a programme they would be the constant speed's (its portrait, its energies):
-        // not made; the section's points are the programme's own.
-        let section = matches!(
-            request.format,
-            ExportFormat::Csv {
-                data: DataKind::Section,
-                ..
-            }
-        );
-        if !self.sim.drive().is_constant()
-            && !section
-            && matches!(request.format, ExportFormat::Svg | ExportFormat::Csv { .. })
-        {
-            return Err(format!(
-                "under the programme ω2(t): {} the SVG figures and the CSV are not made (they \
-                 draw the constant speed); export a PNG (it shows the instantaneous portrait), \
-                 or use `gyrorotor simulate --drive {}`",
-                self.sim.drive().name(),
-                self.sim.drive().name()
-            ));
-        }
         let (stem, text) = match request.format {
             ExportFormat::LectureJson => {
                 let name = format!("gyrorotor-lecture-{}.json", slug(&self.lecture.title));
@@ -501,20 +469,16 @@ impl GyrorotorApp {
                 ..
             } => (
                 DataKind::Equilibria.name().to_owned(),
-                figure::equilibria_csv(self.sim.portrait()),
+                figure::shown_equilibria_csv(&self.sim),
             ),
             ExportFormat::Csv {
                 data: DataKind::Section,
                 ..
             } => {
-                let job = self.views.states.poincare.job().ok_or_else(|| {
-                    "no Poincaré section: it is the modulated drive's (ω2(t): modulated), \
-                     computed where the poincare view is shown"
-                        .to_owned()
-                })?;
+                let job = self.views.states.poincare.section_for_export(&self.sim)?;
                 (
                     DataKind::Section.name().to_owned(),
-                    figure::section_csv(job),
+                    figure::section_csv(&job),
                 )
             }
             ExportFormat::Png { .. } => return Err("a PNG is not text".to_owned()),

@@ -291,19 +291,19 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         "poincare --out FILE.csv",
     )?;
     let support = args.support.resolve()?;
+    let free = support != crate::physics::free_support::Support::Driven;
+    let driven_only = matches!(
+        cli_view,
+        CliView::Plot(FigureView::Bifurcation | FigureView::PeriodEnergy)
+    ) && format != Format::Png;
     only(
         "--support free",
-        support != crate::physics::free_support::Support::Driven,
-        format == Format::Png,
-        "a .png --out (the app's free mode)",
+        free,
+        !driven_only,
+        "phase-plane, potential, time-series, scene, app (bifurcation and period-energy are the \
+         driven support's)",
     )?;
     let drive = args.drive.resolve()?;
-    only(
-        &format!("--drive {}", drive.name()),
-        !drive.is_constant(),
-        format == Format::Png,
-        "a .png --out (the app under the programme)",
-    )?;
     if !drive.is_constant() {
         if support != crate::physics::free_support::Support::Driven {
             super::free_support::refuse_programme(drive)?;
@@ -397,6 +397,9 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         return Ok(line);
     }
     let mut sim = Sim::new(*params, &starts);
+    // As the app starts from settings: the support, then the programme.
+    sim.apply(Intent::SetSupport(support));
+    sim.apply(Intent::SetDrive(drive));
     if let Some(n) = args.trajectory {
         sim.apply(Intent::Select(n));
     }
@@ -404,13 +407,15 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         let progress = Progress::new("figure: simulating", ticks_for(&sim, args.t), "ticks");
         run_for_with(&mut sim, args.t, |n| progress.inc(n));
     }
+    // The portrait of the instantaneous potential at the export's time (a programme).
+    sim.refresh_instantaneous();
     let data = match format {
         Format::Csv => Some(args.data.unwrap_or(view.default_data())),
         Format::Svg | Format::Png => None,
     };
     let text = match data {
         Some(DataKind::Trajectories) => figure::trajectories_csv(&sim, args.trajectory),
-        Some(DataKind::Equilibria) => figure::equilibria_csv(sim.portrait()),
+        Some(DataKind::Equilibria) => figure::shown_equilibria_csv(&sim),
         // Refused above: the section is `section_csv`'s.
         Some(DataKind::Section) => String::new(),
         None => {

@@ -8,15 +8,14 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::chart::{
-    Axes, CURRENT, EQUILIBRIUM, SEPARATRIX, label_style, legend_line, len, render, significant,
-    width,
+    Axes, CURRENT, EQUILIBRIUM, SEPARATRIX, label_style, legend_line, len, render, width,
 };
 use super::{Figure, FigureError, FigureOptions};
 use crate::physics::{EquilibriumKind, ParamField};
+use crate::plots::bifurcation::diagram;
+use crate::plots::ranges::{field_label, slider_range};
+use crate::plots::significant;
 use crate::sim::Sim;
-use crate::ui::bifurcation::diagram;
-use crate::ui::field_label;
-use crate::ui::params::slider_range;
 
 /// Half the size of a transition's ◆ [px].
 const DIAMOND_PX: f64 = 6.0;
@@ -47,7 +46,7 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         y_range: (-PI, PI),
     };
     let current = params.get(field);
-    render(&params, options, &axes, |chart| {
+    render(&crate::plots::caption_lines(sim), options, &axes, |chart| {
         let mut named = [false; 3];
         for b in &d.branches {
             let points = b.points.iter().map(|p| (p[0], p[1]));

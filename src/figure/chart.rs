@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{Figure, FigureError, FigureOptions};
-use crate::physics::{Coefficients, Params};
+use crate::plots::{Corner, PlotModel, Role, trajectory_color_rgb};
 
 /// The chart every view draws on: linear axes in f64, SVG backend.
 pub(super) type Chart<'a, 'b> =
@@ -54,12 +54,29 @@ const CAPTION_FONT_PX: f64 = 13.0;
 const LABEL_FONT_PX: f64 = 12.0;
 /// Height of one caption line [px].
 const CAPTION_LINE_PX: f64 = 18.0;
-/// Space under the chart for the caption's three lines [px].
-const CAPTION_HEIGHT_PX: f64 = 3.0 * CAPTION_LINE_PX + 16.0;
+
+/// Space under the chart for a caption of `lines` lines [px] (three: the constant speed's).
+fn caption_height_px(lines: usize) -> f64 {
+    lines as f64 * CAPTION_LINE_PX + 16.0
+}
 
 /// The style of the in-plot labels (transition values), in drawing units.
 pub(super) fn label_style() -> TextStyle<'static> {
     TextStyle::from((FONT, font(LABEL_FONT_PX)).into_font())
+}
+
+/// The print colour of a role (on white): the app's hues, the equilibria near-black.
+pub(super) fn color(role: Role) -> RGBAColor {
+    let rgb = |(r, g, b): (u8, u8, u8)| RGBColor(r, g, b);
+    match role {
+        Role::Contour => CONTOUR.to_rgba(),
+        Role::Separatrix => SEPARATRIX.to_rgba(),
+        Role::Equilibrium => EQUILIBRIUM.to_rgba(),
+        Role::Potential => POTENTIAL.to_rgba(),
+        Role::Current => CURRENT.to_rgba(),
+        Role::Trajectory(i) | Role::Overlay(i) => rgb(trajectory_color_rgb(i)).to_rgba(),
+        Role::TrajectoryFaint(i) => rgb(trajectory_color_rgb(i)).mix(0.55),
+    }
 }
 
 /// Contours: light grey.
@@ -73,27 +90,7 @@ pub(super) const POTENTIAL: RGBColor = RGBColor(31, 119, 180);
 /// The current parameter value and the selected energy: the app's amber.
 pub(super) const CURRENT: RGBColor = RGBColor(255, 170, 0);
 
-/// The app's trajectory colours (`ui::theme`, outside presentation mode; a test checks that
-/// the two agree).
-const TRAJECTORY_COLORS: [(u8, u8, u8); 10] = [
-    (31, 119, 180),
-    (214, 39, 40),
-    (44, 160, 44),
-    (148, 103, 189),
-    (255, 127, 14),
-    (23, 190, 207),
-    (227, 119, 194),
-    (140, 86, 75),
-    (188, 189, 34),
-    (127, 127, 127),
-];
-
-/// The colour (r, g, b) of colour slot `i` of a trajectory, as the app draws it.
-pub fn trajectory_color_rgb(i: usize) -> (u8, u8, u8) {
-    TRAJECTORY_COLORS[i % TRAJECTORY_COLORS.len()]
-}
-
-/// The colour of colour slot `i`, for plotters.
+/// The colour of trajectory colour slot `i`, for plotters.
 pub(super) fn trajectory_color(i: usize) -> RGBColor {
     let (r, g, b) = trajectory_color_rgb(i);
     RGBColor(r, g, b)
@@ -135,88 +132,81 @@ pub(super) struct Axes<'t> {
     pub y_range: (f64, f64),
 }
 
-/// A range with room around it: `frac` of its width on each side; a range of no width (or
-/// not finite) becomes one of width 2 round its value (or [−1, 1]).
-pub(super) fn padded((lo, hi): (f64, f64), frac: f64) -> (f64, f64) {
-    if !(lo.is_finite() && hi.is_finite()) {
-        return (-1.0, 1.0);
-    }
-    let width = hi - lo;
-    if width <= 1e-12 * lo.abs().max(hi.abs()) || width <= f64::MIN_POSITIVE {
-        let mid = 0.5 * (lo + hi);
-        let half = (0.1 * mid.abs()).max(1.0);
-        return (mid - half, mid + half);
-    }
-    (lo - frac * width, hi + frac * width)
-}
-
-/// The smallest and largest of some values (infinite where there are none).
-pub(super) fn bounds(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
-    values
-        .into_iter()
-        .filter(|v| v.is_finite())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
-            (lo.min(v), hi.max(v))
-        })
-}
-
-/// The caption's three lines: the equation of motion, the parameters with units, and the
-/// coefficients. Parameters in their shortest round-trip form; coefficients to six
-/// significant digits.
-pub fn caption_lines(params: &Params) -> [String; 3] {
-    let c = Coefficients::from_params(params);
-    [
-        "φ'' = −k_g sin φ + k_a cos φ + k_c sin φ cos φ".to_owned(),
-        format!(
-            "e = {} m, r = {} m, β = {}°, a = {} m, ω2 = {} rad/s, g = {} m/s²",
-            params.e_m(),
-            params.r_m(),
-            params.beta_deg(),
-            params.a_m(),
-            params.omega2_rad_per_s(),
-            params.g_m_per_s2()
-        ),
-        format!(
-            "k_g = {} 1/s², k_c = {} 1/s², k_a = {} 1/s²",
-            significant(c.k_g, 6),
-            significant(c.k_c, 6),
-            significant(c.k_a, 6)
-        ),
-    ]
-}
-
-/// `x` to `digits` (1 to 17) significant digits, plainly for magnitudes from 1e-3 to below
-/// 1e6, else in exponent form.
-pub(super) fn significant(x: f64, digits: usize) -> String {
-    let digits = digits.clamp(1, 17);
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let magnitude = x.abs().log10().floor();
-    if (-3.0..6.0).contains(&magnitude) {
-        // Within [0, digits + 2]: the cast is exact.
-        let decimals = (digits as f64 - 1.0 - magnitude).max(0.0) as usize;
-        format!("{x:.decimals$}")
-    } else {
-        let decimals = digits - 1;
-        format!("{x:.decimals$e}")
-    }
-}
-
-/// Draws a figure: background, caption, title, axes, then `draw` on the chart and the legend
-/// where it asks for one; returns the SVG and the plot mapping.
+/// Draws a one-panel figure: background, caption (`caption`'s lines), title, axes, then
+/// `draw` on the chart and the legend where it asks for one; returns the SVG and the plot
+/// mapping.
 pub(super) fn render(
-    params: &Params,
+    caption: &[String],
     options: &FigureOptions,
     axes: &Axes<'_>,
     draw: impl FnOnce(&mut Chart<'_, '_>) -> ViewResult,
+) -> Result<Figure, FigureError> {
+    on_canvas(options, |root| {
+        let top = with_caption(root, caption)?;
+        let mut chart = chart_on(&top, axes)?;
+        if let Some(position) = draw(&mut chart)? {
+            legend(&mut chart, position)?;
+        }
+        Ok(mapping_of(&chart, axes))
+    })
+}
+
+/// Draws the figure of plot models, stacked top to bottom in equal parts above the caption;
+/// the mapping is the first plot's.
+pub(super) fn render_models(
+    caption: &[String],
+    options: &FigureOptions,
+    plots: &[PlotModel],
+) -> Result<Figure, FigureError> {
+    on_canvas(options, |root| {
+        let top = with_caption(root, caption)?;
+        let areas = top.split_evenly((plots.len().max(1), 1));
+        let mut first = None;
+        for (plot, area) in plots.iter().zip(&areas) {
+            let axes = Axes {
+                title: &plot.title,
+                x_desc: &plot.x_label,
+                y_desc: &plot.y_label,
+                x_range: plot.x_range,
+                y_range: plot.y_range,
+            };
+            let mut chart = chart_on(area, &axes)?;
+            super::model::draw_items(&mut chart, plot)?;
+            if let Some(corner) = plot.legend.filter(|_| plot.has_labels()) {
+                legend(&mut chart, position_of(corner))?;
+            }
+            first.get_or_insert_with(|| mapping_of(&chart, &axes));
+        }
+        Ok(first.unwrap_or(PlotMapping {
+            x_range: (0.0, 1.0),
+            y_range: (0.0, 1.0),
+            x_px: (0.0, 1.0),
+            y_px: (1.0, 0.0),
+        }))
+    })
+}
+
+fn position_of(corner: Corner) -> SeriesLabelPosition {
+    match corner {
+        Corner::UpperRight => SeriesLabelPosition::UpperRight,
+        Corner::LowerRight => SeriesLabelPosition::LowerRight,
+    }
+}
+
+/// A figure of `options`' size drawn by `draw` on a white canvas; the SVG in px.
+fn on_canvas(
+    options: &FigureOptions,
+    draw: impl FnOnce(
+        &DrawingArea<SVGBackend<'_>, Shift>,
+    ) -> Result<PlotMapping, DrawingAreaErrorKind<std::io::Error>>,
 ) -> Result<Figure, FigureError> {
     let (w, h) = (options.width_px, options.height_px);
     let mut canvas = String::new();
     let mapping = {
         let size = (w * SCALE, h * SCALE);
         let root = SVGBackend::with_string(&mut canvas, size).into_drawing_area();
-        let mapping = draw_all(&root, params, axes, draw).map_err(draw_error)?;
+        root.fill(&WHITE).map_err(draw_error)?;
+        let mapping = draw(&root).map_err(draw_error)?;
         root.present().map_err(draw_error)?;
         mapping
     };
@@ -242,26 +232,34 @@ fn in_px(canvas: &str, (w, h): (u32, u32)) -> Result<String, FigureError> {
     ))
 }
 
-fn draw_all(
-    root: &DrawingArea<SVGBackend<'_>, Shift>,
-    params: &Params,
-    axes: &Axes<'_>,
-    draw: impl FnOnce(&mut Chart<'_, '_>) -> ViewResult,
-) -> Result<PlotMapping, DrawingAreaErrorKind<std::io::Error>> {
-    root.fill(&WHITE)?;
+/// Writes the caption's lines at the bottom of `root`; returns the area above them (at
+/// least a third of the figure: a long caption on a small figure is cut, not the plot).
+fn with_caption<'a>(
+    root: &DrawingArea<SVGBackend<'a>, Shift>,
+    caption: &[String],
+) -> Result<DrawingArea<SVGBackend<'a>, Shift>, DrawingAreaErrorKind<std::io::Error>> {
     let (_, height) = root.dim_in_pixel();
-    let caption_height = u32::try_from(len(CAPTION_HEIGHT_PX)).unwrap_or(0);
-    let (top, bottom) = root.split_vertically(height.saturating_sub(caption_height));
+    let caption_height = u32::try_from(len(caption_height_px(caption.len()))).unwrap_or(0);
+    let top_height = height.saturating_sub(caption_height).max(height / 3);
+    let (top, bottom) = root.split_vertically(top_height);
     let style = TextStyle::from((FONT, font(CAPTION_FONT_PX)).into_font())
         .color(&BLACK)
         .pos(Pos::new(HPos::Left, VPos::Top));
-    for (k, line) in caption_lines(params).iter().enumerate() {
+    for (k, line) in caption.iter().enumerate() {
         let y = len(6.0 + CAPTION_LINE_PX * k as f64);
         bottom.draw_text(line, &style, (len(16.0), y))?;
     }
+    Ok(top)
+}
+
+/// The chart on `area`: its title, its axes with their descriptions, ticks and grid.
+fn chart_on<'a, 'b>(
+    area: &'a DrawingArea<SVGBackend<'b>, Shift>,
+    axes: &Axes<'_>,
+) -> Result<Chart<'a, 'b>, DrawingAreaErrorKind<std::io::Error>> {
     let (x0, x1) = axes.x_range;
     let (y0, y1) = axes.y_range;
-    let mut chart = ChartBuilder::on(&top)
+    let mut chart = ChartBuilder::on(area)
         .caption(axes.title, (FONT, font(TITLE_FONT_PX)))
         .margin(len(14.0))
         .x_label_area_size(len(44.0))
@@ -278,27 +276,36 @@ fn draw_all(
         .light_line_style(RGBColor(245, 245, 245).stroke_width(width(0.8)))
         .axis_style(BLACK.stroke_width(width(1.0)))
         .draw()?;
-    if let Some(position) = draw(&mut chart)? {
-        chart
-            .configure_series_labels()
-            .position(position)
-            .margin(len(8.0))
-            .legend_area_size(len(28.0))
-            .background_style(WHITE.mix(0.85))
-            // No border: plotters writes no stroke width for it (it would be 1/SCALE px).
-            .border_style(TRANSPARENT)
-            .label_font((FONT, font(LABEL_FONT_PX)))
-            .draw()?;
-    }
+    Ok(chart)
+}
+
+/// The legend of the chart's labelled series at `position`.
+fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> DrawResult {
+    chart
+        .configure_series_labels()
+        .position(position)
+        .margin(len(8.0))
+        .legend_area_size(len(28.0))
+        .background_style(WHITE.mix(0.85))
+        // No border: plotters writes no stroke width for it (it would be 1/SCALE px).
+        .border_style(TRANSPARENT)
+        .label_font((FONT, font(LABEL_FONT_PX)))
+        .draw()
+}
+
+/// Plot coordinates → SVG px over the chart's plot area.
+fn mapping_of(chart: &Chart<'_, '_>, axes: &Axes<'_>) -> PlotMapping {
+    let (x0, x1) = axes.x_range;
+    let (y0, y1) = axes.y_range;
     let (px0, py0) = chart.backend_coord(&(x0, y0));
     let (px1, py1) = chart.backend_coord(&(x1, y1));
     let unit = f64::from(SCALE);
-    Ok(PlotMapping {
+    PlotMapping {
         x_range: axes.x_range,
         y_range: axes.y_range,
         x_px: (f64::from(px0) / unit, f64::from(px1) / unit),
         y_px: (f64::from(py0) / unit, f64::from(py1) / unit),
-    })
+    }
 }
 
 fn draw_error(e: DrawingAreaErrorKind<std::io::Error>) -> FigureError {
@@ -306,8 +313,8 @@ fn draw_error(e: DrawingAreaErrorKind<std::io::Error>) -> FigureError {
 }
 
 /// The legend's sample of a line in `color`, `stroke_px` px wide.
-pub(super) fn legend_line(
-    color: RGBColor,
+pub(super) fn legend_line<C: Color + Copy>(
+    color: C,
     stroke_px: f64,
 ) -> impl Fn((i32, i32)) -> PathElement<(i32, i32)> {
     move |(x, y)| {

@@ -1,18 +1,23 @@
 //! Figures and data of the plot views, without a window: SVG vector figures (drawn with
-//! plotters' SVG backend; text stays `<text>`) and CSV of the trajectories and equilibria.
+//! plotters' SVG backend; text stays `<text>`) and CSV of the trajectories, the equilibria
+//! and the Poincaré section, for every motion of the support (constant ω2, a programme
+//! ω2(t), a free support).
 //!
-//! At the level of `ui` in the layering: it reads `sim` and `physics` (and the views' pure
-//! helpers: slider ranges, the bifurcation diagram, the T(E) curves), never `app` or egui, so
-//! the same code serves `gyrorotor figure`, the app's Export menu and the web build.
+//! Beside `ui` in the layering: both draw what `plots` models (the phase plane, V(φ) or
+//! U_eff(φ1), φ(t) with φ2'(t) or ω2(t) and E(t), φ*(p), T(E)); this module reads `plots`,
+//! `sim` and `physics`, never `ui`, `app` or egui, so the same code serves `gyrorotor
+//! figure`, the app's Export menu, `window.gyrorotor.export()` and the web build.
 //!
 //! Every figure has axis labels with units, a title, and a caption with the equation of
-//! motion, the parameters (e, r, β, a, ω2, g with units) and the coefficients k_g, k_c, k_a.
-//! Sizes are in SVG user units (= CSS px) of the root element; plotters' SVG backend writes
-//! whole units, so the drawing is made 10× finer inside a scaled group (coordinates to 0.1 px).
+//! motion, the parameters (e, r, β, a, ω2, g with units), the coefficients k_g, k_c, k_a and,
+//! beyond the constant speed, the support's motion. Sizes are in SVG user units (= CSS px)
+//! of the root element; plotters' SVG backend writes whole units, so the drawing is made 10×
+//! finer inside a scaled group (coordinates to 0.1 px).
 
 mod bifurcation;
 mod chart;
 pub mod csv;
+mod model;
 mod period_energy;
 mod phase_plane;
 mod potential;
@@ -23,10 +28,12 @@ use std::fmt;
 use crate::physics::{ParamField, Params, Preset};
 use crate::sim::Sim;
 
-pub use chart::{PlotMapping, caption_lines, trajectory_color_rgb};
+pub use crate::plots::{params_caption as caption_lines, trajectory_color_rgb};
+pub use chart::PlotMapping;
 pub use csv::{
-    DataKind, EQUILIBRIA_HEADER, SECTION_HEADER, TRAJECTORIES_HEADER, equilibria_csv, section_csv,
-    trajectories_csv,
+    DataKind, EQUILIBRIA_HEADER, FREE_EQUILIBRIA_HEADER, FREE_TRAJECTORIES_HEADER,
+    PROGRAMME_EQUILIBRIA_HEADER, PROGRAMME_TRAJECTORIES_HEADER, SECTION_HEADER,
+    TRAJECTORIES_HEADER, equilibria_csv, section_csv, shown_equilibria_csv, trajectories_csv,
 };
 
 /// Default figure width [SVG user units = px].
@@ -167,6 +174,9 @@ pub enum FigureError {
     NoTrajectory,
     /// The bifurcation diagram's parameter does not enter the motion (m, x0).
     NotAMotionParameter(ParamField),
+    /// The view is about the driven support's one degree of freedom (ω2 constant or
+    /// programmed) and the support is free (as the app's view says).
+    DrivenOnly(FigureView),
     /// The drawing backend failed (not expected for an SVG written to memory).
     Draw(String),
 }
@@ -189,12 +199,30 @@ impl fmt::Display for FigureError {
                     "{field} does not enter the motion: no bifurcation diagram"
                 )
             }
+            Self::DrivenOnly(view) => write!(
+                f,
+                "{}: driven support only (it is about the driven support's one degree of \
+                 freedom); with a free support export phase-plane, potential or time-series",
+                view.name()
+            ),
             Self::Draw(why) => write!(f, "the figure could not be drawn ({why})"),
         }
     }
 }
 
 impl std::error::Error for FigureError {}
+
+/// The caption of a figure of `plots`: the simulation's lines ([`crate::plots::caption_lines`])
+/// and each plot's note (which portrait or potential it shows), once each.
+fn model_caption(sim: &Sim, plots: &[crate::plots::PlotModel]) -> Vec<String> {
+    let mut lines = crate::plots::caption_lines(sim);
+    for note in plots.iter().filter_map(|p| p.note.as_ref()) {
+        if !lines.contains(note) {
+            lines.push(note.clone());
+        }
+    }
+    lines
+}
 
 /// A default name for a file of `stem` (a view's [`FigureView::file_stem`] or a
 /// [`DataKind::name`]) at `params`: `gyrorotor-PRESET-STEM.EXTENSION`, with the preset's name
@@ -217,6 +245,10 @@ pub fn svg(view: FigureView, sim: &Sim, options: &FigureOptions) -> Result<Figur
             width_px: options.width_px,
             height_px: options.height_px,
         });
+    }
+    let driven_only = matches!(view, FigureView::Bifurcation | FigureView::PeriodEnergy);
+    if driven_only && sim.free_mode().is_some() {
+        return Err(FigureError::DrivenOnly(view));
     }
     match view {
         FigureView::PhasePlane => phase_plane::figure(sim, options),

@@ -6,12 +6,12 @@
 use plotters::prelude::*;
 
 use super::chart::{
-    Axes, EQUILIBRIUM, SEPARATRIX, bounds, legend_line, len, padded, render, trajectory_color,
-    width,
+    Axes, EQUILIBRIUM, SEPARATRIX, legend_line, len, render, trajectory_color, width,
 };
 use super::{Figure, FigureError, FigureOptions};
+use crate::plots::period_energy::{SAMPLES_PER_FAMILY, family_curves, family_name};
+use crate::plots::{bounds, padded};
 use crate::sim::Sim;
-use crate::ui::period_energy::{SAMPLES_PER_FAMILY, family_curves, family_name};
 
 /// The figure.
 pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, FigureError> {
@@ -34,7 +34,7 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         y_range: (0.0, 1.08 * t_hi),
     };
     let y_top = axes.y_range.1;
-    render(sim.params(), options, &axes, |chart| {
+    render(&crate::plots::caption_lines(sim), options, &axes, |chart| {
         for (k, &e) in separatrices.iter().enumerate() {
             let anno = chart.draw_series(DashedLineSeries::new(
                 [(e, 0.0), (e, y_top)],

@@ -3,16 +3,10 @@
 //! under φ(t), the controls' invariants, the 3D view's support angle, and the line the views
 //! about the driven support show instead of their picture.
 
-use std::f64::consts::PI;
+use eframe::egui;
 
-use eframe::egui::{self, Color32};
-use egui_plot::{Line, Plot, PlotBounds, PlotPoints, VLine};
-
-use super::plot_background::ShowWithBackground as _;
-use super::theme::Palette;
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
 use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
-use crate::physics::reduced::{ReducedOrbit, ReducedSystem};
 use crate::physics::{
     EquilibriumKind, ParamField, Params, Reactions, State, bearing_reactions, parse_finite,
     wrap_angle,
@@ -273,131 +267,4 @@ pub fn scene_reactions(sim: &Sim) -> Reactions {
         },
         None => bearing_reactions(p, State::default()),
     }
-}
-
-/// The reduced system's vector field at (φ1, φ1'): (φ1', φ1'') with φ2' = p2/K − J12 φ1'/K.
-pub fn reduced_vector_field(r: &ReducedSystem, s: State) -> State {
-    let y = r.free_state(s.phi_rad, s.dphi_rad_per_s, 0.0);
-    let (a1, _) = r.support().accelerations(&y);
-    State::new(s.dphi_rad_per_s, a1)
-}
-
-/// φ1, φ1', the reduced energy and the orbit type at a state of the reduced phase plane.
-pub fn reduced_hover_text(r: &ReducedSystem, s: State) -> String {
-    let (phi, dphi) = (s.phi_rad, s.dphi_rad_per_s);
-    let orbit = match r.classify(phi, dphi) {
-        ReducedOrbit::Equilibrium { phi_rad } => {
-            format!("at a relative equilibrium ({phi_rad:+.3})")
-        }
-        ReducedOrbit::Libration {
-            phi_min_rad,
-            phi_max_rad,
-        } => format!("libration between {phi_min_rad:+.3} and {phi_max_rad:+.3}"),
-        ReducedOrbit::Rotation => "rotation".to_owned(),
-        ReducedOrbit::Separatrix => "separatrix".to_owned(),
-    };
-    let period = r
-        .period_s(phi, dphi)
-        .map_or(String::new(), |t| format!(", T = {t:.4} s"));
-    format!(
-        "φ1 = {phi:+.4} rad, φ1' = {dphi:+.4} rad/s, E = {:.5} J: {orbit}{period}; φ2' = {:.3} rad/s",
-        r.energy_j(phi, dphi),
-        r.support_rate(phi, dphi)
-    )
-}
-
-/// The effective potential U_eff(φ) [J] of the reduced system, with its relative equilibria,
-/// the selected trajectory's E and a ball at its φ1 (the potential view with a free
-/// support). A click releases a trajectory from rest there. Returns the plot's rectangle.
-pub fn u_eff_ui(
-    ui: &mut egui::Ui,
-    sim: &Sim,
-    free: &FreeMode,
-    hover_t_s: Option<f64>,
-    palette: &Palette,
-    intents: &mut Vec<Intent>,
-) -> egui::Rect {
-    let r = *free.reduced();
-    ui.label(format!(
-        "U_eff(φ) [J] of the reduced system at p2 = {:.5} kg m²/s",
-        r.p2()
-    ));
-    let plot = Plot::new(super::potential::PLOT_ID)
-        .allow_drag(false)
-        .allow_boxed_zoom(false)
-        .x_axis_label("φ1 [rad]")
-        .y_axis_label("U_eff [J]")
-        .default_x_bounds(-PI, PI)
-        .auto_bounds([false, true]);
-    let response = plot.show_with_background(ui, |plot_ui| {
-        plot_ui.line(
-            Line::new(
-                "U_eff",
-                PlotPoints::from_explicit_callback(move |x| r.u_eff(x), -PI..=PI, 600),
-            )
-            .color(palette.potential)
-            .width(palette.line_width + 0.5),
-        );
-        for e in r.equilibria().iter() {
-            super::potential::equilibrium_marker(plot_ui, palette, e.kind, e.phi_rad, e.energy_j);
-        }
-        if let (Some(f), Some(t)) = (sim.selected_free(), sim.selected_trajectory()) {
-            let marks = super::potential::SelectedMarks {
-                energy_label: "E [J]",
-                energy: f.energy0_j(),
-                phi_now_rad: wrap_angle(f.state().phi1_rad),
-            };
-            marks.draw(plot_ui, palette, t, hover_t_s, |x| r.u_eff(x));
-        }
-    });
-    super::potential::release_on_click(&response, intents)
-}
-
-/// Plot id of φ2'(t).
-pub const DPHI2_PLOT_ID: &str = "time_series_dphi2";
-
-/// φ2'(t) of the selected trajectory over [t0, t0 + window] (under φ(t), with a free
-/// support), with the time cursor.
-pub fn dphi2_plot_ui(
-    ui: &mut egui::Ui,
-    sim: &Sim,
-    (t0, window): (f64, f64),
-    hover_t_s: Option<f64>,
-    palette: &Palette,
-) {
-    Plot::new(DPHI2_PLOT_ID)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .x_axis_label("t [s]")
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(super::axes::time_grid_steps))
-        .y_axis_label("φ2' [rad/s]")
-        .legend(egui_plot::Legend::default())
-        .show_with_background(ui, |plot_ui| {
-            if let (Some(f), Some(t)) = (sim.selected_free(), sim.selected_trajectory()) {
-                let recent = || f.history().iter().filter(move |h| h.t_s >= t0);
-                let points: PlotPoints<'_> =
-                    recent().map(|h| [h.t_s, h.state.dphi2_rad_per_s]).collect();
-                plot_ui.line(
-                    Line::new("φ2' [rad/s]", points)
-                        .color(palette.trajectory(t.color_index))
-                        .width(palette.line_width),
-                );
-                let (lo, hi) = recent().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), h| {
-                    let w = h.state.dphi2_rad_per_s;
-                    (lo.min(w), hi.max(w))
-                });
-                if lo.is_finite() && hi.is_finite() {
-                    let pad = 0.08 * (hi - lo).max(1e-3 * hi.abs().max(lo.abs())).max(1e-9);
-                    plot_ui.set_plot_bounds(PlotBounds::from_min_max(
-                        [t0, lo - pad],
-                        [t0 + window, hi + pad],
-                    ));
-                }
-            }
-            if let Some(t) = hover_t_s {
-                plot_ui.vline(VLine::new("", t).color(Color32::WHITE).width(1.0));
-            }
-        });
 }

@@ -18,6 +18,7 @@ pub mod period_energy;
 pub mod phase_plane;
 pub mod plot_background;
 pub mod plot_cache;
+pub mod plot_items;
 pub mod poincare;
 pub mod potential;
 pub mod scene_view;
@@ -78,19 +79,7 @@ impl Default for ViewOptions {
     }
 }
 
-/// Labels of the parameter fields, with units, as shown on the sliders.
-pub fn field_label(field: ParamField) -> &'static str {
-    match field {
-        ParamField::E => "e [m]",
-        ParamField::R => "r [m]",
-        ParamField::Beta => "β [deg]",
-        ParamField::A => "a [m]",
-        ParamField::Omega2 => "ω2 [rad/s]",
-        ParamField::G => "g [m/s²]",
-        ParamField::M => "m [kg]",
-        ParamField::X0 => "x0 [m]",
-    }
-}
+pub use crate::plots::ranges::field_label;
 
 /// Formats an optional number, "—" where undefined.
 pub fn optional(v: Option<f64>, decimals: usize) -> String {

@@ -9,29 +9,7 @@ use crate::physics::{
 };
 use crate::sim::{Intent, Sim, showcase_initial_conditions};
 
-/// The slider range of a field, chosen for lectures (typing accepts the whole valid range).
-pub fn slider_range(field: ParamField) -> (f64, f64) {
-    match field {
-        ParamField::E => (0.0, 0.2),
-        ParamField::R => (0.01, 0.5),
-        ParamField::Beta => (0.0, 90.0),
-        ParamField::A => (-0.1, 0.1),
-        ParamField::Omega2 => (0.0, 80.0),
-        ParamField::G => (0.0, 20.0),
-        ParamField::M => (0.1, 10.0),
-        ParamField::X0 => (-0.2, 0.2),
-    }
-}
-
-/// Fields with a slider (the ones that change the motion).
-pub const MOTION_FIELDS: [ParamField; 6] = [
-    ParamField::E,
-    ParamField::R,
-    ParamField::Beta,
-    ParamField::A,
-    ParamField::Omega2,
-    ParamField::G,
-];
+pub use crate::plots::ranges::{MOTION_FIELDS, slider_range};
 
 /// Typed text per field and why it was refused or clamped.
 #[derive(Clone, Debug, Default)]

@@ -6,20 +6,17 @@
 //! turns the pointer into intents (the drag state machine lives there), and the status line
 //! names the state under the cursor.
 
-use std::f64::consts::{PI, TAU};
-
 use eframe::egui::{self, Color32, Pos2};
-use egui_plot::{
-    Arrows, Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotPoints, PlotTransform, PlotUi,
-    Points,
-};
+use egui_plot::{Arrows, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, PlotUi, Points};
 
 use super::ViewOptions;
 use super::plot_background::ShowWithBackground as _;
 use super::plot_cache::StaticLines;
+use super::plot_items::{self, Names};
 use super::theme::Palette;
-use crate::physics::{EquilibriumKind, Orbit, State, wrap_angle};
-use crate::sim::{Intent, PortraitCurves, Sim, Trajectory};
+use crate::physics::{State, wrap_angle};
+use crate::plots::phase_plane;
+use crate::sim::{Intent, Sim};
 
 /// How close [points] the pointer must be to an initial condition to grab it.
 pub const GRAB_RADIUS: f32 = 10.0;
@@ -60,7 +57,7 @@ impl PhasePlaneView {
         intents: &mut Vec<Intent>,
     ) {
         let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
-        let (phi, dphi) = super::free_support::disc_angle_names(sim);
+        let (phi, dphi) = phase_plane::angle_names(sim);
         let plot = Plot::new(PLOT_ID)
             .allow_drag(false)
             .allow_boxed_zoom(false)
@@ -202,16 +199,10 @@ impl Mapping {
     }
 }
 
-/// The bounds that fit the portrait: one turn (or every trajectory's φ, unwrapped) by the
-/// curves' φ' extent.
+/// The bounds that fit the portrait (the model's).
 fn fitted_bounds(sim: &Sim, unwrapped: bool) -> PlotBounds {
-    let extent = sim.curves().dphi_extent_rad_per_s;
-    let (x0, x1) = if unwrapped {
-        unwrapped_x_range(sim)
-    } else {
-        (-PI, PI)
-    };
-    PlotBounds::from_min_max([x0, -extent], [x1, extent])
+    let ((x0, x1), (y0, y1)) = phase_plane::fitted_ranges(sim, unwrapped);
+    PlotBounds::from_min_max([x0, y0], [x1, y1])
 }
 
 /// Everything the plot shows: contours, separatrices, the direction field, equilibria,
@@ -223,11 +214,10 @@ fn draw<'a>(
     hover_t_s: Option<f64>,
     palette: &'a Palette,
 ) {
-    let curves = sim.curves();
     let unwrapped = view.unwrapped;
     let bounds = plot_ui.plot_bounds();
-    let shifts = copies(&bounds, unwrapped);
-    // Contours and separatrices change only with the parameters: tessellated once.
+    let shifts = phase_plane::copies((bounds.min()[0], bounds.max()[0]), unwrapped);
+    // Contours and separatrices change only with the portrait: tessellated once.
     let key = (
         sim.portrait_now().coefficients,
         // With a free support the curves are the reduced system's at this J2 and p2.
@@ -246,21 +236,31 @@ fn draw<'a>(
     let line_shifts = shifts.clone();
     let contours = view.contours;
     plot_ui.add(StaticLines::new(&ctx, id, key, move || {
-        portrait_lines(curves, contours, &line_shifts, palette)
+        phase_plane::portrait_items(sim, contours, &line_shifts)
+            .iter()
+            .filter_map(|item| plot_items::line(item, palette, Names::Portrait))
+            .collect()
     }));
     if view.direction_field {
         direction_field(plot_ui, sim, &bounds, palette);
     }
-    equilibria_markers(plot_ui, sim, &shifts, palette);
-    for (i, t) in sim.trajectories().iter().enumerate() {
-        trajectory_items(
-            plot_ui,
-            t,
-            i == sim.selected().unwrap_or(usize::MAX),
-            view,
-            palette,
-        );
-    }
+    let options = phase_plane::Options {
+        trail_s: Some(view.trail_s),
+        contours,
+        unwrapped,
+    };
+    plot_items::draw(
+        plot_ui,
+        &phase_plane::equilibria_items(sim, &shifts),
+        palette,
+        Names::Portrait,
+    );
+    plot_items::draw(
+        plot_ui,
+        &phase_plane::trajectory_items(sim, &options),
+        palette,
+        Names::Portrait,
+    );
     if let (Some(t_hover), Some(t)) = (hover_t_s, sim.selected_trajectory())
         && let Some(h) = t
             .history()
@@ -281,244 +281,20 @@ fn draw<'a>(
     }
 }
 
-/// φ, φ', E and the orbit type at a state.
+/// φ, φ', E and the orbit type at a state (the model's read-out).
 pub fn hover_text(sim: &Sim, s: State) -> String {
-    if let Some(free) = sim.free_mode() {
-        return super::free_support::reduced_hover_text(free.reduced(), s);
-    }
-    let p = sim.portrait_now();
-    let energy = p.coefficients.energy(s);
-    let constant = p.coefficients.potential_is_constant();
-    let orbit = match p.classify(s) {
-        Orbit::Equilibrium { .. } if constant => {
-            "at rest (V is constant: every φ is an equilibrium)".to_owned()
-        }
-        Orbit::Rotation { .. } if constant => "uniform rotation (V is constant)".to_owned(),
-        Orbit::Equilibrium { kind, .. } => format!("at a {}", kind.name()),
-        Orbit::Libration {
-            center_phi_rad: Some(c),
-            ..
-        } => format!("libration about {c:+.3}"),
-        Orbit::Libration { .. } => "libration round the figure eight".to_owned(),
-        Orbit::Rotation { .. } => "rotation".to_owned(),
-        Orbit::Separatrix { .. } => "separatrix".to_owned(),
-    };
-    let period = p
-        .period_s(s)
-        .map_or(String::new(), |t| format!(", T = {t:.4} s"));
-    format!(
-        "φ = {:+.4} rad, φ' = {:+.4} rad/s, E = {energy:.4} 1/s²: {orbit}{period}",
-        s.phi_rad, s.dphi_rad_per_s
-    )
+    phase_plane::hover_text(sim, s)
 }
 
-/// The φ range covering every trajectory (unwrapped view), at least one turn.
-fn unwrapped_x_range(sim: &Sim) -> (f64, f64) {
-    let mut lo = -PI;
-    let mut hi = PI;
-    for t in sim.trajectories() {
-        for h in t.history() {
-            lo = lo.min(h.phi_rad);
-            hi = hi.max(h.phi_rad);
-        }
-        lo = lo.min(t.initial.phi_rad);
-        hi = hi.max(t.initial.phi_rad);
-    }
-    (lo, hi)
-}
-
-/// Shifts by whole turns that bring the one-turn portrait into view (only 0 when wrapped).
-fn copies(bounds: &PlotBounds, unwrapped: bool) -> Vec<f64> {
-    if !unwrapped {
-        return vec![0.0];
-    }
-    let first = ((bounds.min()[0] - PI) / TAU).floor() as i64;
-    let last = ((bounds.max()[0] + PI) / TAU).ceil() as i64;
-    (first..=last.min(first + 40))
-        .map(|k| k as f64 * TAU)
-        .collect()
-}
-
-/// The energy contours (where `contours`) and the separatrices, each at every shift.
-fn portrait_lines(
-    curves: &PortraitCurves,
-    contours: bool,
-    shifts: &[f64],
-    palette: &Palette,
-) -> Vec<Line<'static>> {
-    let mut lines = Vec::new();
-    if contours {
-        for branch in &curves.contours {
-            for &shift in shifts {
-                lines.push(
-                    Line::new("", shifted(&branch.points, shift))
-                        .color(palette.contour)
-                        .width(1.0)
-                        .allow_hover(false),
-                );
-            }
-        }
-    }
-    for branch in &curves.separatrices {
-        for &shift in shifts {
-            lines.push(
-                Line::new("separatrix", shifted(&branch.points, shift))
-                    .color(palette.separatrix)
-                    .width(palette.separatrix_width)
-                    .allow_hover(false),
-            );
-        }
-    }
-    lines
-}
-
-fn shifted(points: &[[f64; 2]], shift: f64) -> PlotPoints<'static> {
-    points.iter().map(|p| [p[0] + shift, p[1]]).collect()
-}
-
-fn equilibria_markers(plot_ui: &mut PlotUi<'_>, sim: &Sim, shifts: &[f64], palette: &Palette) {
-    for (kind, shape, filled) in [
-        (EquilibriumKind::Center, MarkerShape::Circle, false),
-        (EquilibriumKind::Saddle, MarkerShape::Cross, true),
-        (EquilibriumKind::Degenerate, MarkerShape::Diamond, false),
-    ] {
-        let mut pts: Vec<[f64; 2]> = Vec::new();
-        // With a free support, the reduced system's relative equilibria.
-        let phis: Vec<f64> = match sim.free_mode() {
-            Some(free) => free
-                .reduced()
-                .equilibria()
-                .iter()
-                .filter(|e| e.kind == kind)
-                .map(|e| e.phi_rad)
-                .collect(),
-            None => sim
-                .portrait_now()
-                .equilibria
-                .iter()
-                .filter(|e| e.kind == kind)
-                .map(|e| e.phi_rad)
-                .collect(),
-        };
-        for phi in phis {
-            for &s in shifts {
-                pts.push([phi + s, 0.0]);
-                // A saddle at −π is also the one at +π.
-                if (phi + PI).abs() < 1e-9 {
-                    pts.push([PI + s, 0.0]);
-                }
-            }
-        }
-        if !pts.is_empty() {
-            plot_ui.points(
-                Points::new(kind.name(), pts)
-                    .shape(shape)
-                    .filled(filled)
-                    .radius(palette.marker_radius + 1.5)
-                    .color(palette.equilibrium),
-            );
-        }
-    }
-}
-
-fn trajectory_items(
-    plot_ui: &mut PlotUi<'_>,
-    t: &Trajectory,
-    selected: bool,
-    view: &ViewOptions,
-    palette: &Palette,
-) {
-    let color = palette.trajectory(t.color_index);
-    let width = if selected {
-        palette.line_width * 1.8
-    } else {
-        palette.line_width
-    };
-    let now = t.t_s();
-    let recent = t.history().iter().filter(|h| h.t_s >= now - view.trail_s);
-    let mut segment: Vec<[f64; 2]> = Vec::new();
-    let mut last_x: Option<f64> = None;
-    for h in recent {
-        let x = if view.unwrapped {
-            h.phi_rad
-        } else {
-            wrap_angle(h.phi_rad)
-        };
-        if let Some(lx) = last_x
-            && (x - lx).abs() > PI
-        {
-            plot_ui.line(
-                Line::new("", std::mem::take(&mut segment))
-                    .color(color)
-                    .width(width)
-                    .allow_hover(false),
-            );
-        }
-        segment.push([x, h.dphi_rad_per_s]);
-        last_x = Some(x);
-    }
-    if segment.len() > 1 {
-        plot_ui.line(
-            Line::new("", segment)
-                .color(color)
-                .width(width)
-                .allow_hover(false),
-        );
-    }
-    let s = t.state();
-    let x = if view.unwrapped {
-        s.phi_rad
-    } else {
-        wrap_angle(s.phi_rad)
-    };
-    plot_ui.points(
-        Points::new("", vec![[x, s.dphi_rad_per_s]])
-            .shape(MarkerShape::Circle)
-            .filled(true)
-            .radius(palette.marker_radius + if selected { 1.5 } else { 0.0 })
-            .color(color),
-    );
-    let ic = t.initial;
-    let x0 = if view.unwrapped {
-        ic.phi_rad
-    } else {
-        wrap_angle(ic.phi_rad)
-    };
-    plot_ui.points(
-        Points::new("", vec![[x0, ic.dphi_rad_per_s]])
-            .shape(MarkerShape::Square)
-            .filled(false)
-            .radius(palette.marker_radius)
-            .color(color),
-    );
-}
-
+/// The direction field over the plot's bounds (25 × 17 arrows of the model's).
 fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, palette: &Palette) {
-    let c = sim.portrait_now().coefficients;
-    let reduced = sim.free_mode().map(|f| *f.reduced());
-    let (nx, ny) = (25, 17);
-    let (x0, y0) = (bounds.min()[0], bounds.min()[1]);
-    let cw = bounds.width() / nx as f64;
-    let ch = bounds.height() / ny as f64;
-    let mut origins = Vec::with_capacity(nx * ny);
-    let mut tips = Vec::with_capacity(nx * ny);
-    for i in 0..nx {
-        for j in 0..ny {
-            let phi = x0 + (i as f64 + 0.5) * cw;
-            let dphi = y0 + (j as f64 + 0.5) * ch;
-            let f = match &reduced {
-                Some(r) => super::free_support::reduced_vector_field(r, State::new(phi, dphi)),
-                None => c.vector_field(State::new(phi, dphi)),
-            };
-            // Direction in cell units, so arrows have one length on screen.
-            let (ux, uy) = (f.phi_rad / cw, f.dphi_rad_per_s / ch);
-            let norm = ux.hypot(uy);
-            if norm > 0.0 {
-                origins.push([phi, dphi]);
-                tips.push([phi + 0.4 * cw * ux / norm, dphi + 0.4 * ch * uy / norm]);
-            }
-        }
-    }
+    let arrows = phase_plane::direction_field(
+        sim,
+        (bounds.min()[0], bounds.max()[0]),
+        (bounds.min()[1], bounds.max()[1]),
+        (25, 17),
+    );
+    let (origins, tips): (Vec<[f64; 2]>, Vec<[f64; 2]>) = arrows.into_iter().unzip();
     plot_ui.arrows(
         Arrows::new("direction field", origins, tips)
             .color(palette.contour.gamma_multiply(1.5))

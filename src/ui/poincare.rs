@@ -13,6 +13,8 @@
 
 use std::f64::consts::{PI, TAU};
 
+use std::borrow::Cow;
+
 use eframe::egui::{self, Color32};
 use egui_plot::{Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, Points};
 
@@ -208,17 +210,50 @@ impl PoincareView {
         self.transform = None;
     }
 
+    /// The section an export writes: the view's own where it was computed for the simulation
+    /// as it stands (its points so far), else one computed now, to the end, for the view's
+    /// starts and periods (the view need never have been shown). `Err` says why there is
+    /// none: the section samples the modulated drive once per period.
+    pub fn section_for_export(&self, sim: &Sim) -> Result<Cow<'_, PoincareJob>, String> {
+        let driven = match (sim.drive(), sim.driven()) {
+            (Drive::Modulated { .. }, Some(d)) => *d,
+            _ => {
+                return Err(
+                    "no Poincaré section: it samples the modulated drive (ω2(t): modulated) \
+                     once per period 2π/Ω"
+                        .to_owned(),
+                );
+            }
+        };
+        if self.key == Some(self.key_for(sim))
+            && let Some(job) = &self.job
+        {
+            return Ok(Cow::Borrowed(job));
+        }
+        let mut job = new_job(driven, self.starts, &self.added, self.periods)
+            .map_err(|e| format!("no section: {e}"))?;
+        while !job.is_complete() && job.error().is_none() && job.work(1 << 16) > 0 {}
+        match job.error() {
+            Some((i, e)) => Err(format!("the section's start {i} failed: {e}")),
+            None => Ok(Cow::Owned(job)),
+        }
+    }
+
+    fn key_for(&self, sim: &Sim) -> Key {
+        Key {
+            params: *sim.params(),
+            drive: sim.drive(),
+            starts: self.starts,
+            periods: self.periods,
+        }
+    }
+
     /// Starts the section again where what it is computed for changed.
     fn update(&mut self, sim: &Sim) {
         let Some(driven) = sim.driven().copied() else {
             return;
         };
-        let key = Key {
-            params: *sim.params(),
-            drive: sim.drive(),
-            starts: self.starts,
-            periods: self.periods,
-        };
+        let key = self.key_for(sim);
         if self.key == Some(key) {
             return;
         }

@@ -76,18 +76,19 @@ pub struct Palette {
     presentation: bool,
 }
 
-const TRAJECTORY_COLORS: [Color32; 10] = [
-    Color32::from_rgb(31, 119, 180),
-    Color32::from_rgb(214, 39, 40),
-    Color32::from_rgb(44, 160, 44),
-    Color32::from_rgb(148, 103, 189),
-    Color32::from_rgb(255, 127, 14),
-    Color32::from_rgb(23, 190, 207),
-    Color32::from_rgb(227, 119, 194),
-    Color32::from_rgb(140, 86, 75),
-    Color32::from_rgb(188, 189, 34),
-    Color32::from_rgb(127, 127, 127),
-];
+/// The trajectories' colours: the plots' one table ([`crate::plots::palette`]), the same on
+/// paper.
+const TRAJECTORY_COLORS: [Color32; 10] = {
+    let table = crate::plots::palette::TRAJECTORY_COLORS;
+    let mut out = [Color32::BLACK; 10];
+    let mut i = 0;
+    while i < out.len() {
+        let (r, g, b) = table[i];
+        out[i] = Color32::from_rgb(r, g, b);
+        i += 1;
+    }
+    out
+};
 
 const HIGH_CONTRAST_COLORS: [Color32; 6] = [
     Color32::from_rgb(0, 200, 255),

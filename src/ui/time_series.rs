@@ -1,12 +1,15 @@
 //! φ(t) (and optionally φ'(t)) of the selected trajectory, a scrolling window of the last
-//! seconds, with a cursor linked to the phase plane and the potential.
+//! seconds, with a cursor linked to the phase plane and the potential; with a free support
+//! φ2'(t) under it. Drawn from [`crate::plots::time_series`]'s panels.
 
 use eframe::egui;
-use egui_plot::{Legend, Line, Plot, PlotBounds, PlotPoints, VLine};
+use egui_plot::{Legend, Plot, PlotBounds, VLine};
 
 use super::ViewOptions;
 use super::plot_background::ShowWithBackground as _;
+use super::plot_items::{self, Names};
 use super::theme::Palette;
+use crate::plots::{PlotModel, time_series};
 use crate::sim::Sim;
 
 /// Plot id.
@@ -24,7 +27,7 @@ pub fn time_series_ui(
     hover_t_s: Option<f64>,
     palette: &Palette,
 ) -> (egui::Rect, Option<f64>) {
-    let (phi_name, dphi_name) = super::free_support::disc_angle_names(sim);
+    let (_, dphi_name) = crate::plots::phase_plane::angle_names(sim);
     ui.horizontal_wrapped(|ui| {
         ui.checkbox(&mut view.show_dphi, format!("{dphi_name}(t)"));
         ui.label("window");
@@ -35,67 +38,42 @@ pub fn time_series_ui(
     let trajectory = sim.selected_trajectory();
     let now = trajectory.map_or(0.0, |t| t.t_s());
     let window = view.time_window_s;
-    // With a free support, φ2'(t) in a plot of its own below.
-    let free_height = if sim.free_mode().is_some() {
+    let t0 = (now - window).max(0.0);
+    let panels = time_series::model(
+        sim,
+        &time_series::Options {
+            show_dphi: view.show_dphi,
+            window_s: Some(window),
+        },
+    )
+    .unwrap_or_default();
+    // With a free support, φ2'(t) in a plot of its own below (a programme's ω2(t) and E(t)
+    // are in the readout and the exports).
+    let free = sim.free_mode().is_some();
+    let free_height = if free {
         0.4 * ui.available_height()
     } else {
         0.0
     };
-    let response = Plot::new(PLOT_ID)
-        .height(ui.available_height() - free_height)
-        .allow_drag(false)
-        .allow_zoom(false)
-        .allow_scroll(false)
-        .allow_boxed_zoom(false)
-        .x_axis_label("t [s]")
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(super::axes::time_grid_steps))
-        .legend(Legend::default())
-        .show_with_background(ui, |plot_ui| {
-            let t0 = (now - window).max(0.0);
-            if let Some(t) = trajectory {
-                let color = palette.trajectory(t.color_index);
-                let recent = || t.history().iter().filter(move |h| h.t_s >= t0);
-                let phi: PlotPoints<'_> = recent().map(|h| [h.t_s, h.phi_rad]).collect();
-                plot_ui.line(
-                    Line::new(format!("{phi_name} [rad]"), phi)
-                        .color(color)
-                        .width(palette.line_width),
-                );
-                if view.show_dphi {
-                    let dphi: PlotPoints<'_> =
-                        recent().map(|h| [h.t_s, h.dphi_rad_per_s]).collect();
-                    plot_ui.line(
-                        Line::new(format!("{dphi_name} [rad/s]"), dphi)
-                            .color(color.gamma_multiply(0.6))
-                            .width(palette.line_width * 0.8),
-                    );
-                }
-                let (lo, hi) = recent().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), h| {
-                    let (a, b) = if view.show_dphi {
-                        (
-                            h.phi_rad.min(h.dphi_rad_per_s),
-                            h.phi_rad.max(h.dphi_rad_per_s),
-                        )
-                    } else {
-                        (h.phi_rad, h.phi_rad)
-                    };
-                    (lo.min(a), hi.max(b))
-                });
-                if lo.is_finite() && hi.is_finite() {
-                    let pad = 0.08 * (hi - lo).max(0.2);
-                    plot_ui.set_plot_bounds(PlotBounds::from_min_max(
-                        [t0, lo - pad],
-                        [t0 + window, hi + pad],
-                    ));
-                }
-            }
-            if let Some(t) = hover_t_s {
-                plot_ui.vline(VLine::new("", t).color(egui::Color32::WHITE).width(1.0));
-            }
-        });
-    if sim.free_mode().is_some() {
-        let t0 = (now - window).max(0.0);
-        super::free_support::dphi2_plot_ui(ui, sim, (t0, window), hover_t_s, palette);
+    let response = panel_ui(
+        ui,
+        PLOT_ID,
+        panels.first(),
+        (t0, window),
+        Some(ui.available_height() - free_height),
+        hover_t_s,
+        palette,
+    );
+    if free {
+        panel_ui(
+            ui,
+            DPHI2_PLOT_ID,
+            panels.get(1),
+            (t0, window),
+            None,
+            hover_t_s,
+            palette,
+        );
     }
     let r = &response.response;
     let hovered_t_s = r
@@ -103,4 +81,48 @@ pub fn time_series_ui(
         .map(|pos| response.transform.value_from_position(pos).x)
         .filter(|t| *t >= 0.0 && *t <= now);
     (r.rect, hovered_t_s)
+}
+
+/// Plot id of φ2'(t) (with a free support).
+pub const DPHI2_PLOT_ID: &str = "time_series_dphi2";
+
+/// One panel of the time series over [t0, t0 + window] (the view scrolls a window of fixed
+/// width), its y range the model's, with the cursor at `hover_t_s`.
+fn panel_ui(
+    ui: &mut egui::Ui,
+    id: &str,
+    panel: Option<&PlotModel>,
+    (t0, window): (f64, f64),
+    height: Option<f32>,
+    hover_t_s: Option<f64>,
+    palette: &Palette,
+) -> egui_plot::PlotResponse<()> {
+    let mut plot = Plot::new(id)
+        .allow_drag(false)
+        .allow_zoom(false)
+        .allow_scroll(false)
+        .allow_boxed_zoom(false)
+        .x_axis_label("t [s]")
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(super::axes::time_grid_steps))
+        .legend(Legend::default());
+    if let Some(h) = height {
+        plot = plot.height(h);
+    }
+    if let Some(p) = panel.filter(|_| id != PLOT_ID) {
+        plot = plot.y_axis_label(p.y_label.clone());
+    }
+    plot.show_with_background(ui, |plot_ui| {
+        if let Some(p) = panel {
+            plot_items::draw(plot_ui, &p.items, palette, Names::Curves);
+            if p.has_data() {
+                plot_ui.set_plot_bounds(PlotBounds::from_min_max(
+                    [t0, p.y_range.0],
+                    [t0 + window, p.y_range.1],
+                ));
+            }
+        }
+        if let Some(t) = hover_t_s {
+            plot_ui.vline(VLine::new("", t).color(egui::Color32::WHITE).width(1.0));
+        }
+    })
 }

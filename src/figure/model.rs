@@ -1,0 +1,161 @@
+//! A plot model ([`crate::plots::PlotModel`]) drawn with plotters: each item in its role's
+//! print colour, in order (later ones on top), labelled series in the legend.
+
+use plotters::prelude::*;
+
+use super::chart::{Chart, DrawResult, color, legend_line, len, width};
+use crate::plots::{Item, PlotModel, Shape};
+
+/// The stroke of an unfilled marker (○, ×, ◇) [px].
+const MARKER_STROKE_PX: f64 = 1.5;
+/// The stroke of a trajectory's start □ [px].
+const START_STROKE_PX: f64 = 1.2;
+/// A dashed line's dash and gap [px].
+const DASH_PX: (f64, f64) = (8.0, 5.0);
+
+/// Draws every item of `plot` on its chart.
+pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawResult {
+    // Labels go to the legend only where the plot has one (the phase plane names its
+    // separatrices for the app's hover, not for a legend).
+    let legend = plot.legend.is_some();
+    for item in &plot.items {
+        match item {
+            Item::Line {
+                label,
+                points,
+                role,
+                width_pt,
+                dashed,
+            } => {
+                let points: Vec<(f64, f64)> = points.iter().map(|p| (p[0], p[1])).collect();
+                line(
+                    chart,
+                    points,
+                    color(*role),
+                    *width_pt,
+                    *dashed,
+                    label_if(legend, label),
+                )?;
+            }
+            Item::HLine {
+                label,
+                y,
+                role,
+                width_pt,
+                dashed,
+            } => {
+                let (x0, x1) = plot.x_range;
+                let points = vec![(x0, *y), (x1, *y)];
+                line(
+                    chart,
+                    points,
+                    color(*role),
+                    *width_pt,
+                    *dashed,
+                    label_if(legend, label),
+                )?;
+            }
+            Item::VLine { x, role, width_pt } => {
+                let (y0, y1) = plot.y_range;
+                line(
+                    chart,
+                    vec![(*x, y0), (*x, y1)],
+                    color(*role),
+                    *width_pt,
+                    false,
+                    None,
+                )?;
+            }
+            Item::Markers {
+                label: _,
+                points,
+                shape,
+                filled,
+                role,
+                radius_pt,
+            } => {
+                for p in points {
+                    marker(
+                        chart,
+                        *shape,
+                        *filled,
+                        color(*role),
+                        *radius_pt,
+                        (p[0], p[1]),
+                    )?;
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn label_if(legend: bool, label: &Option<String>) -> Option<&str> {
+    label.as_deref().filter(|_| legend)
+}
+
+/// A polyline (dashed where asked), in the legend where labelled.
+fn line(
+    chart: &mut Chart<'_, '_>,
+    points: Vec<(f64, f64)>,
+    color: RGBAColor,
+    width_px: f64,
+    dashed: bool,
+    label: Option<&str>,
+) -> DrawResult {
+    let style = color.stroke_width(width(width_px));
+    let series = if dashed {
+        chart.draw_series(DashedLineSeries::new(
+            points,
+            len(DASH_PX.0),
+            len(DASH_PX.1),
+            style,
+        ))?
+    } else {
+        chart.draw_series(std::iter::once(PathElement::new(points, style)))?
+    };
+    if let Some(label) = label {
+        series.label(label).legend(legend_line(color, width_px));
+    }
+    Ok(())
+}
+
+/// One marker of `shape` at a plot point: ○/● circles, × crosses, ◇ diamonds, □ squares
+/// (the last two as closed polylines: plotters writes no stroke width for an unfilled
+/// rectangle).
+fn marker(
+    chart: &mut Chart<'_, '_>,
+    shape: Shape,
+    filled: bool,
+    color: RGBAColor,
+    radius_px: f64,
+    at: (f64, f64),
+) -> DrawResult {
+    let r = len(radius_px);
+    let stroke = color.stroke_width(width(MARKER_STROKE_PX));
+    match shape {
+        Shape::Circle if filled => {
+            chart.draw_series(std::iter::once(Circle::new(at, r, color.filled())))?;
+        }
+        Shape::Circle => {
+            chart.draw_series(std::iter::once(Circle::new(at, r, stroke)))?;
+        }
+        Shape::Cross => {
+            chart.draw_series(std::iter::once(Cross::new(at, r, stroke)))?;
+        }
+        Shape::Diamond => {
+            let diamond = vec![(0, -r), (r, 0), (0, r), (-r, 0), (0, -r)];
+            chart.draw_series(std::iter::once(
+                EmptyElement::at(at) + PathElement::new(diamond, stroke),
+            ))?;
+        }
+        Shape::Square => {
+            let square = vec![(-r, -r), (r, -r), (r, r), (-r, r), (-r, -r)];
+            let style = color.stroke_width(width(START_STROKE_PX));
+            chart.draw_series(std::iter::once(
+                EmptyElement::at(at) + PathElement::new(square, style),
+            ))?;
+        }
+    }
+    Ok(())
+}
