@@ -13,7 +13,7 @@ use wasm_bindgen::JsCast as _;
 use wasm_bindgen::prelude::{Closure, JsValue};
 
 use crate::app::export::{ExportedFile, FileStore, OpenOutcome, SaveOutcome};
-use crate::app::script::{Layout, ScriptState, SetCommand, SetTarget};
+use crate::app::script::{ScreenRects, ScriptState, SetCommand, SetTarget};
 use crate::app::warnings::Warnings;
 use crate::app::{GyrorotorApp, LECTURE_KEY, SETTINGS_KEY};
 use crate::ui::export::ExportRequest;
@@ -44,7 +44,7 @@ struct Shared {
     /// The state at the last rendered frame (`None` before the first).
     state: Option<ScriptState>,
     /// The panels' rectangles at the last frame [egui points].
-    layout: Layout,
+    layout: ScreenRects,
     /// CSS pixels per egui point: egui's zoom factor, as eframe maps the pointer (a point is
     /// `zoom_factor` CSS pixels once the canvas is drawn at `devicePixelRatio`,
     /// [`fit_canvas`]).

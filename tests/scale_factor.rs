@@ -11,7 +11,7 @@ mod common;
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_plot::PlotPoint;
-use gyrorotor::app::script::Layout;
+use gyrorotor::app::script::ScreenRects;
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::State;
 use gyrorotor::sim::Intent;
@@ -40,7 +40,7 @@ fn harness(pixels_per_point: f32) -> Harness<'static, GyrorotorApp> {
 }
 
 /// Every rectangle of the layout, by name.
-fn rectangles(l: &Layout) -> Vec<(String, egui::Rect)> {
+fn rectangles(l: &ScreenRects) -> Vec<(String, egui::Rect)> {
     let views = [
         ("phase_plane", l.phase_plane),
         ("potential", l.potential),

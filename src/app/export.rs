@@ -388,7 +388,7 @@ impl GyrorotorApp {
                 .iter()
                 .find(|(k, _)| *k == kind)
                 .map_or(DEFAULT_VIEW_SIZE_PT, |(_, rect)| figure_size(rect.size())),
-            ExportTarget::Window | ExportTarget::Lecture => figure_size(self.screen_size_pt),
+            ExportTarget::Window | ExportTarget::Lecture => figure_size(self.window.screen_size_pt),
         }
     }
 
@@ -403,11 +403,11 @@ impl GyrorotorApp {
         app.sim = self.sim.clone();
         app.sim.apply(Intent::SetRunning(false));
         app.views.states = self.views.states.for_another_context();
-        app.param_text = self.param_text.clone();
-        app.lecture = self.lecture.clone();
-        app.bookmark = self.bookmark;
-        app.chrome = target == ExportTarget::Window;
-        if app.chrome {
+        app.param_editors = self.param_editors.clone();
+        app.presenter.lecture = self.presenter.lecture.clone();
+        app.presenter.bookmark = self.presenter.bookmark;
+        app.window.chrome = target == ExportTarget::Window;
+        if app.window.chrome {
             app.notice = self.notice.clone();
         }
         app
@@ -451,11 +451,14 @@ impl GyrorotorApp {
         }
         let (stem, text) = match request.format {
             ExportFormat::LectureJson => {
-                let name = format!("gyrorotor-lecture-{}.json", slug(&self.lecture.title));
+                let name = format!(
+                    "gyrorotor-lecture-{}.json",
+                    slug(&self.presenter.lecture.title)
+                );
                 return Ok(ExportedFile {
                     name,
                     mime: request.format.mime(),
-                    bytes: self.lecture.to_json().into_bytes(),
+                    bytes: self.presenter.lecture.to_json().into_bytes(),
                 });
             }
             ExportFormat::Svg => {

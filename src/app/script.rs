@@ -254,9 +254,10 @@ impl RectEntry {
     }
 }
 
-/// The panels' rectangles in egui points, from the last frame.
+/// Where the views and sliders were on screen in the last frame, in egui points (what
+/// `window.gyrorotor.layout()` reports, in page pixels: [`PageRects`]).
 #[derive(Clone, Debug, Default, PartialEq)]
-pub struct Layout {
+pub struct ScreenRects {
     /// The phase plane's plotting area (inside its axes).
     pub phase_plane: Option<egui::Rect>,
     /// The potential plot.
@@ -283,9 +284,9 @@ pub struct Layout {
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
 
-/// What `layout()` returns: [`Layout`] in page pixels.
+/// What `layout()` returns: [`ScreenRects`] in page pixels.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
-pub struct LayoutEntry {
+pub struct PageRects {
     /// The phase plane's plotting area (a click there starts a trajectory).
     pub phase_plane: Option<RectEntry>,
     /// The potential plot.
@@ -314,12 +315,12 @@ pub struct LayoutEntry {
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
 
-impl Layout {
+impl ScreenRects {
     /// In page pixels: scaled by `scale` (CSS pixels per egui point) and moved by the canvas'
     /// position on the page.
-    pub fn to_page(&self, scale: f64, dx: f64, dy: f64) -> LayoutEntry {
+    pub fn to_page(&self, scale: f64, dx: f64, dy: f64) -> PageRects {
         let f = |r: Option<egui::Rect>| r.map(|r| RectEntry::from_rect(r, scale, dx, dy));
-        LayoutEntry {
+        PageRects {
             phase_plane: f(self.phase_plane),
             potential: f(self.potential),
             time_series: f(self.time_series),

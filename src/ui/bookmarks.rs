@@ -1,8 +1,11 @@
-//! The bookmarks view: the lecture's states in order, to open, rename, reorder or delete, and
-//! the current state saved under a name. It shows what the app gives it and returns what the
-//! user asked for; the app owns the lecture.
+//! The lecture's two pieces of UI: the bookmarks view (the lecture's states in order, to
+//! open, rename, reorder or delete, and the current state saved under a name) and the lecture
+//! bar under the views in presentation mode (previous, next, the caption). Both show what the
+//! app gives them and return what the user asked for; the app owns the lecture.
 
 use eframe::egui;
+
+use super::help::{self, Action};
 
 /// What the list shows of one bookmark.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,8 +59,10 @@ impl BookmarksView {
         ui.horizontal_wrapped(|ui| {
             ui.strong(if title.is_empty() { "Lecture" } else { title });
             ui.weak(format!(
-                "{} bookmarks · PageDown/PageUp or the arrow keys step",
-                entries.len()
+                "{} bookmarks · {}/{} or the arrow keys step",
+                entries.len(),
+                help::key_name(Action::NextBookmark),
+                help::key_name(Action::PreviousBookmark)
             ));
         });
         ui.horizontal_wrapped(|ui| {
@@ -155,4 +160,54 @@ impl BookmarksView {
             }
         });
     }
+}
+
+/// What the lecture bar shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LectureBar {
+    /// How many bookmarks the lecture has.
+    pub count: usize,
+    /// The bookmark last gone to.
+    pub current: Option<usize>,
+    /// The current bookmark's name and caption.
+    pub caption: String,
+}
+
+/// The lecture bar under the views: "< previous", the position, "next >", the caption.
+/// Returns `Some(forward)` where a step was clicked.
+pub fn lecture_bar_ui(ui: &mut egui::Ui, bar: &LectureBar) -> Option<bool> {
+    let mut step = None;
+    let (n, current) = (bar.count, bar.current);
+    egui::Panel::bottom("lecture")
+        .frame(super::theme::panel_frame(ui.style()))
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                if ui
+                    .add_enabled(
+                        current.is_some_and(|i| i > 0),
+                        egui::Button::new("< previous"),
+                    )
+                    .on_hover_text(help::key_name(Action::PreviousBookmark))
+                    .clicked()
+                {
+                    step = Some(false);
+                }
+                ui.label(format!(
+                    "{} / {n}",
+                    current.map_or("–".to_owned(), |i| (i + 1).to_string())
+                ));
+                if ui
+                    .add_enabled(
+                        current.is_none_or(|i| i + 1 < n),
+                        egui::Button::new("next >"),
+                    )
+                    .on_hover_text(help::key_name(Action::NextBookmark))
+                    .clicked()
+                {
+                    step = Some(true);
+                }
+                ui.label(egui::RichText::new(bar.caption.as_str()).strong());
+            });
+        });
+    step
 }

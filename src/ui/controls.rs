@@ -1,10 +1,13 @@
-//! Simulation controls: play/pause, step, reset, clear, playback rate, and a small
-//! numerical-honesty read-out.
+//! The controls row on top of the window: play/pause, step, reset, clear and the playback
+//! rate; the view options; the named layouts and the views menu; the Export menu and "copy
+//! link"; and under it the numerical-honesty read-out (integrator, step, energy drift, why
+//! playback is slowed).
 
 use eframe::egui;
 
 use super::ViewOptions;
 use super::export::{ExportRequest, export_menu_ui};
+use super::help::{Action, key_label};
 use super::layout::{NamedLayout, ViewKind};
 use crate::sim::{DT_S, Intent, RATES, Sim};
 
@@ -58,7 +61,7 @@ fn views_menu_ui(ui: &mut egui::Ui, view: &mut ViewOptions, free_support: bool) 
     }
 }
 
-/// The controls row. Returns whether "copy link" was clicked.
+/// The controls row and the read-out under it. Returns whether "copy link" was clicked.
 pub fn controls_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
@@ -66,102 +69,138 @@ pub fn controls_ui(
     intents: &mut Vec<Intent>,
     menus: Menus<'_>,
 ) -> bool {
+    let mut copy_link = false;
+    ui.horizontal_wrapped(|ui| {
+        playback_ui(ui, sim, intents);
+        ui.separator();
+        toggles_ui(ui, view);
+        ui.separator();
+        layout_ui(ui, sim, view);
+        ui.separator();
+        copy_link = menus_ui(ui, sim, menus);
+    });
+    readout_ui(ui, sim);
+    copy_link
+}
+
+/// Play/pause, step, reset, clear and the playback rate (the hover texts name their keys).
+fn playback_ui(ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>) {
+    let running = sim.is_running();
+    if ui
+        .button(if running { "Pause" } else { "Play" })
+        .on_hover_text(key_label(Action::PlayPause))
+        .clicked()
+    {
+        intents.push(Intent::SetRunning(!running));
+    }
+    if ui
+        .add_enabled(!running, egui::Button::new("Step"))
+        .on_hover_text(format!("Advance 10 ms ({})", key_label(Action::Step)))
+        .clicked()
+    {
+        intents.push(Intent::Step);
+    }
+    if ui
+        .button("Reset")
+        .on_hover_text(format!(
+            "{}: every trajectory back to its start",
+            key_label(Action::Reset)
+        ))
+        .clicked()
+    {
+        intents.push(Intent::Reset);
+    }
+    if ui
+        .button("Clear")
+        .on_hover_text(format!(
+            "{}: remove every trajectory",
+            key_label(Action::Clear)
+        ))
+        .clicked()
+    {
+        intents.push(Intent::Clear);
+    }
+    ui.separator();
+    ui.label("rate");
+    let mut rate = sim.rate();
+    egui::ComboBox::from_id_salt("rate")
+        .selected_text(rate_label(rate))
+        .show_ui(ui, |ui| {
+            for r in RATES {
+                ui.selectable_value(&mut rate, r, rate_label(r));
+            }
+        })
+        .response
+        .widget_info(|| super::combo_info("playback rate"));
+    if rate != sim.rate() {
+        intents.push(Intent::SetRate(rate));
+    }
+}
+
+/// The view options' checkboxes.
+fn toggles_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
+    ui.checkbox(&mut view.unwrapped, "unwrapped φ");
+    ui.checkbox(&mut view.contours, "contours");
+    ui.checkbox(&mut view.direction_field, "direction field");
+    let presentation = format!("presentation ({})", key_label(Action::TogglePresentation));
+    ui.checkbox(&mut view.presentation, presentation);
+}
+
+/// The named layouts and the views menu.
+fn layout_ui(ui: &mut egui::Ui, sim: &Sim, view: &mut ViewOptions) {
+    ui.label("layout");
+    for named in NamedLayout::ALL {
+        let current = view.layout.named() == Some(named);
+        if ui
+            .selectable_label(current, named.name())
+            .on_hover_text(named.description())
+            .clicked()
+        {
+            view.layout = named.layout();
+        }
+    }
+    ui.menu_button("views", |ui| {
+        views_menu_ui(ui, view, sim.free_mode().is_some());
+    })
+    .response
+    .on_hover_text("Open or close each view; drag a view by its tab to move or split");
+}
+
+/// The Export menu and "copy link"; returns whether "copy link" was clicked.
+fn menus_ui(ui: &mut egui::Ui, sim: &Sim, menus: Menus<'_>) -> bool {
     let Menus {
         link,
         shown_views,
         exports,
     } = menus;
+    ui.menu_button("Export", |ui| {
+        export_menu_ui(
+            ui,
+            shown_views,
+            sim.selected().is_some(),
+            sim.free_mode().is_some(),
+            exports,
+        );
+    })
+    .response
+    .on_hover_text("Save the window or a view as PNG, a plot as SVG, the numbers as CSV");
     let mut copy_link = false;
-    ui.horizontal_wrapped(|ui| {
-        let running = sim.is_running();
-        if ui
-            .button(if running { "Pause" } else { "Play" })
-            .on_hover_text("Space")
-            .clicked()
-        {
-            intents.push(Intent::SetRunning(!running));
-        }
-        if ui
-            .add_enabled(!running, egui::Button::new("Step"))
-            .on_hover_text("Advance 10 ms (.)")
-            .clicked()
-        {
-            intents.push(Intent::Step);
-        }
-        if ui
-            .button("Reset")
-            .on_hover_text("R: every trajectory back to its start")
-            .clicked()
-        {
-            intents.push(Intent::Reset);
-        }
-        if ui
-            .button("Clear")
-            .on_hover_text("C: remove every trajectory")
-            .clicked()
-        {
-            intents.push(Intent::Clear);
-        }
+    if link.available {
         ui.separator();
-        ui.label("rate");
-        let mut rate = sim.rate();
-        egui::ComboBox::from_id_salt("rate")
-            .selected_text(rate_label(rate))
-            .show_ui(ui, |ui| {
-                for r in RATES {
-                    ui.selectable_value(&mut rate, r, rate_label(r));
-                }
-            })
-            .response
-            .widget_info(|| super::combo_info("playback rate"));
-        if rate != sim.rate() {
-            intents.push(Intent::SetRate(rate));
+        copy_link = ui
+            .button("copy link")
+            .on_hover_text("Copy a link to this state (parameters, trajectories, view)")
+            .clicked();
+        if link.just_copied {
+            ui.weak("copied");
         }
-        ui.separator();
-        ui.checkbox(&mut view.unwrapped, "unwrapped φ");
-        ui.checkbox(&mut view.contours, "contours");
-        ui.checkbox(&mut view.direction_field, "direction field");
-        ui.checkbox(&mut view.presentation, "presentation (P)");
-        ui.separator();
-        ui.label("layout");
-        for named in NamedLayout::ALL {
-            let current = view.layout.named() == Some(named);
-            if ui
-                .selectable_label(current, named.name())
-                .on_hover_text(named.description())
-                .clicked()
-            {
-                view.layout = named.layout();
-            }
-        }
-        ui.menu_button("views", |ui| {
-            views_menu_ui(ui, view, sim.free_mode().is_some());
-        })
-        .response
-        .on_hover_text("Open or close each view; drag a view by its tab to move or split");
-        ui.separator();
-        ui.menu_button("Export", |ui| {
-            export_menu_ui(
-                ui,
-                shown_views,
-                sim.selected().is_some(),
-                sim.free_mode().is_some(),
-                exports,
-            );
-        })
-        .response
-        .on_hover_text("Save the window or a view as PNG, a plot as SVG, the numbers as CSV");
-        if link.available {
-            ui.separator();
-            copy_link = ui
-                .button("copy link")
-                .on_hover_text("Copy a link to this state (parameters, trajectories, view)")
-                .clicked();
-            if link.just_copied {
-                ui.weak("copied");
-            }
-        }
-    });
+    }
+    copy_link
+}
+
+/// The numerical-honesty read-out under the row: the integrator, its step, the selected
+/// trajectory's energy drift and time, and why playback is slowed where it is.
+fn readout_ui(ui: &mut egui::Ui, sim: &Sim) {
     let selected = sim.selected_trajectory();
     let drift = selected.map(|t| t.energy_drift(&sim.portrait().coefficients));
     let step_s = selected.map_or_else(|| sim.step_s(), |t| t.step_s());
@@ -191,5 +230,4 @@ pub fn controls_ui(
             .color(ui.visuals().warn_fg_color),
         );
     }
-    copy_link
 }

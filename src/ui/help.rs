@@ -172,6 +172,24 @@ pub fn binding_text(b: &Binding) -> String {
     }
 }
 
+/// The binding of `action` in the keymap (every action but egui's own has one).
+fn binding(action: Action) -> Option<&'static Binding> {
+    KEYMAP.iter().find(|b| b.action == action)
+}
+
+/// The keys of `action` as the help writes them (`"Space"`, `"F1 or ?"`), for the hover texts
+/// of the buttons that do the same.
+pub fn key_label(action: Action) -> &'static str {
+    binding(action).map_or("", |b| b.label)
+}
+
+/// The name of the first key of `action` (`"PageDown"`), for hover texts with room for one.
+pub fn key_name(action: Action) -> &'static str {
+    binding(action)
+        .and_then(|b| b.keys.first())
+        .map_or("", |k| k.name())
+}
+
 /// The actions of the keys pressed this frame, in the keymap's order.
 pub fn pressed_actions(ctx: &egui::Context) -> Vec<Action> {
     ctx.input(|i| {

@@ -33,9 +33,10 @@ pub const MOTION_FIELDS: [ParamField; 6] = [
     ParamField::G,
 ];
 
-/// Typed text per field and why it was refused or clamped.
+/// The parameter panel's three editors: the typed text per field (and why it was refused or
+/// clamped, and where each slider was drawn), the support's row, the speed programme's row.
 #[derive(Clone, Debug, Default)]
-pub struct ParamEditor {
+pub struct ParamEditors {
     text: [Option<String>; 8],
     message: Option<(ParamField, String)>,
     slider_rects: [Option<egui::Rect>; 8],
@@ -45,7 +46,7 @@ pub struct ParamEditor {
     drive: super::drive::DriveEditor,
 }
 
-impl ParamEditor {
+impl ParamEditors {
     /// Where the field's slider rail was drawn in the last frame (for the layout query and tests).
     pub fn slider_rect(&self, field: ParamField) -> Option<egui::Rect> {
         self.slider_rects[index(field)]
@@ -84,7 +85,7 @@ pub fn parse_typed(field: ParamField, text: &str) -> Result<(f64, Option<String>
 pub fn params_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
-    editor: &mut ParamEditor,
+    editor: &mut ParamEditors,
     intents: &mut Vec<Intent>,
 ) {
     ui.heading("Parameters");
@@ -164,7 +165,7 @@ fn field_row(
     params: &Params,
     shown: Option<f64>,
     new_params: &mut Params,
-    editor: &mut ParamEditor,
+    editor: &mut ParamEditors,
 ) {
     let current = params.get(field);
     let (lo, hi) = slider_range(field);

@@ -99,8 +99,8 @@ fn tree_id() -> egui::Id {
     egui::Id::unique("gyrorotor_views")
 }
 
-/// What the views need from the app for one frame.
-pub struct Frame<'a> {
+/// What the views need from the app for one frame (their input, not an `egui::Frame`).
+pub struct ViewsInput<'a> {
     /// The simulation (read only).
     pub sim: &'a Sim,
     /// The view options (the layout among them).
@@ -116,11 +116,11 @@ pub struct Frame<'a> {
     /// Where the views' export buttons put what they are asked for.
     pub exports: &'a mut Vec<ExportRequest>,
     /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
-    pub bookmarks: BookmarksFrame<'a>,
+    pub bookmarks: BookmarksInput<'a>,
 }
 
 /// What the bookmarks view shows and where its requests go.
-pub struct BookmarksFrame<'a> {
+pub struct BookmarksInput<'a> {
     /// The lecture's title.
     pub title: &'a str,
     /// The bookmarks.
@@ -138,12 +138,12 @@ impl Views {
         self.shown.clear();
     }
 
-    /// The views in the layout of `frame.view`, filling `ui`; the user's drags, splits,
-    /// resizes and closed tabs are written back to `frame.view.layout`.
-    pub fn ui(&mut self, ui: &mut egui::Ui, frame: Frame<'_>) {
-        if frame.view.layout != self.tree_layout {
-            self.tree = frame.view.layout.to_tree(tree_id());
-            self.tree_layout = frame.view.layout.clone();
+    /// The views in the layout of `input.view`, filling `ui`; the user's drags, splits,
+    /// resizes and closed tabs are written back to `input.view.layout`.
+    pub fn ui(&mut self, ui: &mut egui::Ui, input: ViewsInput<'_>) {
+        if input.view.layout != self.tree_layout {
+            self.tree = input.view.layout.to_tree(tree_id());
+            self.tree_layout = input.view.layout.clone();
         }
         self.shown.clear();
         if self.tree.is_empty() {
@@ -152,7 +152,7 @@ impl Views {
             });
             return;
         }
-        let Frame {
+        let ViewsInput {
             sim,
             view,
             palette,
@@ -161,7 +161,7 @@ impl Views {
             closable,
             exports,
             bookmarks,
-        } = frame;
+        } = input;
         let mut behavior = Behavior {
             states: &mut self.states,
             sim,
@@ -202,7 +202,7 @@ struct Behavior<'a, 'f> {
     gpu: SceneGpu,
     closable: bool,
     exports: &'f mut Vec<ExportRequest>,
-    bookmarks: BookmarksFrame<'f>,
+    bookmarks: BookmarksInput<'f>,
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
 }
 

@@ -1,0 +1,176 @@
+//! What the app shows of itself to tests, the page and the command line: its settings and
+//! link, the views' rectangles and states of the last frame, and the few setters they use
+//! (the layout, a view shown, the window's chrome).
+
+use eframe::egui;
+
+use super::{GyrorotorApp, Settings, link, script};
+use crate::sim::Sim;
+use crate::ui::ViewOptions;
+use crate::ui::layout::{Layout, ViewKind};
+use crate::ui::params;
+use crate::ui::scene_view::SceneGpu;
+
+impl GyrorotorApp {
+    /// The current settings (what `save` stores).
+    pub fn settings(&self) -> Settings {
+        Settings {
+            params: *self.sim.params(),
+            initial_conditions: self.sim.initial_conditions(),
+            view: self.view.clone(),
+            rate: self.sim.rate(),
+            support: self.sim.support(),
+            drive: self.sim.drive(),
+        }
+    }
+
+    /// The live simulation (for tests and the web API).
+    pub fn sim(&self) -> &Sim {
+        &self.sim
+    }
+
+    /// The view options.
+    pub fn view(&self) -> &ViewOptions {
+        &self.view
+    }
+
+    /// Shows "copy link", making links from this address (no query string).
+    pub fn set_link_base(&mut self, base: String) {
+        self.sharing.base = Some(base);
+    }
+
+    /// The state as a link describes it.
+    pub fn link_state(&self) -> link::LinkState {
+        link::LinkState {
+            settings: self.settings(),
+            running: self.sim.is_running(),
+        }
+    }
+
+    /// The query string of the current state (without `?`), made again only when the state
+    /// changed since the last call.
+    pub fn query(&mut self) -> &str {
+        let state = self.link_state();
+        self.sharing.query.query(state)
+    }
+
+    /// How many times [`Self::query`] had to make the query string (for tests).
+    pub fn query_computations(&self) -> u64 {
+        self.sharing.query.computations()
+    }
+
+    /// The link to the current state, where the front end gave an address.
+    pub fn link(&mut self) -> Option<String> {
+        let base = self.sharing.base.clone()?;
+        let query = self.query();
+        Some(if query.is_empty() {
+            base
+        } else {
+            format!("{base}?{query}")
+        })
+    }
+
+    /// The views' rectangles of the last frame, in egui points, and the layout.
+    pub fn layout(&self) -> script::ScreenRects {
+        let s = &self.views.states;
+        script::ScreenRects {
+            phase_plane: s.phase_plane.transform().map(|t| *t.frame()),
+            potential: s.potential_rect,
+            time_series: s.time_series_rect,
+            scene: s.scene.rect(),
+            lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
+            period_energy: s.period_energy.transform().map(|t| *t.frame()),
+            bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
+            atlas: s.atlas.transform().map(|t| *t.frame()),
+            poincare: s.poincare.transform().map(|t| *t.frame()),
+            tiles: self
+                .views
+                .shown()
+                .iter()
+                .map(|(kind, rect)| (kind.name(), *rect))
+                .collect(),
+            arrangement: self.view.layout.to_text(),
+            sliders: params::MOTION_FIELDS
+                .into_iter()
+                .filter_map(|f| self.param_editors.slider_rect(f).map(|r| (f.name(), r)))
+                .collect(),
+        }
+    }
+
+    /// Whether the 3D view draws (false without a renderer, or after a GPU error).
+    pub fn scene_drawn(&self) -> bool {
+        self.gpu.scene == SceneGpu::Ready
+    }
+
+    /// Draws the window's controls, parameters panel and notices (`true`, the default), or
+    /// the views alone (a figure: `gyrorotor figure`, exports).
+    pub fn set_chrome(&mut self, chrome: bool) {
+        self.window.chrome = chrome;
+    }
+
+    /// Brings `view` on screen from the next frame: its tab opened where it is in a tab
+    /// group, added beside the others where the layout lacks it.
+    pub fn show_view(&mut self, view: ViewKind) {
+        self.view.layout = self.view.layout.with_shown(view);
+    }
+
+    /// Sets the layout (applied from the next frame).
+    pub fn set_layout(&mut self, layout: Layout) {
+        self.view.layout = layout;
+    }
+
+    /// The views shown in the last frame, with their tiles' rectangles.
+    pub fn shown_views(&self) -> &[(ViewKind, egui::Rect)] {
+        self.views.shown()
+    }
+
+    /// The phase plane's last transform between screen and plot coordinates.
+    pub fn phase_plane_transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.views.states.phase_plane.transform()
+    }
+
+    /// The (λ, ψ) map's transform of the last frame (plot ↔ screen).
+    pub fn lambda_psi_transform(&self) -> Option<egui_plot::PlotTransform> {
+        self.views.states.lambda_psi.transform()
+    }
+
+    /// The (λ, ψ) map's trace, oldest first.
+    pub fn ui_lambda_psi_trace(&self) -> Vec<[f64; 2]> {
+        self.views.states.lambda_psi.trace().collect()
+    }
+
+    /// Sets the parameter the bifurcation diagram sweeps.
+    pub fn set_bifurcation_field(&mut self, field: crate::physics::ParamField) {
+        self.views.states.bifurcation.field = field;
+    }
+
+    /// The bifurcation diagram (its transform and transitions of the last frame).
+    pub fn bifurcation_view(&self) -> &crate::ui::bifurcation::BifurcationView {
+        &self.views.states.bifurcation
+    }
+
+    /// The regime atlas (its axes, cells, picture, curves and transform of the last frame).
+    pub fn atlas_view(&self) -> &crate::ui::atlas::AtlasView {
+        &self.views.states.atlas
+    }
+
+    /// The regime atlas, to set its axes or its time budget per frame (tests, benchmarks).
+    pub fn atlas_view_mut(&mut self) -> &mut crate::ui::atlas::AtlasView {
+        &mut self.views.states.atlas
+    }
+
+    /// The Poincaré section view (its section, its transform of the last frame).
+    pub fn poincare_view(&self) -> &crate::ui::poincare::PoincareView {
+        &self.views.states.poincare
+    }
+
+    /// The Poincaré section view, to set its numbers or its time budget per frame.
+    pub fn poincare_view_mut(&mut self) -> &mut crate::ui::poincare::PoincareView {
+        &mut self.views.states.poincare
+    }
+
+    /// The period–energy view (its transform and curves of the last frame).
+    pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
+        &self.views.states.period_energy
+    }
+}
