@@ -93,3 +93,100 @@ fn each_key_of_the_keymap_does_what_the_help_says() {
         }
     }
 }
+
+/// Whether the help's `label` names `key`: one of its words is the key's name ("PageDown",
+/// "Right" for the right arrow) or its symbol (".", "?").
+fn names_key(label: &str, key: egui::Key) -> bool {
+    label
+        .split([' ', ','])
+        .any(|word| word == key.name() || word == key.symbol_or_name())
+}
+
+#[test]
+fn every_key_the_keymap_handles_is_named_in_the_help() {
+    // The check itself: a key left out of a label is caught.
+    assert!(names_key("PageUp, Left or Up arrow", egui::Key::ArrowLeft));
+    assert!(!names_key("PageUp, Left or Up arrow", egui::Key::ArrowDown));
+    assert!(!names_key("PageUp", egui::Key::Home));
+    let mut h = harness();
+    h.key_press(egui::Key::F1);
+    h.run_steps(2);
+    let mut unnamed = Vec::new();
+    for b in KEYMAP {
+        // The help shows the binding's keys as written in the keymap…
+        h.get_by_label(b.label);
+        // …and they name every key the shortcuts act on.
+        for &key in b.keys {
+            if !names_key(b.label, key) {
+                unnamed.push(format!(
+                    "{key:?} does {:?}, but the help says \"{}\"",
+                    b.action, b.label
+                ));
+            }
+        }
+    }
+    assert!(unnamed.is_empty(), "{}", unnamed.join("\n"));
+    // The lecture's keys among them (a presenter's clicker sends PageUp/PageDown or arrows).
+    let handled: Vec<egui::Key> = KEYMAP.iter().flat_map(|b| b.keys).copied().collect();
+    for key in [
+        egui::Key::PageUp,
+        egui::Key::PageDown,
+        egui::Key::ArrowLeft,
+        egui::Key::ArrowRight,
+        egui::Key::ArrowUp,
+        egui::Key::ArrowDown,
+    ] {
+        assert!(handled.contains(&key), "{key:?} is not in the keymap");
+    }
+}
+
+/// The app reads keys only through the keymap: no other file of the app or the panels asks
+/// egui whether a key was pressed (a text field's Enter aside), so no key acts unlisted.
+#[test]
+fn no_key_is_handled_outside_the_keymap() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    // Files that may ask for a key, and why.
+    let allowed = [
+        ("ui/help.rs", "the keymap itself"),
+        ("ui/bookmarks.rs", "Enter ends a bookmark's rename"),
+    ];
+    let mut files = Vec::new();
+    let mut dirs = vec![root.join("app"), root.join("ui")];
+    while let Some(dir) = dirs.pop() {
+        for entry in std::fs::read_dir(dir).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                dirs.push(path);
+            } else {
+                files.push(path);
+            }
+        }
+    }
+    assert!(
+        files.len() > 20,
+        "expected the app's and the panels' files: {files:?}"
+    );
+    let mut found = Vec::new();
+    for path in files {
+        let name = path
+            .strip_prefix(&root)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        if allowed.iter().any(|(f, _)| *f == name) {
+            continue;
+        }
+        let text = std::fs::read_to_string(&path).unwrap();
+        for (n, line) in text.lines().enumerate() {
+            let code = line.split("//").next().unwrap_or("");
+            if code.contains("key_pressed") || code.contains("key_down") {
+                found.push(format!("src/{name}:{}: {line}", n + 1));
+            }
+        }
+    }
+    assert!(
+        found.is_empty(),
+        "keys read outside the keymap:\n{}",
+        found.join("\n")
+    );
+}
