@@ -21,6 +21,7 @@ pub mod plot_cache;
 pub mod poincare;
 pub mod potential;
 pub mod scene_view;
+pub mod support_editor;
 pub mod theme;
 pub mod time_series;
 pub mod views;

@@ -41,7 +41,7 @@ pub struct ParamEditors {
     message: Option<(ParamField, String)>,
     slider_rects: [Option<egui::Rect>; 8],
     /// The support row's J2.
-    support: super::free_support::SupportEditor,
+    support: super::support_editor::SupportEditor,
     /// The speed programme's row.
     drive: super::drive::DriveEditor,
 }
@@ -98,7 +98,7 @@ pub fn params_ui(
             .then(|| sim.omega2_now_rad_per_s());
         field_row(ui, field, &params, shown, &mut new_params, editor);
         if field == ParamField::Omega2 {
-            super::free_support::support_row(ui, sim, &mut editor.support, intents);
+            super::support_editor::support_row(ui, sim, &mut editor.support, intents);
             super::drive::drive_row(ui, sim, &mut editor.drive, intents);
         }
     }
@@ -140,7 +140,7 @@ pub fn params_ui(
     });
     ui.separator();
     match sim.free_mode() {
-        Some(free) => super::free_support::reduced_readout_ui(ui, free),
+        Some(free) => super::support_editor::reduced_readout_ui(ui, free),
         None => readout_ui(ui, sim.portrait()),
     }
 }
