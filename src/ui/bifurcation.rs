@@ -134,7 +134,25 @@ impl BifurcationView {
         palette: &Palette,
         intents: &mut Vec<Intent>,
     ) {
-        let params = *sim.params();
+        self.header_ui(ui);
+        self.update(sim.params());
+        let energies_height = if self.show_separatrix_energies {
+            (0.38 * ui.available_height()).max(80.0)
+        } else {
+            0.0
+        };
+        let plots = DiagramPlots {
+            link: egui::Id::unique("bifurcation_p"),
+            energies_height,
+        };
+        self.diagram_plot_ui(ui, sim, palette, &plots, intents);
+        if self.show_separatrix_energies {
+            self.energies_plot_ui(ui, sim, palette, &plots, intents);
+        }
+    }
+
+    /// The row over the plots: the swept parameter, the separatrix energies' checkbox.
+    fn header_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal_wrapped(|ui| {
             ui.label("Equilibria φ* against");
             egui::ComboBox::from_id_salt("bifurcation_param")
@@ -150,22 +168,29 @@ impl BifurcationView {
                 .on_hover_text("The separatrix energies against the parameter, under the diagram");
             ui.weak("click or drag: set it");
         });
-        self.update(&params);
+    }
+
+    /// The diagram φ*(p): the branches, the transitions, the current value and, under a speed
+    /// programme with ω2 swept, where ω2(t) has got to.
+    fn diagram_plot_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        palette: &Palette,
+        plots: &DiagramPlots,
+        intents: &mut Vec<Intent>,
+    ) {
+        let params = *sim.params();
         let field = self.field;
         let current = params.get(field);
         let (lo, hi) = slider_range(field);
         let diagram = self.diagram.as_ref();
         let weak = ui.visuals().weak_text_color();
-        let link = egui::Id::unique("bifurcation_p");
-        let energies_height = if self.show_separatrix_energies {
-            (0.38 * ui.available_height()).max(80.0)
-        } else {
-            0.0
-        };
+        let drive_marker = field == ParamField::Omega2 && sim.driven().is_some();
         let response = Plot::new("bifurcation")
-            .height((ui.available_height() - energies_height).max(120.0))
-            .link_axis(link, [true, false])
-            .link_cursor(link, [true, false])
+            .height((ui.available_height() - plots.energies_height).max(120.0))
+            .link_axis(plots.link, [true, false])
+            .link_cursor(plots.link, [true, false])
             .allow_drag(false)
             .allow_boxed_zoom(false)
             .x_axis_label(field_label(field))
@@ -174,121 +199,70 @@ impl BifurcationView {
             .default_y_bounds(-std::f64::consts::PI, std::f64::consts::PI)
             .show(ui, |plot_ui| {
                 if let Some(d) = diagram {
-                    for b in &d.branches {
-                        let points: PlotPoints<'_> = b.points.iter().copied().collect();
-                        let line = Line::new(kind_name(b.kind), points).width(palette.line_width);
-                        plot_ui.line(match b.kind {
-                            EquilibriumKind::Center => line.color(palette.separatrix),
-                            EquilibriumKind::Saddle => line
-                                .color(palette.separatrix)
-                                .style(LineStyle::dashed_dense()),
-                            EquilibriumKind::Degenerate => line.color(palette.equilibrium),
-                        });
-                    }
-                    for t in &d.transitions {
-                        plot_ui.points(
-                            Points::new(t.kind.name(), vec![[t.value, t.phi_rad]])
-                                .shape(MarkerShape::Diamond)
-                                .radius(5.0)
-                                .filled(true)
-                                .color(palette.equilibrium),
-                        );
-                        plot_ui.text(Text::new(
-                            "transition",
-                            PlotPoint::new(t.value, t.phi_rad + 0.35),
-                            egui::RichText::new(format!("{} {:.6}", t.kind.name(), t.value))
-                                .small()
-                                .color(weak),
-                        ));
-                    }
+                    branches_plot(plot_ui, d, palette);
+                    transitions_plot(plot_ui, d, palette, weak);
                 }
-                plot_ui.vline(
-                    VLine::new("current value", current)
-                        .color(Color32::from_rgb(255, 170, 0))
-                        .width(1.5),
-                );
-                // Under a speed programme: where ω2(t) has got to (the selected trajectory's
-                // time), with the equilibria of the instantaneous potential on it.
-                if field == ParamField::Omega2 && sim.driven().is_some() {
-                    let now = sim.omega2_now_rad_per_s();
-                    let marker = Color32::from_rgb(120, 220, 255);
-                    plot_ui.vline(
-                        VLine::new("ω2(t)", now)
-                            .color(marker)
-                            .style(LineStyle::dashed_loose())
-                            .width(1.5),
-                    );
-                    let points: Vec<[f64; 2]> = sim
-                        .portrait_now()
-                        .equilibria
-                        .iter()
-                        .map(|e| [now, e.phi_rad])
-                        .collect();
-                    plot_ui.points(
-                        Points::new("ω2(t)", points)
-                            .shape(MarkerShape::Circle)
-                            .radius(4.0)
-                            .filled(true)
-                            .color(marker),
-                    );
-                    plot_ui.text(Text::new(
-                        "ω2(t)",
-                        PlotPoint::new(now, -2.8),
-                        egui::RichText::new(format!("ω2(t) = {now:.3}"))
-                            .small()
-                            .color(marker),
-                    ));
+                plot_ui.vline(current_value_line(current));
+                if drive_marker {
+                    drive_marker_plot(plot_ui, sim);
                 }
             });
-        self.drive_marker_rad_per_s = (field == ParamField::Omega2 && sim.driven().is_some())
-            .then(|| sim.omega2_now_rad_per_s());
+        self.drive_marker_rad_per_s = drive_marker.then(|| sim.omega2_now_rad_per_s());
         let transform = response.transform;
         self.transform = Some(transform);
         self.interact(&response.response, transform, &params, intents);
-        if self.show_separatrix_energies {
-            let curves = self
-                .diagram
-                .as_ref()
-                .map_or(&[][..], |d| d.separatrix_energies.as_slice());
-            let current_energies = sim.portrait().separatrix_energies.as_slice();
-            let energies = Plot::new("bifurcation_separatrix_energies")
-                .height(energies_height)
-                .link_axis(link, [true, false])
-                .link_cursor(link, [true, false])
-                .allow_drag(false)
-                .allow_boxed_zoom(false)
-                .x_axis_label(field_label(field))
-                .y_axis_label("E_sep [1/s²]")
-                .default_x_bounds(lo, hi)
-                .show(ui, |plot_ui| {
-                    for curve in curves {
-                        let points: PlotPoints<'_> = curve.iter().copied().collect();
-                        plot_ui.line(
-                            Line::new("separatrix energy", points)
-                                .color(palette.separatrix)
-                                .width(palette.line_width),
-                        );
-                    }
-                    let now: Vec<[f64; 2]> =
-                        current_energies.iter().map(|&e| [current, e]).collect();
-                    if !now.is_empty() {
-                        plot_ui.points(
-                            Points::new("now", now)
-                                .shape(MarkerShape::Circle)
-                                .radius(4.0)
-                                .filled(true)
-                                .color(Color32::from_rgb(255, 170, 0)),
-                        );
-                    }
-                    plot_ui.vline(
-                        VLine::new("current value", current)
-                            .color(Color32::from_rgb(255, 170, 0))
-                            .width(1.5),
+    }
+
+    /// The separatrix energies against p under the diagram, with the current ones marked.
+    fn energies_plot_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        palette: &Palette,
+        plots: &DiagramPlots,
+        intents: &mut Vec<Intent>,
+    ) {
+        let params = *sim.params();
+        let field = self.field;
+        let current = params.get(field);
+        let (lo, hi) = slider_range(field);
+        let curves = self
+            .diagram
+            .as_ref()
+            .map_or(&[][..], |d| d.separatrix_energies.as_slice());
+        let current_energies = sim.portrait().separatrix_energies.as_slice();
+        let energies = Plot::new("bifurcation_separatrix_energies")
+            .height(plots.energies_height)
+            .link_axis(plots.link, [true, false])
+            .link_cursor(plots.link, [true, false])
+            .allow_drag(false)
+            .allow_boxed_zoom(false)
+            .x_axis_label(field_label(field))
+            .y_axis_label("E_sep [1/s²]")
+            .default_x_bounds(lo, hi)
+            .show(ui, |plot_ui| {
+                for curve in curves {
+                    let points: PlotPoints<'_> = curve.iter().copied().collect();
+                    plot_ui.line(
+                        Line::new("separatrix energy", points)
+                            .color(palette.separatrix)
+                            .width(palette.line_width),
                     );
-                });
-            self.energies_transform = Some(energies.transform);
-            self.interact(&energies.response, energies.transform, &params, intents);
-        }
+                }
+                let now: Vec<[f64; 2]> = current_energies.iter().map(|&e| [current, e]).collect();
+                if !now.is_empty() {
+                    plot_ui.points(
+                        Points::new("now", now)
+                            .shape(MarkerShape::Circle)
+                            .radius(4.0)
+                            .filled(true)
+                            .color(CURRENT_COLOR),
+                    );
+                }
+                plot_ui.vline(current_value_line(current));
+            });
+        self.energies_transform = Some(energies.transform);
+        self.interact(&energies.response, energies.transform, &params, intents);
     }
 
     /// A click or drag sets the parameter at the pointer; hovering names the portrait there.
@@ -419,4 +393,95 @@ fn kind_name(kind: EquilibriumKind) -> &'static str {
         EquilibriumKind::Saddle => "saddles",
         EquilibriumKind::Degenerate => "degenerate",
     }
+}
+
+/// The colour of the current value's cursor and markers.
+const CURRENT_COLOR: Color32 = Color32::from_rgb(255, 170, 0);
+
+/// How the diagram and the separatrix energies under it share the p axis.
+struct DiagramPlots {
+    /// The id linking their p axes and cursors.
+    link: egui::Id,
+    /// The separatrix energies' plot height [points] (0 where it is not shown).
+    energies_height: f32,
+}
+
+/// The cursor at the current value of the swept parameter.
+fn current_value_line(current: f64) -> VLine {
+    VLine::new("current value", current)
+        .color(CURRENT_COLOR)
+        .width(1.5)
+}
+
+/// The branches: centres solid, saddles dashed, degenerate ones in the equilibrium colour.
+fn branches_plot(plot_ui: &mut egui_plot::PlotUi<'_>, d: &Diagram, palette: &Palette) {
+    for b in &d.branches {
+        let points: PlotPoints<'_> = b.points.iter().copied().collect();
+        let line = Line::new(kind_name(b.kind), points).width(palette.line_width);
+        plot_ui.line(match b.kind {
+            EquilibriumKind::Center => line.color(palette.separatrix),
+            EquilibriumKind::Saddle => line
+                .color(palette.separatrix)
+                .style(LineStyle::dashed_dense()),
+            EquilibriumKind::Degenerate => line.color(palette.equilibrium),
+        });
+    }
+}
+
+/// Each transition as a diamond with its kind and value.
+fn transitions_plot(
+    plot_ui: &mut egui_plot::PlotUi<'_>,
+    d: &Diagram,
+    palette: &Palette,
+    weak: Color32,
+) {
+    for t in &d.transitions {
+        plot_ui.points(
+            Points::new(t.kind.name(), vec![[t.value, t.phi_rad]])
+                .shape(MarkerShape::Diamond)
+                .radius(5.0)
+                .filled(true)
+                .color(palette.equilibrium),
+        );
+        plot_ui.text(Text::new(
+            "transition",
+            PlotPoint::new(t.value, t.phi_rad + 0.35),
+            egui::RichText::new(format!("{} {:.6}", t.kind.name(), t.value))
+                .small()
+                .color(weak),
+        ));
+    }
+}
+
+/// Under a speed programme: where ω2(t) has got to (the selected trajectory's time), with the
+/// equilibria of the instantaneous potential on it.
+fn drive_marker_plot(plot_ui: &mut egui_plot::PlotUi<'_>, sim: &Sim) {
+    let now = sim.omega2_now_rad_per_s();
+    let marker = Color32::from_rgb(120, 220, 255);
+    plot_ui.vline(
+        VLine::new("ω2(t)", now)
+            .color(marker)
+            .style(LineStyle::dashed_loose())
+            .width(1.5),
+    );
+    let points: Vec<[f64; 2]> = sim
+        .portrait_now()
+        .equilibria
+        .iter()
+        .map(|e| [now, e.phi_rad])
+        .collect();
+    plot_ui.points(
+        Points::new("ω2(t)", points)
+            .shape(MarkerShape::Circle)
+            .radius(4.0)
+            .filled(true)
+            .color(marker),
+    );
+    plot_ui.text(Text::new(
+        "ω2(t)",
+        PlotPoint::new(now, -2.8),
+        egui::RichText::new(format!("ω2(t) = {now:.3}"))
+            .small()
+            .color(marker),
+    ));
 }
