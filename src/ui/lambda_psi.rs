@@ -9,7 +9,7 @@ use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
 
 use super::plot_background::ShowWithBackground as _;
-use crate::physics::{Coefficients, ParamField, Regime, astroid_point, omega2_and_a_for};
+use crate::physics::{Coefficients, ParamField, Params, Regime, astroid_point, omega2_and_a_for};
 use crate::sim::{Intent, Sim};
 
 /// Points of the trace kept (the last ones).
@@ -80,8 +80,34 @@ impl LambdaPsiView {
         let c = sim.portrait().coefficients;
         let point = lambda_psi(&c);
         self.follow(point);
+        let response = self.map_plot_ui(ui, point, height_pt);
+        let transform = response.transform;
+        self.transform = Some(transform);
+        let r = &response.response;
+        if let Some(pos) = self.drag_target(ui, r, transform, point) {
+            let p = transform.value_from_position(pos);
+            let base = *sim.params();
+            if let Some(params) = params_at(&base, p) {
+                intents.push(Intent::SetParams(params));
+            }
+        }
+        if r.hovered()
+            && let Some(pos) = r.hover_pos()
+        {
+            hover_text(r, sim, transform.value_from_position(pos));
+        }
+    }
+
+    /// The plot: the astroid, the regions' names, the trace and the point (or why it is
+    /// undefined).
+    fn map_plot_ui(
+        &self,
+        ui: &mut egui::Ui,
+        point: Option<[f64; 2]>,
+        height_pt: f32,
+    ) -> egui_plot::PlotResponse<()> {
         let weak = ui.visuals().weak_text_color();
-        let response = Plot::new("lambda_psi")
+        Plot::new("lambda_psi")
             .height(height_pt.max(120.0))
             .data_aspect(1.0)
             .allow_drag(false)
@@ -120,11 +146,18 @@ impl LambdaPsiView {
                         "λ, ψ undefined here: k_c = 0",
                     )),
                 }
-            });
-        let transform = response.transform;
-        self.transform = Some(transform);
-        let r = &response.response;
-        let to_plot = |pos: Pos2| transform.value_from_position(pos);
+            })
+    }
+
+    /// Where the point is being put this frame: the pointer while a drag that grabbed the
+    /// point goes on, or where the map was clicked.
+    fn drag_target(
+        &mut self,
+        ui: &egui::Ui,
+        r: &egui::Response,
+        transform: egui_plot::PlotTransform,
+        point: Option<[f64; 2]>,
+    ) -> Option<Pos2> {
         let near_point = |pos: Pos2| {
             point.is_some_and(|p| {
                 let [l, s] = shown(p);
@@ -149,47 +182,37 @@ impl LambdaPsiView {
         if r.drag_stopped() {
             self.dragging = false;
         }
-        if let Some(pos) = target {
-            let p = to_plot(pos);
-            let base = *sim.params();
-            if let Ok((omega2, a)) = omega2_and_a_for(&base, p.x, p.y)
-                && let Ok(params) = base
-                    .with(ParamField::Omega2, omega2)
-                    .and_then(|q| q.with(ParamField::A, a))
-            {
-                intents.push(Intent::SetParams(params));
-            }
-        }
-        if r.hovered()
-            && let Some(pos) = r.hover_pos()
-        {
-            // What the portrait would be there: the regime at the ω2 and a that reach it.
-            let p = to_plot(pos);
-            let base = *sim.params();
-            let there = omega2_and_a_for(&base, p.x, p.y)
-                .ok()
-                .and_then(|(omega2, a)| {
-                    base.with(ParamField::Omega2, omega2)
-                        .and_then(|q| q.with(ParamField::A, a))
-                        .ok()
-                });
-            let what = there.map_or_else(String::new, |q| {
-                let regime = Regime::at(&q);
-                format!(
-                    "\n(λ, ψ) = ({:.3}, {:.3}): {}, {} equilibria (ω2 = {:.3} rad/s, a = {:.5} m)",
-                    p.x,
-                    p.y,
-                    regime.name(),
-                    regime.equilibria(),
-                    q.omega2_rad_per_s(),
-                    q.a_m()
-                )
-            });
-            r.clone().on_hover_text(format!(
-                "Drag the point (or click) to set ω2 and a (λ = k_g/k_c falls as 1/ω2², ψ = k_a/k_c grows with a); the other parameters stay{what}"
-            ));
-        }
+        target
     }
+}
+
+/// The parameters that put the point at `p` = (λ, ψ): `base` with the ω2 and a that reach it
+/// (`None` where none do).
+fn params_at(base: &Params, p: PlotPoint) -> Option<Params> {
+    let (omega2, a) = omega2_and_a_for(base, p.x, p.y).ok()?;
+    base.with(ParamField::Omega2, omega2)
+        .and_then(|q| q.with(ParamField::A, a))
+        .ok()
+}
+
+/// The hover text at `p` = (λ, ψ): how to drag, and what the portrait would be there (the
+/// regime at the ω2 and a that reach it).
+fn hover_text(r: &egui::Response, sim: &Sim, p: PlotPoint) {
+    let what = params_at(sim.params(), p).map_or_else(String::new, |q| {
+        let regime = Regime::at(&q);
+        format!(
+            "\n(λ, ψ) = ({:.3}, {:.3}): {}, {} equilibria (ω2 = {:.3} rad/s, a = {:.5} m)",
+            p.x,
+            p.y,
+            regime.name(),
+            regime.equilibria(),
+            q.omega2_rad_per_s(),
+            q.a_m()
+        )
+    });
+    r.clone().on_hover_text(format!(
+        "Drag the point (or click) to set ω2 and a (λ = k_g/k_c falls as 1/ω2², ψ = k_a/k_c grows with a); the other parameters stay{what}"
+    ));
 }
 
 /// (λ, ψ) of the coefficients, where defined.
