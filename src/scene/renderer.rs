@@ -313,6 +313,154 @@ fn upload(device: &wgpu::Device, m: &Mesh, label: &str) -> GpuMesh {
     }
 }
 
+/// The layout of one uniform buffer of `size` bytes at binding 0 (with a dynamic offset where
+/// `dynamic`), seen by both stages.
+fn uniform_layout(device: &wgpu::Device, dynamic: bool, size: u64) -> wgpu::BindGroupLayout {
+    device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+        label: Some("scene uniforms"),
+        entries: &[wgpu::BindGroupLayoutEntry {
+            binding: 0,
+            visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
+            ty: wgpu::BindingType::Buffer {
+                ty: wgpu::BufferBindingType::Uniform,
+                has_dynamic_offset: dynamic,
+                min_binding_size: wgpu::BufferSize::new(size),
+            },
+            count: None,
+        }],
+    })
+}
+
+/// A uniform buffer of `size` bytes, written each frame.
+fn uniform_buffer(device: &wgpu::Device, label: &str, size: u64) -> wgpu::Buffer {
+    device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some(label),
+        size,
+        usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
+        mapped_at_creation: false,
+    })
+}
+
+/// The bind group of `buffer`'s first `size` bytes in `layout`.
+fn uniform_group(
+    device: &wgpu::Device,
+    layout: &wgpu::BindGroupLayout,
+    buffer: &wgpu::Buffer,
+    size: u64,
+) -> wgpu::BindGroup {
+    device.create_bind_group(&wgpu::BindGroupDescriptor {
+        label: Some("scene uniforms"),
+        layout,
+        entries: &[wgpu::BindGroupEntry {
+            binding: 0,
+            resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
+                buffer,
+                offset: 0,
+                size: wgpu::BufferSize::new(size),
+            }),
+        }],
+    })
+}
+
+/// The shadow's blending: black at its alpha over what is drawn (the target's alpha stays 1).
+fn shadow_blend() -> wgpu::BlendState {
+    wgpu::BlendState {
+        color: wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::SrcAlpha,
+            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+            operation: wgpu::BlendOperation::Add,
+        },
+        alpha: wgpu::BlendComponent {
+            src_factor: wgpu::BlendFactor::One,
+            dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
+            operation: wgpu::BlendOperation::Add,
+        },
+    }
+}
+
+/// The fixed meshes (unit sizes, scaled per draw), uploaded once.
+fn fixed_meshes(device: &wgpu::Device) -> HashMap<MeshKind, GpuMesh> {
+    let mut meshes = HashMap::new();
+    for (kind, label) in [
+        (MeshKind::Cylinder, "cylinder"),
+        (MeshKind::Sphere, "sphere"),
+        (MeshKind::Arrow, "arrow"),
+        (MeshKind::Cone, "cone"),
+        (MeshKind::Bearing, "bearing"),
+        (MeshKind::Shadow, "shadow"),
+    ] {
+        meshes.insert(kind, upload(device, &mesh_of(kind, 1.0), label));
+    }
+    meshes
+}
+
+/// What the scene's two pipelines share: the device, the layout, the shader, the samples.
+struct PipelineParts<'a> {
+    device: &'a wgpu::Device,
+    layout: &'a wgpu::PipelineLayout,
+    shader: &'a wgpu::ShaderModule,
+    samples: u32,
+}
+
+impl PipelineParts<'_> {
+    /// A pipeline of the shader's `vs` and `fs`. Opaque parts (`blend` none) write depth; the
+    /// shadow is blended over them and tested against depth without writing it.
+    fn pipeline(
+        &self,
+        label: &str,
+        vs: &str,
+        fs: &str,
+        blend: Option<wgpu::BlendState>,
+    ) -> wgpu::RenderPipeline {
+        self.device
+            .create_render_pipeline(&wgpu::RenderPipelineDescriptor {
+                label: Some(label),
+                layout: Some(self.layout),
+                vertex: wgpu::VertexState {
+                    module: self.shader,
+                    entry_point: Some(vs),
+                    compilation_options: Default::default(),
+                    buffers: &[Some(wgpu::VertexBufferLayout {
+                        array_stride: 24,
+                        step_mode: wgpu::VertexStepMode::Vertex,
+                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
+                    })],
+                },
+                primitive: wgpu::PrimitiveState {
+                    cull_mode: Some(wgpu::Face::Back),
+                    ..Default::default()
+                },
+                depth_stencil: Some(wgpu::DepthStencilState {
+                    format: DEPTH_FORMAT,
+                    depth_write_enabled: Some(blend.is_none()),
+                    depth_compare: Some(if blend.is_none() {
+                        wgpu::CompareFunction::Less
+                    } else {
+                        wgpu::CompareFunction::LessEqual
+                    }),
+                    stencil: Default::default(),
+                    bias: Default::default(),
+                }),
+                multisample: wgpu::MultisampleState {
+                    count: self.samples,
+                    ..Default::default()
+                },
+                fragment: Some(wgpu::FragmentState {
+                    module: self.shader,
+                    entry_point: Some(fs),
+                    compilation_options: Default::default(),
+                    targets: &[Some(wgpu::ColorTargetState {
+                        format: COLOR_FORMAT,
+                        blend,
+                        write_mask: wgpu::ColorWrites::ALL,
+                    })],
+                }),
+                multiview_mask: None,
+                cache: None,
+            })
+    }
+}
+
 /// Vertex and index buffers for the meshes built each frame, with their capacities [bytes].
 struct TubeBuffers {
     vertices: wgpu::Buffer,
@@ -366,135 +514,31 @@ impl SceneRenderer {
             label: Some("scene.wgsl"),
             source: wgpu::ShaderSource::Wgsl(include_str!("../../assets/scene.wgsl").into()),
         });
-        let uniform_layout = |dynamic: bool, size: u64| {
-            device.create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
-                label: Some("scene uniforms"),
-                entries: &[wgpu::BindGroupLayoutEntry {
-                    binding: 0,
-                    visibility: wgpu::ShaderStages::VERTEX | wgpu::ShaderStages::FRAGMENT,
-                    ty: wgpu::BindingType::Buffer {
-                        ty: wgpu::BufferBindingType::Uniform,
-                        has_dynamic_offset: dynamic,
-                        min_binding_size: wgpu::BufferSize::new(size),
-                    },
-                    count: None,
-                }],
-            })
-        };
-        let globals_layout = uniform_layout(false, std::mem::size_of::<GlobalsUniform>() as u64);
-        let draws_layout = uniform_layout(true, 144);
+        let globals_size = std::mem::size_of::<GlobalsUniform>() as u64;
+        let globals_layout = uniform_layout(device, false, globals_size);
+        let draws_layout = uniform_layout(device, true, 144);
         let layout = device.create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
             label: Some("scene"),
             bind_group_layouts: &[Some(&globals_layout), Some(&draws_layout)],
             immediate_size: 0,
         });
-        // Opaque parts write depth; the shadow is blended over them (black at its alpha; the
-        // target's alpha stays 1) and tested against depth without writing it.
-        let pipeline = |label: &str, vs: &str, fs: &str, blend: Option<wgpu::BlendState>| {
-            device.create_render_pipeline(&wgpu::RenderPipelineDescriptor {
-                label: Some(label),
-                layout: Some(&layout),
-                vertex: wgpu::VertexState {
-                    module: &shader,
-                    entry_point: Some(vs),
-                    compilation_options: Default::default(),
-                    buffers: &[Some(wgpu::VertexBufferLayout {
-                        array_stride: 24,
-                        step_mode: wgpu::VertexStepMode::Vertex,
-                        attributes: &wgpu::vertex_attr_array![0 => Float32x3, 1 => Float32x3],
-                    })],
-                },
-                primitive: wgpu::PrimitiveState {
-                    cull_mode: Some(wgpu::Face::Back),
-                    ..Default::default()
-                },
-                depth_stencil: Some(wgpu::DepthStencilState {
-                    format: DEPTH_FORMAT,
-                    depth_write_enabled: Some(blend.is_none()),
-                    depth_compare: Some(if blend.is_none() {
-                        wgpu::CompareFunction::Less
-                    } else {
-                        wgpu::CompareFunction::LessEqual
-                    }),
-                    stencil: Default::default(),
-                    bias: Default::default(),
-                }),
-                multisample: wgpu::MultisampleState {
-                    count: samples,
-                    ..Default::default()
-                },
-                fragment: Some(wgpu::FragmentState {
-                    module: &shader,
-                    entry_point: Some(fs),
-                    compilation_options: Default::default(),
-                    targets: &[Some(wgpu::ColorTargetState {
-                        format: COLOR_FORMAT,
-                        blend,
-                        write_mask: wgpu::ColorWrites::ALL,
-                    })],
-                }),
-                multiview_mask: None,
-                cache: None,
-            })
+        let parts = PipelineParts {
+            device,
+            layout: &layout,
+            shader: &shader,
+            samples,
         };
-        let shadow_blend = wgpu::BlendState {
-            color: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::SrcAlpha,
-                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                operation: wgpu::BlendOperation::Add,
-            },
-            alpha: wgpu::BlendComponent {
-                src_factor: wgpu::BlendFactor::One,
-                dst_factor: wgpu::BlendFactor::OneMinusSrcAlpha,
-                operation: wgpu::BlendOperation::Add,
-            },
-        };
-        let shadow_pipeline =
-            pipeline("scene shadow", "vs_shadow", "fs_shadow", Some(shadow_blend));
-        let pipeline = pipeline("scene", "vs_main", "fs_main", None);
-        let globals = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("scene globals"),
-            size: std::mem::size_of::<GlobalsUniform>() as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let draws = device.create_buffer(&wgpu::BufferDescriptor {
-            label: Some("scene draws"),
-            size: DRAW_STRIDE * MAX_DRAWS as u64,
-            usage: wgpu::BufferUsages::UNIFORM | wgpu::BufferUsages::COPY_DST,
-            mapped_at_creation: false,
-        });
-        let group = |layout: &wgpu::BindGroupLayout, buffer: &wgpu::Buffer, size: u64| {
-            device.create_bind_group(&wgpu::BindGroupDescriptor {
-                label: Some("scene uniforms"),
-                layout,
-                entries: &[wgpu::BindGroupEntry {
-                    binding: 0,
-                    resource: wgpu::BindingResource::Buffer(wgpu::BufferBinding {
-                        buffer,
-                        offset: 0,
-                        size: wgpu::BufferSize::new(size),
-                    }),
-                }],
-            })
-        };
-        let globals_group = group(
-            &globals_layout,
-            &globals,
-            std::mem::size_of::<GlobalsUniform>() as u64,
+        let shadow_pipeline = parts.pipeline(
+            "scene shadow",
+            "vs_shadow",
+            "fs_shadow",
+            Some(shadow_blend()),
         );
-        let draws_group = group(&draws_layout, &draws, 144);
-        let mut meshes = HashMap::new();
-        for (kind, label) in [
-            (MeshKind::Cylinder, "cylinder"),
-            (MeshKind::Sphere, "sphere"),
-            (MeshKind::Arrow, "arrow"),
-            (MeshKind::Cone, "cone"),
-            (MeshKind::Bearing, "bearing"),
-            (MeshKind::Shadow, "shadow"),
-        ] {
-            meshes.insert(kind, upload(device, &mesh_of(kind, 1.0), label));
-        }
+        let pipeline = parts.pipeline("scene", "vs_main", "fs_main", None);
+        let globals = uniform_buffer(device, "scene globals", globals_size);
+        let draws = uniform_buffer(device, "scene draws", DRAW_STRIDE * MAX_DRAWS as u64);
+        let globals_group = uniform_group(device, &globals_layout, &globals, globals_size);
+        let draws_group = uniform_group(device, &draws_layout, &draws, 144);
         Self {
             pipeline,
             shadow_pipeline,
@@ -503,7 +547,7 @@ impl SceneRenderer {
             globals_group,
             draws,
             draws_group,
-            meshes,
+            meshes: fixed_meshes(device),
             disc_radius_m: f32::NAN,
             target: None,
             target_generation: 0,
