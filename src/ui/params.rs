@@ -1,5 +1,9 @@
-//! The parameter panel: sliders with units (each also typeable), presets, and the live
-//! read-out of Ω², λ, ψ, the equilibria and the astroid.
+//! The parameter panel on the left: a slider per parameter with its unit (each also typed,
+//! out-of-range values clamped and unreadable ones refused with the reason), the support's
+//! row and the speed programme's row under ω2 ([`super::support_editor`], [`super::drive`]),
+//! the presets of both, and the read-out under them: k_g, k_c, k_a, Ω², λ, ψ, the astroid
+//! and the equilibria (with a free support, the reduced system's). Also the sliders' ranges
+//! ([`slider_range`], [`MOTION_FIELDS`]) that the other views sweep.
 
 use eframe::egui;
 
