@@ -65,6 +65,26 @@ impl BookmarksView {
                 help::key_name(Action::PreviousBookmark)
             ));
         });
+        self.save_row_ui(ui, entries, actions);
+        files_row_ui(ui, entries, actions);
+        ui.separator();
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for i in 0..entries.len() {
+                ui.horizontal(|ui| self.entry_row_ui(ui, i, entries, current, actions));
+            }
+            if entries.is_empty() {
+                ui.weak("No bookmarks yet: save the current state, or load the built-in lecture.");
+            }
+        });
+    }
+
+    /// The name for a new bookmark, "save current state", the built-in lecture, "clear".
+    fn save_row_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        entries: &[BookmarkEntry],
+        actions: &mut Vec<BookmarkAction>,
+    ) {
         ui.horizontal_wrapped(|ui| {
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.new_name)
@@ -91,75 +111,82 @@ impl BookmarksView {
                 actions.push(BookmarkAction::ClearAll);
             }
         });
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("open lecture file…")
-                .on_hover_text(
-                    "Replace the bookmarks by a lecture file's (or drop one onto the window)",
-                )
-                .clicked()
-            {
-                actions.push(BookmarkAction::OpenFile);
-            }
-            if ui
-                .add_enabled(!entries.is_empty(), egui::Button::new("save lecture file…"))
-                .on_hover_text("The bookmarks as a lecture file (JSON), to open again or share")
-                .clicked()
-            {
-                actions.push(BookmarkAction::SaveFile);
-            }
-        });
-        ui.separator();
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            for (i, entry) in entries.iter().enumerate() {
-                ui.horizontal(|ui| {
-                    let renaming = self.renaming.as_mut().filter(|(k, _)| *k == i);
-                    if let Some((_, text)) = renaming {
-                        let edit = ui.text_edit_singleline(text);
-                        if edit.lost_focus() {
-                            let name = text.trim().to_owned();
-                            if !name.is_empty() {
-                                actions.push(BookmarkAction::Rename(i, name));
-                            }
-                            self.renaming = None;
-                        }
-                    } else {
-                        let label = format!("{}. {}", i + 1, entry.name);
-                        let open = ui
-                            .selectable_label(current == Some(i), label)
-                            .on_hover_text(&entry.caption);
-                        if open.clicked() {
-                            actions.push(BookmarkAction::Open(i));
-                        }
-                        if open.double_clicked() {
-                            self.renaming = Some((i, entry.name.clone()));
-                        }
-                    }
-                    if ui
-                        .add_enabled(i > 0, egui::Button::new("up").small())
-                        .clicked()
-                    {
-                        actions.push(BookmarkAction::MoveUp(i));
-                    }
-                    if ui
-                        .add_enabled(i + 1 < entries.len(), egui::Button::new("down").small())
-                        .clicked()
-                    {
-                        actions.push(BookmarkAction::MoveUp(i + 1));
-                    }
-                    if ui.small_button("rename").clicked() {
-                        self.renaming = Some((i, entry.name.clone()));
-                    }
-                    if ui.small_button("delete").clicked() {
-                        actions.push(BookmarkAction::Delete(i));
-                    }
-                });
-            }
-            if entries.is_empty() {
-                ui.weak("No bookmarks yet: save the current state, or load the built-in lecture.");
-            }
-        });
     }
+
+    /// Bookmark `i`'s row: its name (to open; a double click or "rename" edits it), up,
+    /// down, rename, delete.
+    fn entry_row_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        i: usize,
+        entries: &[BookmarkEntry],
+        current: Option<usize>,
+        actions: &mut Vec<BookmarkAction>,
+    ) {
+        let entry = &entries[i];
+        let renaming = self.renaming.as_mut().filter(|(k, _)| *k == i);
+        if let Some((_, text)) = renaming {
+            let edit = ui.text_edit_singleline(text);
+            if edit.lost_focus() {
+                let name = text.trim().to_owned();
+                if !name.is_empty() {
+                    actions.push(BookmarkAction::Rename(i, name));
+                }
+                self.renaming = None;
+            }
+        } else {
+            let label = format!("{}. {}", i + 1, entry.name);
+            let open = ui
+                .selectable_label(current == Some(i), label)
+                .on_hover_text(&entry.caption);
+            if open.clicked() {
+                actions.push(BookmarkAction::Open(i));
+            }
+            if open.double_clicked() {
+                self.renaming = Some((i, entry.name.clone()));
+            }
+        }
+        if ui
+            .add_enabled(i > 0, egui::Button::new("up").small())
+            .clicked()
+        {
+            actions.push(BookmarkAction::MoveUp(i));
+        }
+        if ui
+            .add_enabled(i + 1 < entries.len(), egui::Button::new("down").small())
+            .clicked()
+        {
+            actions.push(BookmarkAction::MoveUp(i + 1));
+        }
+        if ui.small_button("rename").clicked() {
+            self.renaming = Some((i, entry.name.clone()));
+        }
+        if ui.small_button("delete").clicked() {
+            actions.push(BookmarkAction::Delete(i));
+        }
+    }
+}
+
+/// "open lecture file…" and "save lecture file…".
+fn files_row_ui(ui: &mut egui::Ui, entries: &[BookmarkEntry], actions: &mut Vec<BookmarkAction>) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("open lecture file…")
+            .on_hover_text(
+                "Replace the bookmarks by a lecture file's (or drop one onto the window)",
+            )
+            .clicked()
+        {
+            actions.push(BookmarkAction::OpenFile);
+        }
+        if ui
+            .add_enabled(!entries.is_empty(), egui::Button::new("save lecture file…"))
+            .on_hover_text("The bookmarks as a lecture file (JSON), to open again or share")
+            .clicked()
+        {
+            actions.push(BookmarkAction::SaveFile);
+        }
+    });
 }
 
 /// What the lecture bar shows.
