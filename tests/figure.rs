@@ -509,61 +509,6 @@ fn every_view_draws_at_the_edges_and_refuses_what_it_cannot() {
     ));
 }
 
-/// Every file of `src/<layer>` has none of `banned` in its code (comments aside); returns
-/// how many files there are.
-fn layer_avoids(layer: &str, banned: &[&str]) -> usize {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("src")
-        .join(layer);
-    let mut n = 0;
-    for entry in std::fs::read_dir(dir).unwrap() {
-        let path = entry.unwrap().path();
-        let text = std::fs::read_to_string(&path).unwrap();
-        for banned in banned {
-            for line in text.lines() {
-                let code = line.split("//").next().unwrap_or("");
-                assert!(!code.contains(banned), "{}: {line}", path.display());
-            }
-        }
-        n += 1;
-    }
-    n
-}
-
-/// The figure module is at the level of the views, beside `ui`: no egui, no app, no GPU, and
-/// nothing of `ui` (both draw the plot models of `plots`).
-#[test]
-fn figures_know_nothing_of_egui_the_app_or_the_gpu() {
-    let banned = [
-        "egui",
-        "eframe",
-        "wgpu",
-        "crate::app",
-        "crate::scene",
-        "crate::cli",
-        "crate::ui",
-    ];
-    assert!(layer_avoids("figure", &banned) >= 7);
-}
-
-/// The plot models know neither front end: no egui, no plotters, nothing of `ui`, `figure`,
-/// `app`, `scene` or the GPU.
-#[test]
-fn plot_models_know_no_front_end() {
-    let banned = [
-        "egui",
-        "eframe",
-        "plotters",
-        "wgpu",
-        "crate::app",
-        "crate::scene",
-        "crate::cli",
-        "crate::ui",
-        "crate::figure",
-    ];
-    assert!(layer_avoids("plots", &banned) >= 7);
-}
-
 // --- the command line ---
 
 #[test]

@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{Figure, FigureError, FigureOptions};
-use crate::plots::{Corner, PlotModel, Role, trajectory_color_rgb};
+use crate::plots::{Role, trajectory_color_rgb};
 
 /// The chart every view draws on: linear axes in f64, SVG backend.
 pub(super) type Chart<'a, 'b> =
@@ -151,50 +151,8 @@ pub(super) fn render(
     })
 }
 
-/// Draws the figure of plot models, stacked top to bottom in equal parts above the caption;
-/// the mapping is the first plot's.
-pub(super) fn render_models(
-    caption: &[String],
-    options: &FigureOptions,
-    plots: &[PlotModel],
-) -> Result<Figure, FigureError> {
-    on_canvas(options, |root| {
-        let top = with_caption(root, caption)?;
-        let areas = top.split_evenly((plots.len().max(1), 1));
-        let mut first = None;
-        for (plot, area) in plots.iter().zip(&areas) {
-            let axes = Axes {
-                title: &plot.title,
-                x_desc: &plot.x_label,
-                y_desc: &plot.y_label,
-                x_range: plot.x_range,
-                y_range: plot.y_range,
-            };
-            let mut chart = chart_on(area, &axes)?;
-            super::model::draw_items(&mut chart, plot)?;
-            if let Some(corner) = plot.legend.filter(|_| plot.has_labels()) {
-                legend(&mut chart, position_of(corner))?;
-            }
-            first.get_or_insert_with(|| mapping_of(&chart, &axes));
-        }
-        Ok(first.unwrap_or(PlotMapping {
-            x_range: (0.0, 1.0),
-            y_range: (0.0, 1.0),
-            x_px: (0.0, 1.0),
-            y_px: (1.0, 0.0),
-        }))
-    })
-}
-
-fn position_of(corner: Corner) -> SeriesLabelPosition {
-    match corner {
-        Corner::UpperRight => SeriesLabelPosition::UpperRight,
-        Corner::LowerRight => SeriesLabelPosition::LowerRight,
-    }
-}
-
 /// A figure of `options`' size drawn by `draw` on a white canvas; the SVG in px.
-fn on_canvas(
+pub(super) fn on_canvas(
     options: &FigureOptions,
     draw: impl FnOnce(
         &DrawingArea<SVGBackend<'_>, Shift>,
@@ -234,7 +192,7 @@ fn in_px(canvas: &str, (w, h): (u32, u32)) -> Result<String, FigureError> {
 
 /// Writes the caption's lines at the bottom of `root`; returns the area above them (at
 /// least a third of the figure: a long caption on a small figure is cut, not the plot).
-fn with_caption<'a>(
+pub(super) fn with_caption<'a>(
     root: &DrawingArea<SVGBackend<'a>, Shift>,
     caption: &[String],
 ) -> Result<DrawingArea<SVGBackend<'a>, Shift>, DrawingAreaErrorKind<std::io::Error>> {
@@ -253,7 +211,7 @@ fn with_caption<'a>(
 }
 
 /// The chart on `area`: its title, its axes with their descriptions, ticks and grid.
-fn chart_on<'a, 'b>(
+pub(super) fn chart_on<'a, 'b>(
     area: &'a DrawingArea<SVGBackend<'b>, Shift>,
     axes: &Axes<'_>,
 ) -> Result<Chart<'a, 'b>, DrawingAreaErrorKind<std::io::Error>> {
@@ -280,7 +238,10 @@ fn chart_on<'a, 'b>(
 }
 
 /// The legend of the chart's labelled series at `position`.
-fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) -> DrawResult {
+pub(super) fn legend<'a, 'b: 'a>(
+    chart: &mut Chart<'a, 'b>,
+    position: SeriesLabelPosition,
+) -> DrawResult {
     chart
         .configure_series_labels()
         .position(position)
@@ -294,7 +255,7 @@ fn legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, position: SeriesLabelPosition) 
 }
 
 /// Plot coordinates → SVG px over the chart's plot area.
-fn mapping_of(chart: &Chart<'_, '_>, axes: &Axes<'_>) -> PlotMapping {
+pub(super) fn mapping_of(chart: &Chart<'_, '_>, axes: &Axes<'_>) -> PlotMapping {
     let (x0, x1) = axes.x_range;
     let (y0, y1) = axes.y_range;
     let (px0, py0) = chart.backend_coord(&(x0, y0));

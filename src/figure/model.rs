@@ -3,8 +3,12 @@
 
 use plotters::prelude::*;
 
-use super::chart::{Chart, DrawResult, color, legend_line, len, width};
-use crate::plots::{Item, PlotModel, Shape};
+use super::chart::{
+    Axes, Chart, DrawResult, PlotMapping, chart_on, color, legend, legend_line, len, mapping_of,
+    on_canvas, width, with_caption,
+};
+use super::{Figure, FigureError, FigureOptions};
+use crate::plots::{Corner, Item, PlotModel, Shape};
 
 /// The stroke of an unfilled marker (○, ×, ◇) [px].
 const MARKER_STROKE_PX: f64 = 1.5;
@@ -12,6 +16,48 @@ const MARKER_STROKE_PX: f64 = 1.5;
 const START_STROKE_PX: f64 = 1.2;
 /// A dashed line's dash and gap [px].
 const DASH_PX: (f64, f64) = (8.0, 5.0);
+
+/// Draws the figure of plot models, stacked top to bottom in equal parts above the caption;
+/// the mapping is the first plot's.
+pub(super) fn render(
+    caption: &[String],
+    options: &FigureOptions,
+    plots: &[PlotModel],
+) -> Result<Figure, FigureError> {
+    on_canvas(options, |root| {
+        let top = with_caption(root, caption)?;
+        let areas = top.split_evenly((plots.len().max(1), 1));
+        let mut first = None;
+        for (plot, area) in plots.iter().zip(&areas) {
+            let axes = Axes {
+                title: &plot.title,
+                x_desc: &plot.x_label,
+                y_desc: &plot.y_label,
+                x_range: plot.x_range,
+                y_range: plot.y_range,
+            };
+            let mut chart = chart_on(area, &axes)?;
+            draw_items(&mut chart, plot)?;
+            if let Some(corner) = plot.legend.filter(|_| plot.has_labels()) {
+                legend(&mut chart, position_of(corner))?;
+            }
+            first.get_or_insert_with(|| mapping_of(&chart, &axes));
+        }
+        Ok(first.unwrap_or(PlotMapping {
+            x_range: (0.0, 1.0),
+            y_range: (0.0, 1.0),
+            x_px: (0.0, 1.0),
+            y_px: (1.0, 0.0),
+        }))
+    })
+}
+
+fn position_of(corner: Corner) -> SeriesLabelPosition {
+    match corner {
+        Corner::UpperRight => SeriesLabelPosition::UpperRight,
+        Corner::LowerRight => SeriesLabelPosition::LowerRight,
+    }
+}
 
 /// Draws every item of `plot` on its chart.
 pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawResult {

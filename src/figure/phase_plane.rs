@@ -17,5 +17,5 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         },
     );
     let plots = [plot];
-    super::chart::render_models(&model_caption(sim, &plots), options, &plots)
+    super::model::render(&model_caption(sim, &plots), options, &plots)
 }

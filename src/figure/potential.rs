@@ -9,5 +9,5 @@ use crate::sim::Sim;
 /// The figure.
 pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, FigureError> {
     let plots = [potential::model(sim, options.overlay)];
-    super::chart::render_models(&model_caption(sim, &plots), options, &plots)
+    super::model::render(&model_caption(sim, &plots), options, &plots)
 }

@@ -17,5 +17,5 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         },
     )
     .map_err(|_| FigureError::NoTrajectory)?;
-    super::chart::render_models(&model_caption(sim, &plots), options, &plots)
+    super::model::render(&model_caption(sim, &plots), options, &plots)
 }

@@ -1,8 +1,11 @@
-//! The bookmarks view: the lecture's states in order, to open, rename, reorder or delete, and
-//! the current state saved under a name. It shows what the app gives it and returns what the
-//! user asked for; the app owns the lecture.
+//! The lecture's two pieces of UI: the bookmarks view (the lecture's states in order, to
+//! open, rename, reorder or delete, and the current state saved under a name) and the lecture
+//! bar under the views in presentation mode (previous, next, the caption). Both show what the
+//! app gives them and return what the user asked for; the app owns the lecture.
 
 use eframe::egui;
+
+use super::help::{self, Action};
 
 /// What the list shows of one bookmark.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,10 +59,32 @@ impl BookmarksView {
         ui.horizontal_wrapped(|ui| {
             ui.strong(if title.is_empty() { "Lecture" } else { title });
             ui.weak(format!(
-                "{} bookmarks · PageDown/PageUp or the arrow keys step",
-                entries.len()
+                "{} bookmarks · {}/{} or the arrow keys step",
+                entries.len(),
+                help::key_name(Action::NextBookmark),
+                help::key_name(Action::PreviousBookmark)
             ));
         });
+        self.save_row_ui(ui, entries, actions);
+        files_row_ui(ui, entries, actions);
+        ui.separator();
+        egui::ScrollArea::vertical().show(ui, |ui| {
+            for i in 0..entries.len() {
+                ui.horizontal(|ui| self.entry_row_ui(ui, i, entries, current, actions));
+            }
+            if entries.is_empty() {
+                ui.weak("No bookmarks yet: save the current state, or load the built-in lecture.");
+            }
+        });
+    }
+
+    /// The name for a new bookmark, "save current state", the built-in lecture, "clear".
+    fn save_row_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        entries: &[BookmarkEntry],
+        actions: &mut Vec<BookmarkAction>,
+    ) {
         ui.horizontal_wrapped(|ui| {
             let field = ui.add(
                 egui::TextEdit::singleline(&mut self.new_name)
@@ -86,73 +111,130 @@ impl BookmarksView {
                 actions.push(BookmarkAction::ClearAll);
             }
         });
-        ui.horizontal_wrapped(|ui| {
-            if ui
-                .button("open lecture file…")
-                .on_hover_text(
-                    "Replace the bookmarks by a lecture file's (or drop one onto the window)",
-                )
-                .clicked()
-            {
-                actions.push(BookmarkAction::OpenFile);
-            }
-            if ui
-                .add_enabled(!entries.is_empty(), egui::Button::new("save lecture file…"))
-                .on_hover_text("The bookmarks as a lecture file (JSON), to open again or share")
-                .clicked()
-            {
-                actions.push(BookmarkAction::SaveFile);
-            }
-        });
-        ui.separator();
-        egui::ScrollArea::vertical().show(ui, |ui| {
-            for (i, entry) in entries.iter().enumerate() {
-                ui.horizontal(|ui| {
-                    let renaming = self.renaming.as_mut().filter(|(k, _)| *k == i);
-                    if let Some((_, text)) = renaming {
-                        let edit = ui.text_edit_singleline(text);
-                        if edit.lost_focus() {
-                            let name = text.trim().to_owned();
-                            if !name.is_empty() {
-                                actions.push(BookmarkAction::Rename(i, name));
-                            }
-                            self.renaming = None;
-                        }
-                    } else {
-                        let label = format!("{}. {}", i + 1, entry.name);
-                        let open = ui
-                            .selectable_label(current == Some(i), label)
-                            .on_hover_text(&entry.caption);
-                        if open.clicked() {
-                            actions.push(BookmarkAction::Open(i));
-                        }
-                        if open.double_clicked() {
-                            self.renaming = Some((i, entry.name.clone()));
-                        }
-                    }
-                    if ui
-                        .add_enabled(i > 0, egui::Button::new("up").small())
-                        .clicked()
-                    {
-                        actions.push(BookmarkAction::MoveUp(i));
-                    }
-                    if ui
-                        .add_enabled(i + 1 < entries.len(), egui::Button::new("down").small())
-                        .clicked()
-                    {
-                        actions.push(BookmarkAction::MoveUp(i + 1));
-                    }
-                    if ui.small_button("rename").clicked() {
-                        self.renaming = Some((i, entry.name.clone()));
-                    }
-                    if ui.small_button("delete").clicked() {
-                        actions.push(BookmarkAction::Delete(i));
-                    }
-                });
-            }
-            if entries.is_empty() {
-                ui.weak("No bookmarks yet: save the current state, or load the built-in lecture.");
-            }
-        });
     }
+
+    /// Bookmark `i`'s row: its name (to open; a double click or "rename" edits it), up,
+    /// down, rename, delete.
+    fn entry_row_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        i: usize,
+        entries: &[BookmarkEntry],
+        current: Option<usize>,
+        actions: &mut Vec<BookmarkAction>,
+    ) {
+        let entry = &entries[i];
+        let renaming = self.renaming.as_mut().filter(|(k, _)| *k == i);
+        if let Some((_, text)) = renaming {
+            let edit = ui.text_edit_singleline(text);
+            if edit.lost_focus() {
+                let name = text.trim().to_owned();
+                if !name.is_empty() {
+                    actions.push(BookmarkAction::Rename(i, name));
+                }
+                self.renaming = None;
+            }
+        } else {
+            let label = format!("{}. {}", i + 1, entry.name);
+            let open = ui
+                .selectable_label(current == Some(i), label)
+                .on_hover_text(&entry.caption);
+            if open.clicked() {
+                actions.push(BookmarkAction::Open(i));
+            }
+            if open.double_clicked() {
+                self.renaming = Some((i, entry.name.clone()));
+            }
+        }
+        if ui
+            .add_enabled(i > 0, egui::Button::new("up").small())
+            .clicked()
+        {
+            actions.push(BookmarkAction::MoveUp(i));
+        }
+        if ui
+            .add_enabled(i + 1 < entries.len(), egui::Button::new("down").small())
+            .clicked()
+        {
+            actions.push(BookmarkAction::MoveUp(i + 1));
+        }
+        if ui.small_button("rename").clicked() {
+            self.renaming = Some((i, entry.name.clone()));
+        }
+        if ui.small_button("delete").clicked() {
+            actions.push(BookmarkAction::Delete(i));
+        }
+    }
+}
+
+/// "open lecture file…" and "save lecture file…".
+fn files_row_ui(ui: &mut egui::Ui, entries: &[BookmarkEntry], actions: &mut Vec<BookmarkAction>) {
+    ui.horizontal_wrapped(|ui| {
+        if ui
+            .button("open lecture file…")
+            .on_hover_text(
+                "Replace the bookmarks by a lecture file's (or drop one onto the window)",
+            )
+            .clicked()
+        {
+            actions.push(BookmarkAction::OpenFile);
+        }
+        if ui
+            .add_enabled(!entries.is_empty(), egui::Button::new("save lecture file…"))
+            .on_hover_text("The bookmarks as a lecture file (JSON), to open again or share")
+            .clicked()
+        {
+            actions.push(BookmarkAction::SaveFile);
+        }
+    });
+}
+
+/// What the lecture bar shows.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LectureBar {
+    /// How many bookmarks the lecture has.
+    pub count: usize,
+    /// The bookmark last gone to.
+    pub current: Option<usize>,
+    /// The current bookmark's name and caption.
+    pub caption: String,
+}
+
+/// The lecture bar under the views: "< previous", the position, "next >", the caption.
+/// Returns `Some(forward)` where a step was clicked.
+pub fn lecture_bar_ui(ui: &mut egui::Ui, bar: &LectureBar) -> Option<bool> {
+    let mut step = None;
+    let (n, current) = (bar.count, bar.current);
+    egui::Panel::bottom("lecture")
+        .frame(super::theme::panel_frame(ui.style()))
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                if ui
+                    .add_enabled(
+                        current.is_some_and(|i| i > 0),
+                        egui::Button::new("< previous"),
+                    )
+                    .on_hover_text(help::key_name(Action::PreviousBookmark))
+                    .clicked()
+                {
+                    step = Some(false);
+                }
+                ui.label(format!(
+                    "{} / {n}",
+                    current.map_or("–".to_owned(), |i| (i + 1).to_string())
+                ));
+                if ui
+                    .add_enabled(
+                        current.is_none_or(|i| i + 1 < n),
+                        egui::Button::new("next >"),
+                    )
+                    .on_hover_text(help::key_name(Action::NextBookmark))
+                    .clicked()
+                {
+                    step = Some(true);
+                }
+                ui.label(egui::RichText::new(bar.caption.as_str()).strong());
+            });
+        });
+    step
 }

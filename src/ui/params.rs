@@ -1,5 +1,9 @@
-//! The parameter panel: sliders with units (each also typeable), presets, and the live
-//! read-out of Ω², λ, ψ, the equilibria and the astroid.
+//! The parameter panel on the left: a slider per parameter with its unit (each also typed,
+//! out-of-range values clamped and unreadable ones refused with the reason), the support's
+//! row and the speed programme's row under ω2 ([`super::support_editor`], [`super::drive`]),
+//! the presets of both, and the read-out under them: k_g, k_c, k_a, Ω², λ, ψ, the astroid
+//! and the equilibria (with a free support, the reduced system's). Also the sliders' ranges
+//! ([`slider_range`], [`MOTION_FIELDS`]) that the other views sweep.
 
 use eframe::egui;
 
@@ -11,19 +15,20 @@ use crate::sim::{Intent, Sim, showcase_initial_conditions};
 
 pub use crate::plots::ranges::{MOTION_FIELDS, slider_range};
 
-/// Typed text per field and why it was refused or clamped.
+/// The parameter panel's three editors: the typed text per field (and why it was refused or
+/// clamped, and where each slider was drawn), the support's row, the speed programme's row.
 #[derive(Clone, Debug, Default)]
-pub struct ParamEditor {
+pub struct ParamEditors {
     text: [Option<String>; 8],
     message: Option<(ParamField, String)>,
     slider_rects: [Option<egui::Rect>; 8],
     /// The support row's J2.
-    support: super::free_support::SupportEditor,
+    support: super::support_editor::SupportEditor,
     /// The speed programme's row.
     drive: super::drive::DriveEditor,
 }
 
-impl ParamEditor {
+impl ParamEditors {
     /// Where the field's slider rail was drawn in the last frame (for the layout query and tests).
     pub fn slider_rect(&self, field: ParamField) -> Option<egui::Rect> {
         self.slider_rects[index(field)]
@@ -62,7 +67,7 @@ pub fn parse_typed(field: ParamField, text: &str) -> Result<(f64, Option<String>
 pub fn params_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
-    editor: &mut ParamEditor,
+    editor: &mut ParamEditors,
     intents: &mut Vec<Intent>,
 ) {
     ui.heading("Parameters");
@@ -75,7 +80,7 @@ pub fn params_ui(
             .then(|| sim.omega2_now_rad_per_s());
         field_row(ui, field, &params, shown, &mut new_params, editor);
         if field == ParamField::Omega2 {
-            super::free_support::support_row(ui, sim, &mut editor.support, intents);
+            super::support_editor::support_row(ui, sim, &mut editor.support, intents);
             super::drive::drive_row(ui, sim, &mut editor.drive, intents);
         }
     }
@@ -117,7 +122,7 @@ pub fn params_ui(
     });
     ui.separator();
     match sim.free_mode() {
-        Some(free) => super::free_support::reduced_readout_ui(ui, free),
+        Some(free) => super::support_editor::reduced_readout_ui(ui, free),
         None => readout_ui(ui, sim.portrait()),
     }
 }
@@ -142,7 +147,7 @@ fn field_row(
     params: &Params,
     shown: Option<f64>,
     new_params: &mut Params,
-    editor: &mut ParamEditor,
+    editor: &mut ParamEditors,
 ) {
     let current = params.get(field);
     let (lo, hi) = slider_range(field);
