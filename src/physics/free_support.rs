@@ -440,7 +440,7 @@ pub fn integrate_free_samples(
     out.reserve(n_samples);
     let mut solver = Dop853Free::new(support, 0.0, y0, options)?;
     for k in 0..n_samples {
-        let t = super::integrators::symplectic::sample_time(t_end_s, n_samples, k);
+        let t = super::integrators::sample::sample_time(t_end_s, n_samples, k);
         while solver.t_s() < t {
             solver.step(t_end_s)?;
         }

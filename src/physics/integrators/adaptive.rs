@@ -19,7 +19,7 @@ use crate::physics::{Coefficients, State};
 
 use super::dop853_tableau::{A, A_NONZERO, C, D, E_NONZERO, E3, E5};
 use super::equation::EquationOfMotion;
-use super::symplectic::sample_time;
+use super::sample::{Sample, sample_time};
 
 const N_STAGES: usize = 12;
 const SAFETY: f64 = 0.9;
@@ -88,17 +88,6 @@ impl fmt::Display for AdaptiveError {
 }
 
 impl std::error::Error for AdaptiveError {}
-
-/// One output sample of a trajectory.
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
-pub struct Sample {
-    /// Time t [s].
-    pub t_s: f64,
-    /// State (φ, φ') at t; φ is continuous (not wrapped).
-    pub state: State,
-    /// Energy E at t [1/s²].
-    pub energy: f64,
-}
 
 type Vec2 = [f64; 2];
 

@@ -1,4 +1,4 @@
-//! The fixed-step integrator for a time-dependent force φ'' = −∂U(φ, t)/∂φ (a programmed
+//! The fixed-step symplectic integrator of the driven support, for a time-dependent force φ'' = −∂U(φ, t)/∂φ (a programmed
 //! ω2(t), physics.md §9): Chin's force-gradient scheme 4A ([`super::ForceGradient4`]) in the
 //! extended phase space (φ, t; p, p_t), H = p²/2 + p_t + U(φ, t).
 //!
@@ -14,14 +14,18 @@
 //! one local error of O(h²) and leave the scheme second order.
 //!
 //! Time is the step's index times the step (never a running sum), so a trajectory is the
-//! same however its steps are grouped into frames. The constant speed keeps its own,
-//! autonomous [`super::ForceGradient4`] (the live path is not slowed by the time argument).
+//! same however its steps are grouped into frames. The live constant speed steps with the
+//! autonomous [`super::ForceGradient4`] (not slowed by the time argument), to the bit the
+//! same steps as this scheme's under a constant [`EquationOfMotion`]; the sampled runs of
+//! `gyrorotor simulate --method symplectic` take this scheme for every motion of the driven
+//! support: [`integrate_symplectic_samples`] at constant speed,
+//! [`integrate_driven_symplectic_samples`] under any [`EquationOfMotion`].
 
-use crate::physics::State;
+use crate::physics::{Coefficients, State};
 
-use super::adaptive::Sample;
 use super::equation::EquationOfMotion;
-use super::symplectic::{StateWithForce, sample_time};
+use super::sample::{Sample, sample_time};
+use super::symplectic::StateWithForce;
 
 /// Chin's force-gradient 4A for a time-dependent force, with a fixed step.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -97,6 +101,27 @@ impl<F: EquationOfMotion> DrivenForceGradient4<F> {
             acceleration: f_end,
         }
     }
+}
+
+/// Samples of a symplectic run (the force-gradient integrator) at `n_samples` times evenly
+/// spaced over [0, t_end] (inclusive).
+///
+/// Steps are of size dt; a sample time that falls between steps is reached by one final
+/// shortened step from the last full step before it (so the main run is never perturbed).
+/// Whole turns are taken out of φ as it goes (φ is reported continuous), so that a long
+/// rotation is integrated as accurately as a fresh one. `out` is cleared first.
+///
+/// This is [`integrate_driven_symplectic_samples`] of the constant speed: its steps
+/// are [`ForceGradient4`]'s to the bit there.
+pub fn integrate_symplectic_samples(
+    coefficients: Coefficients,
+    y0: State,
+    t_end_s: f64,
+    n_samples: usize,
+    dt_s: f64,
+    out: &mut Vec<Sample>,
+) {
+    integrate_driven_symplectic_samples(coefficients, y0, t_end_s, n_samples, dt_s, out);
 }
 
 /// Samples of a fixed-step run of [`DrivenForceGradient4`] at `n_samples` times evenly

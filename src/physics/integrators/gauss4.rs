@@ -23,8 +23,8 @@ use std::f64::consts::PI;
 use crate::physics::free_support::{FreeSample, FreeState, FreeSupport};
 use crate::physics::reduced::ReducedSystem;
 
-use super::step_size::ACCURATE_H_OMEGA;
-use super::symplectic::sample_time;
+use super::sample::sample_time;
+use super::step_size::substeps_for_rate;
 
 /// √3/6.
 const SQRT3_6: f64 = 0.288_675_134_594_812_9;
@@ -233,7 +233,7 @@ impl Gauss4 {
 }
 
 /// The number of equal sub-steps per tick of `tick_s` seconds for the free support's motion
-/// through `y0` (at least 1): h ω ≤ [`ACCURATE_H_OMEGA`] with ω the larger of the fastest
+/// through `y0` (at least 1): h ω ≤ [`super::step_size::ACCURATE_H_OMEGA`] with ω the larger of the fastest
 /// small-oscillation frequency of the reduced system, √max|U_eff''/μ|, and the fastest φ1'
 /// its level reaches, both over 256 points of the circle (as the driven support's
 /// `step_size::substeps_for_orbit`).
@@ -250,13 +250,7 @@ pub fn free_substeps_per_tick(support: &FreeSupport, y0: &FreeState, tick_s: f64
             speed = speed.max(v);
         }
     }
-    let omega = omega_sq.sqrt().max(speed);
-    let n = (tick_s * omega / ACCURATE_H_OMEGA).ceil();
-    if n.is_finite() && n >= 1.0 {
-        n.min(f64::from(u32::MAX)) as u32
-    } else {
-        1
-    }
+    substeps_for_rate(omega_sq.sqrt().max(speed), tick_s)
 }
 
 /// Samples of a fixed-step Gauss–Legendre run of the free support at `n_samples` times evenly

@@ -1,4 +1,8 @@
-//! The step of the fixed-step symplectic integrator, chosen from the coefficients.
+//! The step of the fixed-step integrators, for every motion of the support: one rule,
+//! [`substeps_for_rate`] (h ω ≤ [`ACCURATE_H_OMEGA`] in equal sub-steps of a tick), with ω
+//! from the coefficients and the orbit at constant speed, from the whole programme under one,
+//! from the reduced system for the free support (`physics::motion::Motion::substeps_per_tick`
+//! picks the motion's).
 //!
 //! The force-gradient scheme ([`super::ForceGradient4`]) applied to a harmonic oscillator of
 //! frequency ω is stable for h ω < 2√3 (the trace of its one-step matrix reaches −2 there; a
@@ -47,8 +51,18 @@ pub fn stiffness_bound(c: &Coefficients) -> f64 {
 /// error within [`ENERGY_ERROR_GOAL`] for these coefficients and for speeds up to
 /// `top_speed_rad_per_s` (|φ'| a trajectory reaches; 0 to ignore), at least 1.
 pub fn substeps_per_tick(c: &Coefficients, top_speed_rad_per_s: f64, tick_s: f64) -> u32 {
-    let omega = stiffness_bound(c).sqrt().max(top_speed_rad_per_s.abs());
-    let n = (tick_s * omega / ACCURATE_H_OMEGA).ceil();
+    substeps_for_rate(
+        stiffness_bound(c).sqrt().max(top_speed_rad_per_s.abs()),
+        tick_s,
+    )
+}
+
+/// The rule every motion's step follows: the equal sub-steps per tick of `tick_s` seconds
+/// that resolve the rate `omega_rad_per_s` with h ω ≤ [`ACCURATE_H_OMEGA`], at least 1. Each
+/// motion gives its own ω: [`substeps_per_tick`] (constant speed), [`driven_rate_rad_per_s`]
+/// (a programme), `gauss4::free_substeps_per_tick` (the free support).
+pub fn substeps_for_rate(omega_rad_per_s: f64, tick_s: f64) -> u32 {
+    let n = (tick_s * omega_rad_per_s / ACCURATE_H_OMEGA).ceil();
     if n.is_finite() && n >= 1.0 {
         // A valid parameter set has ω < 1e5 rad/s (a test checks the whole range), so this
         // stays far below u32::MAX; speeds beyond that are clamped.
@@ -62,8 +76,13 @@ pub fn substeps_per_tick(c: &Coefficients, top_speed_rad_per_s: f64, tick_s: f64
 /// ω = √max|V''|);
 /// `None` where V is constant (any step is exact then).
 pub fn largest_accepted_step_s(c: &Coefficients) -> Option<f64> {
-    let omega = stiffness_bound(c).sqrt();
-    (omega > 0.0).then(|| ACCEPTED_H_OMEGA / omega)
+    largest_accepted_step_at_rate_s(stiffness_bound(c).sqrt())
+}
+
+/// The largest explicit step [s] that resolves the rate `omega_rad_per_s` (h ω ≤
+/// [`ACCEPTED_H_OMEGA`]); `None` where the rate vanishes.
+fn largest_accepted_step_at_rate_s(omega_rad_per_s: f64) -> Option<f64> {
+    (omega_rad_per_s > 0.0).then(|| ACCEPTED_H_OMEGA / omega_rad_per_s)
 }
 
 /// The top speed |φ'| [rad/s] on the orbit of energy `energy`: √(2 (E − min V)), from a
@@ -100,21 +119,16 @@ pub fn substeps_for_driven_orbit(d: &DrivenCoefficients, y0: State, tick_s: f64)
     if d.drive().is_constant() {
         return substeps_for_orbit(&d.coefficients_at(0.0), y0, tick_s);
     }
-    let n = (tick_s * driven_rate_rad_per_s(d, y0) / ACCURATE_H_OMEGA).ceil();
-    if n.is_finite() && n >= 1.0 {
-        n.min(f64::from(u32::MAX)) as u32
-    } else {
-        1
-    }
+    substeps_for_rate(driven_rate_rad_per_s(d, y0), tick_s)
 }
 
 /// The largest explicit step [s] accepted under a programmed speed: h ω ≤
 /// [`ACCEPTED_H_OMEGA`] with ω the larger of √(stiffness bound over the programme) and the
 /// programme's rate; `None` where both vanish.
 pub fn largest_accepted_driven_step_s(d: &DrivenCoefficients) -> Option<f64> {
-    let omega = d
-        .stiffness_bound()
-        .sqrt()
-        .max(d.drive().time_rate_rad_per_s());
-    (omega > 0.0).then(|| ACCEPTED_H_OMEGA / omega)
+    largest_accepted_step_at_rate_s(
+        d.stiffness_bound()
+            .sqrt()
+            .max(d.drive().time_rate_rad_per_s()),
+    )
 }

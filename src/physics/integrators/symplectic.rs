@@ -7,8 +7,6 @@
 
 use crate::physics::{Coefficients, State};
 
-use super::adaptive::Sample;
-
 /// Yoshida's fourth-order composition weights: w1 = 1/(2 − ∛2), w0 = −∛2/(2 − ∛2).
 const W1: f64 = 1.351_207_191_959_657_8;
 const W0: f64 = -1.702_414_383_919_315_3;
@@ -155,38 +153,5 @@ impl ForceGradient4 {
             s = self.step(s);
         }
         s.state
-    }
-}
-
-/// Samples of a symplectic run (the force-gradient integrator) at `n_samples` times evenly
-/// spaced over [0, t_end] (inclusive).
-///
-/// Steps are of size dt; a sample time that falls between steps is reached by one final
-/// shortened step from the last full step before it (so the main run is never perturbed).
-/// Whole turns are taken out of φ as it goes (φ is reported continuous), so that a long
-/// rotation is integrated as accurately as a fresh one. `out` is cleared first.
-///
-/// This is [`super::integrate_driven_symplectic_samples`] of the constant speed: its steps
-/// are [`ForceGradient4`]'s to the bit there.
-pub fn integrate_symplectic_samples(
-    coefficients: Coefficients,
-    y0: State,
-    t_end_s: f64,
-    n_samples: usize,
-    dt_s: f64,
-    out: &mut Vec<Sample>,
-) {
-    super::integrate_driven_symplectic_samples(coefficients, y0, t_end_s, n_samples, dt_s, out);
-}
-
-/// The k-th of n ≥ 2 sample times evenly spaced over [0, t_end], the last exactly t_end
-/// (n = 1 gives t = 0 only).
-pub(crate) fn sample_time(t_end_s: f64, n_samples: usize, k: usize) -> f64 {
-    if n_samples <= 1 {
-        0.0
-    } else if k + 1 == n_samples {
-        t_end_s
-    } else {
-        t_end_s * k as f64 / (n_samples - 1) as f64
     }
 }
