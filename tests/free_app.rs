@@ -45,6 +45,11 @@ fn reduced_at(params: Params, j2: f64, ic: State) -> ReducedSystem {
     ReducedSystem::new(support, support.p2(&y0))
 }
 
+/// The free trajectories of the sim's (each trajectory's, with a free support).
+fn free_trajectories(sim: &Sim) -> Vec<&FreeTrajectory> {
+    sim.trajectories().iter().filter_map(|t| t.free()).collect()
+}
+
 #[test]
 fn switching_to_free_shows_the_reduced_portrait() {
     let settings = Settings::default();
@@ -59,9 +64,9 @@ fn switching_to_free_shows_the_reduced_portrait() {
     let sim = h.state().sim();
     assert_eq!(sim.support(), free(DEFAULT_J2_KG_M2));
     let mode = sim.free_mode().unwrap();
-    assert_eq!(mode.trajectories().len(), sim.trajectories().len());
+    assert_eq!(free_trajectories(sim).len(), sim.trajectories().len());
     // Every trajectory restarted as a free one from its start, φ2'(0) = ω2.
-    for (f, t) in mode.trajectories().iter().zip(sim.trajectories()) {
+    for (f, t) in free_trajectories(sim).into_iter().zip(sim.trajectories()) {
         assert_eq!(
             f.initial,
             FreeState::start(&params, t.initial.phi_rad, t.initial.dphi_rad_per_s)
@@ -125,7 +130,7 @@ fn a_click_in_free_mode_starts_a_free_trajectory_that_matches_dop853() {
     common::click(&mut h, pos, egui::PointerButton::Primary);
     let sim = h.state().sim();
     assert_eq!(sim.trajectories().len(), 1);
-    let f = &sim.free_mode().unwrap().trajectories()[0];
+    let f = free_trajectories(sim)[0];
     let ic = sim.trajectories()[0].initial;
     assert!((ic.phi_rad - 0.5).abs() < 0.05 && (ic.dphi_rad_per_s - 3.0).abs() < 0.2);
     let params = *sim.params();
@@ -248,9 +253,9 @@ fn free_trajectories_do_not_depend_on_the_frame_rate() {
     let a = run(30.0, 1.0, 2.0);
     let b = run(144.0, 1.0, 2.0);
     let c = run(60.0, 8.0, 0.25);
-    let fa = a.free_mode().unwrap().trajectories();
+    let fa = free_trajectories(&a);
     for other in [&b, &c] {
-        let fb = other.free_mode().unwrap().trajectories();
+        let fb = free_trajectories(other);
         for (x, y) in fa.iter().zip(fb) {
             assert_eq!(x.steps(), 2000);
             assert_eq!(x.state(), y.state(), "bit-identical");
@@ -285,17 +290,14 @@ fn parameter_changes_and_edits_restart_the_free_trajectories() {
         index: 0,
         to: State::new(-0.5, 0.0),
     });
-    let mode = sim.free_mode().unwrap();
-    assert_eq!(mode.trajectories().len(), 2);
-    assert_eq!(mode.trajectories()[0].initial.phi1_rad, -0.5);
-    assert_eq!(mode.trajectories()[1].initial.phi1_rad, 0.2);
+    let frees = free_trajectories(&sim);
+    assert_eq!(frees.len(), 2);
+    assert_eq!(frees[0].initial.phi1_rad, -0.5);
+    assert_eq!(frees[1].initial.phi1_rad, 0.2);
     assert_eq!(sim.selected(), Some(1));
     sim.apply(Intent::Remove(0));
-    assert_eq!(sim.free_mode().unwrap().trajectories().len(), 1);
-    assert_eq!(
-        sim.free_mode().unwrap().trajectories()[0].initial.phi1_rad,
-        0.2
-    );
+    assert_eq!(free_trajectories(&sim).len(), 1);
+    assert_eq!(free_trajectories(&sim)[0].initial.phi1_rad, 0.2);
     // An invalid J2 leaves the support as it is, with a notice.
     sim.apply(Intent::SetSupport(free(-1.0)));
     assert_eq!(sim.support(), free(0.01));
@@ -551,7 +553,7 @@ fn set_and_state_carry_the_support() {
     assert_eq!(state.reduced_p2, Some(mode.reduced().p2()));
     let rel = state.relative_equilibria.as_ref().unwrap();
     assert_eq!(rel.len(), mode.reduced().equilibria().len());
-    for (entry, f) in state.trajectories.iter().zip(mode.trajectories()) {
+    for (entry, f) in state.trajectories.iter().zip(free_trajectories(sim)) {
         assert_eq!(entry.phi2, Some(f.state().phi2_rad));
         assert_eq!(entry.dphi2, Some(f.state().dphi2_rad_per_s));
         assert_eq!(entry.p2, Some(f.p2()));

@@ -44,8 +44,7 @@ fn digest(sim: &Sim) -> u64 {
     d.f(sim.step_s());
     d.word(sim.programme_tick());
     let c = sim.portrait().coefficients;
-    let free = sim.free_mode();
-    for (i, t) in sim.trajectories().iter().enumerate() {
+    for t in sim.trajectories() {
         d.word(t.steps());
         d.word(u64::from(t.substeps()));
         d.f(t.step_s());
@@ -62,7 +61,7 @@ fn digest(sim: &Sim) -> u64 {
             d.f(h.phi_rad);
             d.f(h.dphi_rad_per_s);
         }
-        if let Some(f) = free.map(|m| &m.trajectories()[i]) {
+        if let Some(f) = t.free() {
             d.word(u64::from(f.substeps()));
             d.word(f.steps());
             let y = f.state();
@@ -82,7 +81,7 @@ fn digest(sim: &Sim) -> u64 {
             d.f(t.energy_drift(&c));
         }
     }
-    if let Some(m) = free {
+    if let Some(m) = sim.free_mode() {
         d.f(m.reduced().p2());
     }
     d.0

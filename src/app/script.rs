@@ -158,16 +158,14 @@ impl ScriptState {
         let sim = app.sim();
         let coefficients = sim.portrait().coefficients;
         let free = sim.free_mode();
-        let free_trajectories = free.map_or(&[][..], |f| f.trajectories());
         Self {
             params: *sim.params(),
             trajectories: sim
                 .trajectories()
                 .iter()
-                .enumerate()
-                .map(|(i, t)| {
+                .map(|t| {
                     let now = t.state();
-                    let f = free_trajectories.get(i);
+                    let f = t.free();
                     TrajectoryEntry {
                         phi0: t.initial.phi_rad,
                         dphi0: t.initial.dphi_rad_per_s,

@@ -9,6 +9,7 @@ pub mod equilibria;
 pub mod free_support;
 pub mod geometry;
 pub mod integrators;
+pub mod motion;
 pub mod orbits;
 pub mod parallel;
 pub mod params;

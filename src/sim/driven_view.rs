@@ -44,38 +44,27 @@ impl Sim {
 
     /// ω2(t) [rad/s] now under the programme (the parameters' ω2 at constant speed).
     pub fn omega2_now_rad_per_s(&self) -> f64 {
-        match &self.driven {
-            Some(d) => d.omega2_at(self.programme_now_s()),
-            None => self.params.omega2_rad_per_s(),
-        }
+        self.motion.omega2_at(self.programme_now_s())
     }
 
     /// The support's angle now [rad]: ∫ ω2 dt over the programme so far (ω2 t of the
     /// selected trajectory's time at constant speed).
     pub fn support_angle_now_rad(&self) -> f64 {
-        match &self.driven {
-            Some(d) => d
-                .drive()
-                .support_angle_at(d.omega2_start_rad_per_s(), self.programme_now_s()),
-            None => self.params.omega2_rad_per_s() * self.selected_time_s(),
-        }
+        self.motion
+            .support_angle_at(self.programme_now_s(), self.selected_time_s())
     }
 
     /// The support's angle [rad] at time `own_t_s` of trajectory `t` (since its start): ω2 t
     /// at constant speed, ∫ ω2 dt up to its place in the programme under one.
     pub fn support_angle_of(&self, t: &super::Trajectory, own_t_s: f64) -> f64 {
-        match (&self.driven, t.drive()) {
-            (Some(d), Some(_)) => d.drive().support_angle_at(
-                d.omega2_start_rad_per_s(),
-                t.start_tick() as f64 * super::DT_S + own_t_s,
-            ),
-            _ => self.params.omega2_rad_per_s() * own_t_s,
-        }
+        // Every trajectory runs under the sim's motion (a programme from its start tick).
+        self.motion
+            .support_angle_at(t.start_tick() as f64 * super::DT_S + own_t_s, own_t_s)
     }
 
     /// The two tilts now, under a programme (else `None`).
     pub fn tilts_now(&self) -> Option<Tilts> {
-        let d = self.driven.as_ref()?;
+        let d = self.motion.programme()?;
         let t = self.programme_now_s();
         let w = d.omega2_at(t);
         Some(Tilts {
@@ -87,7 +76,7 @@ impl Sim {
     /// E(t) of the instantaneous potential and its rate dE/dt [1/s², 1/s³] of the selected
     /// trajectory, under a programme (else `None`).
     pub fn energy_and_rate_now(&self) -> Option<(f64, f64)> {
-        let d = self.driven.as_ref()?;
+        let d = self.motion.programme()?;
         let traj = self.selected_trajectory()?;
         let t = traj.programme_t_s();
         let y: State = traj.state();
@@ -98,7 +87,7 @@ impl Sim {
     /// trajectory's time changed (the views show it); at constant speed drops it. Returns
     /// whether it was made again.
     pub fn refresh_instantaneous(&mut self) -> bool {
-        let Some(d) = self.driven else {
+        let Some(&d) = self.motion.programme() else {
             self.instant = None;
             return false;
         };
@@ -133,7 +122,7 @@ impl Sim {
     pub fn portrait_omega2_rad_per_s(&self) -> f64 {
         self.instant
             .as_ref()
-            .map_or(self.params.omega2_rad_per_s(), |i| i.omega2_rad_per_s)
+            .map_or(self.params().omega2_rad_per_s(), |i| i.omega2_rad_per_s)
     }
 
     /// The curves of the portrait at the parameters' ω2, under a programme too: the

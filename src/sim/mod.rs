@@ -14,6 +14,7 @@ pub mod transition_curves;
 
 use crate::physics::free_support::Support;
 use crate::physics::integrators::{ForceGradient4, StateWithForce, step_size};
+use crate::physics::motion::{Motion, MotionError};
 use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortrait, State};
 
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
@@ -23,7 +24,9 @@ pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
 pub use free_support::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
-pub use trajectory::{HISTORY_EVERY_STEPS, HistoryPoint, REDUCE_EVERY_SUBSTEPS, Trajectory};
+pub use trajectory::{
+    HISTORY_EVERY_STEPS, HistoryPoint, LiveTrajectory, REDUCE_EVERY_SUBSTEPS, Trajectory,
+};
 pub use transition_curves::{TransitionCurve, TransitionCurvesJob};
 
 /// Most trajectories at once.
@@ -96,10 +99,12 @@ struct Notice {
 /// The live simulation.
 #[derive(Clone, Debug)]
 pub struct Sim {
-    params: Params,
+    /// How the support moves (with the parameters): constant ω2, a programme, or free.
+    motion: Motion,
     portrait: PhasePortrait,
     curves: PortraitCurves,
-    trajectories: Vec<Trajectory>,
+    /// Every trajectory, under the one motion.
+    trajectories: Vec<LiveTrajectory>,
     next_color: usize,
     selected: Option<usize>,
     running: bool,
@@ -120,10 +125,7 @@ pub struct Sim {
     scratch: Vec<StateWithForce>,
     /// The last frame's slowdown, where the frame budget capped it.
     slowdown: Option<Slowdown>,
-    /// The programmed support speed, where it is not constant.
-    driven: Option<DrivenCoefficients>,
-    /// The free support's trajectories and reduced portrait, while the support is free
-    /// (`sim::free_mode`).
+    /// The free support's reduced portrait, while the support is free (`sim::free_mode`).
     free: Option<FreeMode>,
     /// The portrait of the instantaneous potential at ω2(t), under a programme
     /// (`sim::driven_view`).
@@ -136,7 +138,7 @@ impl Sim {
         let coefficients = Coefficients::from_params(&params);
         let portrait = PhasePortrait::new(coefficients);
         let mut sim = Self {
-            params,
+            motion: Motion::constant(&params),
             portrait,
             curves: PortraitCurves::new(&portrait),
             trajectories: Vec::new(),
@@ -150,7 +152,6 @@ impl Sim {
             programme_origin: 0,
             scratch: Vec::new(),
             slowdown: None,
-            driven: None,
             free: None,
             instant: None,
         };
@@ -161,28 +162,20 @@ impl Sim {
         sim
     }
 
-    /// Applies one intent.
+    /// Applies one intent (to every trajectory, whatever the motion).
     pub fn apply(&mut self, intent: Intent) {
-        let before = self.trajectories.len();
-        self.apply_driven(intent);
-        if self.free.is_some() {
-            self.apply_free(intent, before);
-        }
+        self.apply_intent(intent);
+        self.follow_selected();
     }
 
-    fn apply_driven(&mut self, intent: Intent) {
+    fn apply_intent(&mut self, intent: Intent) {
         match intent {
             Intent::SetParams(params) => {
-                if params != self.params {
-                    self.params = params;
+                if params != *self.params() {
                     let c = Coefficients::from_params(&params);
                     self.portrait = PhasePortrait::new(c);
                     self.curves = PortraitCurves::new(&self.portrait);
-                    // A programme valid once stays valid: its ranges do not depend on the
-                    // parameters.
-                    self.driven = self
-                        .driven
-                        .and_then(|d| DrivenCoefficients::new(&params, d.drive()).ok());
+                    self.set_params_motion(&params);
                     self.restart_all();
                 }
             }
@@ -197,11 +190,8 @@ impl Sim {
                     ));
                     return;
                 }
-                let mut t = Trajectory::new(ic, self.next_color, &self.portrait.coefficients);
-                if let Some(d) = &self.driven {
-                    // It joins the programme where it stands (the support is one).
-                    t.restart_driven(d, self.programme_tick());
-                }
+                // It joins a programme where it stands (the support is one).
+                let t = Trajectory::new(ic, self.next_color, &self.motion, self.programme_tick());
                 self.next_color += 1;
                 self.trajectories.push(t);
                 self.selected = Some(self.trajectories.len() - 1);
@@ -213,10 +203,7 @@ impl Sim {
                     && to.dphi_rad_per_s.is_finite()
                 {
                     t.initial = to;
-                    match &self.driven {
-                        Some(d) => t.restart_driven(d, now),
-                        None => t.restart(&self.portrait.coefficients),
-                    }
+                    t.restart(&self.motion, now);
                 }
             }
             Intent::Remove(index) => {
@@ -248,17 +235,16 @@ impl Sim {
                 self.run_ticks(SINGLE_STEP_STEPS, MAX_SUBSTEPS_PER_FRAME);
             }
             Intent::Reset => self.restart_all(),
-            Intent::SetDrive(drive) if self.free.is_some() && !drive.is_constant() => {
+            Intent::SetDrive(drive) if self.motion.is_free() && !drive.is_constant() => {
                 self.post_notice(
                     "Ignored the drive: a free support turns as the disc lets it and has no \
                      programme (switch the support to driven first).",
                 );
             }
-            Intent::SetDrive(drive) => match DrivenCoefficients::new(&self.params, drive) {
-                Ok(d) => {
-                    let driven = (!drive.is_constant()).then_some(d);
-                    if driven != self.driven {
-                        self.driven = driven;
+            Intent::SetDrive(drive) => match Motion::new(self.params(), drive, self.support()) {
+                Ok(motion) => {
+                    if motion != self.motion {
+                        self.set_motion(motion);
                         self.restart_all();
                     }
                 }
@@ -274,17 +260,32 @@ impl Sim {
         }
     }
 
-    /// Every trajectory back to its initial condition, under the current speed programme.
+    /// The motion at new parameters `params`: the same support and programme. A programme
+    /// valid once stays valid (its ranges do not depend on the parameters), and so does J2;
+    /// should either not, the support is the constant-speed driven one (with a notice for J2).
+    fn set_params_motion(&mut self, params: &Params) {
+        let motion = match Motion::new(params, self.drive(), self.support()) {
+            Ok(m) => m,
+            Err(MotionError::Drive(_)) => Motion::new(params, Drive::Constant, self.support())
+                .unwrap_or_else(|e| {
+                    self.post_notice(e.to_string());
+                    Motion::constant(params)
+                }),
+            Err(e @ MotionError::J2(_)) => {
+                self.post_notice(e.to_string());
+                Motion::constant(params)
+            }
+        };
+        self.set_motion(motion);
+    }
+
+    /// Every trajectory back to its initial condition, under the current motion.
     fn restart_all(&mut self) {
         // At t = 0 the instantaneous portrait is the parameters' (made again on refresh).
         self.instant = None;
         self.programme_origin = self.clock_steps;
-        let c = self.portrait.coefficients;
         for t in &mut self.trajectories {
-            match &self.driven {
-                Some(d) => t.restart_driven(d, 0),
-                None => t.restart(&c),
-            }
+            t.restart(&self.motion, 0);
         }
         self.clock.reset();
     }
@@ -304,13 +305,18 @@ impl Sim {
 
     /// The programme of the support speed (constant unless set by [`Intent::SetDrive`]).
     pub fn drive(&self) -> Drive {
-        self.driven.map_or(Drive::Constant, |d| d.drive())
+        self.motion.drive()
+    }
+
+    /// How the support moves: constant ω2, a programme or free (`physics::motion`).
+    pub fn motion(&self) -> &Motion {
+        &self.motion
     }
 
     /// The driven equation of motion, where the programme is not constant: ω2(t), the
     /// instantaneous coefficients, E(t) and dE/dt for a view (t is each trajectory's own).
     pub fn driven(&self) -> Option<&DrivenCoefficients> {
-        self.driven.as_ref()
+        self.motion.programme()
     }
 
     /// Advances the running simulation by `wall_dt_s` seconds of wall time (scaled by the
@@ -346,7 +352,7 @@ impl Sim {
         if ticks == 0 {
             return (0, 0);
         }
-        if self.free.is_some() {
+        if self.motion.is_free() {
             return self.run_free_ticks(ticks, budget);
         }
         if self.trajectories.iter().any(Trajectory::in_tick) {
@@ -400,12 +406,9 @@ impl Sim {
 
     /// Integrator sub-steps per tick of [`DT_S`], all trajectories together.
     pub fn substeps_per_tick(&self) -> u64 {
-        if let Some(free) = &self.free {
-            return free.steps_per_tick();
-        }
         self.trajectories
             .iter()
-            .map(|t| u64::from(t.substeps()))
+            .map(|t| u64::from(t.free_substeps().unwrap_or_else(|| t.substeps())))
             .sum()
     }
 
@@ -419,11 +422,12 @@ impl Sim {
     /// equal fraction of it for stiff parameters or fast orbits); without trajectories, the
     /// step the coefficients alone ask for.
     pub fn step_s(&self) -> f64 {
-        if let Some(free) = &self.free {
-            return free
-                .trajectories()
+        if self.motion.is_free() {
+            return self
+                .trajectories
                 .iter()
-                .map(|t| DT_S / f64::from(t.substeps()))
+                .filter_map(Trajectory::free_substeps)
+                .map(|n| DT_S / f64::from(n))
                 .fold(DT_S, f64::min);
         }
         self.trajectories
@@ -469,7 +473,7 @@ impl Sim {
             let Some(substeps) = self
                 .trajectories
                 .iter()
-                .filter(|t| t.drive().is_none())
+                .filter(|t| t.in_lockstep())
                 .map(Trajectory::substeps)
                 .filter(|&s| below.is_none_or(|b| s < b))
                 .max()
@@ -477,7 +481,7 @@ impl Sim {
                 break;
             };
             below = Some(substeps);
-            let group = |t: &&mut Trajectory| t.substeps() == substeps && t.drive().is_none();
+            let group = |t: &&mut Trajectory| t.substeps() == substeps && t.in_lockstep();
             self.scratch.clear();
             self.scratch.extend(
                 self.trajectories
@@ -523,7 +527,7 @@ impl Sim {
 
     /// The parameters.
     pub fn params(&self) -> &Params {
-        &self.params
+        self.motion.params()
     }
     /// Coefficients, equilibria and separatrix energies of the parameters.
     pub fn portrait(&self) -> &PhasePortrait {

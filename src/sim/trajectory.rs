@@ -1,13 +1,19 @@
-//! One live trajectory: its initial condition, its current state and a bounded history.
+//! One live trajectory, for every motion of the support (`physics::motion`): its initial
+//! condition, its current state, a bounded history of the disc's (φ, φ') and how it steps
+//! ([`Stepper`]: in lockstep at constant speed, on the programme's clock under a programmed
+//! ω2(t), or as a [`FreeTrajectory`] of (φ1, φ2, φ1', φ2') with a free support, whose disc
+//! it shows as (φ, φ')).
 
 use std::collections::VecDeque;
 
 use crate::physics::integrators::{
     DrivenForceGradient4, ForceGradient4, StateWithForce, step_size,
 };
+use crate::physics::motion::{Motion, MotionKind};
 use crate::physics::{Coefficients, DrivenCoefficients, State};
 
 use super::clock::DT_S;
+use super::free_support::FreeTrajectory;
 
 /// History is recorded every this many steps of the sim's clock (10 ms at 1 ms steps).
 pub const HISTORY_EVERY_STEPS: u64 = 10;
@@ -36,7 +42,24 @@ pub struct HistoryPoint {
     pub dphi_rad_per_s: f64,
 }
 
-/// A trajectory started by the user.
+/// How a live trajectory steps: the per-trajectory part of its motion.
+#[derive(Clone, Debug, PartialEq)]
+enum Stepper {
+    /// At the coefficients' constant speed, in lockstep with the others (`Sim`'s batches).
+    Constant,
+    /// Under a programmed support speed ω2(t) other than the constant one, on the
+    /// programme's clock (shared by every trajectory: see `Trajectory::start_tick`), with
+    /// [`DrivenForceGradient4`], one by one rather than in lockstep.
+    Programmed(DrivenCoefficients),
+    /// With a free support: the trajectory of (φ1, φ2, φ1', φ2') itself, whose disc
+    /// (φ1, φ1') the trajectory's state and history show.
+    Free(Box<FreeTrajectory>),
+}
+
+/// A trajectory started by the user, under any motion of the support.
+pub type LiveTrajectory = Trajectory;
+
+/// A trajectory started by the user ([`LiveTrajectory`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Trajectory {
     /// Initial condition (φ0 as given, φ'0).
@@ -59,11 +82,8 @@ pub struct Trajectory {
     energy0: f64,
     /// Recent points, oldest first.
     history: VecDeque<HistoryPoint>,
-    /// A programmed support speed ω2(t) other than the constant one, on the programme's
-    /// clock (shared by every trajectory: see [`Self::start_tick`]): it then steps with
-    /// [`DrivenForceGradient4`], one by one rather than in lockstep. `None`: the constant
-    /// speed of the coefficients.
-    drive: Option<DrivenCoefficients>,
+    /// How it steps (the motion it was started under).
+    stepper: Stepper,
     /// The programme's tick at the trajectory's start: a trajectory started later in a
     /// programme starts at that moment of it (its own time 0 is the programme's
     /// `start_tick · DT_S`).
@@ -71,8 +91,9 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    /// A trajectory at its initial condition.
-    pub fn new(initial: State, color_index: usize, coefficients: &Coefficients) -> Self {
+    /// A trajectory at its initial condition under `motion`, joining a programme at its tick
+    /// `start_tick` (not looked at for the other motions).
+    pub fn new(initial: State, color_index: usize, motion: &Motion, start_tick: u64) -> Self {
         let mut t = Self {
             initial,
             color_index,
@@ -86,21 +107,36 @@ impl Trajectory {
             turns: 0.0,
             energy0: 0.0,
             history: VecDeque::with_capacity(HISTORY_CAPACITY),
-            drive: None,
+            stepper: Stepper::Constant,
             start_tick: 0,
         };
-        t.restart(coefficients);
+        t.restart(motion, start_tick);
         t
     }
 
-    /// Back to the initial condition under a programmed support speed, at the programme's
-    /// tick `start_tick` (the constant programme is [`Self::restart`] with its coefficients,
-    /// bit for bit).
-    pub fn restart_driven(&mut self, driven: &DrivenCoefficients, start_tick: u64) {
-        if driven.drive().is_constant() {
-            self.restart(&driven.coefficients_at(0.0));
-            return;
+    /// Back to the initial condition under `motion` (a programme joined at its tick
+    /// `start_tick`, which the other motions do not look at).
+    pub fn restart(&mut self, motion: &Motion, start_tick: u64) {
+        match motion.kind() {
+            MotionKind::Constant(c) => self.restart_constant(c),
+            MotionKind::Programmed(d) if d.drive().is_constant() => {
+                self.restart_constant(&d.coefficients_at(0.0));
+            }
+            MotionKind::Programmed(d) => self.restart_programmed(d, start_tick),
+            MotionKind::Free(support) => {
+                // The disc's record starts as at the parameters' constant speed (its first
+                // history point, its step read-out), then shows the free trajectory.
+                self.restart_constant(&Coefficients::from_params(motion.params()));
+                let free = FreeTrajectory::new(*support, Motion::free_start(support, self.initial));
+                self.show_free(&free);
+                self.stepper = Stepper::Free(Box::new(free));
+            }
         }
+    }
+
+    /// Back to the initial condition under a programmed support speed (not constant), at the
+    /// programme's tick `start_tick`.
+    fn restart_programmed(&mut self, driven: &DrivenCoefficients, start_tick: u64) {
         self.start_tick = start_tick;
         self.steps = 0;
         self.substeps_in_tick = 0;
@@ -111,7 +147,7 @@ impl Trajectory {
             self.initial.dphi_rad_per_s,
         );
         self.substeps = step_size::substeps_for_driven_orbit(driven, self.initial, DT_S);
-        self.drive = Some(*driven);
+        self.stepper = Stepper::Programmed(*driven);
         let t0_s = self.programme_t_s();
         self.state = DrivenForceGradient4::new(*driven, self.step_s()).prepare(t0_s, start);
         self.energy0 = driven.energy_at(t0_s, self.initial);
@@ -121,13 +157,29 @@ impl Trajectory {
 
     /// The programmed speed the trajectory runs under, where it is not constant.
     pub fn drive(&self) -> Option<&DrivenCoefficients> {
-        self.drive.as_ref()
+        match &self.stepper {
+            Stepper::Programmed(d) => Some(d),
+            Stepper::Constant | Stepper::Free(_) => None,
+        }
+    }
+
+    /// The trajectory of (φ1, φ2, φ1', φ2'), with a free support.
+    pub fn free(&self) -> Option<&FreeTrajectory> {
+        match &self.stepper {
+            Stepper::Free(f) => Some(f),
+            Stepper::Constant | Stepper::Programmed(_) => None,
+        }
+    }
+
+    /// Whether it steps in lockstep with the others at the coefficients' constant speed.
+    pub(super) fn in_lockstep(&self) -> bool {
+        matches!(self.stepper, Stepper::Constant)
     }
 
     /// Takes `ticks` whole ticks under the programmed speed, if there is one (then returns
     /// true). The sub-steps are numbered from the start, so each has its own exact time.
     pub(super) fn step_ticks_driven(&mut self, ticks: u64) -> bool {
-        let Some(driven) = self.drive else {
+        let Some(&driven) = self.drive() else {
             return false;
         };
         let integrator = DrivenForceGradient4::new(driven, self.step_s());
@@ -138,9 +190,9 @@ impl Trajectory {
         true
     }
 
-    /// Back to the initial condition (under possibly new coefficients).
-    pub fn restart(&mut self, coefficients: &Coefficients) {
-        self.drive = None;
+    /// Back to the initial condition at the constant speed of `coefficients`.
+    fn restart_constant(&mut self, coefficients: &Coefficients) {
+        self.stepper = Stepper::Constant;
         self.start_tick = 0;
         self.steps = 0;
         self.substeps_in_tick = 0;
@@ -178,7 +230,7 @@ impl Trajectory {
     /// [`Self::finish_tick`] once every trajectory has taken all of its sub-steps.
     pub(super) fn step_within_tick(&mut self, coefficients: &Coefficients, budget: u64) -> u64 {
         let n = self.substeps_left_in_tick().min(budget);
-        if let Some(driven) = self.drive {
+        if let Some(&driven) = self.drive() {
             let integrator = DrivenForceGradient4::new(driven, self.step_s());
             self.take_substeps(n, |k, y| integrator.step(k, y));
         } else {
@@ -311,7 +363,7 @@ impl Trajectory {
     /// The energy now [1/s²]: under a programmed speed that of the instantaneous potential
     /// V(φ; ω2(t)), else that of `coefficients`.
     pub fn energy_now(&self, coefficients: &Coefficients) -> f64 {
-        match &self.drive {
+        match self.drive() {
             Some(driven) => driven.energy_at(self.programme_t_s(), self.state.state),
             None => coefficients.energy(self.state.state),
         }
@@ -322,7 +374,7 @@ impl Trajectory {
     /// at the trajectory's time), which the drive changes: then this is the energy exchanged
     /// with the drive, not an error of the integrator.
     pub fn energy_drift(&self, coefficients: &Coefficients) -> f64 {
-        if let Some(driven) = &self.drive {
+        if let Some(driven) = self.drive() {
             let t = self.programme_t_s();
             let scale = driven.coefficients_at(t).scale();
             if scale == 0.0 {
@@ -342,9 +394,30 @@ impl Trajectory {
         &self.history
     }
 
-    /// Shows the disc's (φ1, φ1') of a free-support trajectory (`sim::free_mode`): its time,
-    /// state and the history points recorded since the last call.
-    pub(super) fn mirror_free(&mut self, free: &super::FreeTrajectory) {
+    /// With a free support, advances the trajectory of (φ1, φ2, φ1', φ2') by `ticks` ticks
+    /// and shows its disc (returns false, doing nothing, for the other motions).
+    pub(super) fn advance_free(&mut self, ticks: u64) -> bool {
+        if !matches!(self.stepper, Stepper::Free(_)) {
+            return false;
+        }
+        // Taken out while its disc is shown (no copy of its history).
+        let mut stepper = std::mem::replace(&mut self.stepper, Stepper::Constant);
+        if let Stepper::Free(free) = &mut stepper {
+            free.advance(ticks);
+            self.show_free(free);
+        }
+        self.stepper = stepper;
+        true
+    }
+
+    /// Gauss–Legendre steps per tick with a free support (its own sub-steps), else `None`.
+    pub(super) fn free_substeps(&self) -> Option<u32> {
+        self.free().map(FreeTrajectory::substeps)
+    }
+
+    /// Shows the disc's (φ1, φ1') of the free-support trajectory `free`: its time, state and
+    /// the history points recorded since the last call.
+    fn show_free(&mut self, free: &FreeTrajectory) {
         self.steps = free.steps();
         self.substeps_in_tick = 0;
         let y = free.state();

@@ -193,7 +193,7 @@ pub fn controls_readout(sim: &Sim, step: &str) -> Option<String> {
         or_dash(f.map(|f| format!("{:.6}", f.p2()))),
         or_dash(f.map(|f| format!("{:.1e}", f.p2_drift()))),
         f.map_or(0.0, |f| f.t_s()),
-        free.trajectories().len()
+        sim.trajectories().len()
     ))
 }
 
