@@ -26,7 +26,7 @@ pub enum Command {
     Presets,
     /// Coefficients, equilibria and separatrix energies (with --support free: the relative
     /// equilibria of the reduced system at the initial p2).
-    Equilibria(super::free_support::EquilibriaArgs),
+    Equilibria(super::free_commands::EquilibriaArgs),
     /// Integrate a trajectory and print samples evenly spaced over [0, t-end].
     Simulate(SimulateArgs),
     /// Orbit type and period of the orbit through an initial condition.
@@ -208,7 +208,7 @@ pub struct ReactionsArgs {
     /// The support: driven, or free (--support free --j2 KG_M2: the reactions with the
     /// support's angular acceleration φ2'' of physics.md §7).
     #[command(flatten)]
-    pub support: super::free_support::SupportArgs,
+    pub support: super::free_commands::SupportArgs,
     /// With --support free: the support's rate φ2' [rad/s] (default --omega2).
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi2: Option<f64>,
@@ -275,7 +275,7 @@ pub struct SimulateArgs {
     pub format: Format,
     /// The support: driven (constant ω2) or free (--support free --j2 KG_M2).
     #[command(flatten)]
-    pub support: super::free_support::SupportArgs,
+    pub support: super::free_commands::SupportArgs,
     /// The support speed's programme ω2(t).
     #[command(flatten)]
     pub drive: super::drive::DriveArgs,

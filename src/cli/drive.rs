@@ -13,8 +13,8 @@ use super::output::StepChoice;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
+use crate::physics::motion::Motion;
 use crate::physics::{Drive, DriveField, DrivenCoefficients, Params, State};
-use crate::sim::DT_S as LIVE_TICK_S;
 
 /// The programme of the support speed.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
@@ -180,7 +180,7 @@ pub(super) fn simulate_driven(
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
         }
         Method::Symplectic => {
-            let dt = driven_step_s(&d, y0, args.dt)?;
+            let dt = super::output::fixed_step_s(&Motion::programmed(params, d), y0, args.dt)?;
             let why = chosen_step_cause(&d, drive, y0);
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
@@ -246,23 +246,4 @@ fn chosen_step_cause(d: &DrivenCoefficients, drive: Drive, y0: State) -> String 
         "1 ms split into equal sub-steps of h·ω = {} for {what}",
         step_size::ACCURATE_H_OMEGA
     )
-}
-
-/// The fixed step under a programme: `--dt` where given (refused beyond the largest accepted
-/// step, h ω ≤ 1 with ω from the stiffness over the whole programme and the programme's own
-/// rate), else 1 ms split into the sub-steps the live simulation takes for this orbit.
-fn driven_step_s(d: &DrivenCoefficients, y0: State, dt: Option<f64>) -> Result<f64, UsageError> {
-    match dt {
-        Some(dt) => match step_size::largest_accepted_driven_step_s(d) {
-            Some(largest) if dt > largest => Err(UsageError(format!(
-                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
-                dt * 1.0 / largest
-            ))),
-            _ => Ok(dt),
-        },
-        None => {
-            let n = step_size::substeps_for_driven_orbit(d, y0, LIVE_TICK_S);
-            Ok(LIVE_TICK_S / f64::from(n))
-        }
-    }
 }

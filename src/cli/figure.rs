@@ -83,7 +83,7 @@ pub struct FigureArgs {
     /// PNG only: the support, driven (constant ω2) or free (--support free --j2 KG_M2: the
     /// app's free mode, the phase plane showing the reduced system).
     #[command(flatten)]
-    pub support: super::free_support::SupportArgs,
+    pub support: super::free_commands::SupportArgs,
     /// A programmed support speed ω2(t) (--drive ramp|modulated and its numbers): for a PNG
     /// (the app under the programme) and for the view poincare, which needs --drive
     /// modulated (PNG, or its points as CSV).
@@ -306,7 +306,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     )?;
     if !drive.is_constant() {
         if support != crate::physics::free_support::Support::Driven {
-            super::free_support::refuse_programme(drive)?;
+            super::free_commands::refuse_programme(drive)?;
         }
         super::drive::driven(params, drive)?;
     }

@@ -8,7 +8,7 @@ mod atlas;
 mod bifurcation;
 mod drive;
 mod figure;
-mod free_support;
+mod free_commands;
 mod output;
 mod period_energy;
 mod poincare;

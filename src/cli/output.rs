@@ -10,6 +10,7 @@ use crate::physics::free_support::Support;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples, step_size,
 };
+use crate::physics::motion::{Motion, MotionKind};
 use crate::physics::{
     Coefficients, EquilibriumKind, Orbit, Params, PhasePortrait, Preset, State, bearing_reactions,
 };
@@ -90,14 +91,14 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
         Command::Equilibria(args) => match args.resolve()? {
             Support::Driven => json(&equilibria(params, coefficients)),
             Support::Free { j2_kg_m2 } => {
-                super::free_support::equilibria_free(params, args, j2_kg_m2)
+                super::free_commands::equilibria_free(params, args, j2_kg_m2)
             }
         },
         Command::Simulate(args) => match (args.support.resolve()?, args.drive.resolve()?) {
-            (Support::Driven, crate::physics::Drive::Constant) => simulate(coefficients, args),
+            (Support::Driven, crate::physics::Drive::Constant) => simulate(params, args),
             (Support::Driven, drive) => super::drive::simulate_driven(params, drive, args),
             (Support::Free { j2_kg_m2 }, _) => {
-                super::free_support::simulate_free(params, args, j2_kg_m2)
+                super::free_commands::simulate_free(params, args, j2_kg_m2)
             }
         },
         Command::Poincare(args) => super::poincare::poincare(params, args),
@@ -153,7 +154,8 @@ fn equilibria(params: &Params, c: Coefficients) -> EquilibriaOut {
     }
 }
 
-fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> {
+fn simulate(params: &Params, args: &SimulateArgs) -> Result<String, UsageError> {
+    let c = Coefficients::from_params(params);
     let y0 = State::new(args.initial.phi0, args.initial.dphi0);
     let n = usize::try_from(args.samples)
         .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
@@ -171,7 +173,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
         }
         Method::Symplectic => {
-            let dt = symplectic_step_s(&c, y0, args)?;
+            let dt = fixed_step_s(&Motion::constant(params), y0, args.dt)?;
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
                 None => StepChoice::Chosen(
@@ -210,23 +212,27 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
     }
 }
 
-/// The symplectic step: `--dt` where given (refused beyond the largest stable step for these
-/// coefficients), else the live simulation's: 1 ms split into the sub-steps that keep the
-/// relative energy error within 1e-6 (physics::integrators::step_size).
-fn symplectic_step_s(c: &Coefficients, y0: State, args: &SimulateArgs) -> Result<f64, UsageError> {
-    match args.dt {
-        Some(dt) => match step_size::largest_accepted_step_s(c) {
-            Some(largest) if dt > largest => Err(UsageError(format!(
-                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
-                dt * step_size::stiffness_bound(c).sqrt(),
-                step_size::stiffness_bound(c).sqrt(),
-            ))),
-            _ => Ok(dt),
-        },
-        None => {
-            let n = step_size::substeps_for_orbit(c, y0, LIVE_TICK_S);
-            Ok(LIVE_TICK_S / f64::from(n))
-        }
+/// The fixed step of a symplectic run under `motion` from the disc's `y0`, for every motion:
+/// `dt` (`--dt`) where given, refused beyond the largest step the motion accepts (h ω ≤ 1 for
+/// the driven support, `Motion::largest_accepted_step_s`; the free support's implicit scheme
+/// has no such bound), else the live simulation's: 1 ms split into the equal sub-steps of
+/// `Motion::substeps_per_tick` for this orbit.
+pub(super) fn fixed_step_s(motion: &Motion, y0: State, dt: Option<f64>) -> Result<f64, UsageError> {
+    let Some(dt) = dt else {
+        let n = motion.substeps_per_tick(y0, LIVE_TICK_S);
+        return Ok(LIVE_TICK_S / f64::from(n));
+    };
+    match (motion.largest_accepted_step_s(), motion.kind()) {
+        (Some(largest), MotionKind::Constant(c)) if dt > largest => Err(UsageError(format!(
+            "error: invalid value '{dt}' for '--dt <S>': too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
+            dt * step_size::stiffness_bound(c).sqrt(),
+            step_size::stiffness_bound(c).sqrt(),
+        ))),
+        (Some(largest), _) if dt > largest => Err(UsageError(format!(
+            "error: invalid value '{dt}' for '--dt <S>': too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
+            dt * 1.0 / largest
+        ))),
+        _ => Ok(dt),
     }
 }
 
@@ -287,7 +293,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
             }
         }
         Support::Free { j2_kg_m2 } => {
-            super::free_support::refuse_programme(drive)?;
+            super::free_commands::refuse_programme(drive)?;
             if args.t.is_some() {
                 return refuse("--t", "a free support has no programme");
             }

@@ -127,6 +127,23 @@ impl Motion {
         }
     }
 
+    /// The programme `driven` made at `params` (ω2(t) from their ω2), kept as a programme
+    /// even where it is constant (its step rule then gives the constant speed's steps).
+    pub fn programmed(params: &Params, driven: DrivenCoefficients) -> Self {
+        Self {
+            params: *params,
+            kind: MotionKind::Programmed(driven),
+        }
+    }
+
+    /// The free support `support` (at its parameters).
+    pub fn free(support: FreeSupport) -> Self {
+        Self {
+            params: *support.params(),
+            kind: MotionKind::Free(support),
+        }
+    }
+
     /// The parameters.
     pub fn params(&self) -> &Params {
         &self.params

@@ -5,8 +5,8 @@ pub mod atlas_job;
 pub mod atlas_work;
 pub mod clock;
 pub mod driven_view;
-pub mod free_mode;
-pub mod free_support;
+pub mod free_motion;
+pub mod free_trajectory;
 pub mod poincare_work;
 pub mod portrait;
 pub mod trajectory;
@@ -20,8 +20,8 @@ use crate::physics::{Coefficients, Drive, DrivenCoefficients, Params, PhasePortr
 pub use atlas_job::{AtlasAxis, AtlasJob, DisplayBlock};
 pub use clock::{Clock, DT_S, RATES, next_rate};
 pub use driven_view::Tilts;
-pub use free_mode::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
-pub use free_support::{FreeTrajectory, reduced_portrait_curves};
+pub use free_motion::{FreeMode, MAX_FREE_STEPS_PER_FRAME};
+pub use free_trajectory::{FreeTrajectory, reduced_portrait_curves};
 pub use poincare_work::PoincareJob;
 pub use portrait::{PortraitCurves, showcase_initial_conditions};
 pub use trajectory::{
@@ -125,7 +125,7 @@ pub struct Sim {
     scratch: Vec<StateWithForce>,
     /// The last frame's slowdown, where the frame budget capped it.
     slowdown: Option<Slowdown>,
-    /// The free support's reduced portrait, while the support is free (`sim::free_mode`).
+    /// The free support's reduced portrait, while the support is free (`sim::free_motion`).
     free: Option<FreeMode>,
     /// The portrait of the instantaneous potential at ω2(t), under a programme
     /// (`sim::driven_view`).

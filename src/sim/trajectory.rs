@@ -13,7 +13,7 @@ use crate::physics::motion::{Motion, MotionKind};
 use crate::physics::{Coefficients, DrivenCoefficients, State};
 
 use super::clock::DT_S;
-use super::free_support::FreeTrajectory;
+use super::free_trajectory::FreeTrajectory;
 
 /// History is recorded every this many steps of the sim's clock (10 ms at 1 ms steps).
 pub const HISTORY_EVERY_STEPS: u64 = 10;

@@ -1,6 +1,7 @@
-//! The fixed-step symplectic integrator of the driven support, for a time-dependent force φ'' = −∂U(φ, t)/∂φ (a programmed
-//! ω2(t), physics.md §9): Chin's force-gradient scheme 4A ([`super::ForceGradient4`]) in the
-//! extended phase space (φ, t; p, p_t), H = p²/2 + p_t + U(φ, t).
+//! The driven support's fixed-step symplectic integrator with time, for a time-dependent
+//! force φ'' = −∂U(φ, t)/∂φ (a programmed ω2(t), physics.md §9): Chin's force-gradient
+//! scheme 4A ([`super::ForceGradient4`]) in the extended phase space (φ, t; p, p_t),
+//! H = p²/2 + p_t + U(φ, t).
 //!
 //! The split H = A + B with A = p²/2 + p_t (drift: φ += h p and t += h) and B = U(φ, t)
 //! (kick: p −= h ∂U/∂φ at fixed φ and t) has exact flows, and the force-gradient term

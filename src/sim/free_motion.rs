@@ -9,7 +9,7 @@ use crate::physics::free_support::{FreeState, FreeSupport, Support};
 use crate::physics::motion::Motion;
 use crate::physics::reduced::ReducedSystem;
 
-use super::free_support::{FreeTrajectory, reduced_portrait_curves};
+use super::free_trajectory::{FreeTrajectory, reduced_portrait_curves};
 use super::portrait::PortraitCurves;
 
 /// Most Gauss–Legendre steps (all free trajectories together) one frame may take: about

@@ -13,12 +13,10 @@ use crate::physics::free_support::{
     DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
     invariant_drift, j2_allowed, parse_j2,
 };
-use crate::physics::integrators::{
-    AdaptiveOptions, free_substeps_per_tick, integrate_free_symplectic_samples,
-};
+use crate::physics::integrators::{AdaptiveOptions, integrate_free_symplectic_samples};
+use crate::physics::motion::Motion;
 use crate::physics::reduced::ReducedSystem;
-use crate::physics::{Drive, EquilibriumKind, Params};
-use crate::sim::DT_S as LIVE_TICK_S;
+use crate::physics::{Drive, EquilibriumKind, Params, State};
 
 /// The adaptive tolerance `simulate --support free` uses unless `--tol` is given: the free
 /// support's angle φ2 runs at ω2 for the whole run, and at 1e-10 its phase error over 20 s
@@ -135,10 +133,8 @@ pub(super) fn simulate_free(
             .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
         }
         Method::Symplectic => {
-            let dt = match args.dt {
-                Some(dt) => dt,
-                None => LIVE_TICK_S / f64::from(free_substeps_per_tick(&free, &y0, LIVE_TICK_S)),
-            };
+            let disc = State::new(args.initial.phi0, args.initial.dphi0);
+            let dt = super::output::fixed_step_s(&Motion::free(free), disc, args.dt)?;
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
                 None => StepChoice::Chosen(
