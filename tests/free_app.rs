@@ -21,6 +21,7 @@ use gyrorotor::physics::integrators::AdaptiveOptions;
 use gyrorotor::physics::reactions::free_bearing_reactions;
 use gyrorotor::physics::reduced::ReducedSystem;
 use gyrorotor::physics::{ParamField, Params, Preset, State, bearing_reactions};
+use gyrorotor::scene::overlays::params_at_rate;
 use gyrorotor::scene::placement::{Part, scene_pose, scene_pose_with_reactions};
 use gyrorotor::sim::{FreeTrajectory, Intent, Sim, reduced_portrait_curves};
 use gyrorotor::ui::free_support::{scene_inputs, scene_reactions};
@@ -323,10 +324,21 @@ fn the_3d_view_turns_the_support_at_phi2() {
     let t_s = sim.selected_free().unwrap().t_s();
     // With so light a support φ2 is not ω2 t.
     assert!((y.phi2_rad - params.omega2_rad_per_s() * t_s).abs() > 1e-3);
-    let (p, disc, phi2) = scene_inputs(&sim, false);
+    let (p, state) = scene_inputs(&sim, false);
+    let (disc, phi2) = (state.disc, state.phi2_rad);
     assert_eq!(phi2, y.phi2_rad);
     assert_eq!(disc, State::new(y.phi1_rad, y.dphi1_rad_per_s));
-    assert_eq!(p.omega2_rad_per_s(), y.dphi2_rad_per_s);
+    assert_eq!(state.dphi2_rad_per_s, y.dphi2_rad_per_s);
+    assert_eq!(
+        p,
+        *sim.params(),
+        "the parameters as they are (φ2' is the state's)"
+    );
+    // The ω2 arrow is drawn at φ2'.
+    assert_eq!(
+        params_at_rate(&p, state.dphi2_rad_per_s).omega2_rad_per_s(),
+        y.dphi2_rad_per_s
+    );
     let pose = scene_pose(&p, disc, phi2);
     let arm = pose.parts.iter().find(|p| p.part == Part::Arm).unwrap();
     // The arm runs from the axis along the support's y axis, turned by φ2.
@@ -336,14 +348,14 @@ fn the_3d_view_turns_the_support_at_phi2() {
         .normalize();
     assert!((along - expected).length() < 1e-12, "{along} vs {expected}");
     // In the rotating frame the support stands still.
-    assert_eq!(scene_inputs(&sim, true).2, 0.0);
+    assert_eq!(scene_inputs(&sim, true).1.phi2_rad, 0.0);
     // The driven support turns at ω2 t.
     let mut driven = Sim::new(params, &[State::new(1.0, 0.0)]);
     driven.advance(0.05);
     let t_s = driven.selected_trajectory().unwrap().t_s();
     assert!(t_s > 0.0);
     assert_eq!(
-        scene_inputs(&driven, false).2,
+        scene_inputs(&driven, false).1.phi2_rad,
         params.omega2_rad_per_s() * t_s
     );
 }
@@ -369,8 +381,9 @@ fn the_3d_view_s_reaction_counts_the_support_s_acceleration() {
     assert!(ddphi2.abs() > 1.0, "φ2'' = {ddphi2}");
     let shown = scene_reactions(&sim);
     assert_eq!(shown, free_bearing_reactions(f.support(), &y));
-    let (p, disc, phi2) = scene_inputs(&sim, false);
-    let steady = bearing_reactions(&p, disc);
+    let (p, state) = scene_inputs(&sim, false);
+    let (disc, phi2) = (state.disc, state.phi2_rad);
+    let steady = bearing_reactions(&params_at_rate(&p, state.dphi2_rad_per_s), disc);
     let euler = (shown.force_n - steady.force_n).length();
     assert!(
         euler > 1e-3 * shown.force_n.length(),

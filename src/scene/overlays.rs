@@ -10,7 +10,8 @@ use super::mesh;
 use super::placement::to_gpu;
 use super::renderer::{MeshKind, SceneFrame, colors};
 use crate::physics::geometry::{centre_in_support, centre_in_world, world_from_support};
-use crate::physics::{Coefficients, Params, State, wrap_angle};
+use crate::physics::motion::MotionState;
+use crate::physics::{Coefficients, ParamField, Params, State, wrap_angle};
 
 /// Most points of the trail of C drawn (the history is thinned to these).
 pub const MAX_TRAIL_POINTS: usize = 400;
@@ -139,7 +140,44 @@ pub fn reference_rate_rad_per_s(p: &Params, dphi_rad_per_s: f64) -> f64 {
     }
 }
 
+/// `p` with the support turning at `omega2_rad_per_s` (clamped into ω2's range): the
+/// parameters the ω2 arrow and the arrows' reference rate are drawn for; `p` itself at its
+/// own ω2.
+pub fn params_at_rate(p: &Params, omega2_rad_per_s: f64) -> Params {
+    if omega2_rad_per_s.to_bits() == p.omega2_rad_per_s().to_bits() {
+        return *p;
+    }
+    let range = ParamField::Omega2.range();
+    p.with(
+        ParamField::Omega2,
+        omega2_rad_per_s.clamp(range.min, range.max),
+    )
+    .unwrap_or(*p)
+}
+
 impl Overlays {
+    /// The overlays chosen for parameters `p` and the motion's state `state` (the disc's
+    /// (φ, φ'), the support's φ2 and φ2': ω2 is drawn as φ2', with the reference rate of the
+    /// coefficients at that rate, [`params_at_rate`]), with the trail `trail_m` (empty: none)
+    /// in `trail_color`.
+    pub fn of_motion(
+        p: &Params,
+        state: MotionState,
+        choice: OverlayChoice,
+        trail_m: Vec<DVec3>,
+        trail_color: [f32; 4],
+    ) -> Self {
+        let at_rate = params_at_rate(p, state.dphi2_rad_per_s);
+        Self::new(
+            &at_rate,
+            state.disc,
+            state.phi2_rad,
+            choice,
+            trail_m,
+            trail_color,
+        )
+    }
+
     /// The overlays chosen, for parameters `p`, state `y` and support angle `phi2_rad`,
     /// with the trail `trail_m` (empty: none) in `trail_color`.
     pub fn new(

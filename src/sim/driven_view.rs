@@ -3,6 +3,7 @@
 //! again only where ω2(t) changed, at most once per call of [`Sim::refresh_instantaneous`],
 //! which the app makes once per frame), E(t), dE/dt and the two tilts.
 
+use crate::physics::motion::MotionState;
 use crate::physics::{PhasePortrait, State};
 
 use super::{PortraitCurves, Sim};
@@ -60,6 +61,23 @@ impl Sim {
         // Every trajectory runs under the sim's motion (a programme from its start tick).
         self.motion
             .support_angle_at(t.start_tick() as f64 * super::DT_S + own_t_s, own_t_s)
+    }
+
+    /// The state the 3D view draws now, for every motion: the selected trajectory's disc
+    /// (φ, φ'; at rest without a selection) and the support's angle and rate, φ2 and φ2'
+    /// (the free support's own; ∫ ω2 dt and ω2(t) under a programme; ω2 t and ω2 at
+    /// constant speed).
+    pub fn motion_state_now(&self) -> MotionState {
+        if let Some(f) = self.selected_free() {
+            return MotionState::free(&f.state());
+        }
+        MotionState {
+            disc: self
+                .selected_trajectory()
+                .map_or(State::default(), |t| t.state()),
+            phi2_rad: self.support_angle_now_rad(),
+            dphi2_rad_per_s: self.omega2_now_rad_per_s(),
+        }
     }
 
     /// The two tilts now, under a programme (else `None`).

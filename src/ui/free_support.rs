@@ -11,11 +11,11 @@ use egui_plot::{Line, Plot, PlotBounds, PlotPoints, VLine};
 use super::plot_background::ShowWithBackground as _;
 use super::theme::Palette;
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
+use crate::physics::motion::MotionState;
 use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
 use crate::physics::reduced::{ReducedOrbit, ReducedSystem};
 use crate::physics::{
-    EquilibriumKind, ParamField, Params, Reactions, State, bearing_reactions, parse_finite,
-    wrap_angle,
+    EquilibriumKind, Params, Reactions, State, bearing_reactions, parse_finite, wrap_angle,
 };
 use crate::sim::{FreeMode, Intent, Sim};
 
@@ -218,44 +218,17 @@ pub fn disc_angle_names(sim: &Sim) -> (&'static str, &'static str) {
     }
 }
 
-/// What the 3D view draws: the parameters, the disc's (φ1, φ1') and the support's angle.
-/// With a free support the angle is the selected trajectory's φ2 (0 in the rotating frame)
-/// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the overlays (the
-/// bearing reaction is [`scene_reactions`]'s); with a driven one the angle is ω2 t, under a
-/// programme ∫ ω2 dt with ω2(t) in the parameters.
-pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
-    let p = *sim.params();
-    if let Some(f) = sim.selected_free() {
-        let y = f.state();
-        let range = ParamField::Omega2.range();
-        let params = p
-            .with(
-                ParamField::Omega2,
-                y.dphi2_rad_per_s.clamp(range.min, range.max),
-            )
-            .unwrap_or(p);
-        let phi2 = if rotating_frame { 0.0 } else { y.phi2_rad };
-        return (params, State::new(y.phi1_rad, y.dphi1_rad_per_s), phi2);
-    }
-    let y = sim
-        .selected_trajectory()
-        .map_or(State::default(), |t| t.state());
-    let phi2 = if rotating_frame {
-        0.0
+/// What the 3D view draws: the parameters and the motion's state (the disc's (φ, φ') or
+/// (φ1, φ1'), the support's φ2 and φ2', `Sim::motion_state_now`), with φ2 = 0 in the rotating
+/// frame. The bearing reaction is [`scene_reactions`]'s.
+pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, MotionState) {
+    let state = sim.motion_state_now();
+    let state = if rotating_frame {
+        state.in_rotating_frame()
     } else {
-        sim.support_angle_now_rad()
+        state
     };
-    let range = ParamField::Omega2.range();
-    let params = if sim.drive().is_constant() {
-        p
-    } else {
-        p.with(
-            ParamField::Omega2,
-            sim.omega2_now_rad_per_s().clamp(range.min, range.max),
-        )
-        .unwrap_or(p)
-    };
-    (params, y, phi2)
+    (*sim.params(), state)
 }
 
 /// The bearing reactions (support-frame components) at the state the 3D view draws: with a

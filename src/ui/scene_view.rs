@@ -9,6 +9,7 @@ use eframe::egui_wgpu;
 use super::ViewOptions;
 use super::theme::Palette;
 use crate::physics::geometry::inertia_about_shaft;
+use crate::physics::motion::MotionState;
 use crate::physics::{PhasePortrait, State};
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
@@ -198,7 +199,8 @@ impl SceneView {
     }
 }
 
-/// The 3D view in `rect`, where `gpu` allows.
+/// The 3D view in `rect`, where `gpu` allows: the camera's input, the scene with its
+/// overlays, the energy bar, the controls above it.
 fn scene_ui(
     ui: &mut egui::Ui,
     rect: egui::Rect,
@@ -207,19 +209,62 @@ fn scene_ui(
     orbit: &mut Orbit,
     gpu: SceneGpu,
 ) {
-    let why_not = match gpu {
-        SceneGpu::Ready => None,
-        SceneGpu::Absent => {
-            Some("The 3D view needs the wgpu renderer, which is not available here.")
-        }
-        SceneGpu::Failed => Some("The 3D view is off after a GPU error (see the notice above)."),
-    };
-    if let Some(text) = why_not {
-        ui.centered_and_justified(|ui| {
-            ui.weak(text);
-        });
+    if !gpu_ready_ui(ui, gpu) {
         return;
     }
+    orbit_input(ui, rect, orbit);
+    let (p, state) = super::free_support::scene_inputs(sim, view.scene_rotating_frame);
+    let reactions = super::free_support::scene_reactions(sim);
+    let pose = scene_pose_with_reactions(&p, state.disc, state.phi2_rad, &reactions);
+    let mut camera = Camera::for_scene(&p, &pose);
+    camera.yaw_rad += f64::from(orbit.yaw_rad);
+    camera.pitch_rad = (camera.pitch_rad + f64::from(orbit.pitch_rad)).clamp(-1.45, 1.45);
+    camera.distance_m *= f64::from(orbit.zoom);
+    let ppp = ui.ctx().pixels_per_point();
+    let size_px = [
+        (rect.width() * ppp).round().max(1.0) as u32,
+        (rect.height() * ppp).round().max(1.0) as u32,
+    ];
+    let mut frame = frame_from_pose(&pose, p.r_m(), camera);
+    let palette = Palette::new(view.presentation);
+    let overlays = scene_overlays(sim, view, &p, state, &palette);
+    overlays.add_to(&mut frame);
+    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
+        rect,
+        SceneCallback { frame, size_px },
+    ));
+    labels_ui(ui, rect, &camera, &overlays.labels());
+    if view.scene_overlays.energy_bar
+        && let Some(t) = sim.selected_trajectory()
+    {
+        let split = match (sim.free_mode(), sim.selected_free()) {
+            (Some(mode), Some(f)) => {
+                let y = f.state();
+                EnergySplit::reduced(mode.reduced(), State::new(y.phi1_rad, y.dphi1_rad_per_s))
+            }
+            _ => EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p)),
+        };
+        energy_bar_ui(ui, rect, &split, &palette);
+    }
+    scene_controls_ui(ui, rect, sim, view, orbit, &pose);
+}
+
+/// Where the renderer is missing or off, says so in the view and returns false.
+fn gpu_ready_ui(ui: &mut egui::Ui, gpu: SceneGpu) -> bool {
+    let why_not = match gpu {
+        SceneGpu::Ready => return true,
+        SceneGpu::Absent => "The 3D view needs the wgpu renderer, which is not available here.",
+        SceneGpu::Failed => "The 3D view is off after a GPU error (see the notice above).",
+    };
+    ui.centered_and_justified(|ui| {
+        ui.weak(why_not);
+    });
+    false
+}
+
+/// The orbit camera's input over `rect`: drag orbits, scroll or pinch zooms, double-click
+/// resets.
+fn orbit_input(ui: &mut egui::Ui, rect: egui::Rect, orbit: &mut Orbit) {
     let response = ui.allocate_rect(rect, egui::Sense::click_and_drag());
     if response.dragged() {
         let d = response.drag_delta();
@@ -234,21 +279,18 @@ fn scene_ui(
     if response.double_clicked() {
         *orbit = Orbit::default();
     }
-    let (p, y, phi2) = super::free_support::scene_inputs(sim, view.scene_rotating_frame);
-    let reactions = super::free_support::scene_reactions(sim);
-    let pose = scene_pose_with_reactions(&p, y, phi2, &reactions);
-    let mut camera = Camera::for_scene(&p, &pose);
-    camera.yaw_rad += f64::from(orbit.yaw_rad);
-    camera.pitch_rad = (camera.pitch_rad + f64::from(orbit.pitch_rad)).clamp(-1.45, 1.45);
-    camera.distance_m *= f64::from(orbit.zoom);
-    let ppp = ui.ctx().pixels_per_point();
-    let size_px = [
-        (rect.width() * ppp).round().max(1.0) as u32,
-        (rect.height() * ppp).round().max(1.0) as u32,
-    ];
-    let mut frame = frame_from_pose(&pose, p.r_m(), camera);
+}
+
+/// The overlays the user chose at the motion's `state`, with the selected trajectory's
+/// trail of C (the support turned as it was at each point, or not in the rotating frame).
+fn scene_overlays(
+    sim: &Sim,
+    view: &ViewOptions,
+    p: &crate::physics::Params,
+    state: MotionState,
+    palette: &Palette,
+) -> Overlays {
     let chosen = view.scene_overlays;
-    let palette = Palette::new(view.presentation);
     let selected = sim.selected_trajectory();
     let trail = match selected {
         Some(t) if chosen.trail => {
@@ -266,7 +308,7 @@ fn scene_ui(
                     (phi2, h.phi_rad)
                 })
                 .collect();
-            centre_trail_at_angles(&p, &samples)
+            centre_trail_at_angles(p, &samples)
         }
         _ => Vec::new(),
     };
@@ -274,10 +316,9 @@ fn scene_ui(
         let c = egui::Rgba::from(palette.trajectory(t.color_index));
         [c.r(), c.g(), c.b(), 1.0]
     });
-    let overlays = Overlays::new(
-        &p,
-        y,
-        phi2,
+    Overlays::of_motion(
+        p,
+        state,
         OverlayChoice {
             axes: chosen.axes,
             phi_arc: chosen.phi_arc,
@@ -285,25 +326,19 @@ fn scene_ui(
         },
         trail,
         trail_color,
-    );
-    overlays.add_to(&mut frame);
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        SceneCallback { frame, size_px },
-    ));
-    labels_ui(ui, rect, &camera, &overlays.labels());
-    if chosen.energy_bar
-        && let Some(t) = selected
-    {
-        let split = match (sim.free_mode(), sim.selected_free()) {
-            (Some(mode), Some(f)) => {
-                let y = f.state();
-                EnergySplit::reduced(mode.reduced(), State::new(y.phi1_rad, y.dphi1_rad_per_s))
-            }
-            _ => EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p)),
-        };
-        energy_bar_ui(ui, rect, &split, &palette);
-    }
+    )
+}
+
+/// The controls over the scene: the reaction's size, the frame choice, the overlays'
+/// toggles, the camera's reset.
+fn scene_controls_ui(
+    ui: &mut egui::Ui,
+    rect: egui::Rect,
+    sim: &Sim,
+    view: &mut ViewOptions,
+    orbit: &mut Orbit,
+    pose: &crate::scene::placement::ScenePose,
+) {
     // Overlay: the reaction's size, the frame choice, the overlays' toggles.
     let overlay = egui::Rect::from_min_size(
         rect.min + egui::vec2(8.0, 8.0),
