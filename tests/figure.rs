@@ -1417,10 +1417,12 @@ fn the_csv_of_each_motion_has_its_columns_and_its_invariants() {
     let text = figure::trajectories_csv(&sim, None);
     assert_eq!(text.lines().next(), Some(FREE_TRAJECTORIES_HEADER));
     let free = sim.free_mode().unwrap();
-    let kept: usize = free.trajectories().iter().map(|t| t.history().len()).sum();
+    let frees: Vec<_> = sim.trajectories().iter().filter_map(|t| t.free()).collect();
+    assert_eq!(frees.len(), sim.trajectories().len());
+    let kept: usize = frees.iter().map(|t| t.history().len()).sum();
     let all = rows(&text);
     assert_eq!(all.len(), kept);
-    for (i, t) in free.trajectories().iter().enumerate() {
+    for (i, t) in frees.iter().enumerate() {
         let mine: Vec<_> = all.iter().filter(|r| r[0] == i.to_string()).collect();
         assert_eq!(mine.len(), t.history().len());
         let (p2, e) = (f(&mine[0][7]), f(&mine[0][4]));

@@ -21,6 +21,7 @@ use gyrorotor::physics::integrators::AdaptiveOptions;
 use gyrorotor::physics::reactions::free_bearing_reactions;
 use gyrorotor::physics::reduced::ReducedSystem;
 use gyrorotor::physics::{ParamField, Params, Preset, State, bearing_reactions};
+use gyrorotor::scene::overlays::params_at_rate;
 use gyrorotor::scene::placement::{Part, scene_pose, scene_pose_with_reactions};
 use gyrorotor::sim::{FreeTrajectory, Intent, Sim, reduced_portrait_curves};
 use gyrorotor::ui::free_support::{scene_inputs, scene_reactions};
@@ -45,6 +46,11 @@ fn reduced_at(params: Params, j2: f64, ic: State) -> ReducedSystem {
     ReducedSystem::new(support, support.p2(&y0))
 }
 
+/// The free trajectories of the sim's (each trajectory's, with a free support).
+fn free_trajectories(sim: &Sim) -> Vec<&FreeTrajectory> {
+    sim.trajectories().iter().filter_map(|t| t.free()).collect()
+}
+
 #[test]
 fn switching_to_free_shows_the_reduced_portrait() {
     let settings = Settings::default();
@@ -59,9 +65,9 @@ fn switching_to_free_shows_the_reduced_portrait() {
     let sim = h.state().sim();
     assert_eq!(sim.support(), free(DEFAULT_J2_KG_M2));
     let mode = sim.free_mode().unwrap();
-    assert_eq!(mode.trajectories().len(), sim.trajectories().len());
+    assert_eq!(free_trajectories(sim).len(), sim.trajectories().len());
     // Every trajectory restarted as a free one from its start, φ2'(0) = ω2.
-    for (f, t) in mode.trajectories().iter().zip(sim.trajectories()) {
+    for (f, t) in free_trajectories(sim).into_iter().zip(sim.trajectories()) {
         assert_eq!(
             f.initial,
             FreeState::start(&params, t.initial.phi_rad, t.initial.dphi_rad_per_s)
@@ -125,7 +131,7 @@ fn a_click_in_free_mode_starts_a_free_trajectory_that_matches_dop853() {
     common::click(&mut h, pos, egui::PointerButton::Primary);
     let sim = h.state().sim();
     assert_eq!(sim.trajectories().len(), 1);
-    let f = &sim.free_mode().unwrap().trajectories()[0];
+    let f = free_trajectories(sim)[0];
     let ic = sim.trajectories()[0].initial;
     assert!((ic.phi_rad - 0.5).abs() < 0.05 && (ic.dphi_rad_per_s - 3.0).abs() < 0.2);
     let params = *sim.params();
@@ -248,9 +254,9 @@ fn free_trajectories_do_not_depend_on_the_frame_rate() {
     let a = run(30.0, 1.0, 2.0);
     let b = run(144.0, 1.0, 2.0);
     let c = run(60.0, 8.0, 0.25);
-    let fa = a.free_mode().unwrap().trajectories();
+    let fa = free_trajectories(&a);
     for other in [&b, &c] {
-        let fb = other.free_mode().unwrap().trajectories();
+        let fb = free_trajectories(other);
         for (x, y) in fa.iter().zip(fb) {
             assert_eq!(x.steps(), 2000);
             assert_eq!(x.state(), y.state(), "bit-identical");
@@ -285,17 +291,14 @@ fn parameter_changes_and_edits_restart_the_free_trajectories() {
         index: 0,
         to: State::new(-0.5, 0.0),
     });
-    let mode = sim.free_mode().unwrap();
-    assert_eq!(mode.trajectories().len(), 2);
-    assert_eq!(mode.trajectories()[0].initial.phi1_rad, -0.5);
-    assert_eq!(mode.trajectories()[1].initial.phi1_rad, 0.2);
+    let frees = free_trajectories(&sim);
+    assert_eq!(frees.len(), 2);
+    assert_eq!(frees[0].initial.phi1_rad, -0.5);
+    assert_eq!(frees[1].initial.phi1_rad, 0.2);
     assert_eq!(sim.selected(), Some(1));
     sim.apply(Intent::Remove(0));
-    assert_eq!(sim.free_mode().unwrap().trajectories().len(), 1);
-    assert_eq!(
-        sim.free_mode().unwrap().trajectories()[0].initial.phi1_rad,
-        0.2
-    );
+    assert_eq!(free_trajectories(&sim).len(), 1);
+    assert_eq!(free_trajectories(&sim)[0].initial.phi1_rad, 0.2);
     // An invalid J2 leaves the support as it is, with a notice.
     sim.apply(Intent::SetSupport(free(-1.0)));
     assert_eq!(sim.support(), free(0.01));
@@ -321,10 +324,21 @@ fn the_3d_view_turns_the_support_at_phi2() {
     let t_s = sim.selected_free().unwrap().t_s();
     // With so light a support φ2 is not ω2 t.
     assert!((y.phi2_rad - params.omega2_rad_per_s() * t_s).abs() > 1e-3);
-    let (p, disc, phi2) = scene_inputs(&sim, false);
+    let (p, state) = scene_inputs(&sim, false);
+    let (disc, phi2) = (state.disc, state.phi2_rad);
     assert_eq!(phi2, y.phi2_rad);
     assert_eq!(disc, State::new(y.phi1_rad, y.dphi1_rad_per_s));
-    assert_eq!(p.omega2_rad_per_s(), y.dphi2_rad_per_s);
+    assert_eq!(state.dphi2_rad_per_s, y.dphi2_rad_per_s);
+    assert_eq!(
+        p,
+        *sim.params(),
+        "the parameters as they are (φ2' is the state's)"
+    );
+    // The ω2 arrow is drawn at φ2'.
+    assert_eq!(
+        params_at_rate(&p, state.dphi2_rad_per_s).omega2_rad_per_s(),
+        y.dphi2_rad_per_s
+    );
     let pose = scene_pose(&p, disc, phi2);
     let arm = pose.parts.iter().find(|p| p.part == Part::Arm).unwrap();
     // The arm runs from the axis along the support's y axis, turned by φ2.
@@ -334,14 +348,14 @@ fn the_3d_view_turns_the_support_at_phi2() {
         .normalize();
     assert!((along - expected).length() < 1e-12, "{along} vs {expected}");
     // In the rotating frame the support stands still.
-    assert_eq!(scene_inputs(&sim, true).2, 0.0);
+    assert_eq!(scene_inputs(&sim, true).1.phi2_rad, 0.0);
     // The driven support turns at ω2 t.
     let mut driven = Sim::new(params, &[State::new(1.0, 0.0)]);
     driven.advance(0.05);
     let t_s = driven.selected_trajectory().unwrap().t_s();
     assert!(t_s > 0.0);
     assert_eq!(
-        scene_inputs(&driven, false).2,
+        scene_inputs(&driven, false).1.phi2_rad,
         params.omega2_rad_per_s() * t_s
     );
 }
@@ -367,8 +381,9 @@ fn the_3d_view_s_reaction_counts_the_support_s_acceleration() {
     assert!(ddphi2.abs() > 1.0, "φ2'' = {ddphi2}");
     let shown = scene_reactions(&sim);
     assert_eq!(shown, free_bearing_reactions(f.support(), &y));
-    let (p, disc, phi2) = scene_inputs(&sim, false);
-    let steady = bearing_reactions(&p, disc);
+    let (p, state) = scene_inputs(&sim, false);
+    let (disc, phi2) = (state.disc, state.phi2_rad);
+    let steady = bearing_reactions(&params_at_rate(&p, state.dphi2_rad_per_s), disc);
     let euler = (shown.force_n - steady.force_n).length();
     assert!(
         euler > 1e-3 * shown.force_n.length(),
@@ -551,7 +566,7 @@ fn set_and_state_carry_the_support() {
     assert_eq!(state.reduced_p2, Some(mode.reduced().p2()));
     let rel = state.relative_equilibria.as_ref().unwrap();
     assert_eq!(rel.len(), mode.reduced().equilibria().len());
-    for (entry, f) in state.trajectories.iter().zip(mode.trajectories()) {
+    for (entry, f) in state.trajectories.iter().zip(free_trajectories(sim)) {
         assert_eq!(entry.phi2, Some(f.state().phi2_rad));
         assert_eq!(entry.dphi2, Some(f.state().dphi2_rad_per_s));
         assert_eq!(entry.p2, Some(f.p2()));

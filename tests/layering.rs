@@ -156,7 +156,7 @@ const KNOWN_CYCLES: &[(&[&str], &str)] = &[
             "crate::cli::bifurcation",
             "crate::cli::drive",
             "crate::cli::figure",
-            "crate::cli::free_support",
+            "crate::cli::free_commands",
             "crate::cli::output",
             "crate::cli::period_energy",
             "crate::cli::poincare",
@@ -164,7 +164,7 @@ const KNOWN_CYCLES: &[(&[&str], &str)] = &[
         ],
         "the command line: args.rs holds every subcommand's arguments and the subcommands' \
          files read them back, output.rs names each subcommand's report and they call it \
-         (figure -> drive, poincare, free_support besides); src/cli is another session's",
+         (figure -> drive, poincare, free_commands besides)",
     ),
     (
         &[
@@ -173,23 +173,13 @@ const KNOWN_CYCLES: &[(&[&str], &str)] = &[
         ],
         "physics::drive's step bound calls integrators::step_size::top_speed_bound, and \
          step_size's driven rules take drive's DrivenCoefficients (issue 19, item 1: the step \
-         rule's driven copies); src/physics is another session's",
+         rule's driven copies)",
     ),
     (
-        &[
-            "crate::physics::integrators::adaptive",
-            "crate::physics::integrators::driven",
-            "crate::physics::integrators::symplectic",
-        ],
-        "issue 19: adaptive.rs <-> symplectic.rs (symplectic's samples are adaptive's Sample, \
-         adaptive's sample times symplectic's sample_time), symplectic.rs -> driven.rs -> \
-         symplectic.rs; src/physics is another session's",
-    ),
-    (
-        &["crate::sim::free_support", "crate::sim::trajectory"],
-        "issue 19, item 1: the driven Trajectory mirrors its FreeTrajectory \
-         (trajectory::mirror_free), which takes trajectory's history constants; src/sim is \
-         another session's (Motion makes one trajectory of the two)",
+        &["crate::sim::free_trajectory", "crate::sim::trajectory"],
+        "a Trajectory steps its FreeTrajectory (Stepper::Free) and the free trajectory takes \
+         trajectory's history constants (HISTORY_CAPACITY, the kept sample spacing): one \
+         module for the history constants would break it",
     ),
 ];
 

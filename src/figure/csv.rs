@@ -82,14 +82,10 @@ impl DataKind {
 /// free support.
 pub fn trajectories_csv(sim: &Sim, only: Option<usize>) -> String {
     let shown = |i: usize| only.is_none_or(|k| k == i);
-    if let Some(free) = sim.free_mode() {
+    if sim.free_mode().is_some() {
         let mut out = format!("{FREE_TRAJECTORIES_HEADER}\n");
-        for (i, t) in free
-            .trajectories()
-            .iter()
-            .enumerate()
-            .filter(|(i, _)| shown(*i))
-        {
+        let free = sim.trajectories().iter().filter_map(|t| t.free());
+        for (i, t) in free.enumerate().filter(|(i, _)| shown(*i)) {
             let support = t.support();
             for h in t.history() {
                 let y = h.state;

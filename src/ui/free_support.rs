@@ -4,8 +4,9 @@
 
 use eframe::egui;
 
+use crate::physics::motion::MotionState;
 use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
-use crate::physics::{ParamField, Params, Reactions, State, bearing_reactions};
+use crate::physics::{Params, Reactions, State, bearing_reactions};
 use crate::sim::Sim;
 
 /// The controls' read-out with a free support: the integrator and the selected trajectory's
@@ -22,7 +23,7 @@ pub fn controls_readout(sim: &Sim, step: &str) -> Option<String> {
         or_dash(f.map(|f| format!("{:.6}", f.p2()))),
         or_dash(f.map(|f| format!("{:.1e}", f.p2_drift()))),
         f.map_or(0.0, |f| f.t_s()),
-        free.trajectories().len()
+        sim.trajectories().len()
     ))
 }
 
@@ -47,44 +48,17 @@ pub fn disc_angle_names(sim: &Sim) -> (&'static str, &'static str) {
     }
 }
 
-/// What the 3D view draws: the parameters, the disc's (φ1, φ1') and the support's angle.
-/// With a free support the angle is the selected trajectory's φ2 (0 in the rotating frame)
-/// and the parameters carry ω2 = its φ2' (clamped into ω2's range) for the overlays (the
-/// bearing reaction is [`scene_reactions`]'s); with a driven one the angle is ω2 t, under a
-/// programme ∫ ω2 dt with ω2(t) in the parameters.
-pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, State, f64) {
-    let p = *sim.params();
-    if let Some(f) = sim.selected_free() {
-        let y = f.state();
-        let range = ParamField::Omega2.range();
-        let params = p
-            .with(
-                ParamField::Omega2,
-                y.dphi2_rad_per_s.clamp(range.min, range.max),
-            )
-            .unwrap_or(p);
-        let phi2 = if rotating_frame { 0.0 } else { y.phi2_rad };
-        return (params, State::new(y.phi1_rad, y.dphi1_rad_per_s), phi2);
-    }
-    let y = sim
-        .selected_trajectory()
-        .map_or(State::default(), |t| t.state());
-    let phi2 = if rotating_frame {
-        0.0
+/// What the 3D view draws: the parameters and the motion's state (the disc's (φ, φ') or
+/// (φ1, φ1'), the support's φ2 and φ2', `Sim::motion_state_now`), with φ2 = 0 in the rotating
+/// frame. The bearing reaction is [`scene_reactions`]'s.
+pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, MotionState) {
+    let state = sim.motion_state_now();
+    let state = if rotating_frame {
+        state.in_rotating_frame()
     } else {
-        sim.support_angle_now_rad()
+        state
     };
-    let range = ParamField::Omega2.range();
-    let params = if sim.drive().is_constant() {
-        p
-    } else {
-        p.with(
-            ParamField::Omega2,
-            sim.omega2_now_rad_per_s().clamp(range.min, range.max),
-        )
-        .unwrap_or(p)
-    };
-    (params, y, phi2)
+    (*sim.params(), state)
 }
 
 /// The bearing reactions (support-frame components) at the state the 3D view draws: with a
