@@ -642,3 +642,40 @@ proptest! {
         prop_assert_eq!(back, settings);
     }
 }
+
+/// A link's and `set()`'s warnings quote a number as it was typed (`1e300`, not its 301
+/// digits), with the allowed range.
+#[test]
+fn a_warning_quotes_the_number_as_typed() {
+    let (_, warnings) = parse_query("omega2=1e300&j2=1e300&support=free", &Settings::default());
+    let text = warnings.joined();
+    assert!(
+        text.contains("omega2=1e300 ignored") && text.contains("[-10000, 10000] rad/s"),
+        "{text}"
+    );
+    assert!(
+        text.contains("j2=1e300 ignored") && text.contains("[0, 1000000] kg m²"),
+        "{text}"
+    );
+    assert!(!text.contains("000000000000000"), "{text}");
+    let (_, warnings) = SetCommand::parse(&serde_json::json!({
+        "params": {"omega2": 1e300},
+        "j2": 1e300,
+    }));
+    let text = warnings.joined();
+    assert!(
+        text.contains("set: params.omega2 = 1e300 ignored")
+            && text.contains("[-10000, 10000] rad/s"),
+        "{text}"
+    );
+    assert!(
+        text.contains("set: j2 = 1e300 ignored") && text.contains("[0, 1000000] kg m²"),
+        "{text}"
+    );
+    assert!(!text.contains("000000000000000"), "{text}");
+    // A J2 beside the driven support: quoted as given too (it is in range, so the value is
+    // taken and then refused).
+    let (_, warnings) = SetCommand::parse(&serde_json::json!({"support": "driven", "j2": 1e5}));
+    let text = warnings.joined();
+    assert!(text.contains("only with support"), "{text}");
+}

@@ -19,9 +19,9 @@
 use std::collections::HashMap;
 
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
+use crate::physics::fields;
 use crate::physics::{
     Coefficients, NamedPreset, ParamField, Params, PhasePortrait, Preset, State, parse_finite,
-    parse_in_range,
 };
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
@@ -35,7 +35,7 @@ use super::drive_keys::{
 use super::warnings::{Warnings, list, quote};
 
 /// Largest |φ0| [rad] and |φ'0| [rad/s] a link may carry (the command line's range).
-pub const MAX_IC_ABS: f64 = 1.0e6;
+pub use crate::physics::fields::MAX_IC_ABS;
 
 /// What a link describes: the settings and whether the simulation runs.
 #[derive(Clone, Debug, PartialEq)]
@@ -118,43 +118,83 @@ pub fn lecture_value(query: &str) -> Option<String> {
 /// linear in the length of the query, of which at most [`MAX_QUERY_BYTES`] are read.
 pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
     let mut warnings = Warnings::new();
-    let query = query.strip_prefix('?').unwrap_or(query);
-    let query = if query.len() > MAX_QUERY_BYTES {
-        // Whole pairs only: a value cut short could read as another valid value.
-        let kept = query.as_bytes()[..=MAX_QUERY_BYTES]
-            .iter()
-            .rposition(|&b| b == b'&')
-            .unwrap_or(0);
-        warnings.push(format!(
-            "link of {} bytes: only its first {MAX_QUERY_BYTES} are read; {} bytes ignored",
-            query.len(),
-            query.len() - kept
-        ));
-        &query[..kept]
-    } else {
-        query
-    };
-    let mut pairs: Vec<(String, String)> = Vec::new();
-    for part in query.split('&') {
-        if part.is_empty() {
-            continue;
-        }
-        let (key, value) = part.split_once('=').unwrap_or((part, ""));
-        pairs.push((percent_decode(key), percent_decode(value)));
-    }
-    // A repeated key: the last one counts (as in a form that was edited).
-    let mut last: HashMap<&str, usize> = HashMap::with_capacity(pairs.len());
-    for (index, (key, _)) in pairs.iter().enumerate() {
-        last.insert(key.as_str(), index);
-    }
-    let get = |key: &str| last.get(key).map(|&index| pairs[index].1.as_str());
+    let query = Query::read(query, &mut warnings);
+    let physics = read_physics(&query, base, &mut warnings);
+    let (view, rate, running) = read_view_keys(&query, base, &mut warnings);
+    (
+        LinkState {
+            settings: Settings {
+                view,
+                rate,
+                ..physics
+            },
+            running,
+        },
+        warnings,
+    )
+}
 
-    // Parameters: the preset first, then the fields over it, each on its own.
+/// A query string's `key=value` pairs, percent-decoded, and where the last copy of each key
+/// is (a repeated key: the last one counts, as in a form that was edited).
+struct Query {
+    pairs: Vec<(String, String)>,
+    last: HashMap<String, usize>,
+}
+
+impl Query {
+    /// The pairs of the first [`MAX_QUERY_BYTES`] of `query` (whole pairs only: a value cut
+    /// short could read as another valid value), with a warning where some are dropped.
+    fn read(query: &str, warnings: &mut Warnings) -> Self {
+        let query = query.strip_prefix('?').unwrap_or(query);
+        let query = if query.len() > MAX_QUERY_BYTES {
+            let kept = query.as_bytes()[..=MAX_QUERY_BYTES]
+                .iter()
+                .rposition(|&b| b == b'&')
+                .unwrap_or(0);
+            warnings.push(format!(
+                "link of {} bytes: only its first {MAX_QUERY_BYTES} are read; {} bytes ignored",
+                query.len(),
+                query.len() - kept
+            ));
+            &query[..kept]
+        } else {
+            query
+        };
+        let mut pairs: Vec<(String, String)> = Vec::new();
+        for part in query.split('&').filter(|p| !p.is_empty()) {
+            let (key, value) = part.split_once('=').unwrap_or((part, ""));
+            pairs.push((percent_decode(key), percent_decode(value)));
+        }
+        let mut last = HashMap::with_capacity(pairs.len());
+        for (index, (key, _)) in pairs.iter().enumerate() {
+            last.insert(key.clone(), index);
+        }
+        Self { pairs, last }
+    }
+
+    /// The value of the last copy of `key`.
+    fn get(&self, key: &str) -> Option<&str> {
+        self.last.get(key).map(|&index| self.pairs[index].1.as_str())
+    }
+
+    /// Each key's last copy, in the order of the query.
+    fn latest(&self) -> impl Iterator<Item = (&str, &str)> {
+        self.pairs
+            .iter()
+            .enumerate()
+            .filter(|(index, (key, _))| self.last.get(key) == Some(index))
+            .map(|(_, (key, text))| (key.as_str(), text.as_str()))
+    }
+}
+
+/// The parameters a link sets: the preset first, then the fields over it, each on its own
+/// (`beta_rad` where `beta_deg` is not given). Also whether any was set, and the named
+/// preset (a programme's preset brings its programme and its start too).
+fn read_params(query: &Query, warnings: &mut Warnings) -> (Params, bool, Option<NamedPreset>) {
     let mut params = Preset::FigureEight.params();
     let mut params_set = false;
-    // A programme's preset brings its programme and its start too.
     let mut named = None;
-    if let Some(name) = get("preset") {
+    if let Some(name) = query.get("preset") {
         match NamedPreset::from_name(name.trim()) {
             Some(p) => {
                 params = p.params();
@@ -171,51 +211,61 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         }
     }
     for field in ParamField::ALL {
-        let key = field.name();
-        let Some(text) = get(key) else { continue };
-        match field.parse_value(text).map(|v| params.with(field, v)) {
-            Ok(Ok(p)) => {
-                params = p;
-                params_set = true;
-            }
-            // The value was read in the field's range, so `with` accepts it.
-            Ok(Err(e)) => warnings.push_with(|| format!("{key}={} ignored: {e}", quote(text))),
-            Err(why) => warnings.push_with(|| format!("{key}={} ignored: {why}", quote(text))),
-        }
+        let Some(text) = query.get(field.name()) else {
+            continue;
+        };
+        let read = field.parse_value(text);
+        params_set |= apply(&mut params, field, (field.name(), text), read, warnings);
     }
-    match (get("beta_rad"), get(ParamField::Beta.name())) {
+    match (query.get("beta_rad"), query.get(ParamField::Beta.name())) {
         (Some(text), None) => {
-            let range = ParamField::Beta.range();
-            let (min, max) = (range.min.to_radians(), range.max.to_radians());
-            match parse_in_range(text, min, max, "rad")
-                .map(|v| params.with(ParamField::Beta, v.to_degrees()))
-            {
-                Ok(Ok(p)) => {
-                    params = p;
-                    params_set = true;
-                }
-                Ok(Err(e)) => {
-                    warnings.push_with(|| format!("beta_rad={} ignored: {e}", quote(text)))
-                }
-                Err(why) => {
-                    warnings.push_with(|| format!("beta_rad={} ignored: {why}", quote(text)))
-                }
-            }
+            let read = fields::beta_rad().parse(text).map(f64::to_degrees);
+            params_set |= apply(&mut params, ParamField::Beta, ("beta_rad", text), read, warnings);
         }
         (Some(text), Some(_)) => warnings
             .push_with(|| format!("beta_rad={} ignored: beta_deg is given too", quote(text))),
         (None, _) => {}
     }
-    let link_ics = get("ic").and_then(|text| parse_initial_conditions(text, &mut warnings));
-    let support = parse_support(get("support"), get("j2"), &mut warnings);
+    (params, params_set, named)
+}
+
+/// Sets `field` to the value `read` from the pair `(key, text)`, or warns why not; whether it
+/// was set.
+fn apply(
+    params: &mut Params,
+    field: ParamField,
+    (key, text): (&str, &str),
+    read: Result<f64, fields::ValueError>,
+    warnings: &mut Warnings,
+) -> bool {
+    // A value read in the field's range is one `with` accepts.
+    match read.map(|v| params.with(field, v)) {
+        Ok(Ok(p)) => {
+            *params = p;
+            return true;
+        }
+        Ok(Err(e)) => warnings.push_with(|| format!("{key}={} ignored: {e}", quote(text))),
+        Err(why) => warnings.push_with(|| format!("{key}={} ignored: {why}", quote(text))),
+    }
+    false
+}
+
+/// The physics a link describes (parameters, trajectories, support, programme), or `base`'s
+/// where it sets none of them; the view options and rate are `base`'s.
+fn read_physics(query: &Query, base: &Settings, warnings: &mut Warnings) -> Settings {
+    let (params, mut params_set, named) = read_params(query, warnings);
+    let link_ics = query
+        .get("ic")
+        .and_then(|text| parse_initial_conditions(text, warnings));
+    let support = parse_support(query.get("support"), query.get("j2"), warnings);
     params_set |= support.is_some();
     let drive_given =
-        get("drive").is_some() || DRIVE_FIELDS.iter().any(|f| get(f.name()).is_some());
+        query.get("drive").is_some() || DRIVE_FIELDS.iter().any(|f| query.get(f.name()).is_some());
     let mut drive = resolve_drive(
-        get("drive"),
-        DRIVE_FIELDS.map(|f| get(f.name()).map(|text| given_from_text(f, text))),
+        query.get("drive"),
+        DRIVE_FIELDS.map(|f| query.get(f.name()).map(|text| given_from_text(f, text))),
         "",
-        &mut warnings,
+        warnings,
     );
     params_set |= drive_given;
     if !drive_given && let Some(d) = named.and_then(NamedPreset::drive) {
@@ -227,39 +277,33 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
         warnings.push(free_support_refuses(d, ""));
         drive = None;
     }
-
-    let (params, initial_conditions, support, drive) = match link_ics {
-        Some(ics) => (
-            params,
-            ics,
-            support.unwrap_or_default(),
-            drive.unwrap_or_default(),
-        ),
-        None if params_set => (
-            params,
-            named
-                .and_then(NamedPreset::initial_conditions)
-                .unwrap_or_else(|| showcase(&params)),
-            support.unwrap_or_default(),
-            drive.unwrap_or_default(),
-        ),
-        None => (
-            base.params,
-            base.initial_conditions.clone(),
-            base.support,
-            base.drive,
-        ),
+    let (support, drive) = (support.unwrap_or_default(), drive.unwrap_or_default());
+    let initial_conditions = match link_ics {
+        Some(ics) => ics,
+        None if params_set => named
+            .and_then(NamedPreset::initial_conditions)
+            .unwrap_or_else(|| showcase(&params)),
+        None => return base.clone(),
     };
+    Settings {
+        params,
+        initial_conditions,
+        support,
+        drive,
+        ..base.clone()
+    }
+}
 
+/// The view options, rate and playback of a link: each key present over `base`'s value.
+fn read_view_keys(
+    query: &Query,
+    base: &Settings,
+    warnings: &mut Warnings,
+) -> (ViewOptions, f64, bool) {
     let mut view = base.view.clone();
     let mut rate = base.rate;
     let mut running = true;
-    for (index, (key, text)) in pairs.iter().enumerate() {
-        if last.get(key.as_str()) != Some(&index) {
-            continue; // an earlier copy of a repeated key
-        }
-        let key = key.as_str();
-        let text = text.as_str();
+    for (key, text) in query.latest() {
         match key {
             k if is_physics_key(k) => {}
             // Read by `lecture_value`, beside the state.
@@ -267,36 +311,27 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
             "frame" => match text {
                 "rotating" => set(&mut view.scene_rotating_frame, true),
                 "inertial" => set(&mut view.scene_rotating_frame, false),
-                _ => warn(&mut warnings, key, text, "allowed: rotating, inertial"),
+                _ => warn(warnings, key, text, "allowed: rotating, inertial"),
             },
-            "unwrapped" => flag(&mut view.unwrapped, key, text, &mut warnings),
-            "field" => flag(&mut view.direction_field, key, text, &mut warnings),
-            "contours" => flag(&mut view.contours, key, text, &mut warnings),
-            "dphi" => flag(&mut view.show_dphi, key, text, &mut warnings),
-            "presentation" => flag(&mut view.presentation, key, text, &mut warnings),
+            "unwrapped" => flag(&mut view.unwrapped, key, text, warnings),
+            "field" => flag(&mut view.direction_field, key, text, warnings),
+            "contours" => flag(&mut view.contours, key, text, warnings),
+            "dphi" => flag(&mut view.show_dphi, key, text, warnings),
+            "presentation" => flag(&mut view.presentation, key, text, warnings),
             "paused" => {
                 let mut paused = !running;
-                flag(&mut paused, key, text, &mut warnings);
+                flag(&mut paused, key, text, warnings);
                 running = !paused;
             }
             "window" => match parse_f64(text).filter(|&w| is_time_window_s(w)) {
                 Some(w) => set(&mut view.time_window_s, w),
-                None => warn(&mut warnings, key, text, &allowed_time_windows()),
+                None => warn(warnings, key, text, &allowed_time_windows()),
             },
             "rate" => match parse_f64(text).filter(|&r| is_rate(r)) {
                 Some(r) => set(&mut rate, r),
-                None => warn(&mut warnings, key, text, &allowed_rates()),
+                None => warn(warnings, key, text, &allowed_rates()),
             },
-            "overlay" => {
-                if text == "none" {
-                    set(&mut view.overlay, None)
-                } else {
-                    match ParamField::from_name(text) {
-                        Some(f) => set(&mut view.overlay, Some(f)),
-                        None => warn(&mut warnings, key, text, ALLOWED_OVERLAYS),
-                    }
-                }
-            }
+            "overlay" => read_overlay(&mut view, text, warnings),
             "layout" => match Layout::parse(text) {
                 Ok(layout) => set(&mut view.layout, layout),
                 Err(why) => warnings.push_with(|| {
@@ -310,21 +345,19 @@ pub fn parse_query(query: &str, base: &Settings) -> (LinkState, Warnings) {
             _ => warnings.push_with(|| format!("{} ignored: unknown key", quote(key))),
         }
     }
+    (view, rate, running)
+}
 
-    (
-        LinkState {
-            settings: Settings {
-                params,
-                initial_conditions,
-                view,
-                rate,
-                support,
-                drive,
-            },
-            running,
-        },
-        warnings,
-    )
+/// `overlay=none` or a parameter's name.
+fn read_overlay(view: &mut ViewOptions, text: &str, warnings: &mut Warnings) {
+    if text == "none" {
+        set(&mut view.overlay, None)
+    } else {
+        match ParamField::from_name(text) {
+            Some(f) => set(&mut view.overlay, Some(f)),
+            None => warn(warnings, "overlay", text, ALLOWED_OVERLAYS),
+        }
+    }
 }
 
 /// The support of `support=driven|free` and `j2=KG_M2` (`None` where neither is given or
@@ -380,7 +413,7 @@ pub fn is_rate(rate: f64) -> bool {
 /// Whether an initial condition is one a link can carry: |φ0| and |φ'0| at most
 /// [`MAX_IC_ABS`] (rad, rad/s), finite.
 pub fn is_initial_condition(ic: State) -> bool {
-    ic.phi_rad.abs() <= MAX_IC_ABS && ic.dphi_rad_per_s.abs() <= MAX_IC_ABS
+    fields::check_initial_condition(ic).is_ok()
 }
 
 /// "allowed: 5 s, 10 s, 30 s, 60 s".
@@ -535,10 +568,7 @@ fn parse_initial_conditions(text: &str, warnings: &mut Warnings) -> Option<Vec<S
         if entry.is_empty() {
             continue;
         }
-        let parsed = entry.split_once(',').and_then(|(phi, dphi)| {
-            let ic = State::new(parse_f64(phi)?, parse_f64(dphi)?);
-            is_initial_condition(ic).then_some(ic)
-        });
+        let parsed = fields::parse_initial_condition(entry).ok();
         match parsed {
             Some(_) if out.len() >= MAX_TRAJECTORIES => {
                 bad += 1;

@@ -5,7 +5,8 @@
 
 use serde_json::{Map, Value};
 
-use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
+use crate::physics::fields;
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support};
 use crate::physics::{Drive, ParamField, Params, State};
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
@@ -105,11 +106,7 @@ fn read_support(object: &Map<String, Value>, warnings: &mut Warnings) -> Support
         Some(Value::String(s)) if s == "free" => {
             let checked = match j2 {
                 None => Ok(DEFAULT_J2_KG_M2),
-                Some(v) => match v.as_f64() {
-                    Some(x) if (J2_RANGE_KG_M2.min..=J2_RANGE_KG_M2.max).contains(&x) => Ok(x),
-                    Some(_) => Err(format!("out of range; {}", j2_allowed())),
-                    None => Err(format!("not a number; {}", j2_allowed())),
-                },
+                Some(v) => fields::J2.check_number(v.as_f64()).map_err(|e| e.to_string()),
             };
             let j2_kg_m2 = checked.unwrap_or_else(|why| {
                 ignored(warnings, "j2_kg_m2", j2, &why);
@@ -162,11 +159,11 @@ fn read_params(value: Option<&Value>, warnings: &mut Warnings) -> Params {
     for field in ParamField::ALL {
         let key = field.name();
         let v = fields.get(key);
-        let checked = match v.and_then(Value::as_f64) {
-            Some(x) => field.validate(x),
-            None => Err(format!("not a number; {}", field.allowed())),
-        };
-        match checked.and_then(|x| params.with(field, x).map_err(|e| e.to_string())) {
+        let checked = field.field().check_number(v.and_then(Value::as_f64));
+        match checked
+            .map_err(|e| e.to_string())
+            .and_then(|x| params.with(field, x).map_err(|e| e.to_string()))
+        {
             Ok(p) => params = p,
             Err(why) => ignored(warnings, &format!("params.{key}"), v, &why),
         }

@@ -6,7 +6,8 @@ use std::collections::BTreeMap;
 
 use eframe::egui;
 
-use crate::physics::free_support::{DEFAULT_J2_KG_M2, J2_RANGE_KG_M2, Support, j2_allowed};
+use crate::physics::fields;
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support};
 use crate::physics::{
     Coefficients, Drive, DriveField, NamedPreset, ParamField, Params, PhasePortrait, State,
 };
@@ -408,6 +409,63 @@ fn state_name(field: DriveField) -> &'static str {
     }
 }
 
+/// The programme as `set` gives it: `drive: "ramp"` with flat `omega2_end`, `ramp_s` (or
+/// `mod_depth`, `mod_omega`), or `drive: {kind: "ramp", omega2_end, ramp_s}`.
+#[derive(Default)]
+struct DriveReader {
+    kind: Option<String>,
+    /// The numbers, `values[i]` of [`DRIVE_FIELDS`]`[i]`.
+    values: [Given; 4],
+    /// Whether any key of the programme was given.
+    given: bool,
+    /// An unknown key inside `drive: {…}` leaves the programme out whole.
+    unknown_key: bool,
+}
+
+impl DriveReader {
+    /// `drive`: a programme's name, or an object of its kind and numbers.
+    fn read(&mut self, v: &serde_json::Value, warnings: &mut Warnings) {
+        self.given = true;
+        let fields = match v {
+            serde_json::Value::String(kind) => {
+                self.kind = Some(kind.clone());
+                return;
+            }
+            serde_json::Value::Object(fields) => fields,
+            other => {
+                self.kind = Some(quote_json(other));
+                return;
+            }
+        };
+        for (name, x) in fields {
+            if name == "kind" {
+                self.kind = Some(x.as_str().map_or_else(|| quote_json(x), str::to_owned));
+            } else if let Some(i) = DRIVE_FIELDS
+                .iter()
+                .position(|&f| f.name() == name || state_name(f) == name)
+            {
+                self.values[i] = Some(given_from_json(DRIVE_FIELDS[i], x));
+            } else {
+                self.unknown_key = true;
+                warnings.push_with(|| {
+                    format!(
+                        "set: drive.{} ignored: unknown key; allowed: kind, omega2_end, ramp_s, \
+                         mod_depth, mod_omega (or state()'s omega2_end_rad_per_s, duration_s, \
+                         depth, omega_rad_per_s); the programme is left as it is",
+                        quote(name)
+                    )
+                });
+            }
+        }
+    }
+
+    /// The programme, where it can be used.
+    fn resolve(self, warnings: &mut Warnings) -> Option<Drive> {
+        resolve_drive(self.kind.as_deref(), self.values, "set: ", warnings)
+            .filter(|_| !self.unknown_key)
+    }
+}
+
 impl SetCommand {
     /// Reads a `set` argument (a JSON object). Every value that cannot be used is left out
     /// with a warning naming it; the rest applies.
@@ -423,180 +481,149 @@ impl SetCommand {
             ));
             return (cmd, warnings);
         };
-        let mut drive_kind: Option<String> = None;
-        let mut drive_values: [Given; 4] = [None, None, None, None];
-        let mut drive_given = false;
-        // An unknown key inside `drive: {…}` leaves the programme out whole.
-        let mut drive_unknown_key = false;
+        let mut drive = DriveReader::default();
         for (key, v) in object {
             if let Some(i) = DRIVE_FIELDS.iter().position(|f| f.name() == key) {
-                drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], v));
-                drive_given = true;
+                drive.values[i] = Some(given_from_json(DRIVE_FIELDS[i], v));
+                drive.given = true;
                 continue;
             }
             match key.as_str() {
-                "drive" => {
-                    drive_given = true;
-                    match v {
-                        serde_json::Value::String(kind) => drive_kind = Some(kind.clone()),
-                        serde_json::Value::Object(fields) => {
-                            for (name, x) in fields {
-                                if name == "kind" {
-                                    match x.as_str() {
-                                        Some(kind) => drive_kind = Some(kind.to_owned()),
-                                        None => drive_kind = Some(quote_json(x)),
-                                    }
-                                } else if let Some(i) = DRIVE_FIELDS
-                                    .iter()
-                                    .position(|&f| f.name() == name || state_name(f) == name)
-                                {
-                                    drive_values[i] = Some(given_from_json(DRIVE_FIELDS[i], x));
-                                } else {
-                                    drive_unknown_key = true;
-                                    warnings.push_with(|| {
-                                        format!(
-                                            "set: drive.{} ignored: unknown key; allowed: kind, \
-                                             omega2_end, ramp_s, mod_depth, mod_omega (or \
-                                             state()'s omega2_end_rad_per_s, duration_s, depth, \
-                                             omega_rad_per_s); the programme is left as it is",
-                                            quote(name)
-                                        )
-                                    });
-                                }
-                            }
-                        }
-                        other => drive_kind = Some(quote_json(other)),
-                    }
-                }
-                "preset" => match v.as_str().and_then(NamedPreset::from_name) {
-                    Some(p) => cmd.preset = Some(p),
-                    None => warnings.push_with(|| {
-                        format!(
-                            "set: preset {} ignored: unknown preset; allowed: {}",
-                            quote_json(v),
-                            NamedPreset::names()
-                        )
-                    }),
-                },
-                "params" => match v.as_object() {
-                    Some(fields) => {
-                        for (name, x) in fields {
-                            match ParamField::from_name(name) {
-                                None => warnings.push_with(|| format!(
-                                    "set: params.{} ignored: unknown parameter; allowed: e, r, beta_deg, a, omega2, g, m, x0",
-                                    quote(name)
-                                )),
-                                Some(field) => {
-                                    let checked = match x.as_f64() {
-                                        Some(value) => field.validate(value),
-                                        None => Err(format!("not a number; {}", field.allowed())),
-                                    };
-                                    match checked {
-                                        Ok(x) => cmd.fields.push((field, x)),
-                                        Err(why) => warnings.push_with(|| format!(
-                                            "set: params.{name} = {} ignored: {why}",
-                                            quote_json(x)
-                                        )),
-                                    }
-                                }
-                            }
-                        }
-                    }
-                    None => warnings.push_with(|| {
-                        format!(
-                            "set: params ignored: expected an object, got {}",
-                            quote_json(v)
-                        )
-                    }),
-                },
-                "trajectories" => cmd.trajectories = initial_conditions(key, v, &mut warnings),
-                "add" => cmd.add = initial_conditions(key, v, &mut warnings).unwrap_or_default(),
-                "selected" => match v {
-                    serde_json::Value::Null => {}
-                    _ => match v.as_u64().and_then(|i| usize::try_from(i).ok()) {
-                        Some(i) => cmd.selected = Some(i),
-                        None => warnings.push_with(|| {
-                            format!(
-                                "set: selected = {} ignored: expected a trajectory's index \
-                                 (0, 1, …) or null",
-                                quote_json(v)
-                            )
-                        }),
-                    },
-                },
-                "running" => match v.as_bool() {
-                    Some(b) => cmd.running = Some(b),
-                    None => warnings.push_with(|| {
-                        format!(
-                            "set: running ignored: expected true or false, got {}",
-                            quote_json(v)
-                        )
-                    }),
-                },
-                "layout" => match v.as_str().map(crate::ui::layout::Layout::parse) {
-                    Some(Ok(layout)) => cmd.layout = Some(layout),
-                    Some(Err(why)) => warnings
-                        .push_with(|| format!("set: layout {} ignored: {why}", quote_json(v))),
-                    None => warnings.push_with(|| {
-                        format!(
-                            "set: layout ignored: expected a string; {}",
-                            crate::ui::layout::allowed_layouts()
-                        )
-                    }),
-                },
-                "support" => match v.as_str() {
-                    Some("free") => cmd.support_free = Some(true),
-                    Some("driven") => cmd.support_free = Some(false),
-                    _ => warnings.push_with(|| {
-                        format!(
-                            "set: support {} ignored: allowed: \"driven\", \"free\"",
-                            quote_json(v)
-                        )
-                    }),
-                },
+                "drive" => drive.read(v, &mut warnings),
                 // `state()` gives null where the support is driven.
                 "j2" if v.is_null() => {}
-                "j2" => match v.as_f64() {
-                    Some(x) if (J2_RANGE_KG_M2.min..=J2_RANGE_KG_M2.max).contains(&x) => {
-                        cmd.j2_kg_m2 = Some(x)
-                    }
-                    Some(_) => warnings.push_with(|| {
-                        format!(
-                            "set: j2 = {} ignored: out of range; {}",
-                            quote_json(v),
-                            j2_allowed()
-                        )
-                    }),
-                    None => warnings.push_with(|| {
-                        format!(
-                            "set: j2 = {} ignored: not a number; {}",
-                            quote_json(v),
-                            j2_allowed()
-                        )
-                    }),
-                },
                 // What `state()` reports but a script cannot set: `set(state())` restores
                 // the state without a warning.
                 k if STATE_ONLY_KEYS.contains(&k) => {}
-                _ => warnings.push_with(|| {
-                    format!(
-                        "set: {} ignored: unknown key; allowed: {SET_KEYS}",
-                        quote(key)
-                    )
-                }),
+                _ => cmd.read_key(key, v, &mut warnings),
             }
         }
-        if drive_given {
-            cmd.drive = resolve_drive(drive_kind.as_deref(), drive_values, "set: ", &mut warnings)
-                .filter(|_| !drive_unknown_key);
+        if drive.given {
+            cmd.drive = drive.resolve(&mut warnings);
         }
-        if let (Some(false), Some(j2)) = (cmd.support_free, cmd.j2_kg_m2) {
+        if let (Some(false), Some(_)) = (cmd.support_free, cmd.j2_kg_m2) {
             cmd.j2_kg_m2 = None;
+            // Quoted as given (`1e3`, not `1000`).
+            let given = object.get("j2").map(quote_json).unwrap_or_default();
             warnings.push(format!(
-                "set: j2 = {j2} ignored: only with support \"free\""
+                "set: j2 = {given} ignored: only with support \"free\""
             ));
         }
         (cmd, warnings)
+    }
+
+    /// Reads one key of `set`'s argument (not the programme's), or warns why not.
+    fn read_key(&mut self, key: &str, v: &serde_json::Value, warnings: &mut Warnings) {
+        match key {
+            "preset" => match v.as_str().and_then(NamedPreset::from_name) {
+                Some(p) => self.preset = Some(p),
+                None => warnings.push_with(|| {
+                    format!(
+                        "set: preset {} ignored: unknown preset; allowed: {}",
+                        quote_json(v),
+                        NamedPreset::names()
+                    )
+                }),
+            },
+            "params" => match v.as_object() {
+                Some(fields) => self.read_params(fields, warnings),
+                None => warnings.push_with(|| {
+                    format!(
+                        "set: params ignored: expected an object, got {}",
+                        quote_json(v)
+                    )
+                }),
+            },
+            "trajectories" => self.trajectories = initial_conditions(key, v, warnings),
+            "add" => self.add = initial_conditions(key, v, warnings).unwrap_or_default(),
+            "selected" => match v {
+                serde_json::Value::Null => {}
+                _ => match v.as_u64().and_then(|i| usize::try_from(i).ok()) {
+                    Some(i) => self.selected = Some(i),
+                    None => warnings.push_with(|| {
+                        format!(
+                            "set: selected = {} ignored: expected a trajectory's index \
+                             (0, 1, …) or null",
+                            quote_json(v)
+                        )
+                    }),
+                },
+            },
+            "running" => match v.as_bool() {
+                Some(b) => self.running = Some(b),
+                None => warnings.push_with(|| {
+                    format!(
+                        "set: running ignored: expected true or false, got {}",
+                        quote_json(v)
+                    )
+                }),
+            },
+            "layout" => self.read_layout(v, warnings),
+            "support" => match v.as_str() {
+                Some("free") => self.support_free = Some(true),
+                Some("driven") => self.support_free = Some(false),
+                _ => warnings.push_with(|| {
+                    format!(
+                        "set: support {} ignored: allowed: \"driven\", \"free\"",
+                        quote_json(v)
+                    )
+                }),
+            },
+            "j2" => match fields::J2.check_number(v.as_f64()) {
+                Ok(x) => self.j2_kg_m2 = Some(x),
+                Err(why) => {
+                    warnings.push_with(|| format!("set: j2 = {} ignored: {why}", quote_json(v)))
+                }
+            },
+            _ => warnings.push_with(|| {
+                format!(
+                    "set: {} ignored: unknown key; allowed: {SET_KEYS}",
+                    quote(key)
+                )
+            }),
+        }
+    }
+
+    /// `params: {name: value, …}`: each field in its range, on its own.
+    fn read_params(
+        &mut self,
+        fields: &serde_json::Map<String, serde_json::Value>,
+        warnings: &mut Warnings,
+    ) {
+        for (name, x) in fields {
+            let Some(field) = ParamField::from_name(name) else {
+                warnings.push_with(|| {
+                    format!(
+                        "set: params.{} ignored: unknown parameter; allowed: e, r, beta_deg, a, \
+                         omega2, g, m, x0",
+                        quote(name)
+                    )
+                });
+                continue;
+            };
+            match field.field().check_number(x.as_f64()) {
+                Ok(x) => self.fields.push((field, x)),
+                Err(why) => warnings.push_with(|| {
+                    format!("set: params.{name} = {} ignored: {why}", quote_json(x))
+                }),
+            }
+        }
+    }
+
+    /// `layout`: a named layout or an arrangement, as `layout=` in links.
+    fn read_layout(&mut self, v: &serde_json::Value, warnings: &mut Warnings) {
+        match v.as_str().map(crate::ui::layout::Layout::parse) {
+            Some(Ok(layout)) => self.layout = Some(layout),
+            Some(Err(why)) => {
+                warnings.push_with(|| format!("set: layout {} ignored: {why}", quote_json(v)))
+            }
+            None => warnings.push_with(|| {
+                format!(
+                    "set: layout ignored: expected a string; {}",
+                    crate::ui::layout::allowed_layouts()
+                )
+            }),
+        }
     }
 
     /// The support the command asks for, on a simulation whose support is `current`:

@@ -2,6 +2,7 @@
 
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use crate::physics::fields::{self, Typed, ValueError};
 use crate::physics::{ParamError, ParamField, Params, Preset, parse_finite, parse_in_range};
 
 /// gyrorotor: the nonlinear dynamics of a heavy gyrorotor.
@@ -17,6 +18,14 @@ pub struct Cli {
     /// Physical parameters (valid for every subcommand and for the app).
     #[command(flatten)]
     pub params: ParamArgs,
+    /// The support, `--support` and `--j2`: global as the parameters are (before or after
+    /// the subcommand), for the subcommands in [`super::state_flags::SUPPORT_APPLIES`].
+    #[command(flatten)]
+    pub support: super::free_support::SupportArgs,
+    /// The speed programme, `--drive` and its numbers: global likewise, for the subcommands
+    /// in [`super::state_flags::DRIVE_APPLIES`].
+    #[command(flatten)]
+    pub drive: super::drive::DriveArgs,
 }
 
 /// The subcommands.
@@ -47,6 +56,39 @@ pub enum Command {
     /// The stroboscopic Poincaré section of the modulated drive ω2 (1 + ε sin Ω t): (φ, φ')
     /// once per period 2π/Ω for starts spread along φ' = 0.
     Poincare(super::poincare::PoincareArgs),
+}
+
+impl Command {
+    /// Hands the global `--support`/`--j2` and `--drive` flags (read before or after the
+    /// subcommand, [`Cli`]) to the subcommand that uses them.
+    pub fn take_state(
+        &mut self,
+        support: &super::free_support::SupportArgs,
+        drive: &super::drive::DriveArgs,
+    ) {
+        match self {
+            Self::Equilibria(a) => a.support = support.clone(),
+            Self::Simulate(a) => {
+                a.support = support.clone();
+                a.drive = drive.clone();
+            }
+            Self::Reactions(a) => {
+                a.support = support.clone();
+                a.drive = drive.clone();
+            }
+            Self::Snapshot(a) => a.drive = drive.clone(),
+            Self::Figure(a) => {
+                a.support = support.clone();
+                a.drive = drive.clone();
+            }
+            Self::Presets
+            | Self::Period(_)
+            | Self::PeriodEnergy(_)
+            | Self::Atlas(_)
+            | Self::Bifurcation(_)
+            | Self::Poincare(_) => {}
+        }
+    }
 }
 
 /// What `snapshot` renders.
@@ -88,7 +130,7 @@ pub struct SnapshotArgs {
     pub layout: crate::ui::layout::Layout,
     /// App view: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers),
     /// the app's trajectories run under it for --t seconds.
-    #[command(flatten)]
+    #[arg(skip)]
     pub drive: super::drive::DriveArgs,
 }
 
@@ -200,14 +242,14 @@ pub struct ReactionsArgs {
     pub state: StateArgs,
     /// A programmed support speed ω2(t): the reactions at --t of it, at ω2(t) and with its
     /// angular acceleration ω2'(t).
-    #[command(flatten)]
+    #[arg(skip)]
     pub drive: super::drive::DriveArgs,
     /// With --drive ramp|modulated: the programme's time t [s], in [0, 1e5] (default 0).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_time)]
     pub t: Option<f64>,
     /// The support: driven, or free (--support free --j2 KG_M2: the reactions with the
     /// support's angular acceleration φ2'' of physics.md §7).
-    #[command(flatten)]
+    #[arg(skip)]
     pub support: super::free_support::SupportArgs,
     /// With --support free: the support's rate φ2' [rad/s] (default --omega2).
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
@@ -264,7 +306,7 @@ pub struct SimulateArgs {
     /// step for the parameters (the error message names it). Default: chosen from the
     /// coefficients as the app does (1 ms, or an equal fraction of it for stiff parameters).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_dt)]
-    pub dt: Option<f64>,
+    pub dt: Option<Typed>,
     /// Relative (and absolute) tolerance of the adaptive method, in [1e-14, 1e-2] [default:
     /// 1e-10; 1e-12 under a --drive other than constant, where the motion is more sensitive;
     /// 1e-13 with --support free, where φ2's phase accumulates the error].
@@ -273,11 +315,12 @@ pub struct SimulateArgs {
     /// Output format.
     #[arg(long, value_enum, default_value_t = Format::Json)]
     pub format: Format,
-    /// The support: driven (constant ω2) or free (--support free --j2 KG_M2).
-    #[command(flatten)]
+    /// The support: driven (constant ω2) or free (--support free --j2 KG_M2); the global
+    /// flags' (filled in by [`Command::take_state`]).
+    #[arg(skip)]
     pub support: super::free_support::SupportArgs,
     /// The support speed's programme ω2(t).
-    #[command(flatten)]
+    #[arg(skip)]
     pub drive: super::drive::DriveArgs,
 }
 
@@ -285,43 +328,42 @@ fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
     parse_in_range(s, min, max, unit)
 }
 
-fn parse_field(s: &str, field: ParamField) -> Result<f64, String> {
+fn parse_field(s: &str, field: ParamField) -> Result<f64, ValueError> {
     field.parse_value(s)
 }
 
-fn parse_e(s: &str) -> Result<f64, String> {
+fn parse_e(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::E)
 }
-fn parse_r(s: &str) -> Result<f64, String> {
+fn parse_r(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::R)
 }
-fn parse_beta_deg(s: &str) -> Result<f64, String> {
+fn parse_beta_deg(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::Beta)
 }
-fn parse_beta_rad(s: &str) -> Result<f64, String> {
-    let r = ParamField::Beta.range();
-    parse_in(s, r.min.to_radians(), r.max.to_radians(), "rad")
+fn parse_beta_rad(s: &str) -> Result<f64, ValueError> {
+    fields::beta_rad().parse(s)
 }
-fn parse_a(s: &str) -> Result<f64, String> {
+fn parse_a(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::A)
 }
-fn parse_omega2(s: &str) -> Result<f64, String> {
+fn parse_omega2(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::Omega2)
 }
-fn parse_g(s: &str) -> Result<f64, String> {
+fn parse_g(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::G)
 }
-fn parse_m(s: &str) -> Result<f64, String> {
+fn parse_m(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::M)
 }
-fn parse_x0(s: &str) -> Result<f64, String> {
+fn parse_x0(s: &str) -> Result<f64, ValueError> {
     parse_field(s, ParamField::X0)
 }
-fn parse_angle(s: &str) -> Result<f64, String> {
-    parse_in(s, -1e6, 1e6, "rad")
+fn parse_angle(s: &str) -> Result<f64, ValueError> {
+    fields::PHI0.parse(s)
 }
-fn parse_rate(s: &str) -> Result<f64, String> {
-    parse_in(s, -1e6, 1e6, "rad/s")
+fn parse_rate(s: &str) -> Result<f64, ValueError> {
+    fields::DPHI0.parse(s)
 }
 fn parse_t_end(s: &str) -> Result<f64, String> {
     let what = format!("allowed range is (0, {MAX_T_END_S}] s");
@@ -363,8 +405,11 @@ fn parse_layout(s: &str) -> Result<crate::ui::layout::Layout, String> {
 fn parse_time(s: &str) -> Result<f64, String> {
     parse_in(s, 0.0, MAX_T_END_S, "s")
 }
-fn parse_dt(s: &str) -> Result<f64, String> {
-    parse_in(s, 1e-7, 0.1, "s")
+fn parse_dt(s: &str) -> Result<Typed, String> {
+    parse_in(s, 1e-7, 0.1, "s").map(|value| Typed {
+        value,
+        text: s.to_owned(),
+    })
 }
 fn parse_tol(s: &str) -> Result<f64, String> {
     parse_in(s, 1e-14, 1e-2, "(relative)")
@@ -389,8 +434,11 @@ pub(super) fn parse_count(s: &str, max: u64) -> Result<u64, String> {
 }
 
 /// Any finite number (a sweep's end, checked against its parameter's range afterwards).
-pub(super) fn parse_any_finite(s: &str) -> Result<f64, String> {
-    parse_finite(s, "a finite number is allowed")
+pub(super) fn parse_any_finite(s: &str) -> Result<Typed, String> {
+    parse_finite(s, "a finite number is allowed").map(|value| Typed {
+        value,
+        text: s.to_owned(),
+    })
 }
 
 fn parse_preset(s: &str) -> Result<Preset, String> {
@@ -413,22 +461,36 @@ pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
     }
 }
 
-/// A sweep's ends in order, `from` < `to`, else the one wording every sweep (`bifurcation`'s
-/// `--from`/`--to`, `atlas`' `--x-from`/`--x-to` and `--y-from`/`--y-to`) refuses it with:
-/// "invalid value 'TO' for 'TO_FLAG <V>': must be greater than FROM_FLAG (FROM)".
-pub(super) fn check_ascending(
-    from_flag: &str,
-    from: f64,
-    to_flag: &str,
-    to_value_name: &str,
-    to: f64,
+/// A sweep's ends, each in its parameter's range and in order, `from` < `to`, else the one
+/// wording every sweep (`bifurcation`'s `--from`/`--to`, `atlas`' `--x-from`/`--x-to` and
+/// `--y-from`/`--y-to`) refuses it with, quoting the ends as typed:
+/// "invalid value 'FROM' for 'FROM_FLAG': out of range for {what}; allowed range is …" or
+/// "invalid value 'TO' for 'TO_FLAG <V>': must be greater than FROM_FLAG (FROM)"
+/// (`range_flags` as the first names them, `[from_flag, to_flag]` as the second).
+pub(super) fn check_sweep(
+    field: ParamField,
+    what: &str,
+    range_flags: [&str; 2],
+    [from_flag, to_flag]: [&str; 2],
+    [from, to]: [&Typed; 2],
 ) -> Result<(), super::UsageError> {
-    if from < to {
+    for (flag, v) in range_flags.into_iter().zip([from, to]) {
+        if field.validate(v.value).is_err() {
+            return Err(super::UsageError::invalid_value(
+                flag,
+                &v.text,
+                &format!("out of range for {what}; {}", field.allowed()),
+            ));
+        }
+    }
+    if from.value < to.value {
         return Ok(());
     }
-    Err(super::UsageError(format!(
-        "error: invalid value '{to}' for '{to_flag} <{to_value_name}>': must be greater than {from_flag} ({from})"
-    )))
+    Err(super::UsageError::invalid_value(
+        to_flag,
+        &to.text,
+        &format!("must be greater than {from_flag} ({from})"),
+    ))
 }
 
 /// A whole number in [min, max] (as [`parse_count`] reads them, any lower bound).

@@ -6,6 +6,7 @@ use serde::Serialize;
 use super::UsageError;
 use super::args::{flag_of, parse_any_finite, parse_count, parse_motion_param};
 use super::progress::Progress;
+use crate::physics::fields::Typed;
 use crate::physics::regime::atlas_parallel;
 use crate::physics::{ParamField, Params, Regime, linspace};
 
@@ -22,19 +23,19 @@ pub struct AtlasArgs {
     pub x: ParamField,
     /// First x value, in the parameter's allowed range.
     #[arg(long, value_name = "X", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub x_from: f64,
+    pub x_from: Typed,
     /// Last x value (> x-from), in the parameter's allowed range.
     #[arg(long, value_name = "X", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub x_to: f64,
+    pub x_to: Typed,
     /// Parameter along y (not the one along x).
     #[arg(long, value_name = "NAME", value_parser = parse_motion_param)]
     pub y: ParamField,
     /// First y value, in the parameter's allowed range.
     #[arg(long, value_name = "Y", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub y_from: f64,
+    pub y_from: Typed,
     /// Last y value (> y-from), in the parameter's allowed range.
     #[arg(long, value_name = "Y", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub y_to: f64,
+    pub y_to: Typed,
     /// Grid values along x (both ends included), in [2, 4096].
     #[arg(long, value_name = "N", default_value = "64", allow_hyphen_values = true, value_parser = parse_nx)]
     pub nx: u64,
@@ -74,45 +75,41 @@ struct AtlasOut {
 /// The sweep [from, to] of one axis, checked: the flag of the first bad end, with the range.
 fn axis(
     field: ParamField,
-    from: f64,
-    to: f64,
+    [from, to]: [&Typed; 2],
     n: u64,
     flags: [&str; 2],
     value_name: &str,
 ) -> Result<Vec<f64>, UsageError> {
-    let range = field.range();
-    for (flag, v) in flags.into_iter().zip([from, to]) {
-        if !(range.min..=range.max).contains(&v) {
-            return Err(UsageError(format!(
-                "error: invalid value '{v}' for '{flag}': out of range for {field}; {}",
-                field.allowed()
-            )));
-        }
-    }
-    super::args::check_ascending(flags[0], from, flags[1], value_name, to)?;
+    let to_flag = format!("{} <{value_name}>", flags[1]);
+    super::args::check_sweep(
+        field,
+        &field.to_string(),
+        flags,
+        [flags[0], &to_flag],
+        [from, to],
+    )?;
     // n ≤ MAX_AXIS_SAMPLES: fits usize.
-    Ok(linspace(from, to, n as usize))
+    Ok(linspace(from.value, to.value, n as usize))
 }
 
 pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageError> {
     if args.x == args.y {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--y <NAME>': the same parameter as --x; allowed: any other of e, r, beta_deg, a, omega2, g",
-            args.y
-        )));
+        return Err(UsageError::invalid_value(
+            "--y <NAME>",
+            args.y.name(),
+            "the same parameter as --x; allowed: any other of e, r, beta_deg, a, omega2, g",
+        ));
     }
     let xs = axis(
         args.x,
-        args.x_from,
-        args.x_to,
+        [&args.x_from, &args.x_to],
         args.nx,
         ["--x-from", "--x-to"],
         "X",
     )?;
     let ys = axis(
         args.y,
-        args.y_from,
-        args.y_to,
+        [&args.y_from, &args.y_to],
         args.ny,
         ["--y-from", "--y-to"],
         "Y",
@@ -124,10 +121,7 @@ pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageEr
     let mut cells = Vec::with_capacity(xs.len() * ys.len());
     for rows in ys.chunks(rows_per_block) {
         let block = atlas_parallel(params, args.x, &xs, args.y, rows).map_err(|e| {
-            UsageError(format!(
-                "error: invalid value for '{}': {e}",
-                flag_of(e.field, true)
-            ))
+            UsageError::invalid_for(flag_of(e.field, true), e)
         })?;
         progress.inc(block.len() as u64);
         cells.extend(block);

@@ -6,9 +6,8 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{parse_any_finite, parse_count, parse_motion_param};
-use crate::physics::{
-    EquilibriumKind, ParamField, ParamSweep, Params, Range, SweepError, TransitionKind,
-};
+use crate::physics::fields::Typed;
+use crate::physics::{EquilibriumKind, ParamField, ParamSweep, Params, SweepError, TransitionKind};
 
 /// Most values `bifurcation` samples.
 pub const MAX_BIFURCATION_SAMPLES: u64 = 100_000;
@@ -22,10 +21,10 @@ pub struct BifurcationArgs {
     pub param: ParamField,
     /// Lower end of the sweep, within the parameter's allowed range.
     #[arg(long, value_name = "X", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub from: f64,
+    pub from: Typed,
     /// Upper end of the sweep, above --from and within the parameter's allowed range.
     #[arg(long, value_name = "Y", allow_hyphen_values = true, value_parser = parse_any_finite)]
-    pub to: f64,
+    pub to: Typed,
     /// Number of values, evenly spaced from --from to --to inclusive, in [2, 100000].
     #[arg(long, value_name = "N", default_value = "401", allow_hyphen_values = true, value_parser = parse_samples)]
     pub samples: u64,
@@ -60,32 +59,31 @@ struct BifurcationOut {
 /// The diagram as JSON, or the one-line error naming the offending flag.
 pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<String, UsageError> {
     let field = args.param;
-    let Range { min, max } = field.range();
-    for (flag, value) in [("--from <X>", args.from), ("--to <Y>", args.to)] {
-        if !(min..=max).contains(&value) {
-            return Err(UsageError(format!(
-                "error: invalid value '{value}' for '{flag}': out of range for --param {field}; {}",
-                field.allowed()
-            )));
-        }
-    }
-    super::args::check_ascending("--from", args.from, "--to", "Y", args.to)?;
+    let what = format!("--param {field}");
+    super::args::check_sweep(
+        field,
+        &what,
+        ["--from <X>", "--to <Y>"],
+        ["--from", "--to <Y>"],
+        [&args.from, &args.to],
+    )?;
+    let (from, to) = (args.from.value, args.to.value);
     let sweep = ParamSweep::new(*params, field).map_err(sweep_error)?;
     let n = usize::try_from(args.samples)
         .map_err(|_| UsageError("error: invalid value for '--samples': too large".into()))?;
     let last = (n - 1) as f64;
     let values: Vec<f64> = (0..n)
         .map(|i| match i {
-            0 => args.from,
-            _ if i + 1 == n => args.to,
-            _ => args.from + (args.to - args.from) * (i as f64 / last),
+            0 => from,
+            _ if i + 1 == n => to,
+            _ => from + (to - from) * (i as f64 / last),
         })
         .collect();
     let mut equilibria = Vec::new();
     sweep
         .equilibria_into(&values, &mut equilibria)
         .map_err(|e| sweep_error(e.into()))?;
-    let transitions = sweep.transitions(args.from, args.to).map_err(sweep_error)?;
+    let transitions = sweep.transitions(from, to).map_err(sweep_error)?;
     super::output::json(&BifurcationOut {
         param: field.name(),
         values,
@@ -113,5 +111,5 @@ pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<Str
 
 /// A sweep refused after the checks above (cannot happen for checked input; still one line).
 fn sweep_error(e: SweepError) -> UsageError {
-    UsageError(format!("error: invalid value for '--param': {e}"))
+    UsageError::invalid_for("--param", e)
 }

@@ -13,6 +13,7 @@ use super::output::StepChoice;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
+use crate::physics::fields::{Typed, ValueError};
 use crate::physics::{Drive, DriveField, DrivenCoefficients, Params, State};
 use crate::sim::DT_S as LIVE_TICK_S;
 
@@ -28,37 +29,37 @@ pub enum DriveKind {
     Modulated,
 }
 
-/// The drive flags of `simulate`.
-#[derive(Debug, Default, Args)]
+/// The drive flags: global flags (before or after the subcommand).
+#[derive(Clone, Debug, Default, Args)]
 pub struct DriveArgs {
     /// Programme of the support speed ω2(t), starting from --omega2 at t = 0.
-    #[arg(long, value_enum, default_value_t = DriveKind::Constant)]
+    #[arg(long, global = true, value_enum, default_value_t = DriveKind::Constant)]
     pub drive: DriveKind,
     /// Ramp: final speed ω2_end [rad/s], in [-10000, 10000].
-    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2_end)]
+    #[arg(long, global = true, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_omega2_end)]
     pub omega2_end: Option<f64>,
     /// Ramp: duration T [s], in [1e-8, 10000] (shorter ramps are too fast for the
     /// integrators to resolve).
-    #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_ramp_s)]
+    #[arg(long, global = true, value_name = "S", allow_hyphen_values = true, value_parser = parse_ramp_s)]
     pub ramp_s: Option<f64>,
     /// Modulation: relative depth ε, in [0, 1).
-    #[arg(long, value_name = "EPS", allow_hyphen_values = true, value_parser = parse_mod_depth)]
+    #[arg(long, global = true, value_name = "EPS", allow_hyphen_values = true, value_parser = parse_mod_depth)]
     pub mod_depth: Option<f64>,
     /// Modulation: angular frequency Ω [rad/s], in (0, 10000].
-    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_mod_omega)]
+    #[arg(long, global = true, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_mod_omega)]
     pub mod_omega: Option<f64>,
 }
 
-pub(super) fn parse_omega2_end(s: &str) -> Result<f64, String> {
+pub(super) fn parse_omega2_end(s: &str) -> Result<f64, ValueError> {
     DriveField::Omega2End.parse_value(s)
 }
-pub(super) fn parse_ramp_s(s: &str) -> Result<f64, String> {
+pub(super) fn parse_ramp_s(s: &str) -> Result<f64, ValueError> {
     DriveField::RampDuration.parse_value(s)
 }
-pub(super) fn parse_mod_depth(s: &str) -> Result<f64, String> {
+pub(super) fn parse_mod_depth(s: &str) -> Result<f64, ValueError> {
     DriveField::ModDepth.parse_value(s)
 }
-pub(super) fn parse_mod_omega(s: &str) -> Result<f64, String> {
+pub(super) fn parse_mod_omega(s: &str) -> Result<f64, ValueError> {
     DriveField::ModOmega.parse_value(s)
 }
 
@@ -133,10 +134,7 @@ impl DriveArgs {
 /// The driven equation, or the flag of the number that is out of range.
 pub(super) fn driven(params: &Params, drive: Drive) -> Result<DrivenCoefficients, UsageError> {
     DrivenCoefficients::new(params, drive).map_err(|e| {
-        UsageError(format!(
-            "error: invalid value for '{}': {e}",
-            flag_of(e.field)
-        ))
+        UsageError::invalid_for(flag_of(e.field), e)
     })
 }
 
@@ -177,10 +175,10 @@ pub(super) fn simulate_driven(
                 AdaptiveOptions::with_tolerance(args.tol.unwrap_or(DEFAULT_DRIVEN_TOL)),
                 &mut samples,
             )
-            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+            .map_err(UsageError::integration_failed)?;
         }
         Method::Symplectic => {
-            let dt = driven_step_s(&d, y0, args.dt)?;
+            let dt = driven_step_s(&d, y0, args.dt.as_ref())?;
             let why = chosen_step_cause(&d, drive, y0);
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
@@ -251,14 +249,22 @@ fn chosen_step_cause(d: &DrivenCoefficients, drive: Drive, y0: State) -> String 
 /// The fixed step under a programme: `--dt` where given (refused beyond the largest accepted
 /// step, h ω ≤ 1 with ω from the stiffness over the whole programme and the programme's own
 /// rate), else 1 ms split into the sub-steps the live simulation takes for this orbit.
-fn driven_step_s(d: &DrivenCoefficients, y0: State, dt: Option<f64>) -> Result<f64, UsageError> {
+fn driven_step_s(
+    d: &DrivenCoefficients,
+    y0: State,
+    dt: Option<&Typed>,
+) -> Result<f64, UsageError> {
     match dt {
-        Some(dt) => match step_size::largest_accepted_driven_step_s(d) {
-            Some(largest) if dt > largest => Err(UsageError(format!(
-                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
-                dt * 1.0 / largest
-            ))),
-            _ => Ok(dt),
+        Some(given) => match step_size::largest_accepted_driven_step_s(d) {
+            Some(largest) if given.value > largest => Err(UsageError::invalid_value(
+                "--dt <S>",
+                &given.text,
+                &format!(
+                    "too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
+                    given.value * 1.0 / largest
+                ),
+            )),
+            _ => Ok(given.value),
         },
         None => {
             let n = step_size::substeps_for_driven_orbit(d, y0, LIVE_TICK_S);

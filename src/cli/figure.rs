@@ -7,7 +7,7 @@
 //! is complete ([`crate::atomic_file`]): on any failure the old file is untouched.
 
 use std::io::Write as _;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use clap::Args;
 use serde::Serialize;
@@ -19,7 +19,9 @@ use crate::app::Settings;
 use crate::app::offscreen::{self, AppPicture};
 use crate::atomic_file::AtomicFile;
 use crate::figure::{self, DataKind, FigureOptions, FigureView, MAX_SIZE_PX, MIN_SIZE_PX};
-use crate::physics::{ParamField, Params, PhasePortrait, State, parse_in_range};
+use crate::physics::fields::{self, IcError};
+use crate::physics::free_support::Support;
+use crate::physics::{Drive, ParamField, Params, PhasePortrait, State, parse_in_range};
 use crate::sim::clock::MAX_STEPS_PER_FRAME;
 use crate::sim::{DT_S, Intent, MAX_TRAJECTORIES, Sim, showcase_initial_conditions};
 use crate::ui::ViewOptions;
@@ -27,8 +29,6 @@ use crate::ui::layout::{Layout, ViewKind};
 
 /// Longest simulated time of `figure` [s] (the kept history is the last 60 s).
 pub const MAX_FIGURE_T_S: f64 = 1000.0;
-/// Largest |φ0|, |φ'0| of an initial condition (as links take them) [rad, rad/s].
-const MAX_IC_ABS: f64 = 1.0e6;
 
 /// `figure`'s arguments.
 #[derive(Debug, Args)]
@@ -82,12 +82,12 @@ pub struct FigureArgs {
     pub data: Option<DataKind>,
     /// PNG only: the support, driven (constant ω2) or free (--support free --j2 KG_M2: the
     /// app's free mode, the phase plane showing the reduced system).
-    #[command(flatten)]
+    #[arg(skip)]
     pub support: super::free_support::SupportArgs,
     /// A programmed support speed ω2(t) (--drive ramp|modulated and its numbers): for a PNG
     /// (the app under the programme) and for the view poincare, which needs --drive
     /// modulated (PNG, or its points as CSV).
-    #[command(flatten)]
+    #[arg(skip)]
     pub drive: super::drive::DriveArgs,
     /// poincare: starts along φ' = 0 (default 24, as the app's view). Its points (FILE.csv)
     /// take `gyrorotor poincare`'s limits: [1, 1000]. The picture (FILE.png) is the app's
@@ -188,42 +188,89 @@ enum Format {
 /// Makes the figure or the data, writes it atomically, prints one JSON line.
 pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, UsageError> {
     let out = &args.out;
-    let bad_out = |why: String| {
-        UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE>': {why}",
-            out.display()
-        ))
-    };
+    let format = format_of(out)?;
+    let cli_view = args.view;
+    if cli_view == CliView::AppOnly(ViewKind::Poincare) && format == Format::Csv {
+        if args.scale != 1 {
+            return Err(scale_needs_png(args.scale));
+        }
+        return section_csv(params, args);
+    }
+    let view = plot_view(cli_view, format, out)?;
+    check_size(args, format)?;
+    let (support, drive, poincare_counts) = check_flags(params, args, view, format)?;
+    let starts = starts_of(params, args, view, format)?;
+    // The place is checked before any work (an unwritable directory is bad input): the
+    // temporary file beside the target, removed again if anything below fails.
+    let file = AtomicFile::create(out).map_err(|e| bad_out(out, format!("cannot write there ({e})")))?;
+    if format == Format::Png {
+        let picture = AppPicture {
+            settings: Settings {
+                params: *params,
+                initial_conditions: starts,
+                view: ViewOptions {
+                    overlay: args.overlay,
+                    show_dphi: args.dphi,
+                    layout: cli_view.layout(),
+                    ..ViewOptions::default()
+                },
+                rate: 1.0,
+                support,
+                drive,
+            },
+            selected: args.trajectory,
+            bifurcation_field: args.param,
+            t_s: args.t,
+            chrome: cli_view == CliView::App,
+            size_pt: [args.width, args.height],
+            scale: args.scale,
+            poincare_counts,
+        };
+        return png(&picture, args, file);
+    }
+    svg_or_csv(params, args, view, format, &starts, file)
+}
+
+/// "error: invalid value 'FILE' for '--out <FILE>': WHY".
+fn bad_out(out: &Path, why: impl std::fmt::Display) -> UsageError {
+    UsageError::invalid_value("--out <FILE>", &out.display().to_string(), &why.to_string())
+}
+
+/// `--scale` other than 1 beside a file that is not a PNG.
+fn scale_needs_png(scale: u32) -> UsageError {
+    UsageError::invalid_value(
+        "--scale <K>",
+        &scale.to_string(),
+        "applies to a .png --out only",
+    )
+}
+
+/// The file's kind, from the extension of `--out`.
+fn format_of(out: &Path) -> Result<Format, UsageError> {
     let extension = out
         .extension()
         .and_then(|e| e.to_str())
         .map(str::to_ascii_lowercase);
-    let format = match extension.as_deref() {
-        Some("svg") => Format::Svg,
-        Some("csv") => Format::Csv,
-        Some("png") => Format::Png,
-        _ => {
-            return Err(bad_out(
-                "the file name must end in .svg (the figure), .png (its pixels) or .csv (its data)"
-                    .into(),
-            ));
-        }
-    };
-    let cli_view = args.view;
-    if cli_view == CliView::AppOnly(ViewKind::Poincare) && format == Format::Csv {
-        if args.scale != 1 {
-            return Err(UsageError(format!(
-                "error: invalid value '{}' for '--scale <K>': applies to a .png --out only",
-                args.scale
-            )));
-        }
-        return section_csv(params, args);
+    match extension.as_deref() {
+        Some("svg") => Ok(Format::Svg),
+        Some("csv") => Ok(Format::Csv),
+        Some("png") => Ok(Format::Png),
+        _ => Err(bad_out(
+            out,
+            "the file name must end in .svg (the figure), .png (its pixels) or .csv (its data)",
+        )),
     }
-    let view = match (cli_view, format) {
-        (CliView::Plot(v), _) => v,
-        (_, Format::Png) => FigureView::PhasePlane,
-        (other, _) => {
-            return Err(bad_out(format!(
+}
+
+/// The plot view drawn (a PNG of an app-only view: the phase plane's, unused), or why the
+/// view cannot be made in this format.
+fn plot_view(cli_view: CliView, format: Format, out: &Path) -> Result<FigureView, UsageError> {
+    match (cli_view, format) {
+        (CliView::Plot(v), _) => Ok(v),
+        (_, Format::Png) => Ok(FigureView::PhasePlane),
+        (other, _) => Err(bad_out(
+            out,
+            format!(
                 "the view {} is made as a PNG only (FILE.png){}",
                 other.name(),
                 if other == CliView::AppOnly(ViewKind::Poincare) {
@@ -231,25 +278,42 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                 } else {
                     ""
                 }
-            )));
-        }
-    };
-    let plot = matches!(cli_view, CliView::Plot(_));
+            ),
+        )),
+    }
+}
+
+/// `--scale` only for a PNG, and the PNG's pixels within [`MAX_SIZE_PX`].
+fn check_size(args: &FigureArgs, format: Format) -> Result<(), UsageError> {
     if args.scale != 1 && format != Format::Png {
-        return Err(UsageError(format!(
-            "error: invalid value '{}' for '--scale <K>': applies to a .png --out only",
-            args.scale
-        )));
+        return Err(scale_needs_png(args.scale));
     }
     for (flag, size) in [("--width", args.width), ("--height", args.height)] {
         if format == Format::Png && u64::from(size) * u64::from(args.scale) > u64::from(MAX_SIZE_PX)
         {
-            return Err(UsageError(format!(
-                "error: invalid value '{}' for '--scale <K>': {flag} {size} × {} is more than {MAX_SIZE_PX} px",
-                args.scale, args.scale
-            )));
+            return Err(UsageError::invalid_value(
+                "--scale <K>",
+                &args.scale.to_string(),
+                &format!(
+                    "{flag} {size} × {} is more than {MAX_SIZE_PX} px",
+                    args.scale
+                ),
+            ));
         }
     }
+    Ok(())
+}
+
+/// Each flag only where it applies to the view and the format; the support, the programme
+/// and (for the view poincare) the section's counts.
+fn check_flags(
+    params: &Params,
+    args: &FigureArgs,
+    view: FigureView,
+    format: Format,
+) -> Result<(Support, Drive, Option<(usize, u64)>), UsageError> {
+    let cli_view = args.view;
+    let plot = matches!(cli_view, CliView::Plot(_));
     let only = |flag: &str, given: bool, applies: bool, to: &str| {
         if given && !applies {
             Err(UsageError(format!(
@@ -319,6 +383,17 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     } else {
         None
     };
+    Ok((support, drive, poincare_counts))
+}
+
+/// The trajectories' starts (`--ic`, else the showcase ones), with `--trajectory` among them
+/// and a trajectory for a time-series figure.
+fn starts_of(
+    params: &Params,
+    args: &FigureArgs,
+    view: FigureView,
+    format: Format,
+) -> Result<Vec<State>, UsageError> {
     let portrait = PhasePortrait::new(crate::physics::Coefficients::from_params(params));
     let starts = match &args.ic {
         Some(InitialConditions(ics)) => ics.clone(),
@@ -331,72 +406,61 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
             0 => "there is no trajectory".to_owned(),
             k => format!("allowed range is [0, {}] ({k} trajectories)", k - 1),
         };
-        return Err(UsageError(format!(
-            "error: invalid value '{n}' for '--trajectory <N>': out of range; {allowed}"
-        )));
-    }
-    if plot && view == FigureView::TimeSeries && format != Format::Csv && starts.is_empty() {
-        return Err(UsageError(
-            "error: invalid value '' for '--ic <PHI0,DPHI0;…>': time-series needs a trajectory"
-                .into(),
+        return Err(UsageError::invalid_value(
+            "--trajectory <N>",
+            &n.to_string(),
+            &format!("out of range; {allowed}"),
         ));
     }
-    // The place is checked before any work (an unwritable directory is bad input): the
-    // temporary file beside the target, removed again if anything below fails.
-    let mut file =
-        AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
-    if format == Format::Png {
-        let picture = AppPicture {
-            settings: Settings {
-                params: *params,
-                initial_conditions: starts,
-                view: ViewOptions {
-                    overlay: args.overlay,
-                    show_dphi: args.dphi,
-                    layout: cli_view.layout(),
-                    ..ViewOptions::default()
-                },
-                rate: 1.0,
-                support,
-                drive,
-            },
-            selected: args.trajectory,
-            bifurcation_field: args.param,
-            t_s: args.t,
-            chrome: cli_view == CliView::App,
-            size_pt: [args.width, args.height],
-            scale: args.scale,
-            poincare_counts,
-        };
-        let [w, h] = picture.size_px();
-        let pixels = offscreen::render(&picture).map_err(|e| {
-            UsageError(format!(
-                "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
-            ))
-        })?;
-        let image = image::RgbaImage::from_raw(w, h, pixels)
-            .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
-        let mut png = Vec::new();
-        image
-            .write_with_encoder(image::codecs::png::PngEncoder::new(&mut png))
-            .map_err(|e| bad_out(format!("cannot encode the PNG ({e})")))?;
-        file.write_all(&png)
-            .and_then(|()| file.commit())
-            .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
-        let mut line = serde_json::to_string(&FigureOut {
-            out: out.to_string_lossy().into_owned(),
-            view: cli_view.name(),
-            format: "png",
-            width_px: Some(w),
-            height_px: Some(h),
-            data: None,
-            bytes: png.len(),
-        })
-        .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
-        line.push('\n');
-        return Ok(line);
+    let plot = matches!(args.view, CliView::Plot(_));
+    if plot && view == FigureView::TimeSeries && format != Format::Csv && starts.is_empty() {
+        return Err(UsageError::invalid_value(
+            "--ic <PHI0,DPHI0;…>",
+            "",
+            "time-series needs a trajectory",
+        ));
     }
-    let mut sim = Sim::new(*params, &starts);
+    Ok(starts)
+}
+
+/// The app's pixels (`--out FILE.png`), written to `file`.
+fn png(picture: &AppPicture, args: &FigureArgs, mut file: AtomicFile) -> Result<String, UsageError> {
+    let out = &args.out;
+    let [w, h] = picture.size_px();
+    let pixels = offscreen::render(picture).map_err(|e| {
+        UsageError::cannot_render(e)
+    })?;
+    let image = image::RgbaImage::from_raw(w, h, pixels)
+        .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
+    let mut png = Vec::new();
+    image
+        .write_with_encoder(image::codecs::png::PngEncoder::new(&mut png))
+        .map_err(|e| bad_out(out, format!("cannot encode the PNG ({e})")))?;
+    file.write_all(&png)
+        .and_then(|()| file.commit())
+        .map_err(|e| bad_out(out, format!("cannot write the file ({e})")))?;
+    json_line(&FigureOut {
+        out: out.to_string_lossy().into_owned(),
+        view: args.view.name(),
+        format: "png",
+        width_px: Some(w),
+        height_px: Some(h),
+        data: None,
+        bytes: png.len(),
+    })
+}
+
+/// The figure (`--out FILE.svg`) or its data (`--out FILE.csv`) after the live simulation
+/// ran for `--t`, written to `file`.
+fn svg_or_csv(
+    params: &Params,
+    args: &FigureArgs,
+    view: FigureView,
+    format: Format,
+    starts: &[State],
+    mut file: AtomicFile,
+) -> Result<String, UsageError> {
+    let mut sim = Sim::new(*params, starts);
     if let Some(n) = args.trajectory {
         sim.apply(Intent::Select(n));
     }
@@ -427,10 +491,11 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                 .svg
         }
     };
+    let out = &args.out;
     file.write_all(text.as_bytes())
         .and_then(|()| file.commit())
-        .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
-    let mut line = serde_json::to_string(&FigureOut {
+        .map_err(|e| bad_out(out, format!("cannot write the file ({e})")))?;
+    json_line(&FigureOut {
         out: out.to_string_lossy().into_owned(),
         view: view.name(),
         format: match format {
@@ -443,7 +508,12 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
         data: data.map(DataKind::name),
         bytes: text.len(),
     })
-    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+}
+
+/// What `figure` prints: one JSON line.
+fn json_line(out: &FigureOut) -> Result<String, UsageError> {
+    let mut line = serde_json::to_string(out)
+        .map_err(UsageError::unformattable)?;
     line.push('\n');
     Ok(line)
 }
@@ -506,12 +576,6 @@ fn section_counts(
 /// integrator and tolerance), computed to the end, as [`figure::section_csv`].
 fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError> {
     let out = &args.out;
-    let bad_out = |why: String| {
-        UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE>': {why}",
-            out.display()
-        ))
-    };
     match args.data {
         None | Some(DataKind::Section) => {}
         Some(other) => {
@@ -533,7 +597,7 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
     let d = super::drive::driven(params, drive)?;
     let (starts, periods) = section_counts(args, drive, false)?;
     let mut file =
-        AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
+        AtomicFile::create(out).map_err(|e| bad_out(out, format!("cannot write there ({e})")))?;
     let options = crate::physics::integrators::AdaptiveOptions::with_tolerance(
         crate::ui::poincare::TOLERANCE,
     );
@@ -559,8 +623,8 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
     let text = figure::section_csv(&job);
     file.write_all(text.as_bytes())
         .and_then(|()| file.commit())
-        .map_err(|e| bad_out(format!("cannot write the file ({e})")))?;
-    let mut line = serde_json::to_string(&FigureOut {
+        .map_err(|e| bad_out(out, format!("cannot write the file ({e})")))?;
+    json_line(&FigureOut {
         out: out.to_string_lossy().into_owned(),
         view: "poincare",
         format: "csv",
@@ -569,9 +633,6 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
         data: Some(DataKind::Section.name()),
         bytes: text.len(),
     })
-    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
-    line.push('\n');
-    Ok(line)
 }
 
 /// Runs the live simulation for `t_s` seconds: ⌊t_s / DT_S⌉ ticks, in frames as the app
@@ -666,7 +727,8 @@ fn parse_t(s: &str) -> Result<f64, String> {
     parse_in_range(s, 0.0, MAX_FIGURE_T_S, "s")
 }
 
-/// `PHI0,DPHI0;PHI0,DPHI0;…`: each number finite within ±1e6; an empty text is none.
+/// `PHI0,DPHI0;PHI0,DPHI0;…`: each number finite within ±1e6 (the state's
+/// [`fields::PHI0`], [`fields::DPHI0`], as links read them); an empty text is none.
 fn parse_ics(s: &str) -> Result<InitialConditions, String> {
     let text = s.trim();
     if text.is_empty() {
@@ -674,17 +736,12 @@ fn parse_ics(s: &str) -> Result<InitialConditions, String> {
     }
     let mut out = Vec::new();
     for (k, part) in text.split(';').enumerate() {
-        let Some((phi, dphi)) = part.split_once(',') else {
-            return Err(format!(
-                "trajectory {k}: '{}' is not PHI0,DPHI0",
-                part.trim()
-            ));
-        };
-        let phi = parse_in_range(phi.trim(), -MAX_IC_ABS, MAX_IC_ABS, "rad")
-            .map_err(|e| format!("trajectory {k}: φ0 {e}"))?;
-        let dphi = parse_in_range(dphi.trim(), -MAX_IC_ABS, MAX_IC_ABS, "rad/s")
-            .map_err(|e| format!("trajectory {k}: φ'0 {e}"))?;
-        out.push(State::new(phi, dphi));
+        let ic = fields::parse_initial_condition(part).map_err(|e| match e {
+            IcError::NotAPair => format!("trajectory {k}: '{}' is not PHI0,DPHI0", part.trim()),
+            IcError::Phi(e) => format!("trajectory {k}: φ0 {e}"),
+            IcError::Dphi(e) => format!("trajectory {k}: φ'0 {e}"),
+        })?;
+        out.push(ic);
     }
     if out.len() > MAX_TRAJECTORIES {
         return Err(format!(

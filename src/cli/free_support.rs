@@ -16,6 +16,7 @@ use crate::physics::free_support::{
 use crate::physics::integrators::{
     AdaptiveOptions, free_substeps_per_tick, integrate_free_symplectic_samples,
 };
+use crate::physics::fields::{self, ValueError};
 use crate::physics::reduced::ReducedSystem;
 use crate::physics::{Drive, EquilibriumKind, Params};
 use crate::sim::DT_S as LIVE_TICK_S;
@@ -36,16 +37,16 @@ pub enum SupportKind {
     Free,
 }
 
-/// `--support` and `--j2`.
-#[derive(Debug, Default, Args)]
+/// `--support` and `--j2`: global flags (before or after the subcommand).
+#[derive(Clone, Debug, Default, Args)]
 pub struct SupportArgs {
     /// How the support moves: driven (constant ω2) or free (a second degree of freedom with
     /// moment of inertia --j2 about the vertical axis, starting at φ2 = 0, φ2' = ω2).
-    #[arg(long, value_enum, default_value_t = SupportKind::Driven)]
+    #[arg(long, global = true, value_enum, default_value_t = SupportKind::Driven)]
     pub support: SupportKind,
     /// The support's moment of inertia J2 about the vertical axis [kg m²], in [0, 1e6]
     /// (only with --support free; default 0.01).
-    #[arg(long, value_name = "KG_M2", allow_hyphen_values = true, value_parser = parse_j2)]
+    #[arg(long, global = true, value_name = "KG_M2", allow_hyphen_values = true, value_parser = parse_j2)]
     pub j2: Option<f64>,
 }
 
@@ -67,7 +68,7 @@ impl SupportArgs {
 
 fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageError> {
     FreeSupport::new(*params, j2_kg_m2)
-        .map_err(|e| UsageError(format!("error: invalid value for '--j2': {e}")))
+        .map_err(|e| UsageError::invalid_for("--j2", e))
 }
 
 /// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined
@@ -77,10 +78,11 @@ pub(super) fn refuse_programme(drive: Drive) -> Result<(), UsageError> {
     if drive.is_constant() {
         return Ok(());
     }
-    Err(UsageError(format!(
-        "error: invalid value '{}' for '--drive <DRIVE>': a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
-        drive.name()
-    )))
+    Err(UsageError::invalid_value(
+        "--drive <DRIVE>",
+        drive.name(),
+        "a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
+    ))
 }
 
 #[derive(Serialize)]
@@ -132,11 +134,11 @@ pub(super) fn simulate_free(
                 AdaptiveOptions::with_tolerance(args.tol.unwrap_or(FREE_DEFAULT_TOL)),
                 &mut samples,
             )
-            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+            .map_err(UsageError::integration_failed)?;
         }
         Method::Symplectic => {
-            let dt = match args.dt {
-                Some(dt) => dt,
+            let dt = match &args.dt {
+                Some(given) => given.value,
                 None => LIVE_TICK_S / f64::from(free_substeps_per_tick(&free, &y0, LIVE_TICK_S)),
             };
             let choice = match args.dt {
@@ -149,9 +151,12 @@ pub(super) fn simulate_free(
             let converged =
                 integrate_free_symplectic_samples(free, y0, args.t_end, n, dt, &mut samples);
             if !converged {
-                return Err(UsageError(format!(
-                    "error: invalid value '{dt}' for '--dt <S>': too large for this motion (the implicit Gauss–Legendre stages did not converge); lower '--dt' (allowed range is [1e-07, 0.1] s)"
-                )));
+                let given = args.dt.as_ref().map_or(dt.to_string(), |t| t.text.clone());
+                return Err(UsageError::invalid_value(
+                    "--dt <S>",
+                    &given,
+                    "too large for this motion (the implicit Gauss–Legendre stages did not converge); lower '--dt' (allowed range is [1e-07, 0.1] s)",
+                ));
             }
         }
     }
@@ -168,10 +173,7 @@ pub(super) fn simulate_free(
         .iter()
         .all(|v| v.is_finite())
     }) {
-        return Err(UsageError(format!(
-            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
-            bad.t_s
-        )));
+        return Err(UsageError::diverged(bad.t_s));
     }
     let (de, dp) = invariant_drift(&free, &samples);
     match args.format {
@@ -218,7 +220,7 @@ pub(super) fn simulate_free(
 /// sets p2.
 #[derive(Debug, Default, Args)]
 pub struct EquilibriaArgs {
-    #[command(flatten)]
+    #[arg(skip)]
     pub support: SupportArgs,
     /// With --support free: the disc's initial angle φ1(0) [rad] that, with --dphi0 and
     /// φ2'(0) = ω2, sets p2 (default 0).
@@ -229,11 +231,11 @@ pub struct EquilibriaArgs {
     pub dphi0: Option<f64>,
 }
 
-fn parse_angle(s: &str) -> Result<f64, String> {
-    crate::physics::parse_in_range(s, -1e6, 1e6, "rad")
+fn parse_angle(s: &str) -> Result<f64, ValueError> {
+    fields::PHI0.parse(s)
 }
-fn parse_rate(s: &str) -> Result<f64, String> {
-    crate::physics::parse_in_range(s, -1e6, 1e6, "rad/s")
+fn parse_rate(s: &str) -> Result<f64, ValueError> {
+    fields::DPHI0.parse(s)
 }
 
 impl EquilibriaArgs {

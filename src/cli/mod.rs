@@ -14,12 +14,13 @@ mod period_energy;
 mod poincare;
 mod progress;
 mod snapshot;
+mod state_flags;
 
 use std::ffi::OsString;
 use std::fmt;
 use std::io::Write;
 
-use clap::Parser;
+use clap::{CommandFactory, FromArgMatches};
 use clap::error::ErrorKind;
 
 pub use args::{Cli, Command, Format, Method, ParamArgs};
@@ -47,14 +48,60 @@ impl fmt::Display for UsageError {
 
 impl std::error::Error for UsageError {}
 
+impl UsageError {
+    /// "error: invalid value 'GIVEN' for 'FLAG': WHY", the value quoted as typed (`flag` with
+    /// its value name, `--to <Y>`, as clap writes it).
+    pub fn invalid_value(flag: &str, given: &str, why: &str) -> Self {
+        Self(format!("error: invalid value '{given}' for '{flag}': {why}"))
+    }
+
+    /// "error: invalid value for 'FLAG': ERROR": a value refused once combined with others
+    /// (the error names the value and the allowed range).
+    pub fn invalid_for(flag: &str, error: impl fmt::Display) -> Self {
+        Self(format!("error: invalid value for '{flag}': {error}"))
+    }
+
+    /// "error: unexpected argument 'FLAG': WHY": a flag given where it does not apply.
+    pub fn unexpected(flag: &str, why: &str) -> Self {
+        Self(format!("error: unexpected argument '{flag}': {why}"))
+    }
+
+    /// The adaptive integrator gave up: "error: integration failed (ERROR); try a larger
+    /// '--tol' (allowed range is [1e-14, 0.01])".
+    pub fn integration_failed(error: impl fmt::Display) -> Self {
+        Self(format!(
+            "error: integration failed ({error}); try a larger '--tol' (allowed range is [1e-14, 0.01])"
+        ))
+    }
+
+    /// A fixed-step run left the finite numbers at `t_s`.
+    pub fn diverged(t_s: f64) -> Self {
+        Self(format!(
+            "error: the integration diverged at t = {t_s} s; lower '--dt' (allowed range is [1e-07, 0.1] s)"
+        ))
+    }
+
+    /// No picture could be rendered (no Vulkan driver).
+    pub fn cannot_render(error: impl fmt::Display) -> Self {
+        Self(format!(
+            "error: cannot render: {error} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
+        ))
+    }
+
+    /// The output could not be written as JSON (cannot happen for finite numbers).
+    pub fn unformattable(error: impl fmt::Display) -> Self {
+        Self(format!("error: could not format the output: {error}"))
+    }
+}
+
 /// Parses the command line and computes the answer.
 pub fn run<I, T>(argv: I) -> Result<Outcome, UsageError>
 where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let cli = match Cli::try_parse_from(argv) {
-        Ok(cli) => cli,
+    let mut matches = match Cli::command().try_get_matches_from(argv) {
+        Ok(matches) => matches,
         Err(e) => {
             return match e.kind() {
                 ErrorKind::DisplayHelp | ErrorKind::DisplayVersion => {
@@ -64,9 +111,15 @@ where
             };
         }
     };
+    state_flags::refuse_where_not_applicable(&matches)?;
+    let mut cli = Cli::from_arg_matches_mut(&mut matches)
+        .map_err(|e| UsageError(one_line(&e.render().to_string())))?;
+    if let Some(command) = &mut cli.command {
+        command.take_state(&cli.support, &cli.drive);
+    }
     let params = cli.params.resolve().map_err(|err| {
         let flag = args::flag_of(err.field, cli.params.beta_rad.is_none());
-        UsageError(format!("error: invalid value for '{flag}': {err}"))
+        UsageError::invalid_for(flag, err)
     })?;
     match cli.command {
         None if cli.params.is_empty() => Ok(Outcome::OpenApp(crate::app::Start::Restore)),

@@ -113,7 +113,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
 
 pub(super) fn json(value: &impl Serialize) -> Result<String, UsageError> {
     let mut text = serde_json::to_string_pretty(value)
-        .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+        .map_err(UsageError::unformattable)?;
     text.push('\n');
     Ok(text)
 }
@@ -168,7 +168,7 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
                 AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
                 &mut samples,
             )
-            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+            .map_err(UsageError::integration_failed)?;
         }
         Method::Symplectic => {
             let dt = symplectic_step_s(&c, y0, args)?;
@@ -214,14 +214,18 @@ fn simulate(c: Coefficients, args: &SimulateArgs) -> Result<String, UsageError> 
 /// coefficients), else the live simulation's: 1 ms split into the sub-steps that keep the
 /// relative energy error within 1e-6 (physics::integrators::step_size).
 fn symplectic_step_s(c: &Coefficients, y0: State, args: &SimulateArgs) -> Result<f64, UsageError> {
-    match args.dt {
-        Some(dt) => match step_size::largest_accepted_step_s(c) {
-            Some(largest) if dt > largest => Err(UsageError(format!(
-                "error: invalid value '{dt}' for '--dt <S>': too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
-                dt * step_size::stiffness_bound(c).sqrt(),
-                step_size::stiffness_bound(c).sqrt(),
-            ))),
-            _ => Ok(dt),
+    match &args.dt {
+        Some(given) => match step_size::largest_accepted_step_s(c) {
+            Some(largest) if given.value > largest => Err(UsageError::invalid_value(
+                "--dt <S>",
+                &given.text,
+                &format!(
+                    "too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
+                    given.value * step_size::stiffness_bound(c).sqrt(),
+                    step_size::stiffness_bound(c).sqrt(),
+                ),
+            )),
+            _ => Ok(given.value),
         },
         None => {
             let n = step_size::substeps_for_orbit(c, y0, LIVE_TICK_S);
@@ -257,9 +261,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
     let drive = args.drive.resolve()?;
     let support = args.support.resolve()?;
     let refuse = |flag: &str, why: &str| {
-        Err(UsageError(format!(
-            "error: unexpected argument '{flag}': {why}"
-        )))
+        Err(UsageError::unexpected(flag, why))
     };
     let (r, rates) = match support {
         Support::Driven => {
@@ -292,7 +294,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
                 return refuse("--t", "a free support has no programme");
             }
             let free = FreeSupport::new(*params, j2_kg_m2)
-                .map_err(|e| UsageError(format!("error: invalid value for '--j2': {e}")))?;
+                .map_err(|e| UsageError::invalid_for("--j2", e))?;
             let w2 = args.dphi2.unwrap_or(params.omega2_rad_per_s());
             let state = FreeState::new(y.phi_rad, 0.0, y.dphi_rad_per_s, w2);
             let (_, ddphi2) = free.accelerations(&state);
@@ -350,10 +352,7 @@ pub(super) fn check_finite(samples: &[Sample]) -> Result<(), UsageError> {
     if let Some(bad) = samples.iter().find(|s| {
         !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
     }) {
-        return Err(UsageError(format!(
-            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
-            bad.t_s
-        )));
+        return Err(UsageError::diverged(bad.t_s));
     }
     Ok(())
 }

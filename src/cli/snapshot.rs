@@ -33,10 +33,7 @@ struct SnapshotOut {
 pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, UsageError> {
     let out = &args.out;
     let bad_out = |why: String| {
-        UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE.png>': {why}",
-            out.display()
-        ))
+        UsageError::invalid_value("--out <FILE.png>", &out.display().to_string(), &why)
     };
     let is_png = out
         .extension()
@@ -50,9 +47,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
     let no_gpu = |e: String| {
-        UsageError(format!(
-            "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
-        ))
+        UsageError::cannot_render(e)
     };
     let drive = args.drive.resolve()?;
     if !drive.is_constant() {
@@ -86,7 +81,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
         width: w,
         height: h,
     })
-    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    .map_err(UsageError::unformattable)?;
     text.push('\n');
     Ok(text)
 }

@@ -14,7 +14,8 @@ use std::f64::consts::TAU;
 use std::fmt;
 
 use super::coefficients::ShapeFactors;
-use super::{Coefficients, ParamField, Params, State, parse_finite};
+use super::fields::{self, Field, ValueError};
+use super::{Coefficients, Params, State};
 
 /// Longest ramp [s].
 pub const MAX_RAMP_S: f64 = 1.0e4;
@@ -41,7 +42,7 @@ pub enum Drive {
     /// ramp (ω2' = (ω2_end − ω2) 6u(1 − u)/T is continuous and zero at both ends; ω2'' jumps
     /// at t = 0 and t = T).
     Ramp {
-        /// Final speed ω2_end [rad/s], in the range of [`ParamField::Omega2`].
+        /// Final speed ω2_end [rad/s], in the range of [`super::ParamField::Omega2`].
         omega2_end_rad_per_s: f64,
         /// Duration T [s], in [[`MIN_RAMP_S`], [`MAX_RAMP_S`]].
         duration_s: f64,
@@ -79,44 +80,30 @@ impl DriveField {
         }
     }
 
+    /// The number's row in the state's table ([`super::fields`]).
+    pub fn field(self) -> Field {
+        match self {
+            Self::Omega2End => fields::OMEGA2_END,
+            Self::RampDuration => fields::RAMP_S,
+            Self::ModDepth => fields::MOD_DEPTH,
+            Self::ModOmega => fields::MOD_OMEGA,
+        }
+    }
+
     /// Whether `value` is allowed (finite and in range).
     pub fn contains(self, value: f64) -> bool {
-        if !value.is_finite() {
-            return false;
-        }
-        match self {
-            Self::Omega2End => {
-                let r = ParamField::Omega2.range();
-                (r.min..=r.max).contains(&value)
-            }
-            Self::RampDuration => (MIN_RAMP_S..=MAX_RAMP_S).contains(&value),
-            Self::ModDepth => (0.0..1.0).contains(&value),
-            Self::ModOmega => value > 0.0 && value <= MAX_MOD_OMEGA_RAD_PER_S,
-        }
+        self.field().contains(value)
     }
 
     /// "allowed range is … unit": the wording every front end uses for this number.
     pub fn allowed(self) -> String {
-        match self {
-            Self::Omega2End => ParamField::Omega2.allowed(),
-            Self::RampDuration => format!("allowed range is [{MIN_RAMP_S:e}, {MAX_RAMP_S}] s"),
-            Self::ModDepth => "allowed range is [0, 1) (relative)".to_string(),
-            Self::ModOmega => {
-                format!("allowed range is (0, {MAX_MOD_OMEGA_RAD_PER_S}] rad/s")
-            }
-        }
+        self.field().allowed()
     }
 
     /// Reads a value from text: a finite number in range, or why not ("not a number; …",
     /// "not finite; …", "out of range; …", naming the range).
-    pub fn parse_value(self, text: &str) -> Result<f64, String> {
-        let what = self.allowed();
-        let v = parse_finite(text, &what)?;
-        if self.contains(v) {
-            Ok(v)
-        } else {
-            Err(format!("out of range; {what}"))
-        }
+    pub fn parse_value(self, text: &str) -> Result<f64, ValueError> {
+        self.field().parse(text)
     }
 }
 
@@ -640,6 +627,7 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
+    use crate::physics::ParamField;
 
     #[test]
     fn the_support_angle_is_the_integral_of_the_speed() {

@@ -16,36 +16,28 @@ use std::fmt;
 
 use super::coefficients::sin_cos_deg;
 use super::integrators::adaptive::{AdaptiveError, AdaptiveOptions, Dop853Solver, OdeSystem};
-use super::{Coefficients, ParamField, Params, Range, parse_in_range};
+use super::fields::{self, ValueError};
+use super::{Coefficients, ParamField, Params, Range};
 
-/// The allowed range of J2 [kg m²]. J2 = 0 (a massless support) is allowed: the support
-/// then turns with the disc's own inertia about the vertical, K = Jzz ≥ m r²/4 > 0. The
-/// upper end is far beyond every disc of the allowed parameters that the free support is
-/// meant to show; the driven support (`support: driven`) is the limit J2 → ∞.
-pub const J2_RANGE_KG_M2: Range = Range {
-    min: 0.0,
-    max: 1.0e6,
-};
+/// The allowed range of J2 [kg m²] ([`fields::J2`]).
+pub const J2_RANGE_KG_M2: Range = fields::J2.range();
 
 /// The default J2 [kg m²]: comparable to the default disc's own Jzz (0.006 kg m² for
 /// m = 1 kg, r = 0.12 m), so that the support visibly answers the disc.
 pub const DEFAULT_J2_KG_M2: f64 = 0.01;
 
 /// The unit of J2, for messages.
-pub const J2_UNIT: &str = "kg m²";
+pub const J2_UNIT: &str = fields::J2.unit;
 
 /// "allowed range is [0, 1000000] kg m²": the wording every front end uses for J2.
 pub fn j2_allowed() -> String {
-    format!(
-        "allowed range is [{}, {}] {J2_UNIT}",
-        J2_RANGE_KG_M2.min, J2_RANGE_KG_M2.max
-    )
+    fields::J2.allowed()
 }
 
 /// Reads J2 from text (a command-line flag, a link): a finite number in [`J2_RANGE_KG_M2`],
 /// or why not, in the words of [`parse_in_range`].
-pub fn parse_j2(text: &str) -> Result<f64, String> {
-    parse_in_range(text, J2_RANGE_KG_M2.min, J2_RANGE_KG_M2.max, J2_UNIT)
+pub fn parse_j2(text: &str) -> Result<f64, ValueError> {
+    fields::J2.parse(text)
 }
 
 /// How the support moves: at the constant rate ω2 (physics.md §2), or freely (§7).

@@ -6,6 +6,7 @@
 pub mod coefficients;
 pub mod drive;
 pub mod equilibria;
+pub mod fields;
 pub mod free_support;
 pub mod geometry;
 pub mod integrators;

@@ -4,6 +4,8 @@
 
 use std::fmt;
 
+use super::fields::{self, Field, ValueError};
+
 /// The physical parameters, in SI units, validated on construction.
 ///
 /// The fields are private so that every `Params` in the program has been checked:
@@ -91,51 +93,44 @@ impl ParamField {
 
     /// SI unit of the field.
     pub fn unit(self) -> &'static str {
+        self.field().unit
+    }
+
+    /// The field's row in the state's table ([`super::fields`]): its names, unit, range.
+    pub fn field(self) -> Field {
         match self {
-            Self::E | Self::R | Self::A | Self::X0 => "m",
-            Self::Beta => "deg",
-            Self::Omega2 => "rad/s",
-            Self::G => "m/s²",
-            Self::M => "kg",
+            Self::E => fields::E,
+            Self::R => fields::R,
+            Self::Beta => fields::BETA_DEG,
+            Self::A => fields::A,
+            Self::Omega2 => fields::OMEGA2,
+            Self::G => fields::G,
+            Self::M => fields::M,
+            Self::X0 => fields::X0,
         }
     }
 
     /// The allowed range. Bounds are generous but finite, so that every coefficient derived
     /// from a valid `Params` is finite (no overflow of ω2², no underflow of r²).
     pub fn range(self) -> Range {
-        let (min, max) = match self {
-            Self::E => (0.0, 1.0e3),
-            Self::R => (1.0e-6, 1.0e3),
-            Self::Beta => (0.0, 90.0),
-            Self::A | Self::X0 => (-1.0e3, 1.0e3),
-            Self::Omega2 => (-1.0e4, 1.0e4),
-            Self::G => (0.0, 1.0e3),
-            Self::M => (1.0e-9, 1.0e9),
-        };
-        Range { min, max }
+        self.field().range()
     }
 
     /// "allowed range is [min, max] unit": the wording every front end uses for this field.
     pub fn allowed(self) -> String {
-        let Range { min, max } = self.range();
-        format!("allowed range is [{min}, {max}] {}", self.unit())
+        self.field().allowed()
     }
 
     /// Reads a value of this field from text (a command-line flag, a link): a finite number
-    /// in its range, or why not (see [`parse_in_range`]).
-    pub fn parse_value(self, text: &str) -> Result<f64, String> {
-        let Range { min, max } = self.range();
-        parse_in_range(text, min, max, self.unit())
+    /// in its range, or why not ([`Field::parse`]).
+    pub fn parse_value(self, text: &str) -> Result<f64, ValueError> {
+        self.field().parse(text)
     }
 
     /// Checks a number for this field (a value that is already a number, such as JSON's):
     /// itself where finite and in range, else why not, in the words of [`Self::parse_value`].
-    pub fn validate(self, value: f64) -> Result<f64, String> {
-        match check(self, value) {
-            Ok(()) => Ok(value),
-            Err(_) if !value.is_finite() => Err(format!("not finite; {}", self.allowed())),
-            Err(_) => Err(format!("out of range; {}", self.allowed())),
-        }
+    pub fn validate(self, value: f64) -> Result<f64, ValueError> {
+        self.field().check(value)
     }
 }
 
