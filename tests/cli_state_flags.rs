@@ -10,14 +10,7 @@ mod common;
 use common::cli::{refused, run};
 
 const SUPPORT: [&str; 4] = ["--support", "free", "--j2", "0.02"];
-const RAMP: [&str; 6] = [
-    "--drive",
-    "ramp",
-    "--omega2-end",
-    "50",
-    "--ramp-s",
-    "10",
-];
+const RAMP: [&str; 6] = ["--drive", "ramp", "--omega2-end", "50", "--ramp-s", "10"];
 
 /// The command with `flags` before the subcommand, and with them after it: the same bytes on
 /// stdout and stderr and the same exit status. Returns the exit status.
@@ -36,7 +29,15 @@ fn same_before_and_after(subcommand: &[&str], flags: &[&str]) -> Option<i32> {
 }
 
 const SIMULATE: [&str; 9] = [
-    "simulate", "--phi0", "0.5", "--dphi0", "0", "--t-end", "1", "--samples", "3",
+    "simulate",
+    "--phi0",
+    "0.5",
+    "--dphi0",
+    "0",
+    "--t-end",
+    "1",
+    "--samples",
+    "3",
 ];
 const REACTIONS: [&str; 5] = ["reactions", "--phi", "0.5", "--dphi", "2"];
 
@@ -47,11 +48,21 @@ fn the_support_is_taken_before_and_after_the_subcommand() {
     assert_eq!(same_before_and_after(&REACTIONS, &SUPPORT), Some(0));
     // Before the subcommand it is the free support's output, not the driven one's.
     let free = run(&[
-        "--support", "free", "simulate", "--phi0", "0.5", "--dphi0", "0", "--t-end", "1",
-        "--samples", "3",
+        "--support",
+        "free",
+        "simulate",
+        "--phi0",
+        "0.5",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "1",
+        "--samples",
+        "3",
     ]);
     assert!(free.status.success());
-    assert!(String::from_utf8_lossy(&free.stdout).contains("\"support\":\"free\""));
+    let v: serde_json::Value = serde_json::from_slice(&free.stdout).unwrap();
+    assert_eq!(v["support"], "free");
     // `figure`'s SVG refuses the free support the same way wherever it is written.
     let figure = ["figure", "phase-plane", "--out", "never-written.svg"];
     assert_eq!(same_before_and_after(&figure, &SUPPORT), Some(2));
@@ -64,19 +75,50 @@ fn the_programme_is_taken_before_and_after_the_subcommand() {
     reactions.extend(["--t", "5"]);
     assert_eq!(same_before_and_after(&reactions, &RAMP), Some(0));
     let ramped = run(&[
-        "--drive", "ramp", "--omega2-end", "50", "--ramp-s", "10", "simulate", "--phi0", "0.5",
-        "--dphi0", "0", "--t-end", "1", "--samples", "3",
+        "--drive",
+        "ramp",
+        "--omega2-end",
+        "50",
+        "--ramp-s",
+        "10",
+        "simulate",
+        "--phi0",
+        "0.5",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "1",
+        "--samples",
+        "3",
     ]);
     assert!(ramped.status.success());
-    assert!(String::from_utf8_lossy(&ramped.stdout).contains("\"drive\""));
+    let v: serde_json::Value = serde_json::from_slice(&ramped.stdout).unwrap();
+    assert_eq!(v["drive"]["kind"], "ramp");
     let figure = ["figure", "phase-plane", "--out", "never-written.svg"];
     assert_eq!(same_before_and_after(&figure, &RAMP), Some(2));
     // The programme's numbers alone, split around the subcommand.
     let split = run(&[
-        "--drive", "ramp", "simulate", "--omega2-end", "50", "--phi0", "0.5", "--dphi0", "0",
-        "--t-end", "1", "--samples", "3", "--ramp-s", "10",
+        "--drive",
+        "ramp",
+        "simulate",
+        "--omega2-end",
+        "50",
+        "--phi0",
+        "0.5",
+        "--dphi0",
+        "0",
+        "--t-end",
+        "1",
+        "--samples",
+        "3",
+        "--ramp-s",
+        "10",
     ]);
-    assert!(split.status.success(), "{}", String::from_utf8_lossy(&split.stderr));
+    assert!(
+        split.status.success(),
+        "{}",
+        String::from_utf8_lossy(&split.stderr)
+    );
 }
 
 #[test]
@@ -84,24 +126,57 @@ fn a_state_flag_where_it_does_not_apply_is_refused_naming_it() {
     let cases: [(&[&str], &str); 9] = [
         (&["presets", "--support", "free"], "'--support'"),
         (&["--support", "free", "presets"], "'--support'"),
-        (&["period", "--phi0", "1", "--dphi0", "0", "--j2", "1"], "'--j2'"),
+        (
+            &["period", "--phi0", "1", "--dphi0", "0", "--j2", "1"],
+            "'--j2'",
+        ),
         (&["--drive", "ramp", "presets"], "'--drive'"),
         (
-            &["bifurcation", "--param", "omega2", "--from", "1", "--to", "2", "--ramp-s", "1"],
+            &[
+                "bifurcation",
+                "--param",
+                "omega2",
+                "--from",
+                "1",
+                "--to",
+                "2",
+                "--ramp-s",
+                "1",
+            ],
             "'--ramp-s'",
         ),
         (&["--omega2-end", "5", "period-energy"], "'--omega2-end'"),
         (&["--mod-depth", "0.1", "presets"], "'--mod-depth'"),
-        (&["snapshot", "--out", "never-written.png", "--support", "free"], "'--support'"),
         (
-            &["poincare", "--mod-depth", "0.1", "--mod-omega", "5", "--drive", "modulated"],
+            &[
+                "snapshot",
+                "--out",
+                "never-written.png",
+                "--support",
+                "free",
+            ],
+            "'--support'",
+        ),
+        (
+            &[
+                "poincare",
+                "--mod-depth",
+                "0.1",
+                "--mod-omega",
+                "5",
+                "--drive",
+                "modulated",
+            ],
             "'--drive'",
         ),
     ];
     for (args, flag) in cases {
         let err = refused(args);
         assert!(err.contains(flag), "{args:?}: {err}");
-        assert!(err.starts_with("error: unexpected argument"), "{args:?}: {err}");
+        assert!(
+            err.starts_with("error: unexpected argument"),
+            "{args:?}: {err}"
+        );
     }
     // The app (no subcommand) takes the parameters only.
     let err = refused(&["--support", "free"]);
@@ -110,13 +185,29 @@ fn a_state_flag_where_it_does_not_apply_is_refused_naming_it() {
 
 #[test]
 fn an_error_quotes_the_number_as_typed() {
-    let err = refused(&["bifurcation", "--param", "omega2", "--from", "30", "--to", "1e300"]);
+    let err = refused(&[
+        "bifurcation",
+        "--param",
+        "omega2",
+        "--from",
+        "30",
+        "--to",
+        "1e300",
+    ]);
     assert!(
         err.contains("'1e300'") && err.contains("[-10000, 10000] rad/s"),
         "{err}"
     );
     assert!(!err.contains("000000000000000"), "{err}");
-    let err = refused(&["bifurcation", "--param", "a", "--from", "1e-1", "--to", "1e-2"]);
+    let err = refused(&[
+        "bifurcation",
+        "--param",
+        "a",
+        "--from",
+        "1e-1",
+        "--to",
+        "1e-2",
+    ]);
     assert!(
         err.contains("'1e-2'") && err.contains("--from (1e-1)"),
         "{err}"

@@ -643,8 +643,9 @@ proptest! {
     }
 }
 
-/// A link's and `set()`'s warnings quote a number as it was typed (`1e300`, not its 301
-/// digits), with the allowed range.
+/// A link's and `set()`'s warnings quote a number as it was typed (`1e300`; `set()` as its
+/// JSON text, `1e+300`, as the page's `JSON.stringify` writes it), not its 301 digits, with
+/// the allowed range.
 #[test]
 fn a_warning_quotes_the_number_as_typed() {
     let (_, warnings) = parse_query("omega2=1e300&j2=1e300&support=free", &Settings::default());
@@ -664,12 +665,12 @@ fn a_warning_quotes_the_number_as_typed() {
     }));
     let text = warnings.joined();
     assert!(
-        text.contains("set: params.omega2 = 1e300 ignored")
+        text.contains("set: params.omega2 = 1e+300 ignored")
             && text.contains("[-10000, 10000] rad/s"),
         "{text}"
     );
     assert!(
-        text.contains("set: j2 = 1e300 ignored") && text.contains("[0, 1000000] kg m²"),
+        text.contains("set: j2 = 1e+300 ignored") && text.contains("[0, 1000000] kg m²"),
         "{text}"
     );
     assert!(!text.contains("000000000000000"), "{text}");

@@ -18,8 +18,8 @@
 
 use std::collections::HashMap;
 
-use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
 use crate::physics::fields;
+use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
 use crate::physics::{
     Coefficients, NamedPreset, ParamField, Params, PhasePortrait, Preset, State, parse_finite,
 };
@@ -174,7 +174,9 @@ impl Query {
 
     /// The value of the last copy of `key`.
     fn get(&self, key: &str) -> Option<&str> {
-        self.last.get(key).map(|&index| self.pairs[index].1.as_str())
+        self.last
+            .get(key)
+            .map(|&index| self.pairs[index].1.as_str())
     }
 
     /// Each key's last copy, in the order of the query.
@@ -220,7 +222,13 @@ fn read_params(query: &Query, warnings: &mut Warnings) -> (Params, bool, Option<
     match (query.get("beta_rad"), query.get(ParamField::Beta.name())) {
         (Some(text), None) => {
             let read = fields::beta_rad().parse(text).map(f64::to_degrees);
-            params_set |= apply(&mut params, ParamField::Beta, ("beta_rad", text), read, warnings);
+            params_set |= apply(
+                &mut params,
+                ParamField::Beta,
+                ("beta_rad", text),
+                read,
+                warnings,
+            );
         }
         (Some(text), Some(_)) => warnings
             .push_with(|| format!("beta_rad={} ignored: beta_deg is given too", quote(text))),

@@ -106,7 +106,9 @@ fn read_support(object: &Map<String, Value>, warnings: &mut Warnings) -> Support
         Some(Value::String(s)) if s == "free" => {
             let checked = match j2 {
                 None => Ok(DEFAULT_J2_KG_M2),
-                Some(v) => fields::J2.check_number(v.as_f64()).map_err(|e| e.to_string()),
+                Some(v) => fields::J2
+                    .check_number(v.as_f64())
+                    .map_err(|e| e.to_string()),
             };
             let j2_kg_m2 = checked.unwrap_or_else(|why| {
                 ignored(warnings, "j2_kg_m2", j2, &why);

@@ -603,9 +603,8 @@ impl SetCommand {
             };
             match field.field().check_number(x.as_f64()) {
                 Ok(x) => self.fields.push((field, x)),
-                Err(why) => warnings.push_with(|| {
-                    format!("set: params.{name} = {} ignored: {why}", quote_json(x))
-                }),
+                Err(why) => warnings
+                    .push_with(|| format!("set: params.{name} = {} ignored: {why}", quote_json(x))),
             }
         }
     }

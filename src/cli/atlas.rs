@@ -120,9 +120,8 @@ pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageEr
     let rows_per_block = ROWS_PER_BLOCK.max(crate::physics::parallel::available_threads());
     let mut cells = Vec::with_capacity(xs.len() * ys.len());
     for rows in ys.chunks(rows_per_block) {
-        let block = atlas_parallel(params, args.x, &xs, args.y, rows).map_err(|e| {
-            UsageError::invalid_for(flag_of(e.field, true), e)
-        })?;
+        let block = atlas_parallel(params, args.x, &xs, args.y, rows)
+            .map_err(|e| UsageError::invalid_for(flag_of(e.field, true), e))?;
         progress.inc(block.len() as u64);
         cells.extend(block);
     }

@@ -10,10 +10,10 @@ use serde::Serialize;
 use super::UsageError;
 use super::args::{DEFAULT_DRIVEN_TOL, Format, Method, SimulateArgs};
 use super::output::StepChoice;
+use crate::physics::fields::{Typed, ValueError};
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_driven_symplectic_samples, integrate_samples, step_size,
 };
-use crate::physics::fields::{Typed, ValueError};
 use crate::physics::{Drive, DriveField, DrivenCoefficients, Params, State};
 use crate::sim::DT_S as LIVE_TICK_S;
 
@@ -133,9 +133,7 @@ impl DriveArgs {
 
 /// The driven equation, or the flag of the number that is out of range.
 pub(super) fn driven(params: &Params, drive: Drive) -> Result<DrivenCoefficients, UsageError> {
-    DrivenCoefficients::new(params, drive).map_err(|e| {
-        UsageError::invalid_for(flag_of(e.field), e)
-    })
+    DrivenCoefficients::new(params, drive).map_err(|e| UsageError::invalid_for(flag_of(e.field), e))
 }
 
 #[derive(Serialize)]
@@ -249,11 +247,7 @@ fn chosen_step_cause(d: &DrivenCoefficients, drive: Drive, y0: State) -> String 
 /// The fixed step under a programme: `--dt` where given (refused beyond the largest accepted
 /// step, h ω ≤ 1 with ω from the stiffness over the whole programme and the programme's own
 /// rate), else 1 ms split into the sub-steps the live simulation takes for this orbit.
-fn driven_step_s(
-    d: &DrivenCoefficients,
-    y0: State,
-    dt: Option<&Typed>,
-) -> Result<f64, UsageError> {
+fn driven_step_s(d: &DrivenCoefficients, y0: State, dt: Option<&Typed>) -> Result<f64, UsageError> {
     match dt {
         Some(given) => match step_size::largest_accepted_driven_step_s(d) {
             Some(largest) if given.value > largest => Err(UsageError::invalid_value(

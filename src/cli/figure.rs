@@ -202,7 +202,8 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     let starts = starts_of(params, args, view, format)?;
     // The place is checked before any work (an unwritable directory is bad input): the
     // temporary file beside the target, removed again if anything below fails.
-    let file = AtomicFile::create(out).map_err(|e| bad_out(out, format!("cannot write there ({e})")))?;
+    let file =
+        AtomicFile::create(out).map_err(|e| bad_out(out, format!("cannot write there ({e})")))?;
     if format == Format::Png {
         let picture = AppPicture {
             settings: Settings {
@@ -424,12 +425,14 @@ fn starts_of(
 }
 
 /// The app's pixels (`--out FILE.png`), written to `file`.
-fn png(picture: &AppPicture, args: &FigureArgs, mut file: AtomicFile) -> Result<String, UsageError> {
+fn png(
+    picture: &AppPicture,
+    args: &FigureArgs,
+    mut file: AtomicFile,
+) -> Result<String, UsageError> {
     let out = &args.out;
     let [w, h] = picture.size_px();
-    let pixels = offscreen::render(picture).map_err(|e| {
-        UsageError::cannot_render(e)
-    })?;
+    let pixels = offscreen::render(picture).map_err(|e| UsageError::cannot_render(e))?;
     let image = image::RgbaImage::from_raw(w, h, pixels)
         .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
     let mut png = Vec::new();
@@ -512,8 +515,7 @@ fn svg_or_csv(
 
 /// What `figure` prints: one JSON line.
 fn json_line(out: &FigureOut) -> Result<String, UsageError> {
-    let mut line = serde_json::to_string(out)
-        .map_err(UsageError::unformattable)?;
+    let mut line = serde_json::to_string(out).map_err(UsageError::unformattable)?;
     line.push('\n');
     Ok(line)
 }

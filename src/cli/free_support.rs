@@ -9,6 +9,7 @@ use serde::Serialize;
 use super::UsageError;
 use super::args::{Format, Method, SimulateArgs};
 use super::output::{StepChoice, json};
+use crate::physics::fields::{self, ValueError};
 use crate::physics::free_support::{
     DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
     invariant_drift, j2_allowed, parse_j2,
@@ -16,7 +17,6 @@ use crate::physics::free_support::{
 use crate::physics::integrators::{
     AdaptiveOptions, free_substeps_per_tick, integrate_free_symplectic_samples,
 };
-use crate::physics::fields::{self, ValueError};
 use crate::physics::reduced::ReducedSystem;
 use crate::physics::{Drive, EquilibriumKind, Params};
 use crate::sim::DT_S as LIVE_TICK_S;
@@ -67,8 +67,7 @@ impl SupportArgs {
 }
 
 fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageError> {
-    FreeSupport::new(*params, j2_kg_m2)
-        .map_err(|e| UsageError::invalid_for("--j2", e))
+    FreeSupport::new(*params, j2_kg_m2).map_err(|e| UsageError::invalid_for("--j2", e))
 }
 
 /// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined

@@ -20,8 +20,8 @@ use std::ffi::OsString;
 use std::fmt;
 use std::io::Write;
 
-use clap::{CommandFactory, FromArgMatches};
 use clap::error::ErrorKind;
+use clap::{CommandFactory, FromArgMatches};
 
 pub use args::{Cli, Command, Format, Method, ParamArgs};
 pub use figure::{FigureArgs, InitialConditions, MAX_FIGURE_T_S, run_for};
@@ -52,7 +52,9 @@ impl UsageError {
     /// "error: invalid value 'GIVEN' for 'FLAG': WHY", the value quoted as typed (`flag` with
     /// its value name, `--to <Y>`, as clap writes it).
     pub fn invalid_value(flag: &str, given: &str, why: &str) -> Self {
-        Self(format!("error: invalid value '{given}' for '{flag}': {why}"))
+        Self(format!(
+            "error: invalid value '{given}' for '{flag}': {why}"
+        ))
     }
 
     /// "error: invalid value for 'FLAG': ERROR": a value refused once combined with others

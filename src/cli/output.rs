@@ -112,8 +112,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
 }
 
 pub(super) fn json(value: &impl Serialize) -> Result<String, UsageError> {
-    let mut text = serde_json::to_string_pretty(value)
-        .map_err(UsageError::unformattable)?;
+    let mut text = serde_json::to_string_pretty(value).map_err(UsageError::unformattable)?;
     text.push('\n');
     Ok(text)
 }
@@ -260,9 +259,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
     let y = State::new(args.state.phi, args.state.dphi);
     let drive = args.drive.resolve()?;
     let support = args.support.resolve()?;
-    let refuse = |flag: &str, why: &str| {
-        Err(UsageError::unexpected(flag, why))
-    };
+    let refuse = |flag: &str, why: &str| Err(UsageError::unexpected(flag, why));
     let (r, rates) = match support {
         Support::Driven => {
             if args.dphi2.is_some() {

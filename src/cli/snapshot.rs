@@ -46,9 +46,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     // temporary file beside the target. Dropped on any error below, it removes itself.
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
-    let no_gpu = |e: String| {
-        UsageError::cannot_render(e)
-    };
+    let no_gpu = |e: String| UsageError::cannot_render(e);
     let drive = args.drive.resolve()?;
     if !drive.is_constant() {
         if args.view == View::Scene {

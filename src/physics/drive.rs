@@ -841,7 +841,10 @@ mod tests {
             assert!(err.to_string().contains("allowed range"), "{err}");
         }
         assert_eq!(
-            DriveField::ModDepth.parse_value("1").unwrap_err(),
+            DriveField::ModDepth
+                .parse_value("1")
+                .unwrap_err()
+                .to_string(),
             "out of range; allowed range is [0, 1) (relative)"
         );
         assert_eq!(DriveField::RampDuration.parse_value("1e4"), Ok(1e4));

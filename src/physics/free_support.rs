@@ -15,8 +15,8 @@
 use std::fmt;
 
 use super::coefficients::sin_cos_deg;
-use super::integrators::adaptive::{AdaptiveError, AdaptiveOptions, Dop853Solver, OdeSystem};
 use super::fields::{self, ValueError};
+use super::integrators::adaptive::{AdaptiveError, AdaptiveOptions, Dop853Solver, OdeSystem};
 use super::{Coefficients, ParamField, Params, Range};
 
 /// The allowed range of J2 [kg m²] ([`fields::J2`]).
