@@ -198,7 +198,11 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     }
     let view = plot_view(cli_view, format, out)?;
     check_size(args, format)?;
-    let (support, drive, poincare_counts) = check_flags(params, args, view, format)?;
+    let Checked {
+        support,
+        drive,
+        poincare_counts,
+    } = check_flags(params, args, view, format)?;
     let starts = starts_of(params, args, view, format)?;
     // The place is checked before any work (an unwritable directory is bad input): the
     // temporary file beside the target, removed again if anything below fails.
@@ -312,7 +316,7 @@ fn check_flags(
     args: &FigureArgs,
     view: FigureView,
     format: Format,
-) -> Result<(Support, Drive, Option<(usize, u64)>), UsageError> {
+) -> Result<Checked, UsageError> {
     let cli_view = args.view;
     let plot = matches!(cli_view, CliView::Plot(_));
     let only = |flag: &str, given: bool, applies: bool, to: &str| {
@@ -384,7 +388,19 @@ fn check_flags(
     } else {
         None
     };
-    Ok((support, drive, poincare_counts))
+    Ok(Checked {
+        support,
+        drive,
+        poincare_counts,
+    })
+}
+
+/// What [`check_flags`] finds the flags ask for.
+struct Checked {
+    support: Support,
+    drive: Drive,
+    /// The view poincare's starts and periods.
+    poincare_counts: Option<(usize, u64)>,
 }
 
 /// The trajectories' starts (`--ic`, else the showcase ones), with `--trajectory` among them
@@ -432,7 +448,7 @@ fn png(
 ) -> Result<String, UsageError> {
     let out = &args.out;
     let [w, h] = picture.size_px();
-    let pixels = offscreen::render(picture).map_err(|e| UsageError::cannot_render(e))?;
+    let pixels = offscreen::render(picture).map_err(UsageError::cannot_render)?;
     let image = image::RgbaImage::from_raw(w, h, pixels)
         .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
     let mut png = Vec::new();
