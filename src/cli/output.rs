@@ -6,6 +6,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{Command, Format, MAX_SYMPLECTIC_STEPS, Method, SimulateArgs};
+use crate::physics::fields::Typed;
 use crate::physics::free_support::Support;
 use crate::physics::integrators::{
     AdaptiveOptions, Sample, integrate_samples, integrate_symplectic_samples, step_size,
@@ -113,8 +114,7 @@ pub(super) fn execute(command: &Command, params: &Params) -> Result<String, Usag
 }
 
 pub(super) fn json(value: &impl Serialize) -> Result<String, UsageError> {
-    let mut text = serde_json::to_string_pretty(value)
-        .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    let mut text = serde_json::to_string_pretty(value).map_err(UsageError::unformattable)?;
     text.push('\n');
     Ok(text)
 }
@@ -170,10 +170,10 @@ fn simulate(params: &Params, args: &SimulateArgs) -> Result<String, UsageError> 
                 AdaptiveOptions::with_tolerance(args.tol.unwrap_or(super::args::DEFAULT_TOL)),
                 &mut samples,
             )
-            .map_err(|e| UsageError(format!("error: integration failed ({e}); try a larger '--tol' (allowed range is [1e-14, 0.01])")))?;
+            .map_err(UsageError::integration_failed)?;
         }
         Method::Symplectic => {
-            let dt = fixed_step_s(&Motion::constant(params), y0, args.dt)?;
+            let dt = fixed_step_s(&Motion::constant(params), y0, args.dt.as_ref())?;
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
                 None => StepChoice::Chosen(
@@ -213,25 +213,31 @@ fn simulate(params: &Params, args: &SimulateArgs) -> Result<String, UsageError> 
 }
 
 /// The fixed step of a symplectic run under `motion` from the disc's `y0`, for every motion:
-/// `dt` (`--dt`) where given, refused beyond the largest step the motion accepts (h ω ≤ 1 for
-/// the driven support, `Motion::largest_accepted_step_s`; the free support's implicit scheme
-/// has no such bound), else the live simulation's: 1 ms split into the equal sub-steps of
-/// `Motion::substeps_per_tick` for this orbit.
-pub(super) fn fixed_step_s(motion: &Motion, y0: State, dt: Option<f64>) -> Result<f64, UsageError> {
-    let Some(dt) = dt else {
+/// `dt` (`--dt`, as typed) where given, refused beyond the largest step the motion accepts
+/// (h ω ≤ 1 for the driven support, `Motion::largest_accepted_step_s`; the free support's
+/// implicit scheme has no such bound), else the live simulation's: 1 ms split into the equal
+/// sub-steps of `Motion::substeps_per_tick` for this orbit.
+pub(super) fn fixed_step_s(
+    motion: &Motion,
+    y0: State,
+    dt: Option<&Typed>,
+) -> Result<f64, UsageError> {
+    let Some(given) = dt else {
         let n = motion.substeps_per_tick(y0, LIVE_TICK_S);
         return Ok(LIVE_TICK_S / f64::from(n));
     };
+    let dt = given.value;
+    let too_large = |why: String| Err(UsageError::invalid_value("--dt <S>", &given.text, &why));
     match (motion.largest_accepted_step_s(), motion.kind()) {
-        (Some(largest), MotionKind::Constant(c)) if dt > largest => Err(UsageError(format!(
-            "error: invalid value '{dt}' for '--dt <S>': too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
+        (Some(largest), MotionKind::Constant(c)) if dt > largest => too_large(format!(
+            "too large for these parameters (h·ω = {:.3}, ω = √max|V''| = {:.6e} rad/s; beyond h·ω = 1 the energy error exceeds 1 % and the motion becomes wrong); the largest step accepted here is {largest:.6e} s",
             dt * step_size::stiffness_bound(c).sqrt(),
             step_size::stiffness_bound(c).sqrt(),
-        ))),
-        (Some(largest), _) if dt > largest => Err(UsageError(format!(
-            "error: invalid value '{dt}' for '--dt <S>': too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
+        )),
+        (Some(largest), _) if dt > largest => too_large(format!(
+            "too large for these parameters and this drive (h·ω = {:.3}; ω from the stiffness over the whole programme and the programme's rate); the largest step accepted here is {largest:.6e} s",
             dt * 1.0 / largest
-        ))),
+        )),
         _ => Ok(dt),
     }
 }
@@ -262,11 +268,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
     let y = State::new(args.state.phi, args.state.dphi);
     let drive = args.drive.resolve()?;
     let support = args.support.resolve()?;
-    let refuse = |flag: &str, why: &str| {
-        Err(UsageError(format!(
-            "error: unexpected argument '{flag}': {why}"
-        )))
-    };
+    let refuse = |flag: &str, why: &str| Err(UsageError::unexpected(flag, why));
     let (r, rates) = match support {
         Support::Driven => {
             if args.dphi2.is_some() {
@@ -298,7 +300,7 @@ fn reactions(params: &Params, args: &super::args::ReactionsArgs) -> Result<Strin
                 return refuse("--t", "a free support has no programme");
             }
             let free = FreeSupport::new(*params, j2_kg_m2)
-                .map_err(|e| UsageError(format!("error: invalid value for '--j2': {e}")))?;
+                .map_err(|e| UsageError::invalid_for("--j2", e))?;
             let w2 = args.dphi2.unwrap_or(params.omega2_rad_per_s());
             let state = FreeState::new(y.phi_rad, 0.0, y.dphi_rad_per_s, w2);
             let (_, ddphi2) = free.accelerations(&state);
@@ -356,10 +358,7 @@ pub(super) fn check_finite(samples: &[Sample]) -> Result<(), UsageError> {
     if let Some(bad) = samples.iter().find(|s| {
         !(s.state.phi_rad.is_finite() && s.state.dphi_rad_per_s.is_finite() && s.energy.is_finite())
     }) {
-        return Err(UsageError(format!(
-            "error: the integration diverged at t = {} s; lower '--dt' (allowed range is [1e-07, 0.1] s)",
-            bad.t_s
-        )));
+        return Err(UsageError::diverged(bad.t_s));
     }
     Ok(())
 }

@@ -33,10 +33,7 @@ struct SnapshotOut {
 pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, UsageError> {
     let out = &args.out;
     let bad_out = |why: String| {
-        UsageError(format!(
-            "error: invalid value '{}' for '--out <FILE.png>': {why}",
-            out.display()
-        ))
+        UsageError::invalid_value("--out <FILE.png>", &out.display().to_string(), &why)
     };
     let is_png = out
         .extension()
@@ -49,11 +46,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     // temporary file beside the target. Dropped on any error below, it removes itself.
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(format!("cannot write there ({e})")))?;
-    let no_gpu = |e: String| {
-        UsageError(format!(
-            "error: cannot render: {e} (install a Vulkan driver, e.g. mesa-vulkan-drivers)"
-        ))
-    };
+    let no_gpu = |e: String| UsageError::cannot_render(e);
     let drive = args.drive.resolve()?;
     if !drive.is_constant() {
         if args.view == View::Scene {
@@ -86,7 +79,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
         width: w,
         height: h,
     })
-    .map_err(|e| UsageError(format!("error: could not format the output: {e}")))?;
+    .map_err(UsageError::unformattable)?;
     text.push('\n');
     Ok(text)
 }

@@ -18,24 +18,7 @@ pub struct Coefficients {
     pub k_a: f64,
 }
 
-/// A state (φ, φ') of the one degree of freedom.
-#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct State {
-    /// Rotation angle φ of the disc about its shaft [rad] (φ = 0: C straight below the shaft).
-    pub phi_rad: f64,
-    /// Angular rate φ' [rad/s].
-    pub dphi_rad_per_s: f64,
-}
-
-impl State {
-    /// A state from φ [rad] and φ' [rad/s].
-    pub fn new(phi_rad: f64, dphi_rad_per_s: f64) -> Self {
-        Self {
-            phi_rad,
-            dphi_rad_per_s,
-        }
-    }
-}
+pub use super::state::State;
 
 /// Relative size below which k_c counts as zero: |k_c| ≤ 1e-12 (|k_g| + |k_c| + |k_a|).
 /// At tan β = r/(2e) rounding leaves k_c ~ 1e-15 of the others; λ = 10¹⁵ would be noise.

@@ -14,21 +14,9 @@ use std::f64::consts::TAU;
 use std::fmt;
 
 use super::coefficients::ShapeFactors;
-use super::{Coefficients, ParamField, Params, State, parse_finite};
-
-/// Longest ramp [s].
-pub const MAX_RAMP_S: f64 = 1.0e4;
-/// Shortest ramp [s]: 10 ns. A ramp of T seconds has ω2' up to 1.5 |ω2_end − ω2| / T, so both
-/// integrators must resolve the time T. DOP853 lands on T and steps within it, and resolves
-/// it far below this (the motion converges to the impulse limit as T → 0: φ(1 s) of the
-/// default disc ramped to 50 rad/s differs by 2.6e-8 rad between T = 1e-8 s and 1e-10 s), but
-/// its step underflows between T = 1e-150 and 1e-200 s ("step size too small" at 1e-300).
-/// The live fixed step resolves it with h·π/T ≤ 0.1, i.e. 3.1e6 sub-steps a 1 ms tick at
-/// T = 1e-8 s (a tick spread over some 30 frames, `sim::MAX_SUBSTEPS_PER_FRAME`), and could
-/// not below 7.3e-12 s (more than u32::MAX sub-steps a tick).
-pub const MIN_RAMP_S: f64 = 1.0e-8;
-/// Largest modulation frequency Ω [rad/s].
-pub const MAX_MOD_OMEGA_RAD_PER_S: f64 = 1.0e4;
+use super::fields::{self, Field, ValueError};
+pub use super::fields::{MAX_MOD_OMEGA_RAD_PER_S, MAX_RAMP_S, MIN_RAMP_S};
+use super::{Coefficients, Params, State};
 
 /// How the support speed ω2(t) runs, starting from the parameters' ω2 at t = 0.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -41,7 +29,7 @@ pub enum Drive {
     /// ramp (ω2' = (ω2_end − ω2) 6u(1 − u)/T is continuous and zero at both ends; ω2'' jumps
     /// at t = 0 and t = T).
     Ramp {
-        /// Final speed ω2_end [rad/s], in the range of [`ParamField::Omega2`].
+        /// Final speed ω2_end [rad/s], in the range of [`super::ParamField::Omega2`].
         omega2_end_rad_per_s: f64,
         /// Duration T [s], in [[`MIN_RAMP_S`], [`MAX_RAMP_S`]].
         duration_s: f64,
@@ -79,44 +67,30 @@ impl DriveField {
         }
     }
 
+    /// The number's row in the state's table ([`super::fields`]).
+    pub fn field(self) -> Field {
+        match self {
+            Self::Omega2End => fields::OMEGA2_END,
+            Self::RampDuration => fields::RAMP_S,
+            Self::ModDepth => fields::MOD_DEPTH,
+            Self::ModOmega => fields::MOD_OMEGA,
+        }
+    }
+
     /// Whether `value` is allowed (finite and in range).
     pub fn contains(self, value: f64) -> bool {
-        if !value.is_finite() {
-            return false;
-        }
-        match self {
-            Self::Omega2End => {
-                let r = ParamField::Omega2.range();
-                (r.min..=r.max).contains(&value)
-            }
-            Self::RampDuration => (MIN_RAMP_S..=MAX_RAMP_S).contains(&value),
-            Self::ModDepth => (0.0..1.0).contains(&value),
-            Self::ModOmega => value > 0.0 && value <= MAX_MOD_OMEGA_RAD_PER_S,
-        }
+        self.field().contains(value)
     }
 
     /// "allowed range is … unit": the wording every front end uses for this number.
     pub fn allowed(self) -> String {
-        match self {
-            Self::Omega2End => ParamField::Omega2.allowed(),
-            Self::RampDuration => format!("allowed range is [{MIN_RAMP_S:e}, {MAX_RAMP_S}] s"),
-            Self::ModDepth => "allowed range is [0, 1) (relative)".to_string(),
-            Self::ModOmega => {
-                format!("allowed range is (0, {MAX_MOD_OMEGA_RAD_PER_S}] rad/s")
-            }
-        }
+        self.field().allowed()
     }
 
     /// Reads a value from text: a finite number in range, or why not ("not a number; …",
     /// "not finite; …", "out of range; …", naming the range).
-    pub fn parse_value(self, text: &str) -> Result<f64, String> {
-        let what = self.allowed();
-        let v = parse_finite(text, &what)?;
-        if self.contains(v) {
-            Ok(v)
-        } else {
-            Err(format!("out of range; {what}"))
-        }
+    pub fn parse_value(self, text: &str) -> Result<f64, ValueError> {
+        self.field().parse(text)
     }
 }
 
@@ -640,6 +614,7 @@ mod tests {
     #![allow(clippy::unwrap_used)]
 
     use super::*;
+    use crate::physics::ParamField;
 
     #[test]
     fn the_support_angle_is_the_integral_of_the_speed() {
@@ -853,7 +828,10 @@ mod tests {
             assert!(err.to_string().contains("allowed range"), "{err}");
         }
         assert_eq!(
-            DriveField::ModDepth.parse_value("1").unwrap_err(),
+            DriveField::ModDepth
+                .parse_value("1")
+                .unwrap_err()
+                .to_string(),
             "out of range; allowed range is [0, 1) (relative)"
         );
         assert_eq!(DriveField::RampDuration.parse_value("1e4"), Ok(1e4));

@@ -6,6 +6,7 @@
 pub mod coefficients;
 pub mod drive;
 pub mod equilibria;
+pub mod fields;
 pub mod free_support;
 pub mod geometry;
 pub mod integrators;
@@ -20,6 +21,7 @@ pub mod reactions;
 pub mod reduced;
 pub mod regime;
 pub mod roots;
+pub mod state;
 pub mod transitions;
 pub mod trig;
 mod trig_table;
