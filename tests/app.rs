@@ -14,6 +14,7 @@ use gyrorotor::app::script::ScriptState;
 use gyrorotor::app::{GyrorotorApp, Settings, settings_from_storage};
 use gyrorotor::physics::{EquilibriumKind, Preset, State};
 use gyrorotor::sim::{DT_S, Intent, Sim};
+use gyrorotor::ui::layout::ViewKind;
 
 const SIZE: [f32; 2] = [1600.0, 1000.0];
 /// The snapshot is taken at the smallest size the layout must serve (and is smaller on disk).
@@ -356,10 +357,10 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     let layout = h.state().layout();
     let screen = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(SIZE[0], SIZE[1]));
     for (name, rect) in [
-        ("phase_plane", layout.phase_plane),
-        ("potential", layout.potential),
-        ("time_series", layout.time_series),
-        ("scene", layout.scene),
+        ("phase_plane", layout.view(ViewKind::PhasePlane)),
+        ("potential", layout.view(ViewKind::Potential)),
+        ("time_series", layout.view(ViewKind::TimeSeries)),
+        ("scene", layout.view(ViewKind::Scene)),
     ] {
         let rect = rect.unwrap_or_else(|| panic!("{name} missing"));
         assert!(
@@ -368,8 +369,11 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
         );
     }
     // The panels do not overlap, and a click in the phase plane's rectangle adds a trajectory.
-    let pp = layout.phase_plane.unwrap();
-    assert!(!pp.intersects(layout.scene.unwrap()) && !pp.intersects(layout.potential.unwrap()));
+    let pp = layout.view(ViewKind::PhasePlane).unwrap();
+    assert!(
+        !pp.intersects(layout.view(ViewKind::Scene).unwrap())
+            && !pp.intersects(layout.view(ViewKind::Potential).unwrap())
+    );
     let before = h.state().sim().trajectories().len();
     common::click(
         &mut h,

@@ -222,7 +222,10 @@ fn dragging_the_point_across_the_fold_leaves_two_equilibria_and_keeps_the_atlas(
     assert_eq!(h.state().sim().portrait().equilibria.len(), 4);
     let started = h.state().atlas_view().atlases_started();
     let transform = h.state().atlas_view().transform().unwrap();
-    assert_eq!(h.state().layout().atlas, Some(*transform.frame()));
+    assert_eq!(
+        h.state().layout().view(ViewKind::Atlas),
+        Some(*transform.frame())
+    );
     let screen = |w: f64, a: f64| transform.position_from_point(&PlotPoint::new(w, a));
     // From the point up across the fold (|a| ≈ 0.8 mm at ω2 = 40) to a = 20 mm.
     common::drag(&mut h, screen(40.0, 0.0005), screen(40.0, 0.02), 8);

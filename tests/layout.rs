@@ -449,3 +449,40 @@ fn closing_a_tab_takes_the_view_out_of_the_layout() {
     assert_eq!(h.state().view().layout, Layout::view(ViewKind::Scene));
     assert_eq!(kinds(&h), vec![ViewKind::Scene]);
 }
+
+/// The views' registry holds every view once, each under its own kind, and hides them all.
+#[test]
+fn the_view_registry_holds_every_view_once() {
+    use gyrorotor::ui::views::ViewStates;
+    let mut states = ViewStates::default();
+    let kinds: Vec<ViewKind> = states.each().iter().map(|v| v.kind()).collect();
+    assert_eq!(kinds.len(), ViewKind::ALL.len());
+    for kind in ViewKind::ALL {
+        assert_eq!(kinds.iter().filter(|k| **k == kind).count(), 1, "{kind:?}");
+        assert_eq!(states.get(kind).map(|v| v.kind()), Some(kind));
+        assert_eq!(states.get_mut(kind).map(|v| v.title()), Some(kind.title()));
+    }
+    states.hide_all();
+    assert!(states.each().iter().all(|v| v.rect().is_none()));
+    // Every view with a plot area is in `layout()`'s list; the bookmarks list is not.
+    let reported: Vec<ViewKind> = states.rects().into_iter().map(|(k, _)| k).collect();
+    assert_eq!(reported.len(), ViewKind::ALL.len() - 1);
+    assert!(!reported.contains(&ViewKind::Bookmarks));
+    // Driven support only: the views about the one-degree-of-freedom drive.
+    let driven_only: Vec<ViewKind> = states
+        .each()
+        .iter()
+        .filter(|v| v.driven_only())
+        .map(|v| v.kind())
+        .collect();
+    assert_eq!(
+        driven_only,
+        [
+            ViewKind::LambdaPsi,
+            ViewKind::PeriodEnergy,
+            ViewKind::Bifurcation,
+            ViewKind::Atlas,
+            ViewKind::Poincare
+        ]
+    );
+}

@@ -15,6 +15,7 @@ use gyrorotor::app::script::ScreenRects;
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::State;
 use gyrorotor::sim::Intent;
+use gyrorotor::ui::layout::ViewKind;
 
 /// The window in points (the browser test's viewport).
 const SIZE: [f32; 2] = [1280.0, 800.0];
@@ -42,11 +43,11 @@ fn harness(pixels_per_point: f32) -> Harness<'static, GyrorotorApp> {
 /// Every rectangle of the layout, by name.
 fn rectangles(l: &ScreenRects) -> Vec<(String, egui::Rect)> {
     let views = [
-        ("phase_plane", l.phase_plane),
-        ("potential", l.potential),
-        ("time_series", l.time_series),
-        ("scene", l.scene),
-        ("lambda_psi", l.lambda_psi),
+        ("phase_plane", l.view(ViewKind::PhasePlane)),
+        ("potential", l.view(ViewKind::Potential)),
+        ("time_series", l.view(ViewKind::TimeSeries)),
+        ("scene", l.view(ViewKind::Scene)),
+        ("lambda_psi", l.view(ViewKind::LambdaPsi)),
     ];
     let mut out: Vec<(String, egui::Rect)> = views
         .into_iter()
@@ -105,7 +106,7 @@ fn at_two_pixels_per_point_the_layout_clicks_and_picture_match_one() {
     }
 
     // Drawn at the device's pixels, the disc where it is at 1 pixel per point.
-    let scene = l2.scene.unwrap();
+    let scene = l2.view(ViewKind::Scene).unwrap();
     let (p1, p2) = (one.render().unwrap(), two.render().unwrap());
     assert_eq!(p1.dimensions(), (1280, 800));
     assert_eq!(p2.dimensions(), (2560, 1600));

@@ -652,3 +652,38 @@ proptest! {
         prop_assert!(refusals <= 2 * invalid + refused_programme, "{}", warnings);
     }
 }
+
+/// `window.gyrorotor.layout()`'s JSON: the views' plotting areas by name, in the order the
+/// page has always read them (from the views' registry), `null` where not shown, then the
+/// tiles, the layout and the sliders.
+#[test]
+fn layout_json_names_the_views_in_their_order_then_tiles_layout_and_sliders() {
+    use eframe::egui;
+    use gyrorotor::app::script::ScreenRects;
+    use gyrorotor::ui::layout::ViewKind;
+    use gyrorotor::ui::views::ViewStates;
+    let rect = egui::Rect::from_min_size(egui::pos2(1.0, 2.0), egui::vec2(3.0, 4.0));
+    let shown =
+        |k: ViewKind| (k == ViewKind::PhasePlane || k == ViewKind::Poincare).then_some(rect);
+    let screen = ScreenRects {
+        views: ViewStates::default()
+            .rects()
+            .into_iter()
+            .map(|(k, _)| (k, shown(k)))
+            .collect(),
+        tiles: vec![("phase_plane", rect)],
+        arrangement: "standard".to_owned(),
+        sliders: [("e", rect)].into_iter().collect(),
+    };
+    let page = screen.to_page(2.0, 10.0, 20.0);
+    let r = r#"{"x":12.0,"y":24.0,"width":6.0,"height":8.0}"#;
+    assert_eq!(
+        serde_json::to_string(&page).unwrap(),
+        format!(
+            r#"{{"phase_plane":{r},"potential":null,"time_series":null,"scene":null,"lambda_psi":null,"period_energy":null,"bifurcation":null,"atlas":null,"poincare":{r},"tiles":{{"phase_plane":{r}}},"layout":"standard","sliders":{{"e":{r}}}}}"#
+        )
+    );
+    assert_eq!(screen.view(ViewKind::Poincare), Some(rect));
+    assert_eq!(screen.view(ViewKind::Scene), None);
+    assert!(page.view("phase_plane").is_some() && page.view("bookmarks").is_none());
+}

@@ -72,17 +72,8 @@ impl GyrorotorApp {
 
     /// The views' rectangles of the last frame, in egui points, and the layout.
     pub fn layout(&self) -> script::ScreenRects {
-        let s = &self.views.states;
         script::ScreenRects {
-            phase_plane: s.phase_plane.transform().map(|t| *t.frame()),
-            potential: s.potential_rect,
-            time_series: s.time_series_rect,
-            scene: s.scene.rect(),
-            lambda_psi: s.lambda_psi.transform().map(|t| *t.frame()),
-            period_energy: s.period_energy.transform().map(|t| *t.frame()),
-            bifurcation: s.bifurcation.transform().map(|t| *t.frame()),
-            atlas: s.atlas.transform().map(|t| *t.frame()),
-            poincare: s.poincare.transform().map(|t| *t.frame()),
+            views: self.views.states.rects(),
             tiles: self
                 .views
                 .shown()
@@ -122,6 +113,11 @@ impl GyrorotorApp {
     /// The views shown in the last frame, with their tiles' rectangles.
     pub fn shown_views(&self) -> &[(ViewKind, egui::Rect)] {
         self.views.shown()
+    }
+
+    /// The plot rectangle of `view` in the last frame (from the views' registry), where shown.
+    pub fn view_rect(&self, view: ViewKind) -> Option<egui::Rect> {
+        self.views.states.get(view).and_then(|v| v.rect())
     }
 
     /// The phase plane's last transform between screen and plot coordinates.

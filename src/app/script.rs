@@ -12,6 +12,7 @@ use crate::physics::{
     Coefficients, Drive, DriveField, NamedPreset, ParamField, Params, PhasePortrait, State,
 };
 use crate::sim::{Intent, MAX_TRAJECTORIES, showcase_initial_conditions};
+use crate::ui::layout::ViewKind;
 
 use super::GyrorotorApp;
 use super::drive_keys::{
@@ -257,24 +258,10 @@ impl RectEntry {
 /// `window.gyrorotor.layout()` reports, in page pixels: [`PageRects`]).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct ScreenRects {
-    /// The phase plane's plotting area (inside its axes).
-    pub phase_plane: Option<egui::Rect>,
-    /// The potential plot.
-    pub potential: Option<egui::Rect>,
-    /// The time series plot.
-    pub time_series: Option<egui::Rect>,
-    /// The 3D view.
-    pub scene: Option<egui::Rect>,
-    /// The (λ, ψ) map's plotting area.
-    pub lambda_psi: Option<egui::Rect>,
-    /// The period–energy view's plotting area (where it is shown).
-    pub period_energy: Option<egui::Rect>,
-    /// The bifurcation diagram's plotting area (where it is shown).
-    pub bifurcation: Option<egui::Rect>,
-    /// The regime atlas' plotting area (where it is shown).
-    pub atlas: Option<egui::Rect>,
-    /// The Poincaré section's plotting area (where it is shown with the modulated drive).
-    pub poincare: Option<egui::Rect>,
+    /// Each view that has a plotting area (from the views' registry, in its order), with
+    /// that area inside its axes where it was shown (the Poincaré section's only with the
+    /// modulated drive).
+    pub views: Vec<(ViewKind, Option<egui::Rect>)>,
     /// Every view shown, by name, with its whole tile (tab bar excluded), in drawing order.
     pub tiles: Vec<(&'static str, egui::Rect)>,
     /// The layout in its text form (a named layout's name, or the arrangement).
@@ -283,28 +270,42 @@ pub struct ScreenRects {
     pub sliders: BTreeMap<&'static str, egui::Rect>,
 }
 
+impl ScreenRects {
+    /// The plotting area of `kind` in the last frame, where it was shown.
+    pub fn view(&self, kind: ViewKind) -> Option<egui::Rect> {
+        self.views
+            .iter()
+            .find(|(k, _)| *k == kind)
+            .and_then(|(_, r)| *r)
+    }
+}
+
+/// The views' plotting areas in page pixels, by name (`phase_plane`, `potential`,
+/// `time_series`, `scene`, `lambda_psi`, `period_energy`, `bifurcation`, `atlas`, `poincare`),
+/// `null` where not shown: the phase plane's (a click there starts a trajectory), the (λ, ψ)
+/// map's (dragging the point there sets ω2 and a), T(E)'s (a click starts an orbit), the
+/// bifurcation diagram's (a click sets the value), the atlas' (a click sets both parameters),
+/// the Poincaré section's with the modulated drive (a click adds a start).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ViewRects(pub Vec<(&'static str, Option<RectEntry>)>);
+
+impl serde::Serialize for ViewRects {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap as _;
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (name, rect) in &self.0 {
+            map.serialize_entry(name, rect)?;
+        }
+        map.end()
+    }
+}
+
 /// What `layout()` returns: [`ScreenRects`] in page pixels.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct PageRects {
-    /// The phase plane's plotting area (a click there starts a trajectory).
-    pub phase_plane: Option<RectEntry>,
-    /// The potential plot.
-    pub potential: Option<RectEntry>,
-    /// The time series plot.
-    pub time_series: Option<RectEntry>,
-    /// The 3D view.
-    pub scene: Option<RectEntry>,
-    /// The (λ, ψ) map's plotting area (dragging the point there sets ω2 and a).
-    pub lambda_psi: Option<RectEntry>,
-    /// The period–energy view's plotting area, where it is shown (a click starts an orbit).
-    pub period_energy: Option<RectEntry>,
-    /// The bifurcation diagram's plotting area, where it is shown (a click sets the value).
-    pub bifurcation: Option<RectEntry>,
-    /// The regime atlas' plotting area, where it is shown (a click sets both parameters).
-    pub atlas: Option<RectEntry>,
-    /// The Poincaré section's plotting area, where it is shown with the modulated drive (a
-    /// click adds a start).
-    pub poincare: Option<RectEntry>,
+    /// Each view's plotting area, by name, first (see [`ViewRects`]).
+    #[serde(flatten)]
+    pub views: ViewRects,
     /// Every view shown, by name (`scene`, `phase_plane`, …), with its tile.
     pub tiles: BTreeMap<&'static str, RectEntry>,
     /// The layout: `standard`, `lecture`, `analysis`, `all`, or the arrangement
@@ -314,21 +315,29 @@ pub struct PageRects {
     pub sliders: BTreeMap<&'static str, RectEntry>,
 }
 
+impl PageRects {
+    /// The plotting area of the view named `name`, where it was shown.
+    pub fn view(&self, name: &str) -> Option<RectEntry> {
+        self.views
+            .0
+            .iter()
+            .find(|(k, _)| *k == name)
+            .and_then(|(_, r)| *r)
+    }
+}
+
 impl ScreenRects {
     /// In page pixels: scaled by `scale` (CSS pixels per egui point) and moved by the canvas'
     /// position on the page.
     pub fn to_page(&self, scale: f64, dx: f64, dy: f64) -> PageRects {
         let f = |r: Option<egui::Rect>| r.map(|r| RectEntry::from_rect(r, scale, dx, dy));
         PageRects {
-            phase_plane: f(self.phase_plane),
-            potential: f(self.potential),
-            time_series: f(self.time_series),
-            scene: f(self.scene),
-            lambda_psi: f(self.lambda_psi),
-            period_energy: f(self.period_energy),
-            bifurcation: f(self.bifurcation),
-            atlas: f(self.atlas),
-            poincare: f(self.poincare),
+            views: ViewRects(
+                self.views
+                    .iter()
+                    .map(|&(kind, r)| (kind.name(), f(r)))
+                    .collect(),
+            ),
             tiles: self
                 .tiles
                 .iter()

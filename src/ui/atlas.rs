@@ -566,3 +566,25 @@ impl AtlasView {
         }
     }
 }
+
+impl super::view::View for AtlasView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Atlas
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        AtlasView::ui(self, ui, ctx.sim, ctx.palette, ctx.intents);
+    }
+
+    fn hidden(&mut self) {
+        AtlasView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+
+    fn driven_only(&self) -> bool {
+        true
+    }
+}

@@ -373,3 +373,25 @@ fn drive_marker_plot(plot_ui: &mut egui_plot::PlotUi<'_>, sim: &Sim) {
             .color(marker),
     ));
 }
+
+impl super::view::View for BifurcationView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Bifurcation
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        BifurcationView::ui(self, ui, ctx.sim, ctx.palette, ctx.intents);
+    }
+
+    fn hidden(&mut self) {
+        BifurcationView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+
+    fn driven_only(&self) -> bool {
+        true
+    }
+}

@@ -238,3 +238,24 @@ pub fn lecture_bar_ui(ui: &mut egui::Ui, bar: &LectureBar) -> Option<bool> {
         });
     step
 }
+
+impl super::view::View for BookmarksView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Bookmarks
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        let b = &mut ctx.bookmarks;
+        BookmarksView::ui(self, ui, b.title, b.entries, b.current, b.actions);
+    }
+
+    fn hidden(&mut self) {}
+
+    fn rect(&self) -> Option<egui::Rect> {
+        None
+    }
+
+    fn reports_rect(&self) -> bool {
+        false
+    }
+}

@@ -260,3 +260,26 @@ fn region_labels(color: egui::Color32) -> [Text; 3] {
         label(-1.05, 0.12, "ψ = 0"),
     ]
 }
+
+impl super::view::View for LambdaPsiView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::LambdaPsi
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        let height = ui.available_height();
+        LambdaPsiView::ui(self, ui, ctx.sim, ctx.intents, height);
+    }
+
+    fn hidden(&mut self) {
+        LambdaPsiView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+
+    fn driven_only(&self) -> bool {
+        true
+    }
+}

@@ -25,6 +25,7 @@ pub mod scene_view;
 pub mod support_editor;
 pub mod theme;
 pub mod time_series;
+pub mod view;
 pub mod views;
 
 use crate::physics::ParamField;

@@ -172,3 +172,25 @@ fn segment_distance(p: Pos2, a: Pos2, b: Pos2) -> f32 {
     };
     p.distance(a + ab * t)
 }
+
+impl super::view::View for PeriodEnergyView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::PeriodEnergy
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        PeriodEnergyView::ui(self, ui, ctx.sim, ctx.palette, ctx.intents);
+    }
+
+    fn hidden(&mut self) {
+        PeriodEnergyView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+
+    fn driven_only(&self) -> bool {
+        true
+    }
+}

@@ -301,3 +301,29 @@ fn direction_field(plot_ui: &mut PlotUi<'_>, sim: &Sim, bounds: &PlotBounds, pal
             .tip_length(4.0),
     );
 }
+
+impl super::view::View for PhasePlaneView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::PhasePlane
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        PhasePlaneView::ui(
+            self,
+            ui,
+            ctx.sim,
+            ctx.view,
+            ctx.hover_t_s,
+            ctx.palette,
+            ctx.intents,
+        );
+    }
+
+    fn hidden(&mut self) {
+        PhasePlaneView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+}

@@ -574,3 +574,25 @@ fn hover_text(job: &PoincareJob, sim: &Sim, transform: PlotTransform, pos: egui:
     }
     text
 }
+
+impl super::view::View for PoincareView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Poincare
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        PoincareView::ui(self, ui, ctx.sim, ctx.palette, ctx.intents);
+    }
+
+    fn hidden(&mut self) {
+        PoincareView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.transform.map(|t| *t.frame())
+    }
+
+    fn driven_only(&self) -> bool {
+        true
+    }
+}

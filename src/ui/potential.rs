@@ -120,3 +120,35 @@ pub(super) fn release_on_click(
     }
     r.rect
 }
+
+/// The potential view's own state: where its plot was drawn.
+#[derive(Clone, Debug, Default)]
+pub struct PotentialView {
+    /// The plot's rectangle of the last frame; `None` where not shown.
+    rect: Option<egui::Rect>,
+}
+
+impl super::view::View for PotentialView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Potential
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        self.rect = Some(potential_ui(
+            ui,
+            ctx.sim,
+            ctx.view,
+            ctx.hover_t_s,
+            ctx.palette,
+            ctx.intents,
+        ));
+    }
+
+    fn hidden(&mut self) {
+        self.rect = None;
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+}

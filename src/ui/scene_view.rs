@@ -723,3 +723,21 @@ mod tests {
         assert_eq!(reaction_label(1.5, 0.0), "reaction |F| = 1.50 N");
     }
 }
+
+impl super::view::View for SceneView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Scene
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        SceneView::ui(self, ui, ctx.sim, ctx.view, ctx.gpu);
+    }
+
+    fn hidden(&mut self) {
+        SceneView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+}

@@ -126,3 +126,30 @@ fn panel_ui(
         }
     })
 }
+
+/// The time series' own state: where its plot was drawn.
+#[derive(Clone, Debug, Default)]
+pub struct TimeSeriesView {
+    /// The plot's rectangle of the last frame; `None` where not shown.
+    rect: Option<egui::Rect>,
+}
+
+impl super::view::View for TimeSeriesView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::TimeSeries
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        let (rect, hover_t_s) = time_series_ui(ui, ctx.sim, ctx.view, ctx.hover_t_s, ctx.palette);
+        self.rect = Some(rect);
+        ctx.hover_t_s = hover_t_s;
+    }
+
+    fn hidden(&mut self) {
+        self.rect = None;
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+}

@@ -6,29 +6,68 @@
 use eframe::egui;
 use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 
+use super::ViewOptions;
 use super::atlas::AtlasView;
 use super::bifurcation::BifurcationView;
-use super::bookmarks::{BookmarkAction, BookmarkEntry, BookmarksView};
+use super::bookmarks::BookmarksView;
 use super::export::{self, ExportRequest};
 use super::lambda_psi::LambdaPsiView;
 use super::layout::{Layout, ViewKind};
 use super::period_energy::PeriodEnergyView;
 use super::phase_plane::PhasePlaneView;
 use super::poincare::PoincareView;
+use super::potential::PotentialView;
 use super::scene_view::{SceneGpu, SceneView};
 use super::theme::Palette;
-use super::{ViewOptions, potential, time_series};
+use super::time_series::TimeSeriesView;
+pub use super::view::BookmarksInput;
+use super::view::{View, ViewContext};
 use crate::sim::{Intent, Sim};
+
+/// Registers the views: the typed fields of [`ViewStates`] listed once, in the order
+/// `window.gyrorotor.layout()` reports their rectangles. A new view adds its field and one
+/// line here.
+macro_rules! view_registry {
+    ($($field:ident),+ $(,)?) => {
+        impl ViewStates {
+            /// How many views there are.
+            pub const COUNT: usize = [$(stringify!($field)),+].len();
+
+            /// Every view, in the registry's order.
+            pub fn each(&self) -> [&dyn View; Self::COUNT] {
+                [$(&self.$field),+]
+            }
+
+            /// Every view, in the registry's order, to change.
+            pub fn each_mut(&mut self) -> [&mut dyn View; Self::COUNT] {
+                [$(&mut self.$field),+]
+            }
+        }
+    };
+}
+
+view_registry!(
+    phase_plane,
+    potential,
+    time_series,
+    scene,
+    lambda_psi,
+    period_energy,
+    bifurcation,
+    atlas,
+    poincare,
+    bookmarks,
+);
 
 /// Each view's own state (what it keeps between frames, and where it was drawn).
 #[derive(Clone, Debug, Default)]
 pub struct ViewStates {
     /// The phase plane.
     pub phase_plane: PhasePlaneView,
-    /// The potential's plot rectangle of the last frame.
-    pub potential_rect: Option<egui::Rect>,
-    /// The time series' plot rectangle of the last frame.
-    pub time_series_rect: Option<egui::Rect>,
+    /// The potential.
+    pub potential: PotentialView,
+    /// The time series.
+    pub time_series: TimeSeriesView,
     /// The 3D view.
     pub scene: SceneView,
     /// The (λ, ψ) map.
@@ -60,15 +99,29 @@ impl ViewStates {
 
     /// Forgets where the views were drawn (each one drawn this frame records it again).
     pub fn hide_all(&mut self) {
-        self.phase_plane.hidden();
-        self.potential_rect = None;
-        self.time_series_rect = None;
-        self.scene.hidden();
-        self.lambda_psi.hidden();
-        self.period_energy.hidden();
-        self.bifurcation.hidden();
-        self.atlas.hidden();
-        self.poincare.hidden();
+        for view in self.each_mut() {
+            view.hidden();
+        }
+    }
+
+    /// The view of that kind.
+    pub fn get(&self, kind: ViewKind) -> Option<&dyn View> {
+        self.each().into_iter().find(|v| v.kind() == kind)
+    }
+
+    /// The view of that kind, to change.
+    pub fn get_mut(&mut self, kind: ViewKind) -> Option<&mut dyn View> {
+        self.each_mut().into_iter().find(|v| v.kind() == kind)
+    }
+
+    /// The plot rectangle of the last frame of each view that reports one, in the
+    /// registry's order.
+    pub fn rects(&self) -> Vec<(ViewKind, Option<egui::Rect>)> {
+        self.each()
+            .into_iter()
+            .filter(|v| v.reports_rect())
+            .map(|v| (v.kind(), v.rect()))
+            .collect()
     }
 }
 
@@ -117,18 +170,6 @@ pub struct ViewsInput<'a> {
     pub exports: &'a mut Vec<ExportRequest>,
     /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
     pub bookmarks: BookmarksInput<'a>,
-}
-
-/// What the bookmarks view shows and where its requests go.
-pub struct BookmarksInput<'a> {
-    /// The lecture's title.
-    pub title: &'a str,
-    /// The bookmarks.
-    pub entries: &'a [BookmarkEntry],
-    /// The bookmark last gone to.
-    pub current: Option<usize>,
-    /// What the user asked for.
-    pub actions: &'a mut Vec<BookmarkAction>,
 }
 
 impl Views {
@@ -209,55 +250,36 @@ struct Behavior<'a, 'f> {
 impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
     fn pane_ui(&mut self, ui: &mut egui::Ui, _tile_id: TileId, kind: &mut ViewKind) -> UiResponse {
         self.shown.push((*kind, ui.max_rect()));
-        let (sim, palette) = (self.sim, self.palette);
+        let sim = self.sim;
         let s = &mut *self.states;
-        // A margin inside the tile, as the panels had.
-        egui::Frame::new()
-            .inner_margin(egui::Margin::same(4))
-            .show(ui, |ui| match kind {
-                ViewKind::PeriodEnergy
-                | ViewKind::Bifurcation
-                | ViewKind::Atlas
-                | ViewKind::LambdaPsi
-                | ViewKind::Poincare
-                    if sim.free_mode().is_some() =>
-                {
-                    super::free_support::driven_only_ui(ui, kind.title());
-                }
-                ViewKind::Scene => s.scene.ui(ui, sim, self.view, self.gpu),
-                ViewKind::PhasePlane => {
-                    s.phase_plane
-                        .ui(ui, sim, self.view, s.hover_t_s, palette, self.intents);
-                }
-                ViewKind::Potential => {
-                    s.potential_rect = Some(potential::potential_ui(
-                        ui,
-                        sim,
-                        self.view,
-                        s.hover_t_s,
-                        palette,
-                        self.intents,
-                    ));
-                }
-                ViewKind::TimeSeries => {
-                    let (rect, hover_t_s) =
-                        time_series::time_series_ui(ui, sim, self.view, s.hover_t_s, palette);
-                    s.time_series_rect = Some(rect);
-                    s.hover_t_s = hover_t_s;
-                }
-                ViewKind::PeriodEnergy => s.period_energy.ui(ui, sim, palette, self.intents),
-                ViewKind::Bifurcation => s.bifurcation.ui(ui, sim, palette, self.intents),
-                ViewKind::Atlas => s.atlas.ui(ui, sim, palette, self.intents),
-                ViewKind::Poincare => s.poincare.ui(ui, sim, palette, self.intents),
-                ViewKind::Bookmarks => {
-                    let b = &mut self.bookmarks;
-                    s.bookmarks.ui(ui, b.title, b.entries, b.current, b.actions);
-                }
-                ViewKind::LambdaPsi => {
-                    let height = ui.available_height();
-                    s.lambda_psi.ui(ui, sim, self.intents, height);
-                }
-            });
+        let b = &mut self.bookmarks;
+        let mut ctx = ViewContext {
+            sim,
+            view: &mut *self.view,
+            palette: self.palette,
+            intents: &mut *self.intents,
+            hover_t_s: s.hover_t_s,
+            gpu: self.gpu,
+            bookmarks: BookmarksInput {
+                title: b.title,
+                entries: b.entries,
+                current: b.current,
+                actions: &mut *b.actions,
+            },
+        };
+        if let Some(view) = s.get_mut(*kind) {
+            // A margin inside the tile, as the panels had.
+            egui::Frame::new()
+                .inner_margin(egui::Margin::same(4))
+                .show(ui, |ui| {
+                    if view.driven_only() && sim.free_mode().is_some() {
+                        super::free_support::driven_only_ui(ui, view.title());
+                    } else {
+                        view.ui(ui, &mut ctx);
+                    }
+                });
+        }
+        s.hover_t_s = ctx.hover_t_s;
         UiResponse::None
     }
 

@@ -1,0 +1,81 @@
+//! A view as a unit: the [`View`] trait every view's state implements (its kind, its title,
+//! its `ui`, what it forgets when not shown, its plot rectangle of the last frame, what it
+//! exports), and [`ViewContext`], what the views get from the app for one frame. The views
+//! are registered once, in [`super::views::ViewStates`]' registry.
+
+use eframe::egui;
+
+use super::ViewOptions;
+use super::bookmarks::{BookmarkAction, BookmarkEntry};
+use super::export::ExportTarget;
+use super::layout::ViewKind;
+use super::scene_view::SceneGpu;
+use super::theme::Palette;
+use crate::figure::FigureView;
+use crate::sim::{Intent, Sim};
+
+/// What a view gets from the app for one frame.
+pub struct ViewContext<'a> {
+    /// The simulation (read only).
+    pub sim: &'a Sim,
+    /// The view options.
+    pub view: &'a mut ViewOptions,
+    /// Colours and widths.
+    pub palette: &'a Palette,
+    /// Where the views put what they ask for.
+    pub intents: &'a mut Vec<Intent>,
+    /// The time under the cursor in the time series (last drawn), marked in the phase plane
+    /// and V(φ); the time series sets it.
+    pub hover_t_s: Option<f64>,
+    /// Whether the 3D view can draw.
+    pub gpu: SceneGpu,
+    /// The lecture's bookmarks, for the bookmarks view, and where it puts what it is asked.
+    pub bookmarks: BookmarksInput<'a>,
+}
+
+/// What the bookmarks view shows and where its requests go.
+pub struct BookmarksInput<'a> {
+    /// The lecture's title.
+    pub title: &'a str,
+    /// The bookmarks.
+    pub entries: &'a [BookmarkEntry],
+    /// The bookmark last gone to.
+    pub current: Option<usize>,
+    /// What the user asked for.
+    pub actions: &'a mut Vec<BookmarkAction>,
+}
+
+/// One view: its state and all of its behaviour in the tiles.
+pub trait View {
+    /// Which view it is.
+    fn kind(&self) -> ViewKind;
+
+    /// Its title.
+    fn title(&self) -> &'static str {
+        self.kind().title()
+    }
+
+    /// Draws the view in `ui` (its tile, inside the margin).
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut ViewContext<'_>);
+
+    /// Marks the view as not shown this frame (it forgets where it was drawn).
+    fn hidden(&mut self);
+
+    /// Its plot rectangle of the last frame (the plotting area inside its axes), where shown.
+    fn rect(&self) -> Option<egui::Rect>;
+
+    /// Whether `window.gyrorotor.layout()` reports [`Self::rect`] (views with a plot area).
+    fn reports_rect(&self) -> bool {
+        true
+    }
+
+    /// Whether it shows only with a driven support (with a free support its tile says so).
+    fn driven_only(&self) -> bool {
+        false
+    }
+
+    /// Its vector figure (SVG and the CSV of its model), where it has one.
+    fn figure_view(&self) -> Option<FigureView> {
+        ExportTarget::View(self.kind()).figure_view()
+    }
+}
