@@ -7,37 +7,7 @@ use eframe::egui;
 
 use super::help::{self, Action};
 
-/// What the list shows of one bookmark.
-#[derive(Clone, Debug, PartialEq)]
-pub struct BookmarkEntry {
-    /// Its name.
-    pub name: String,
-    /// Its caption.
-    pub caption: String,
-}
-
-/// What the user asked the bookmarks view for.
-#[derive(Clone, Debug, PartialEq)]
-pub enum BookmarkAction {
-    /// Go to this bookmark.
-    Open(usize),
-    /// Save the current state as a new bookmark (after the current one) with this name.
-    SaveCurrent(String),
-    /// Give a bookmark a new name.
-    Rename(usize, String),
-    /// Move a bookmark one place up (towards the start).
-    MoveUp(usize),
-    /// Delete a bookmark.
-    Delete(usize),
-    /// Replace the lecture by the built-in one.
-    LoadBuiltIn,
-    /// Remove every bookmark.
-    ClearAll,
-    /// Open a lecture file (replacing the bookmarks).
-    OpenFile,
-    /// Save the bookmarks as a lecture file.
-    SaveFile,
-}
+pub use super::view::{BookmarkAction, BookmarkEntry};
 
 /// The view's own state: the name being typed for a new bookmark, the row being renamed.
 #[derive(Clone, Debug, Default)]

@@ -8,6 +8,7 @@ use eframe::egui_wgpu;
 
 use super::ViewOptions;
 use super::theme::Palette;
+pub use super::view::SceneGpu;
 use crate::physics::geometry::inertia_about_shaft;
 use crate::physics::motion::MotionState;
 use crate::physics::{PhasePortrait, State};
@@ -159,17 +160,6 @@ impl Default for Orbit {
             zoom: 1.0,
         }
     }
-}
-
-/// Whether the 3D view can draw.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum SceneGpu {
-    /// The scene's GPU objects are installed.
-    Ready,
-    /// No wgpu renderer (e.g. a test without one).
-    Absent,
-    /// Turned off after a GPU error (the notice line says which).
-    Failed,
 }
 
 /// The 3D view's own state: the camera's orbit offsets and where it was drawn.

@@ -1,18 +1,61 @@
 //! A view as a unit: the [`View`] trait every view's state implements (its kind, its title,
 //! its `ui`, what it forgets when not shown, its plot rectangle of the last frame, what it
 //! exports), and [`ViewContext`], what the views get from the app for one frame. The views
-//! are registered once, in [`super::views::ViewStates`]' registry.
+//! are registered once, in [`super::views::ViewStates`]' registry. The few types the
+//! context carries for one view ([`SceneGpu`], [`BookmarkEntry`], [`BookmarkAction`]) live
+//! here, re-exported by their views' modules, so that no view imports another through it.
 
 use eframe::egui;
 
 use super::ViewOptions;
-use super::bookmarks::{BookmarkAction, BookmarkEntry};
 use super::export::ExportTarget;
 use super::layout::ViewKind;
-use super::scene_view::SceneGpu;
 use super::theme::Palette;
 use crate::figure::FigureView;
 use crate::sim::{Intent, Sim};
+
+/// Whether the 3D view can draw.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum SceneGpu {
+    /// The scene's GPU objects are installed.
+    Ready,
+    /// No wgpu renderer (e.g. a test without one).
+    Absent,
+    /// Turned off after a GPU error (the notice line says which).
+    Failed,
+}
+
+/// What the list shows of one bookmark.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BookmarkEntry {
+    /// Its name.
+    pub name: String,
+    /// Its caption.
+    pub caption: String,
+}
+
+/// What the user asked the bookmarks view for.
+#[derive(Clone, Debug, PartialEq)]
+pub enum BookmarkAction {
+    /// Go to this bookmark.
+    Open(usize),
+    /// Save the current state as a new bookmark (after the current one) with this name.
+    SaveCurrent(String),
+    /// Give a bookmark a new name.
+    Rename(usize, String),
+    /// Move a bookmark one place up (towards the start).
+    MoveUp(usize),
+    /// Delete a bookmark.
+    Delete(usize),
+    /// Replace the lecture by the built-in one.
+    LoadBuiltIn,
+    /// Remove every bookmark.
+    ClearAll,
+    /// Open a lecture file (replacing the bookmarks).
+    OpenFile,
+    /// Save the bookmarks as a lecture file.
+    SaveFile,
+}
 
 /// What a view gets from the app for one frame.
 pub struct ViewContext<'a> {
