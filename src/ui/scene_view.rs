@@ -594,6 +594,24 @@ fn format_si(value: f64) -> String {
     }
 }
 
+impl super::view::View for SceneView {
+    fn kind(&self) -> super::layout::ViewKind {
+        super::layout::ViewKind::Scene
+    }
+
+    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
+        SceneView::ui(self, ui, ctx.sim, ctx.view, ctx.gpu);
+    }
+
+    fn hidden(&mut self) {
+        SceneView::hidden(self);
+    }
+
+    fn rect(&self) -> Option<egui::Rect> {
+        self.rect
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -711,23 +729,5 @@ mod tests {
             "reaction |F| = 3.20e9 N = 3.26e8 m g"
         );
         assert_eq!(reaction_label(1.5, 0.0), "reaction |F| = 1.50 N");
-    }
-}
-
-impl super::view::View for SceneView {
-    fn kind(&self) -> super::layout::ViewKind {
-        super::layout::ViewKind::Scene
-    }
-
-    fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
-        SceneView::ui(self, ui, ctx.sim, ctx.view, ctx.gpu);
-    }
-
-    fn hidden(&mut self) {
-        SceneView::hidden(self);
-    }
-
-    fn rect(&self) -> Option<egui::Rect> {
-        self.rect
     }
 }

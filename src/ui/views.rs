@@ -1,5 +1,7 @@
-//! The views in their tiles: each view's own state, the live `egui_tiles` tree the user drags,
-//! splits and resizes, and the behaviour that draws each view in its tile. The tree follows
+//! The views in their tiles: each view's own state behind one registry ([`ViewStates`]:
+//! every view a [`View`], listed once in `view_registry!`), the live `egui_tiles` tree the
+//! user drags, splits and resizes, and the behaviour that draws each view in its tile
+//! through the registry. The tree follows
 //! [`ViewOptions::layout`] (a link, a named layout, a restart) and writes the user's changes
 //! back to it, so that the layout persists and travels in links.
 
