@@ -355,6 +355,10 @@ fn link_warnings_show_in_the_notice_line_and_layout_names_the_panels() {
     h.get_by_label("Link: e=abc ignored: not a number; allowed range is [0, 1000] m.");
     assert_eq!(h.state().sim().params().omega2_rad_per_s(), 12.0);
     let layout = h.state().layout();
+    // The app's accessor reads the same registry as layout().
+    for kind in ViewKind::ALL {
+        assert_eq!(h.state().view_rect(kind), layout.view(kind), "{kind:?}");
+    }
     let screen = egui::Rect::from_min_size(Pos2::ZERO, egui::vec2(SIZE[0], SIZE[1]));
     for (name, rect) in [
         ("phase_plane", layout.view(ViewKind::PhasePlane)),
