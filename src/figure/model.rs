@@ -73,15 +73,9 @@ pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawRes
                 width_pt,
                 dashed,
             } => {
-                let points: Vec<(f64, f64)> = points.iter().map(|p| (p[0], p[1])).collect();
-                line(
-                    chart,
-                    points,
-                    color(*role),
-                    *width_pt,
-                    *dashed,
-                    label_if(legend, label),
-                )?;
+                let points = points.iter().map(|p| (p[0], p[1])).collect();
+                let style = (color(*role), *width_pt, *dashed);
+                line(chart, points, style, label_if(legend, label))?;
             }
             Item::HLine {
                 label,
@@ -91,26 +85,18 @@ pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawRes
                 dashed,
             } => {
                 let (x0, x1) = plot.x_range;
-                let points = vec![(x0, *y), (x1, *y)];
+                let style = (color(*role), *width_pt, *dashed);
                 line(
                     chart,
-                    points,
-                    color(*role),
-                    *width_pt,
-                    *dashed,
+                    vec![(x0, *y), (x1, *y)],
+                    style,
                     label_if(legend, label),
                 )?;
             }
             Item::VLine { x, role, width_pt } => {
                 let (y0, y1) = plot.y_range;
-                line(
-                    chart,
-                    vec![(*x, y0), (*x, y1)],
-                    color(*role),
-                    *width_pt,
-                    false,
-                    None,
-                )?;
+                let style = (color(*role), *width_pt, false);
+                line(chart, vec![(*x, y0), (*x, y1)], style, None)?;
             }
             Item::Markers {
                 label: _,
@@ -144,9 +130,7 @@ fn label_if(legend: bool, label: &Option<String>) -> Option<&str> {
 fn line(
     chart: &mut Chart<'_, '_>,
     points: Vec<(f64, f64)>,
-    color: RGBAColor,
-    width_px: f64,
-    dashed: bool,
+    (color, width_px, dashed): (RGBAColor, f64, bool),
     label: Option<&str>,
 ) -> DrawResult {
     let style = color.stroke_width(width(width_px));
