@@ -37,17 +37,6 @@ pub fn driven_only_ui(ui: &mut egui::Ui, what: &str) {
     });
 }
 
-/// The disc's angle and rate as every view names them: φ, φ' with a driven support (the
-/// paper's one degree of freedom), φ1, φ1' with a free one (physics.md §7, beside the
-/// support's φ2).
-pub fn disc_angle_names(sim: &Sim) -> (&'static str, &'static str) {
-    if sim.free_mode().is_some() {
-        ("φ1", "φ1'")
-    } else {
-        ("φ", "φ'")
-    }
-}
-
 /// What the 3D view draws: the parameters and the motion's state (the disc's (φ, φ') or
 /// (φ1, φ1'), the support's φ2 and φ2', `Sim::motion_state_now`), with φ2 = 0 in the rotating
 /// frame. The bearing reaction is [`scene_reactions`]'s.

@@ -84,12 +84,12 @@ impl PhasePlaneView {
             Some(pos) => hover_text(sim, mapping.to_state(pos)),
             None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
         };
-        if !sim.drive().is_constant() && sim.free_mode().is_none() {
-            text = format!(
-                "Contours of the instantaneous potential at ω2(t) = {:.3} rad/s (E is not \
-                 conserved) · {text}",
-                sim.portrait_omega2_rad_per_s()
-            );
+        // Under a programme, which portrait it is (the model's note; a free support's is in
+        // the reduced read-out instead).
+        if sim.free_mode().is_none()
+            && let Some(note) = phase_plane::note(sim)
+        {
+            text = format!("{note} · {text}");
         }
         ui.label(egui::RichText::new(text).small());
     }
