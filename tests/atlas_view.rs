@@ -373,3 +373,50 @@ fn zooming_computes_the_atlas_over_the_part_shown_and_a_double_click_goes_back()
     assert_eq!((x.values[0], x.values[256]), (0.0, 80.0));
     assert_eq!((y.values[0], y.values[256]), (-0.1, 0.1));
 }
+
+fn shown(h: &Harness<'_, GyrorotorApp>, view: ViewKind) -> bool {
+    h.state().shown_views().iter().any(|(v, _)| *v == view)
+}
+
+#[test]
+fn the_atlas_computes_in_the_app_s_logic_only_while_shown_and_follows_what_changed_meanwhile() {
+    let params = Preset::TiltedEight.params();
+    let settings = Settings {
+        params,
+        initial_conditions: vec![],
+        ..Settings::default()
+    };
+    let mut h = Harness::builder()
+        .with_size([1600.0, 1000.0])
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
+    // The standard layout holds the atlas in a tab behind V(φ): no atlas is computed.
+    assert!(h.state().view().layout.contains(ViewKind::Atlas));
+    h.run_steps(30);
+    assert!(!shown(&h, ViewKind::Atlas));
+    assert_eq!(h.state().atlas_view().atlases_started(), 0);
+    assert_eq!(h.state().atlas_view().progress(), 0.0);
+    // Shown: it fills in over frames, each cell the regime physics gives.
+    h.state_mut().show_view(ViewKind::Atlas);
+    let frames = fill(&mut h);
+    assert!(frames > 2, "filled in over {frames} frames");
+    assert_eq!(h.state().atlas_view().atlases_started(), 1);
+    assert_cells_are_physics(&h, &params);
+    // Behind its tab again while another parameter changes: nothing is computed meanwhile,
+    // and the atlas shown afterwards is the one of the parameters as they are then.
+    h.state_mut().show_view(ViewKind::Potential);
+    h.run_steps(2);
+    assert!(!shown(&h, ViewKind::Atlas));
+    let changed = params.with(ParamField::E, 0.05).unwrap();
+    h.state_mut().push_intent(Intent::SetParams(changed));
+    h.run_steps(20);
+    assert_eq!(h.state().atlas_view().atlases_started(), 1);
+    h.state_mut().show_view(ViewKind::Atlas);
+    fill(&mut h);
+    assert_eq!(h.state().atlas_view().atlases_started(), 2);
+    assert_eq!(
+        h.state().atlas_view().base().unwrap().get(ParamField::E),
+        changed.get(ParamField::E)
+    );
+    assert_cells_are_physics(&h, &changed);
+}

@@ -1,6 +1,7 @@
 //! What the app does each frame before anything is drawn (eframe's `logic`): the exports'
 //! jobs, the keys of the keymap, the morph to a bookmark, the frame's intents applied to the
-//! simulation and time advanced; the intents of scripts queued; the notice line.
+//! simulation and time advanced, the views' jobs (the atlas, the Poincaré section) advanced
+//! within their budgets; the intents of scripts queued; the notice line.
 
 use eframe::egui;
 
@@ -39,6 +40,11 @@ impl GyrorotorApp {
         self.sim.advance(dt);
         // The portrait of the instantaneous potential, at most once a frame.
         self.sim.refresh_instantaneous();
+        // The views' jobs (the atlas, the Poincaré section; they idle while not shown).
+        let frame_interval_s = f64::from(ctx.input(|i| i.stable_dt));
+        if self.views.logic(&self.sim, frame_interval_s) {
+            ctx.request_repaint();
+        }
         if self.sim.is_running() {
             ctx.request_repaint();
         }

@@ -190,7 +190,8 @@ impl AtlasView {
         }
     }
 
-    /// Marks the view as not shown this frame (it does no work while hidden).
+    /// Marks the view as not shown this frame (its work, in the app's logic, idles until it
+    /// is shown again).
     pub fn hidden(&mut self) {
         self.transform = None;
     }
@@ -365,12 +366,9 @@ impl AtlasView {
     ) {
         let params = *sim.params();
         self.controls_ui(ui);
+        // The axes just chosen start their atlas now (its cells come in the app's logic).
         self.update(&params);
-        self.work(f64::from(ui.input(|i| i.stable_dt)));
         self.upload(ui.ctx());
-        if !self.is_complete() {
-            ui.ctx().request_repaint();
-        }
         let response = self.plot_ui(ui, &params, palette);
         self.transform = Some(response.transform);
         self.follow_bounds(response.transform.bounds());
@@ -570,6 +568,17 @@ impl AtlasView {
 impl super::view::View for AtlasView {
     fn kind(&self) -> super::layout::ViewKind {
         super::layout::ViewKind::Atlas
+    }
+
+    /// Fills the atlas in (cells, then curves) within the frame's budget while the view is
+    /// shown; an atlas behind another tab, or closed, idles.
+    fn logic(&mut self, job: &super::view::JobContext<'_>) -> bool {
+        if !job.shown {
+            return false;
+        }
+        self.update(job.sim.params());
+        self.work(job.frame_interval_s);
+        !self.is_complete()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {

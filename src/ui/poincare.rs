@@ -286,16 +286,9 @@ impl PoincareView {
             needs_modulation_ui(ui, sim, intents);
             return;
         };
+        // What a control changed last frame starts its section now (its points come in the
+        // app's logic).
         self.update(sim);
-        if let Some(job) = &mut self.job {
-            let budget_s = self
-                .budget
-                .for_frame_s(f64::from(ui.input(|i| i.stable_dt)));
-            self.budget.worked(job.work_for(budget_s));
-            if !job.is_complete() {
-                ui.ctx().request_repaint();
-            }
-        }
         self.controls_ui(ui, depth, omega_rad_per_s);
         let status_height = ui.text_style_height(&egui::TextStyle::Body) + 6.0;
         let extent = sim.constant_speed_curves().dphi_extent_rad_per_s;
@@ -578,6 +571,21 @@ fn hover_text(job: &PoincareJob, sim: &Sim, transform: PlotTransform, pos: egui:
 impl super::view::View for PoincareView {
     fn kind(&self) -> super::layout::ViewKind {
         super::layout::ViewKind::Poincare
+    }
+
+    /// Advances the section within the frame's budget while the view is shown and the drive
+    /// is modulated; else it idles (an export computes the section it needs).
+    fn logic(&mut self, job: &super::view::JobContext<'_>) -> bool {
+        if !job.shown || !matches!(job.sim.drive(), Drive::Modulated { .. }) {
+            return false;
+        }
+        self.update(job.sim);
+        let Some(section) = &mut self.job else {
+            return false;
+        };
+        let budget_s = self.budget.for_frame_s(job.frame_interval_s);
+        self.budget.worked(section.work_for(budget_s));
+        !section.is_complete() && section.error().is_none()
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {

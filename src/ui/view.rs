@@ -1,6 +1,7 @@
 //! A view as a unit: the [`View`] trait every view's state implements (its kind, its title,
-//! its `ui`, what it forgets when not shown, its plot rectangle of the last frame, what it
-//! exports), and [`ViewContext`], what the views get from the app for one frame. The views
+//! its background work in the app's `logic`, its `ui`, what it forgets when not shown, its
+//! plot rectangle of the last frame, what it exports), [`JobContext`], what the work gets,
+//! and [`ViewContext`], what the views get from the app for one frame. The views
 //! are registered once, in [`super::views::ViewStates`]' registry. The few types the
 //! context carries for one view ([`SceneGpu`], [`BookmarkEntry`], [`BookmarkAction`]) live
 //! here, re-exported by their views' modules, so that no view imports another through it.
@@ -57,6 +58,20 @@ pub enum BookmarkAction {
     SaveFile,
 }
 
+/// What a view's background work gets for one frame, in the app's `logic` (before anything
+/// is drawn, whether the view is shown or not).
+#[derive(Clone, Copy)]
+pub struct JobContext<'a> {
+    /// The simulation as this frame's intents left it.
+    pub sim: &'a Sim,
+    /// The time since the last frame [s] (a slow frame gives the work a larger share).
+    pub frame_interval_s: f64,
+    /// Whether the view was drawn in the last frame. A view not shown idles: one behind
+    /// another tab costs nothing (the standard layout keeps the atlas and the section behind
+    /// V(φ)), and an export computes what it needs.
+    pub shown: bool,
+}
+
 /// What a view gets from the app for one frame.
 pub struct ViewContext<'a> {
     /// The simulation (read only).
@@ -96,6 +111,15 @@ pub trait View {
     /// Its title.
     fn title(&self) -> &'static str {
         self.kind().title()
+    }
+
+    /// Advances the view's background work (a job filled in over frames) by at most its time
+    /// budget for this frame. The app's `logic` calls it for every view before anything is
+    /// drawn, whether the view is shown or not (a view may idle while not shown); a view with
+    /// nothing to compute does nothing.
+    /// Returns whether the work goes on (the app then asks for another frame).
+    fn logic(&mut self, _job: &JobContext<'_>) -> bool {
+        false
     }
 
     /// Draws the view in `ui` (its tile, inside the margin).

@@ -23,7 +23,7 @@ use super::scene_view::{SceneGpu, SceneView};
 use super::theme::Palette;
 use super::time_series::TimeSeriesView;
 pub use super::view::BookmarksInput;
-use super::view::{View, ViewContext};
+use super::view::{JobContext, View, ViewContext};
 use crate::sim::{Intent, Sim};
 
 /// Registers the views: the typed fields of [`ViewStates`] listed once, in the order
@@ -175,6 +175,28 @@ pub struct ViewsInput<'a> {
 }
 
 impl Views {
+    /// The views' background work for one frame (the app's `logic`, before anything is
+    /// drawn): every view's [`View::logic`], told whether it was shown in the last frame. A
+    /// view that shows only with a driven support idles with a free one. Returns whether any
+    /// work goes on (another frame is wanted).
+    pub fn logic(&mut self, sim: &Sim, frame_interval_s: f64) -> bool {
+        let free = sim.free_mode().is_some();
+        let mut going_on = false;
+        for view in self.states.each_mut() {
+            if view.driven_only() && free {
+                continue;
+            }
+            let kind = view.kind();
+            let job = JobContext {
+                sim,
+                frame_interval_s,
+                shown: self.shown.iter().any(|(v, _)| *v == kind),
+            };
+            going_on |= view.logic(&job);
+        }
+        going_on
+    }
+
     /// Starts a frame: no view is shown until it is drawn (call before any panel draws).
     pub fn begin_frame(&mut self) {
         self.states.hide_all();
