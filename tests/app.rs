@@ -220,7 +220,7 @@ fn the_scene_overlays_menu_toggles_what_is_saved() {
             app
         });
     h.run_steps(2);
-    let before = h.state().view().scene_overlays;
+    let before = h.state().view().scene.overlays;
     assert!(!before.trail && !before.axes && !before.phi_arc && !before.omega_arrows);
     assert!(before.energy_bar, "the energy bar is on by default");
     for (item, expected) in [
@@ -236,7 +236,7 @@ fn the_scene_overlays_menu_toggles_what_is_saved() {
         }
         h.get_by_label(item).click();
         h.run_steps(2);
-        let o = h.state().view().scene_overlays;
+        let o = h.state().view().scene.overlays;
         assert_eq!(
             [o.trail, o.axes, o.phi_arc, o.omega_arrows, o.energy_bar],
             expected,
@@ -247,7 +247,7 @@ fn the_scene_overlays_menu_toggles_what_is_saved() {
     let stored = serde_json::to_string(&h.state().settings()).unwrap();
     let (back, notice) = settings_from_storage(Some(&stored));
     assert_eq!(notice, None);
-    assert_eq!(back.view.scene_overlays, h.state().view().scene_overlays);
+    assert_eq!(back.view.scene.overlays, h.state().view().scene.overlays);
 }
 
 #[test]
@@ -542,8 +542,8 @@ fn the_link_is_made_again_only_when_the_state_changes() {
 fn saved_settings_fall_back_field_by_field() {
     let mut saved = Settings::showcase(Preset::TiltedEight.params());
     saved.rate = 2.0;
-    saved.view.unwrapped = true;
-    saved.view.time_window_s = 30.0;
+    saved.view.phase_plane.unwrapped = true;
+    saved.view.time_series.time_window_s = 30.0;
     let good: serde_json::Value = serde_json::to_value(&saved).unwrap();
     let edit = |f: &dyn Fn(&mut serde_json::Value)| {
         let mut v = good.clone();
@@ -575,10 +575,13 @@ fn saved_settings_fall_back_field_by_field() {
     });
     let notice = notice.unwrap();
     assert_eq!(back.rate, 1.0);
-    assert_eq!(back.view.time_window_s, 10.0);
-    assert_eq!(back.view.trail_s, 4.0);
-    assert_eq!(back.view.overlay, None);
-    assert!(back.view.unwrapped, "the other view options stay");
+    assert_eq!(back.view.time_series.time_window_s, 10.0);
+    assert_eq!(back.view.phase_plane.trail_s, 4.0);
+    assert_eq!(back.view.potential.overlay, None);
+    assert!(
+        back.view.phase_plane.unwrapped,
+        "the other view options stay"
+    );
     assert_eq!(back.params, saved.params);
     for name in [
         "rate = 1e+300",

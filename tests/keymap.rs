@@ -72,9 +72,15 @@ fn each_key_of_the_keymap_does_what_the_help_says() {
                 Action::RemoveSelected => assert_eq!(sim.trajectories().len(), before_n - 1),
                 Action::Slower => assert!(sim.rate() < before_rate, "{label}"),
                 Action::Faster => assert!(sim.rate() > before_rate, "{label}"),
-                Action::ToggleUnwrapped => assert_ne!(view.unwrapped, before_view.unwrapped),
+                Action::ToggleUnwrapped => assert_ne!(
+                    view.phase_plane.unwrapped,
+                    before_view.phase_plane.unwrapped
+                ),
                 Action::ToggleDirectionField => {
-                    assert_ne!(view.direction_field, before_view.direction_field)
+                    assert_ne!(
+                        view.phase_plane.direction_field,
+                        before_view.phase_plane.direction_field
+                    )
                 }
                 Action::TogglePresentation => {
                     assert_ne!(view.presentation, before_view.presentation)

@@ -414,12 +414,15 @@ fn a_link_names_a_named_layout_and_a_bad_one_is_ignored_with_a_warning() {
 #[test]
 fn a_damaged_saved_layout_keeps_the_rest_of_the_settings() {
     let mut settings = Settings::default();
-    settings.view.contours = false;
+    settings.view.phase_plane.contours = false;
     let mut json: serde_json::Value = serde_json::to_value(&settings).unwrap();
     json["view"]["layout"] = serde_json::json!("v(scene,");
     let (back, notice) = settings_from_storage(Some(&json.to_string()));
     assert_eq!(back.view.layout, Layout::default());
-    assert!(!back.view.contours, "the other view options are kept");
+    assert!(
+        !back.view.phase_plane.contours,
+        "the other view options are kept"
+    );
     let notice = notice.unwrap();
     assert!(notice.contains("view.layout"), "{notice}");
 }

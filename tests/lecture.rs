@@ -51,7 +51,7 @@ fn the_built_in_lecture_has_ten_states_each_read_without_a_warning() {
         .settings
         .view;
     assert_eq!(
-        view.overlay,
+        view.potential.overlay,
         Some(ParamField::E),
         "the potential family over e"
     );

@@ -17,8 +17,10 @@ use gyrorotor::physics::{
 use gyrorotor::sim::{Intent, MAX_TRAJECTORIES, RATES, Sim, showcase_initial_conditions};
 use gyrorotor::ui::ViewOptions;
 use gyrorotor::ui::layout::{Layout, NamedLayout};
-use gyrorotor::ui::scene_view::SceneOverlays;
-use gyrorotor::ui::time_series::WINDOWS_S;
+use gyrorotor::ui::phase_plane::PhasePlaneOptions;
+use gyrorotor::ui::potential::PotentialOptions;
+use gyrorotor::ui::scene_view::{SceneOptions, SceneOverlays};
+use gyrorotor::ui::time_series::{TimeSeriesOptions, WINDOWS_S};
 use proptest::prelude::*;
 
 /// Every programme, its numbers over their whole ranges (the ends included where allowed).
@@ -162,10 +164,15 @@ fn view_options_rate_and_pause_round_trip() {
     let (state, warnings) = parse(query);
     assert!(warnings.is_empty(), "{warnings:?}");
     let v = &state.settings.view;
-    assert!(v.scene_rotating_frame && v.unwrapped && v.direction_field && v.show_dphi);
-    assert!(v.presentation && !v.contours);
-    assert_eq!(v.time_window_s, 30.0);
-    assert_eq!(v.overlay, Some(ParamField::Omega2));
+    assert!(
+        v.scene.rotating_frame
+            && v.phase_plane.unwrapped
+            && v.phase_plane.direction_field
+            && v.time_series.show_dphi
+    );
+    assert!(v.presentation && !v.phase_plane.contours);
+    assert_eq!(v.time_series.time_window_s, 30.0);
+    assert_eq!(v.potential.overlay, Some(ParamField::Omega2));
     assert_eq!(state.settings.rate, 0.25);
     assert!(!state.running);
     assert_eq!(to_query(&state), query);
@@ -354,8 +361,8 @@ fn saved_session() -> Settings {
             .unwrap(),
     );
     saved.initial_conditions.push(State::new(1.25, -0.5));
-    saved.view.unwrapped = true;
-    saved.view.time_window_s = 30.0;
+    saved.view.phase_plane.unwrapped = true;
+    saved.view.time_series.time_window_s = 30.0;
     saved.rate = 0.5;
     saved
 }
@@ -546,14 +553,24 @@ fn the_longest_link_fits_the_bound_and_reads_back() {
             params,
             initial_conditions,
             view: ViewOptions {
-                scene_rotating_frame: true,
-                unwrapped: true,
-                direction_field: true,
-                contours: false,
-                show_dphi: true,
+                phase_plane: PhasePlaneOptions {
+                    unwrapped: true,
+                    direction_field: true,
+                    contours: false,
+                    ..PhasePlaneOptions::default()
+                },
+                time_series: TimeSeriesOptions {
+                    show_dphi: true,
+                    time_window_s: 60.0,
+                },
+                potential: PotentialOptions {
+                    overlay: Some(ParamField::Omega2),
+                },
+                scene: SceneOptions {
+                    rotating_frame: true,
+                    ..SceneOptions::default()
+                },
                 presentation: true,
-                time_window_s: 60.0,
-                overlay: Some(ParamField::Omega2),
                 ..ViewOptions::default()
             },
             rate: 0.125,
@@ -611,22 +628,30 @@ proptest! {
             params: Preset::ALL[preset].params().with(ParamField::Omega2, omega2).unwrap(),
             initial_conditions: ics.iter().map(|&(p, d)| State::new(p, d)).collect(),
             view: ViewOptions {
-                unwrapped: flags[0],
-                direction_field: flags[1],
-                contours: flags[2],
-                show_dphi: flags[3],
-                presentation: flags[4],
-                scene_rotating_frame: flags[5],
-                scene_overlays: SceneOverlays {
-                    trail: flags[6],
-                    axes: flags[7],
-                    phi_arc: flags[8],
-                    omega_arrows: flags[9],
-                    energy_bar: flags[10],
+                phase_plane: PhasePlaneOptions {
+                    unwrapped: flags[0],
+                    direction_field: flags[1],
+                    contours: flags[2],
+                    trail_s,
                 },
-                time_window_s: WINDOWS_S[window],
-                trail_s,
-                overlay: overlay.map(|k| ParamField::ALL[k]),
+                time_series: TimeSeriesOptions {
+                    show_dphi: flags[3],
+                    time_window_s: WINDOWS_S[window],
+                },
+                presentation: flags[4],
+                scene: SceneOptions {
+                    rotating_frame: flags[5],
+                    overlays: SceneOverlays {
+                        trail: flags[6],
+                        axes: flags[7],
+                        phi_arc: flags[8],
+                        omega_arrows: flags[9],
+                        energy_bar: flags[10],
+                    },
+                },
+                potential: PotentialOptions {
+                    overlay: overlay.map(|k| ParamField::ALL[k]),
+                },
                 layout,
             },
             rate: RATES[rate],

@@ -398,15 +398,20 @@ fn the_view_s_csv_is_its_section_and_other_views_refuse_it() {
 #[test]
 fn the_section_computes_only_while_shown_and_keeps_its_points_behind_a_tab() {
     // The standard layout: the section in a tab behind V(φ).
-    let mut settings = Settings::default();
-    settings.drive = modulated(0.1, 10.0);
+    let settings = Settings {
+        drive: modulated(0.1, 10.0),
+        ..Settings::default()
+    };
     let mut h = Harness::builder()
         .with_size([1000.0, 800.0])
         .with_step_dt(1.0 / 60.0)
         .build_eframe(move |_cc| GyrorotorApp::from_settings(settings.clone(), None));
     assert!(h.state().view().layout.contains(ViewKind::Poincare));
     h.run_steps(10);
-    assert!(h.state().poincare_view().job().is_none(), "nothing computed");
+    assert!(
+        h.state().poincare_view().job().is_none(),
+        "nothing computed"
+    );
     h.state_mut().show_view(ViewKind::Poincare);
     h.run_steps(1);
     h.state_mut().poincare_view_mut().set_counts(200, 1000);

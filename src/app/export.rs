@@ -437,12 +437,12 @@ impl GyrorotorApp {
                 let options = FigureOptions {
                     width_px,
                     height_px,
-                    overlay: self.view.overlay,
+                    overlay: self.view.potential.overlay,
                     bifurcation_field: self.views.states.bifurcation.field,
-                    trail_s: Some(self.view.trail_s),
-                    time_window_s: Some(self.view.time_window_s),
-                    show_dphi: self.view.show_dphi,
-                    show_contours: self.view.contours,
+                    trail_s: Some(self.view.phase_plane.trail_s),
+                    time_window_s: Some(self.view.time_series.time_window_s),
+                    show_dphi: self.view.time_series.show_dphi,
+                    show_contours: self.view.phase_plane.contours,
                 };
                 let svg = figure::svg(view, &self.sim, &options)
                     .map_err(|e| format!("cannot make the figure: {e}"))?;

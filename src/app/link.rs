@@ -317,14 +317,14 @@ fn read_view_keys(
             // Read by `lecture_value`, beside the state.
             "lecture" => {}
             "frame" => match text {
-                "rotating" => set(&mut view.scene_rotating_frame, true),
-                "inertial" => set(&mut view.scene_rotating_frame, false),
+                "rotating" => set(&mut view.scene.rotating_frame, true),
+                "inertial" => set(&mut view.scene.rotating_frame, false),
                 _ => warn(warnings, key, text, "allowed: rotating, inertial"),
             },
-            "unwrapped" => flag(&mut view.unwrapped, key, text, warnings),
-            "field" => flag(&mut view.direction_field, key, text, warnings),
-            "contours" => flag(&mut view.contours, key, text, warnings),
-            "dphi" => flag(&mut view.show_dphi, key, text, warnings),
+            "unwrapped" => flag(&mut view.phase_plane.unwrapped, key, text, warnings),
+            "field" => flag(&mut view.phase_plane.direction_field, key, text, warnings),
+            "contours" => flag(&mut view.phase_plane.contours, key, text, warnings),
+            "dphi" => flag(&mut view.time_series.show_dphi, key, text, warnings),
             "presentation" => flag(&mut view.presentation, key, text, warnings),
             "paused" => {
                 let mut paused = !running;
@@ -332,14 +332,14 @@ fn read_view_keys(
                 running = !paused;
             }
             "window" => match parse_f64(text).filter(|&w| is_time_window_s(w)) {
-                Some(w) => set(&mut view.time_window_s, w),
+                Some(w) => set(&mut view.time_series.time_window_s, w),
                 None => warn(warnings, key, text, &allowed_time_windows()),
             },
             "rate" => match parse_f64(text).filter(|&r| is_rate(r)) {
                 Some(r) => set(&mut rate, r),
                 None => warn(warnings, key, text, &allowed_rates()),
             },
-            "overlay" => read_overlay(&mut view, text, warnings),
+            "overlay" => read_overlay(&mut view.potential.overlay, text, warnings),
             "layout" => match Layout::parse(text) {
                 Ok(layout) => set(&mut view.layout, layout),
                 Err(why) => warnings.push_with(|| {
@@ -357,12 +357,12 @@ fn read_view_keys(
 }
 
 /// `overlay=none` or a parameter's name.
-fn read_overlay(view: &mut ViewOptions, text: &str, warnings: &mut Warnings) {
+fn read_overlay(overlay: &mut Option<ParamField>, text: &str, warnings: &mut Warnings) {
     if text == "none" {
-        set(&mut view.overlay, None)
+        set(overlay, None)
     } else {
         match ParamField::from_name(text) {
-            Some(f) => set(&mut view.overlay, Some(f)),
+            Some(f) => set(overlay, Some(f)),
             None => warn(warnings, "overlay", text, ALLOWED_OVERLAYS),
         }
     }
@@ -502,8 +502,8 @@ pub fn to_query(state: &LinkState) -> String {
     }
     let d = ViewOptions::default();
     let v = &s.view;
-    if v.scene_rotating_frame != d.scene_rotating_frame {
-        let frame = if v.scene_rotating_frame {
+    if v.scene.rotating_frame != d.scene.rotating_frame {
+        let frame = if v.scene.rotating_frame {
             "rotating"
         } else {
             "inertial"
@@ -511,23 +511,31 @@ pub fn to_query(state: &LinkState) -> String {
         parts.push(format!("frame={frame}"));
     }
     for (key, value, default) in [
-        ("unwrapped", v.unwrapped, d.unwrapped),
-        ("field", v.direction_field, d.direction_field),
-        ("contours", v.contours, d.contours),
-        ("dphi", v.show_dphi, d.show_dphi),
+        (
+            "unwrapped",
+            v.phase_plane.unwrapped,
+            d.phase_plane.unwrapped,
+        ),
+        (
+            "field",
+            v.phase_plane.direction_field,
+            d.phase_plane.direction_field,
+        ),
+        ("contours", v.phase_plane.contours, d.phase_plane.contours),
+        ("dphi", v.time_series.show_dphi, d.time_series.show_dphi),
         ("presentation", v.presentation, d.presentation),
     ] {
         if value != default {
             parts.push(format!("{key}={}", u8::from(value)));
         }
     }
-    if v.time_window_s != d.time_window_s {
-        parts.push(format!("window={}", number(v.time_window_s)));
+    if v.time_series.time_window_s != d.time_series.time_window_s {
+        parts.push(format!("window={}", number(v.time_series.time_window_s)));
     }
-    if v.overlay != d.overlay {
+    if v.potential.overlay != d.potential.overlay {
         parts.push(format!(
             "overlay={}",
-            v.overlay.map_or("none", ParamField::name)
+            v.potential.overlay.map_or("none", ParamField::name)
         ));
     }
     if v.layout != d.layout {

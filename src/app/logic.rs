@@ -122,9 +122,13 @@ impl GyrorotorApp {
                 let rate = crate::sim::next_rate(self.sim.rate(), action == Action::Faster);
                 self.pending.push(Intent::SetRate(rate));
             }
-            Action::ToggleUnwrapped => self.view.unwrapped = !self.view.unwrapped,
+            Action::ToggleUnwrapped => {
+                let p = &mut self.view.phase_plane;
+                p.unwrapped = !p.unwrapped;
+            }
             Action::ToggleDirectionField => {
-                self.view.direction_field = !self.view.direction_field;
+                let p = &mut self.view.phase_plane;
+                p.direction_field = !p.direction_field;
             }
             Action::TogglePresentation => self.view.presentation = !self.view.presentation,
             Action::NextBookmark => self.step_bookmark(true),

@@ -12,7 +12,10 @@ use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
 use crate::ui::ViewOptions;
 use crate::ui::layout::{Layout, allowed_layouts};
-use crate::ui::scene_view::SceneOverlays;
+use crate::ui::phase_plane::PhasePlaneOptions;
+use crate::ui::potential::PotentialOptions;
+use crate::ui::scene_view::{SceneOptions, SceneOverlays};
+use crate::ui::time_series::TimeSeriesOptions;
 
 use super::Settings;
 use super::link::{
@@ -214,12 +217,12 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
             default
         }),
     };
-    let unwrapped = flag("unwrapped", d.unwrapped);
-    let direction_field = flag("direction_field", d.direction_field);
-    let contours = flag("contours", d.contours);
-    let show_dphi = flag("show_dphi", d.show_dphi);
+    let unwrapped = flag("unwrapped", d.phase_plane.unwrapped);
+    let direction_field = flag("direction_field", d.phase_plane.direction_field);
+    let contours = flag("contours", d.phase_plane.contours);
+    let show_dphi = flag("show_dphi", d.time_series.show_dphi);
     let presentation = flag("presentation", d.presentation);
-    let scene_rotating_frame = flag("scene_rotating_frame", d.scene_rotating_frame);
+    let rotating_frame = flag("scene_rotating_frame", d.scene.rotating_frame);
     let scene_overlays = read_scene_overlays(view.get("scene_overlays"), warnings);
     let mut number =
         |key: &str, default: f64, valid: &dyn Fn(f64) -> bool, allowed: &str| match view.get(key) {
@@ -231,21 +234,21 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
         };
     let time_window_s = number(
         "time_window_s",
-        d.time_window_s,
+        d.time_series.time_window_s,
         &is_time_window_s,
         &allowed_time_windows(),
     );
     let trail_s = number(
         "trail_s",
-        d.trail_s,
+        d.phase_plane.trail_s,
         &|t| t > 0.0 && t <= HISTORY_SPAN_S,
         &format!("allowed: more than 0 and at most {HISTORY_SPAN_S} s"),
     );
     let overlay = match view.get("overlay") {
-        None => d.overlay,
+        None => d.potential.overlay,
         Some(v) => serde_json::from_value::<Option<ParamField>>(v.clone()).unwrap_or_else(|_| {
             ignored(warnings, "view.overlay", Some(v), ALLOWED_OVERLAYS);
-            d.overlay
+            d.potential.overlay
         }),
     };
     let layout = match view.get("layout") {
@@ -263,17 +266,23 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
         },
     };
     ViewOptions {
-        layout,
-        unwrapped,
-        direction_field,
-        contours,
-        show_dphi,
-        time_window_s,
-        trail_s,
+        phase_plane: PhasePlaneOptions {
+            unwrapped,
+            direction_field,
+            contours,
+            trail_s,
+        },
+        time_series: TimeSeriesOptions {
+            show_dphi,
+            time_window_s,
+        },
+        potential: PotentialOptions { overlay },
+        scene: SceneOptions {
+            rotating_frame,
+            overlays: scene_overlays,
+        },
         presentation,
-        overlay,
-        scene_rotating_frame,
-        scene_overlays,
+        layout,
     }
 }
 
@@ -344,7 +353,7 @@ mod tests {
         };
         let text = stored(serde_json::json!({"trail": true, "axes": "yes", "phi_arc": true}));
         let (settings, notice) = settings_from_storage(Some(&text));
-        let o = settings.view.scene_overlays;
+        let o = settings.view.scene.overlays;
         assert!(o.trail && o.phi_arc, "{o:?}");
         assert_eq!(
             o.axes,
@@ -362,14 +371,14 @@ mod tests {
             "{notice}"
         );
         let (settings, notice) = settings_from_storage(Some(&stored(serde_json::json!(3))));
-        assert_eq!(settings.view.scene_overlays, SceneOverlays::default());
+        assert_eq!(settings.view.scene.overlays, SceneOverlays::default());
         assert!(notice.unwrap_or_default().contains("view.scene_overlays"));
         // Every flag set comes back.
         let all = serde_json::json!({"trail": true, "axes": true, "phi_arc": true,
             "omega_arrows": true, "energy_bar": false});
         let (settings, notice) = settings_from_storage(Some(&stored(all)));
         assert_eq!(notice, None);
-        let o = settings.view.scene_overlays;
+        let o = settings.view.scene.overlays;
         assert!(o.trail && o.axes && o.phi_arc && o.omega_arrows && !o.energy_bar);
     }
 

@@ -26,6 +26,8 @@ use crate::sim::clock::MAX_STEPS_PER_FRAME;
 use crate::sim::{DT_S, Intent, MAX_TRAJECTORIES, Sim, showcase_initial_conditions};
 use crate::ui::ViewOptions;
 use crate::ui::layout::{Layout, ViewKind};
+use crate::ui::potential::PotentialOptions;
+use crate::ui::time_series::TimeSeriesOptions;
 
 /// Longest simulated time of `figure` [s] (the kept history is the last 60 s).
 pub const MAX_FIGURE_T_S: f64 = 1000.0;
@@ -214,8 +216,13 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                 params: *params,
                 initial_conditions: starts,
                 view: ViewOptions {
-                    overlay: args.overlay,
-                    show_dphi: args.dphi,
+                    potential: PotentialOptions {
+                        overlay: args.overlay,
+                    },
+                    time_series: TimeSeriesOptions {
+                        show_dphi: args.dphi,
+                        ..TimeSeriesOptions::default()
+                    },
                     layout: cli_view.layout(),
                     ..ViewOptions::default()
                 },

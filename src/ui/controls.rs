@@ -139,9 +139,10 @@ fn playback_ui(ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>) {
 
 /// The view options' checkboxes.
 fn toggles_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
-    ui.checkbox(&mut view.unwrapped, "unwrapped φ");
-    ui.checkbox(&mut view.contours, "contours");
-    ui.checkbox(&mut view.direction_field, "direction field");
+    let phase_plane = &mut view.phase_plane;
+    ui.checkbox(&mut phase_plane.unwrapped, "unwrapped φ");
+    ui.checkbox(&mut phase_plane.contours, "contours");
+    ui.checkbox(&mut phase_plane.direction_field, "direction field");
     let presentation = format!("presentation ({})", key_label(Action::TogglePresentation));
     ui.checkbox(&mut view.presentation, presentation);
 }

@@ -28,57 +28,34 @@ pub mod time_series;
 pub mod view;
 pub mod views;
 
-use crate::physics::ParamField;
-
 /// What a screen reader (and a test's query) calls a combo box that shows only its value.
 pub fn combo_info(name: &str) -> eframe::egui::WidgetInfo {
     eframe::egui::WidgetInfo::labeled(eframe::egui::Role::ComboBox, true, name)
 }
 
-/// View options the user chose (persisted with the settings).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+/// View options the user chose (persisted with the settings, carried by links): each view's
+/// own options, which only its view reads and changes (the 3D trail follows the phase
+/// plane's trail length), and the app's display (presentation mode, layout). The saved JSON
+/// keeps one flat object, the keys of today (each part is flattened into it).
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 #[serde(default)]
 pub struct ViewOptions {
-    /// Phase plane with φ unwrapped (continuous) instead of one turn [−π, π].
-    pub unwrapped: bool,
-    /// Draw the direction field (φ', φ'') on a grid.
-    pub direction_field: bool,
-    /// Draw the family of energy contours.
-    pub contours: bool,
-    /// Also plot φ'(t) in the time series.
-    pub show_dphi: bool,
-    /// Width of the time-series window [s].
-    pub time_window_s: f64,
-    /// Length of the trails in the phase plane [s].
-    pub trail_s: f64,
+    /// The phase plane's options.
+    #[serde(flatten)]
+    pub phase_plane: phase_plane::PhasePlaneOptions,
+    /// The time series' options.
+    #[serde(flatten)]
+    pub time_series: time_series::TimeSeriesOptions,
+    /// The potential view's options.
+    #[serde(flatten)]
+    pub potential: potential::PotentialOptions,
+    /// The 3D view's options.
+    #[serde(flatten)]
+    pub scene: scene_view::SceneOptions,
     /// Presentation mode: larger text, thicker lines, high contrast.
     pub presentation: bool,
-    /// Overlay V(φ) for several values of this parameter.
-    pub overlay: Option<ParamField>,
-    /// 3D view in the rotating frame of the support (else the inertial frame).
-    pub scene_rotating_frame: bool,
-    /// The 3D view's overlays and energy bar.
-    pub scene_overlays: scene_view::SceneOverlays,
     /// The arrangement of the views.
     pub layout: layout::Layout,
-}
-
-impl Default for ViewOptions {
-    fn default() -> Self {
-        Self {
-            unwrapped: false,
-            direction_field: false,
-            contours: true,
-            show_dphi: false,
-            time_window_s: 10.0,
-            trail_s: 4.0,
-            presentation: false,
-            overlay: None,
-            scene_rotating_frame: false,
-            scene_overlays: scene_view::SceneOverlays::default(),
-            layout: layout::Layout::default(),
-        }
-    }
 }
 
 pub use crate::plots::ranges::field_label;

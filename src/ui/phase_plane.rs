@@ -9,7 +9,6 @@
 use eframe::egui::{self, Color32, Pos2};
 use egui_plot::{Arrows, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, PlotUi, Points};
 
-use super::ViewOptions;
 use super::plot_background::ShowWithBackground as _;
 use super::plot_cache::StaticLines;
 use super::plot_items::{self, Names};
@@ -23,6 +22,31 @@ pub const GRAB_RADIUS: f32 = 10.0;
 
 /// Plot id, shared with the tests (they find the plot's rectangle through it).
 pub const PLOT_ID: &str = "phase_plane";
+
+/// The phase plane's options (persisted with the settings, carried by links).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct PhasePlaneOptions {
+    /// φ unwrapped (continuous) instead of one turn [−π, π].
+    pub unwrapped: bool,
+    /// The direction field (φ', φ'') on a grid.
+    pub direction_field: bool,
+    /// The family of energy contours.
+    pub contours: bool,
+    /// Length of the trails [s] (the 3D view's trail of C is as long).
+    pub trail_s: f64,
+}
+
+impl Default for PhasePlaneOptions {
+    fn default() -> Self {
+        Self {
+            unwrapped: false,
+            direction_field: false,
+            contours: true,
+            trail_s: 4.0,
+        }
+    }
+}
 
 /// The phase plane's own state.
 #[derive(Clone, Debug, Default)]
@@ -51,7 +75,7 @@ impl PhasePlaneView {
         &mut self,
         ui: &mut egui::Ui,
         sim: &Sim,
-        view: &ViewOptions,
+        view: &PhasePlaneOptions,
         hover_t_s: Option<f64>,
         palette: &Palette,
         intents: &mut Vec<Intent>,
@@ -210,7 +234,7 @@ fn fitted_bounds(sim: &Sim, unwrapped: bool) -> PlotBounds {
 fn draw<'a>(
     plot_ui: &mut PlotUi<'a>,
     sim: &'a Sim,
-    view: &ViewOptions,
+    view: &PhasePlaneOptions,
     hover_t_s: Option<f64>,
     palette: &'a Palette,
 ) {
@@ -312,7 +336,7 @@ impl super::view::View for PhasePlaneView {
             self,
             ui,
             ctx.sim,
-            ctx.view,
+            &ctx.options.phase_plane,
             ctx.hover_t_s,
             ctx.palette,
             ctx.intents,

@@ -8,10 +8,11 @@ use std::f64::consts::PI;
 use eframe::egui::{self, Color32};
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
+use super::field_label;
 use super::plot_background::ShowWithBackground as _;
 use super::plot_items::{self, Names};
 use super::theme::Palette;
-use super::{ViewOptions, field_label};
+use crate::physics::ParamField;
 use crate::physics::{State, wrap_angle};
 use crate::plots::potential;
 use crate::sim::{Intent, Sim, Trajectory};
@@ -21,13 +22,21 @@ pub const PLOT_ID: &str = "potential";
 
 pub use crate::plots::ranges::overlay_values;
 
+/// The potential view's options (persisted with the settings, carried by links).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct PotentialOptions {
+    /// V(φ) also for several values of this parameter (none with a free support).
+    pub overlay: Option<ParamField>,
+}
+
 /// The potential panel (`hover_t_s`: the time series' cursor, marked on the selected
 /// trajectory): the model of [`crate::plots::potential`] — V(φ), the instantaneous V under a
 /// programme, U_eff(φ1) with a free support. Returns the plot's rectangle.
 pub fn potential_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
-    view: &mut ViewOptions,
+    view: &mut PotentialOptions,
     hover_t_s: Option<f64>,
     palette: &Palette,
     intents: &mut Vec<Intent>,
@@ -65,7 +74,7 @@ pub fn potential_ui(
 }
 
 /// The overlay's menu: none, or one parameter of the motion.
-fn overlay_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
+fn overlay_ui(ui: &mut egui::Ui, view: &mut PotentialOptions) {
     egui::ComboBox::from_id_salt("overlay")
         .selected_text(match view.overlay {
             None => "overlay: none".to_owned(),
@@ -137,7 +146,7 @@ impl super::view::View for PotentialView {
         self.rect = Some(potential_ui(
             ui,
             ctx.sim,
-            ctx.view,
+            &mut ctx.options.potential,
             ctx.hover_t_s,
             ctx.palette,
             ctx.intents,

@@ -6,7 +6,6 @@
 use eframe::egui;
 use eframe::egui_wgpu;
 
-use super::ViewOptions;
 use super::theme::Palette;
 pub use super::view::SceneGpu;
 use crate::physics::geometry::inertia_about_shaft;
@@ -18,6 +17,19 @@ use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail_at_ang
 use crate::scene::placement::scene_pose_with_reactions;
 use crate::scene::renderer::frame_from_pose;
 use crate::sim::Sim;
+
+/// The 3D view's options (persisted with the settings under the keys of today; the frame
+/// travels in links).
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct SceneOptions {
+    /// In the rotating frame of the support (else the inertial frame).
+    #[serde(rename = "scene_rotating_frame")]
+    pub rotating_frame: bool,
+    /// The overlays and the energy bar.
+    #[serde(rename = "scene_overlays")]
+    pub overlays: SceneOverlays,
+}
 
 /// The 3D view's overlays the user chose (persisted with the view options).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
@@ -182,28 +194,42 @@ impl SceneView {
     }
 
     /// The 3D view in the whole of `ui`, where `gpu` allows.
-    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, view: &mut ViewOptions, gpu: SceneGpu) {
+    pub fn ui(&mut self, ui: &mut egui::Ui, input: SceneInput<'_>) {
         let rect = ui.available_rect_before_wrap();
         self.rect = Some(rect);
-        scene_ui(ui, rect, sim, view, &mut self.orbit, gpu);
+        scene_ui(ui, rect, input, &mut self.orbit);
     }
+}
+
+/// What the 3D view draws with for one frame.
+pub struct SceneInput<'a> {
+    /// The simulation.
+    pub sim: &'a Sim,
+    /// Its options.
+    pub options: &'a mut SceneOptions,
+    /// The length of the trail of C [s] (the phase plane's trail length).
+    pub trail_s: f64,
+    /// Colours and widths.
+    pub palette: &'a Palette,
+    /// Whether it can draw.
+    pub gpu: SceneGpu,
 }
 
 /// The 3D view in `rect`, where `gpu` allows: the camera's input, the scene with its
 /// overlays, the energy bar, the controls above it.
-fn scene_ui(
-    ui: &mut egui::Ui,
-    rect: egui::Rect,
-    sim: &Sim,
-    view: &mut ViewOptions,
-    orbit: &mut Orbit,
-    gpu: SceneGpu,
-) {
+fn scene_ui(ui: &mut egui::Ui, rect: egui::Rect, input: SceneInput<'_>, orbit: &mut Orbit) {
+    let SceneInput {
+        sim,
+        options: view,
+        trail_s,
+        palette,
+        gpu,
+    } = input;
     if !gpu_ready_ui(ui, gpu) {
         return;
     }
     orbit_input(ui, rect, orbit);
-    let (p, state) = super::free_support::scene_inputs(sim, view.scene_rotating_frame);
+    let (p, state) = super::free_support::scene_inputs(sim, view.rotating_frame);
     let reactions = super::free_support::scene_reactions(sim);
     let pose = scene_pose_with_reactions(&p, state.disc, state.phi2_rad, &reactions);
     let mut camera = Camera::for_scene(&p, &pose);
@@ -216,15 +242,14 @@ fn scene_ui(
         (rect.height() * ppp).round().max(1.0) as u32,
     ];
     let mut frame = frame_from_pose(&pose, p.r_m(), camera);
-    let palette = Palette::new(view.presentation);
-    let overlays = scene_overlays(sim, view, &p, state, &palette);
+    let overlays = scene_overlays(sim, view, trail_s, &p, state, palette);
     overlays.add_to(&mut frame);
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback { frame, size_px },
     ));
     labels_ui(ui, rect, &camera, &overlays.labels());
-    if view.scene_overlays.energy_bar
+    if view.overlays.energy_bar
         && let Some(t) = sim.selected_trajectory()
     {
         let split = match (sim.free_mode(), sim.selected_free()) {
@@ -234,7 +259,7 @@ fn scene_ui(
             }
             _ => EnergySplit::new(sim.portrait(), t.state(), inertia_about_shaft(&p)),
         };
-        energy_bar_ui(ui, rect, &split, &palette);
+        energy_bar_ui(ui, rect, &split, palette);
     }
     scene_controls_ui(ui, rect, sim, view, orbit, &pose);
 }
@@ -275,22 +300,23 @@ fn orbit_input(ui: &mut egui::Ui, rect: egui::Rect, orbit: &mut Orbit) {
 /// trail of C (the support turned as it was at each point, or not in the rotating frame).
 fn scene_overlays(
     sim: &Sim,
-    view: &ViewOptions,
+    view: &SceneOptions,
+    trail_s: f64,
     p: &crate::physics::Params,
     state: MotionState,
     palette: &Palette,
 ) -> Overlays {
-    let chosen = view.scene_overlays;
+    let chosen = view.overlays;
     let selected = sim.selected_trajectory();
     let trail = match selected {
         Some(t) if chosen.trail => {
-            let since_s = t.t_s() - view.trail_s;
+            let since_s = t.t_s() - trail_s;
             let samples: Vec<(f64, f64)> = t
                 .history()
                 .iter()
                 .filter(|h| h.t_s >= since_s)
                 .map(|h| {
-                    let phi2 = if view.scene_rotating_frame {
+                    let phi2 = if view.rotating_frame {
                         0.0
                     } else {
                         sim.support_angle_of(t, h.t_s)
@@ -325,7 +351,7 @@ fn scene_controls_ui(
     ui: &mut egui::Ui,
     rect: egui::Rect,
     sim: &Sim,
-    view: &mut ViewOptions,
+    view: &mut SceneOptions,
     orbit: &mut Orbit,
     pose: &crate::scene::placement::ScenePose,
 ) {
@@ -353,14 +379,12 @@ fn scene_controls_ui(
                      weight m g, logarithmic above it."
                 });
             ui.checkbox(
-                &mut view.scene_rotating_frame,
+                &mut view.rotating_frame,
                 "follow the support (rotating frame)",
             );
-            ui.menu_button("overlays", |ui| {
-                overlays_menu_ui(ui, &mut view.scene_overlays)
-            })
-            .response
-            .on_hover_text("Trail of C, axes, the angle φ, ω1 and ω2, the energy bar");
+            ui.menu_button("overlays", |ui| overlays_menu_ui(ui, &mut view.overlays))
+                .response
+                .on_hover_text("Trail of C, axes, the angle φ, ω1 and ω2, the energy bar");
             if ui.small_button("reset camera").clicked() {
                 *orbit = Orbit::default();
             }
@@ -600,7 +624,14 @@ impl super::view::View for SceneView {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
-        SceneView::ui(self, ui, ctx.sim, ctx.view, ctx.gpu);
+        let input = SceneInput {
+            sim: ctx.sim,
+            options: &mut ctx.options.scene,
+            trail_s: ctx.options.phase_plane.trail_s,
+            palette: ctx.palette,
+            gpu: ctx.gpu,
+        };
+        SceneView::ui(self, ui, input);
     }
 
     fn hidden(&mut self) {

@@ -5,7 +5,6 @@
 use eframe::egui;
 use egui_plot::{Legend, Plot, PlotBounds, VLine};
 
-use super::ViewOptions;
 use super::plot_background::ShowWithBackground as _;
 use super::plot_items::{self, Names};
 use super::theme::Palette;
@@ -18,12 +17,31 @@ pub const PLOT_ID: &str = "time_series";
 /// Window widths offered [s].
 pub const WINDOWS_S: [f64; 4] = [5.0, 10.0, 30.0, 60.0];
 
+/// The time series' options (persisted with the settings, carried by links).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct TimeSeriesOptions {
+    /// φ'(t) too.
+    pub show_dphi: bool,
+    /// Width of the window [s] (one of [`WINDOWS_S`]).
+    pub time_window_s: f64,
+}
+
+impl Default for TimeSeriesOptions {
+    fn default() -> Self {
+        Self {
+            show_dphi: false,
+            time_window_s: 10.0,
+        }
+    }
+}
+
 /// The time-series panel, with the cursor at `hover_t_s` (last frame's). Returns the plot's
 /// rectangle and the time under the pointer now (for the other views' cursors).
 pub fn time_series_ui(
     ui: &mut egui::Ui,
     sim: &Sim,
-    view: &mut ViewOptions,
+    view: &mut TimeSeriesOptions,
     hover_t_s: Option<f64>,
     palette: &Palette,
 ) -> (egui::Rect, Option<f64>) {
@@ -140,7 +158,13 @@ impl super::view::View for TimeSeriesView {
     }
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
-        let (rect, hover_t_s) = time_series_ui(ui, ctx.sim, ctx.view, ctx.hover_t_s, ctx.palette);
+        let (rect, hover_t_s) = time_series_ui(
+            ui,
+            ctx.sim,
+            &mut ctx.options.time_series,
+            ctx.hover_t_s,
+            ctx.palette,
+        );
         self.rect = Some(rect);
         ctx.hover_t_s = hover_t_s;
     }

@@ -76,8 +76,8 @@ pub struct JobContext<'a> {
 pub struct ViewContext<'a> {
     /// The simulation (read only).
     pub sim: &'a Sim,
-    /// The view options.
-    pub view: &'a mut ViewOptions,
+    /// The view options: each view reads and changes its own part.
+    pub options: &'a mut ViewOptions,
     /// Colours and widths.
     pub palette: &'a Palette,
     /// Where the views put what they ask for.

@@ -279,7 +279,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
         let b = &mut self.bookmarks;
         let mut ctx = ViewContext {
             sim,
-            view: &mut *self.view,
+            options: &mut *self.view,
             palette: self.palette,
             intents: &mut *self.intents,
             hover_t_s: s.hover_t_s,
