@@ -610,3 +610,27 @@ fn set_and_state_carry_the_support() {
     assert_eq!(state.j2, None);
     assert_eq!(state.trajectories[0].phi2, None);
 }
+
+#[test]
+fn the_read_out_shows_the_free_integrator_s_own_step() {
+    // A fast start: the free support's own rule asks for two Gauss–Legendre sub-steps per ms.
+    let params = Preset::TiltedEight.params();
+    let start = State::new(0.5, 120.0);
+    let mut h = harness(Settings {
+        params,
+        initial_conditions: vec![start],
+        support: free(DEFAULT_J2_KG_M2),
+        ..Settings::default()
+    });
+    h.state_mut().push_intent(Intent::SetRunning(false));
+    h.run_steps(2);
+    let t = h.state().sim().selected_trajectory().unwrap();
+    let n = t.free().unwrap().substeps();
+    assert_eq!(n, 2, "the start is fast enough to sub-step");
+    assert_eq!(t.live_step_s(), 1e-3 / f64::from(n));
+    let step = format!(
+        "Gauss–Legendre symplectic, 4th order (free support, J2 = {DEFAULT_J2_KG_M2} kg m²), step {:.3} µs ({n} per ms)",
+        1e3 / f64::from(n)
+    );
+    h.get_by_label_contains(&step);
+}

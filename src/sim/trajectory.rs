@@ -219,6 +219,13 @@ impl Trajectory {
         DT_S / f64::from(self.substeps)
     }
 
+    /// The step its live integrator takes [s]: the free support's sub-step where the support
+    /// is free (its own rule, [`FreeTrajectory::substeps`]), else [`Self::step_s`].
+    pub fn live_step_s(&self) -> f64 {
+        self.free_substeps()
+            .map_or_else(|| self.step_s(), |n| DT_S / f64::from(n))
+    }
+
     /// Equal sub-steps of the integrator per tick of [`DT_S`] (1 unless the parameters or the
     /// orbit's speed are stiff).
     pub fn substeps(&self) -> u32 {

@@ -9,7 +9,7 @@ use super::ViewOptions;
 use super::export::{ExportRequest, export_menu_ui};
 use super::help::{Action, key_label};
 use super::layout::{NamedLayout, ViewKind};
-use crate::sim::{DT_S, Intent, RATES, Sim};
+use crate::sim::{DT_S, Intent, RATES, Sim, Trajectory};
 
 /// The integrator's step: "1 ms", or "21.3 µs (47 per ms)" where a tick is split.
 fn step_label(step_s: f64) -> String {
@@ -204,7 +204,7 @@ fn menus_ui(ui: &mut egui::Ui, sim: &Sim, menus: Menus<'_>) -> bool {
 fn readout_ui(ui: &mut egui::Ui, sim: &Sim) {
     let selected = sim.selected_trajectory();
     let drift = selected.map(|t| t.energy_drift(&sim.portrait().coefficients));
-    let step_s = selected.map_or_else(|| sim.step_s(), |t| t.step_s());
+    let step_s = selected.map_or_else(|| sim.step_s(), Trajectory::live_step_s);
     if let Some(text) = super::free_support::controls_readout(sim, &step_label(step_s)) {
         ui.label(egui::RichText::new(text).small());
     } else {
