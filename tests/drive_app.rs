@@ -529,7 +529,7 @@ fn the_3d_view_s_reaction_follows_the_programme() {
     let t = s.selected_trajectory().unwrap();
     let driven = t.drive().unwrap();
     assert!(driven.domega2_at(t.t_s()) > 0.0);
-    let shown = gyrorotor::ui::free_support::scene_reactions(&s);
+    let shown = s.reactions_now();
     assert_eq!(
         shown,
         driven_bearing_reactions(&params, driven, t.t_s(), t.state())

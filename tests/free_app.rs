@@ -24,7 +24,7 @@ use gyrorotor::physics::{ParamField, Params, Preset, State, bearing_reactions};
 use gyrorotor::scene::overlays::params_at_rate;
 use gyrorotor::scene::placement::{Part, scene_pose, scene_pose_with_reactions};
 use gyrorotor::sim::{FreeTrajectory, Intent, Sim, reduced_portrait_curves};
-use gyrorotor::ui::free_support::{scene_inputs, scene_reactions};
+use gyrorotor::ui::scene_view::scene_inputs;
 
 const SIZE: [f32; 2] = [1600.0, 1000.0];
 
@@ -379,7 +379,7 @@ fn the_3d_view_s_reaction_counts_the_support_s_acceleration() {
     let y = f.state();
     let (_, ddphi2) = f.support().accelerations(&y);
     assert!(ddphi2.abs() > 1.0, "φ2'' = {ddphi2}");
-    let shown = scene_reactions(&sim);
+    let shown = sim.reactions_now();
     assert_eq!(shown, free_bearing_reactions(f.support(), &y));
     let (p, state) = scene_inputs(&sim, false);
     let (disc, phi2) = (state.disc, state.phi2_rad);

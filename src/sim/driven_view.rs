@@ -1,10 +1,12 @@
 //! What the views show of a programmed support speed (physics.md §9): ω2(t) at the selected
 //! trajectory's time, the phase portrait of the instantaneous potential V(φ; ω2(t)) (made
 //! again only where ω2(t) changed, at most once per call of [`Sim::refresh_instantaneous`],
-//! which the app makes once per frame), E(t), dE/dt and the two tilts.
+//! which the app makes once per frame), E(t), dE/dt and the two tilts; and the state and
+//! bearing reactions the 3D view draws, for every motion.
 
 use crate::physics::motion::MotionState;
-use crate::physics::{PhasePortrait, State};
+use crate::physics::reactions::{driven_bearing_reactions, free_bearing_reactions};
+use crate::physics::{PhasePortrait, Reactions, State, bearing_reactions};
 
 use super::{PortraitCurves, Sim};
 
@@ -77,6 +79,23 @@ impl Sim {
                 .map_or(State::default(), |t| t.state()),
             phi2_rad: self.support_angle_now_rad(),
             dphi2_rad_per_s: self.omega2_now_rad_per_s(),
+        }
+    }
+
+    /// The bearing reactions (support-frame components) at the state the 3D view draws: with a
+    /// free support at its φ2' and φ2'' (§7's accelerations), under a programmed speed at ω2(t)
+    /// and ω2'(t) on the selected trajectory's clock, else at the constant ω2.
+    pub fn reactions_now(&self) -> Reactions {
+        if let Some(f) = self.selected_free() {
+            return free_bearing_reactions(f.support(), &f.state());
+        }
+        let p = self.params();
+        match self.selected_trajectory() {
+            Some(t) => match t.drive() {
+                Some(driven) => driven_bearing_reactions(p, driven, t.programme_t_s(), t.state()),
+                None => bearing_reactions(p, t.state()),
+            },
+            None => bearing_reactions(p, State::default()),
         }
     }
 

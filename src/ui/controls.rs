@@ -199,13 +199,31 @@ fn menus_ui(ui: &mut egui::Ui, sim: &Sim, menus: Menus<'_>) -> bool {
     copy_link
 }
 
+/// The controls' read-out with a free support: the integrator and the selected trajectory's
+/// two invariants with their relative drifts (`None` with a driven support).
+fn free_readout(sim: &Sim, step: &str) -> Option<String> {
+    let free = sim.free_mode()?;
+    let f = sim.selected_free();
+    let or_dash = |v: Option<String>| v.unwrap_or_else(|| "—".to_owned());
+    Some(format!(
+        "Integrator: Gauss–Legendre symplectic, 4th order (free support, J2 = {} kg m²), step {step} · selected trajectory: E = {} J, |ΔE|/scale {} · p2 = {} kg m²/s, |Δp2|/scale {} · t = {:.2} s · {} trajectories",
+        free.j2_kg_m2(),
+        or_dash(f.map(|f| format!("{:.6}", f.energy0_j()))),
+        or_dash(f.map(|f| format!("{:.1e}", f.energy_drift()))),
+        or_dash(f.map(|f| format!("{:.6}", f.p2()))),
+        or_dash(f.map(|f| format!("{:.1e}", f.p2_drift()))),
+        f.map_or(0.0, |f| f.t_s()),
+        sim.trajectories().len()
+    ))
+}
+
 /// The numerical-honesty read-out under the row: the integrator, its step, the selected
 /// trajectory's energy drift and time, and why playback is slowed where it is.
 fn readout_ui(ui: &mut egui::Ui, sim: &Sim) {
     let selected = sim.selected_trajectory();
     let drift = selected.map(|t| t.energy_drift(&sim.portrait().coefficients));
     let step_s = selected.map_or_else(|| sim.step_s(), Trajectory::live_step_s);
-    if let Some(text) = super::free_support::controls_readout(sim, &step_label(step_s)) {
+    if let Some(text) = free_readout(sim, &step_label(step_s)) {
         ui.label(egui::RichText::new(text).small());
     } else {
         ui.label(

@@ -9,7 +9,6 @@ pub mod controls;
 pub mod drive;
 pub mod export;
 pub mod frame_budget;
-pub mod free_support;
 pub mod help;
 pub mod lambda_psi;
 pub mod layout;

@@ -10,7 +10,7 @@ use super::theme::Palette;
 pub use super::view::SceneGpu;
 use crate::physics::geometry::inertia_about_shaft;
 use crate::physics::motion::MotionState;
-use crate::physics::{PhasePortrait, State};
+use crate::physics::{Params, PhasePortrait, State};
 use crate::scene::camera::Camera;
 use crate::scene::egui_adapter::SceneCallback;
 use crate::scene::overlays::{Label, OverlayChoice, Overlays, centre_trail_at_angles};
@@ -229,8 +229,8 @@ fn scene_ui(ui: &mut egui::Ui, rect: egui::Rect, input: SceneInput<'_>, orbit: &
         return;
     }
     orbit_input(ui, rect, orbit);
-    let (p, state) = super::free_support::scene_inputs(sim, view.rotating_frame);
-    let reactions = super::free_support::scene_reactions(sim);
+    let (p, state) = scene_inputs(sim, view.rotating_frame);
+    let reactions = sim.reactions_now();
     let pose = scene_pose_with_reactions(&p, state.disc, state.phi2_rad, &reactions);
     let mut camera = Camera::for_scene(&p, &pose);
     camera.yaw_rad += f64::from(orbit.yaw_rad);
@@ -262,6 +262,19 @@ fn scene_ui(ui: &mut egui::Ui, rect: egui::Rect, input: SceneInput<'_>, orbit: &
         energy_bar_ui(ui, rect, &split, palette);
     }
     scene_controls_ui(ui, rect, sim, view, orbit, &pose);
+}
+
+/// What the 3D view draws: the parameters and the motion's state (the disc's (φ, φ') or
+/// (φ1, φ1'), the support's φ2 and φ2', `Sim::motion_state_now`), with φ2 = 0 in the rotating
+/// frame. The bearing reaction is [`Sim::reactions_now`]'s.
+pub fn scene_inputs(sim: &Sim, rotating_frame: bool) -> (Params, MotionState) {
+    let state = sim.motion_state_now();
+    let state = if rotating_frame {
+        state.in_rotating_frame()
+    } else {
+        state
+    };
+    (*sim.params(), state)
 }
 
 /// Where the renderer is missing or off, says so in the view and returns false.

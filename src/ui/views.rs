@@ -297,7 +297,7 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
                 .inner_margin(egui::Margin::same(4))
                 .show(ui, |ui| {
                     if view.driven_only() && sim.free_mode().is_some() {
-                        super::free_support::driven_only_ui(ui, view.title());
+                        driven_only_ui(ui, view.title());
                     } else {
                         view.ui(ui, &mut ctx);
                     }
@@ -382,4 +382,14 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
     fn min_size(&self) -> f32 {
         60.0
     }
+}
+
+/// What a view about the driven support shows with a free support.
+fn driven_only_ui(ui: &mut egui::Ui, what: &str) {
+    ui.centered_and_justified(|ui| {
+        ui.weak(format!(
+            "{what}: driven support only. It is about the driven support's one degree of \
+             freedom (ω2 constant); switch the support to driven to see it."
+        ));
+    });
 }
