@@ -682,3 +682,73 @@ fn figure_poincare_csv_takes_the_command_s_limits() {
     );
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn poincare_takes_the_modulation_before_or_after_the_subcommand() {
+    let after = run(&[
+        "poincare",
+        "--mod-depth",
+        "0.2",
+        "--mod-omega",
+        "30",
+        "--starts",
+        "3",
+        "--periods",
+        "20",
+    ]);
+    assert!(after.status.success(), "{after:?}");
+    let before = run(&[
+        "--mod-depth",
+        "0.2",
+        "--mod-omega",
+        "30",
+        "poincare",
+        "--starts",
+        "3",
+        "--periods",
+        "20",
+    ]);
+    assert!(before.status.success(), "{before:?}");
+    assert_eq!(before.stdout, after.stdout);
+    let mixed = run(&[
+        "--mod-omega",
+        "30",
+        "poincare",
+        "--mod-depth",
+        "0.2",
+        "--starts",
+        "3",
+        "--periods",
+        "20",
+    ]);
+    assert_eq!(mixed.stdout, after.stdout);
+    // Both missing: one line naming both, with their ranges.
+    let err = refused(&["poincare", "--starts", "3"]);
+    assert!(
+        err.contains("--mod-depth EPS (in [0, 1))") && err.contains("--mod-omega RAD_PER_S"),
+        "{err}"
+    );
+    // One missing, given before the subcommand or not: the other named alone.
+    let err = refused(&["--mod-omega", "30", "poincare"]);
+    assert!(
+        err.contains("--mod-depth") && !err.contains("--mod-omega"),
+        "{err}"
+    );
+    // A bad value before the subcommand: the flag and its range.
+    let err = refused(&["--mod-depth", "1", "--mod-omega", "30", "poincare"]);
+    assert!(
+        err.contains("--mod-depth") && err.contains("[0, 1)"),
+        "{err}"
+    );
+    // `--drive` does not apply: the section is the modulated programme's.
+    let err = refused(&[
+        "--drive",
+        "modulated",
+        "--mod-depth",
+        "0.2",
+        "--mod-omega",
+        "30",
+        "poincare",
+    ]);
+    assert!(err.contains("'--drive'"), "{err}");
+}

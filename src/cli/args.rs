@@ -81,12 +81,16 @@ impl Command {
                 a.support = support.clone();
                 a.drive = drive.clone();
             }
+            // The section's modulation: its numbers only (`--drive` does not apply).
+            Self::Poincare(a) => {
+                a.mod_depth = drive.mod_depth;
+                a.mod_omega = drive.mod_omega;
+            }
             Self::Presets
             | Self::Period(_)
             | Self::PeriodEnergy(_)
             | Self::Atlas(_)
-            | Self::Bifurcation(_)
-            | Self::Poincare(_) => {}
+            | Self::Bifurcation(_) => {}
         }
     }
 }

@@ -373,13 +373,14 @@ fn check_flags(
         cli_view,
         CliView::Plot(FigureView::Bifurcation | FigureView::PeriodEnergy)
     ) && format != Format::Png;
-    only(
-        "--support free",
-        free,
-        !driven_only,
-        "phase-plane, potential, time-series, scene, app (bifurcation and period-energy are the \
-         driven support's)",
-    )?;
+    if free && driven_only {
+        return Err(UsageError(format!(
+            "error: unexpected argument '--support free' for view {}: its figure is about the \
+             driven support's one degree of freedom (ω2 constant); a free support's are \
+             phase-plane, potential, time-series, and scene or app as a PNG",
+            cli_view.name()
+        )));
+    }
     let drive = args.drive.resolve()?;
     if !drive.is_constant() {
         if support != crate::physics::free_support::Support::Driven {

@@ -7,7 +7,7 @@ use serde::Serialize;
 
 use super::UsageError;
 use super::args::{MAX_T_END_S, parse_whole_in};
-use super::drive::{driven, parse_mod_depth, parse_mod_omega};
+use super::drive::driven;
 use super::progress::Progress;
 use crate::physics::integrators::{AdaptiveError, AdaptiveOptions};
 use crate::physics::poincare::{SectionRun, section_starts};
@@ -25,12 +25,14 @@ const STEPS_PER_UPDATE: u64 = 4096;
 /// `poincare`'s arguments.
 #[derive(Debug, Args)]
 pub struct PoincareArgs {
-    /// Modulation depth ε, in [0, 1).
-    #[arg(long, value_name = "EPS", allow_hyphen_values = true, value_parser = parse_mod_depth)]
-    pub mod_depth: f64,
-    /// Modulation frequency Ω [rad/s], in (0, 10000]; the section samples every 2π/Ω.
-    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_mod_omega)]
-    pub mod_omega: f64,
+    /// The global `--mod-depth` (ε, in [0, 1)), before or after the subcommand (handed over
+    /// by [`super::args::Command::take_state`]); required.
+    #[arg(skip)]
+    pub mod_depth: Option<f64>,
+    /// The global `--mod-omega` (Ω [rad/s], in (0, 10000]; the section samples every 2π/Ω);
+    /// required.
+    #[arg(skip)]
+    pub mod_omega: Option<f64>,
     /// Number of starts, in [1, 1000]: φ' = 0, φ_i = −π + 2π (i + ½)/N.
     #[arg(long, value_name = "N", default_value = "20", allow_hyphen_values = true, value_parser = parse_starts)]
     pub starts: u64,
@@ -102,15 +104,37 @@ pub(super) fn parse_periods(s: &str) -> Result<u64, String> {
     parse_whole_in(s, 1, MAX_PERIODS)
 }
 
+/// The modulation `poincare` samples, or the one line naming what is missing.
+fn modulation(args: &PoincareArgs) -> Result<(f64, f64), UsageError> {
+    let missing: Vec<&str> = [
+        (args.mod_depth.is_none(), "--mod-depth EPS (in [0, 1))"),
+        (
+            args.mod_omega.is_none(),
+            "--mod-omega RAD_PER_S (in (0, 10000])",
+        ),
+    ]
+    .into_iter()
+    .filter_map(|(absent, flag)| absent.then_some(flag))
+    .collect();
+    match (args.mod_depth, args.mod_omega) {
+        (Some(depth), Some(omega_rad_per_s)) => Ok((depth, omega_rad_per_s)),
+        _ => Err(UsageError(format!(
+            "error: poincare needs {}: the section samples ω2 (1 + ε sin Ω t) once per period 2π/Ω",
+            missing.join(" and ")
+        ))),
+    }
+}
+
 pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, UsageError> {
+    let (depth, omega_rad_per_s) = modulation(args)?;
     let d = driven(
         params,
         Drive::Modulated {
-            depth: args.mod_depth,
-            omega_rad_per_s: args.mod_omega,
+            depth,
+            omega_rad_per_s,
         },
     )?;
-    let period_s = std::f64::consts::TAU / args.mod_omega;
+    let period_s = std::f64::consts::TAU / omega_rad_per_s;
     check_section_size(args.starts, args.periods, period_s)?;
     // starts ≤ MAX_STARTS: fits usize.
     let starts = section_starts(args.starts as usize);

@@ -22,7 +22,7 @@ const FLAGS: [(&str, &str, &[&str]); 7] = [
     ("drive", "--drive", &DRIVE_APPLIES),
     ("omega2_end", "--omega2-end", &DRIVE_APPLIES),
     ("ramp_s", "--ramp-s", &DRIVE_APPLIES),
-    // `poincare` has its own (required) `--mod-depth` and `--mod-omega`.
+    // `poincare` requires these two (and takes no `--drive`: it is the modulated one's).
     ("mod_depth", "--mod-depth", &MODULATION_APPLIES),
     ("mod_omega", "--mod-omega", &MODULATION_APPLIES),
 ];
