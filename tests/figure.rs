@@ -1124,8 +1124,41 @@ fn figure_poincare_csv_is_the_section_gyrorotor_poincare_prints() {
     assert!(bad(&["--data", "equilibria", "--out", csv]).contains("allowed: section"));
     assert!(bad(&["--scale", "2", "--out", csv]).contains("--scale"));
     assert!(bad(&["--support", "free", "--out", csv]).contains("--support free"));
+    // The section as a figure: one filled circle per point of the CSV's, in its start's
+    // colour, in the CSV's order.
     let svg = dir.join("s.svg");
-    assert!(bad(&["--out", svg.to_str().unwrap()]).contains("FILE.csv"));
+    let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+    args.extend(drive);
+    args.extend([
+        "--starts",
+        "6",
+        "--periods",
+        "12",
+        "--out",
+        svg.to_str().unwrap(),
+    ]);
+    let out = json(&args);
+    assert_eq!(out["format"].as_str(), Some("svg"));
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    let doc = roxmltree::Document::parse(&svg_text).unwrap();
+    let k = drawing_scale(&doc);
+    let circles: Vec<(String, f64, f64)> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .map(|n| {
+            (
+                n.attribute("fill").unwrap_or("").to_ascii_uppercase(),
+                attr(&n, "cx") * k,
+                attr(&n, "cy") * k,
+            )
+        })
+        .collect();
+    assert_eq!(circles.len(), rows.len());
+    for (r, (fill, _, _)) in rows.iter().zip(&circles) {
+        let start: usize = r[0].parse().unwrap();
+        assert_eq!(*fill, hex(trajectory_color_rgb(start)).to_ascii_uppercase());
+    }
+    assert!(bad(&["--data", "section", "--out", svg.to_str().unwrap()]).contains("--data"));
     let err = refused(&["figure", "poincare", "--out", csv]);
     assert!(err.contains("'--drive modulated'"), "{err}");
     let err = refused(&["figure", "phase-plane", "--data", "section", "--out", csv]);
@@ -1565,4 +1598,70 @@ fn the_cli_makes_every_motion_s_figures_and_data_as_the_library_does() {
         assert!(!Path::new(&svg).exists());
     }
     std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_section_figure_puts_each_point_where_the_section_has_it() {
+    use gyrorotor::physics::DrivenCoefficients;
+    use gyrorotor::physics::integrators::AdaptiveOptions;
+    use gyrorotor::physics::poincare::section_starts;
+    use gyrorotor::sim::PoincareJob;
+    let params = Preset::FigureEight.params();
+    let drive = Drive::Modulated {
+        depth: 0.1,
+        omega_rad_per_s: 10.0,
+    };
+    let mut sim = Sim::new(params, &[]);
+    sim.apply(Intent::SetDrive(drive));
+    let mut starts = section_starts(5);
+    starts.push(State::new(0.3, 1.0));
+    let d = DrivenCoefficients::new(&params, drive).unwrap();
+    let mut job = PoincareJob::new(d, starts, 15, AdaptiveOptions::with_tolerance(1e-12)).unwrap();
+    while !job.is_complete() {
+        job.work(usize::MAX);
+    }
+    let fig = figure::section_svg(&sim, &job, 1, &FigureOptions::default()).unwrap();
+    let doc = roxmltree::Document::parse(&fig.svg).unwrap();
+    let k = drawing_scale(&doc);
+    let m = fig.mapping;
+    assert_eq!(m.x_range, (-PI, PI));
+    let extent = sim.constant_speed_curves().dphi_extent_rad_per_s;
+    assert_eq!(m.y_range, (-extent, extent));
+    // A pixel of the plot area in plot units (coordinates are written in whole pixels).
+    let px_x = (m.x_range.1 - m.x_range.0) / (m.x_px.1 - m.x_px.0).abs();
+    let px_y = (m.y_range.1 - m.y_range.0) / (m.y_px.1 - m.y_px.0).abs();
+    for i in 0..job.starts().len() {
+        let color = hex(trajectory_color_rgb(i));
+        let drawn: Vec<(f64, f64)> = doc
+            .descendants()
+            .filter(|n| n.has_tag_name("circle") && n.attribute("fill") == Some(color.as_str()))
+            .map(|n| to_plot(&m, (attr(&n, "cx") * k, attr(&n, "cy") * k)))
+            .collect();
+        assert_eq!(drawn.len(), job.points(i).len(), "start {i}");
+        for (&(x, y), p) in drawn.iter().zip(job.points(i)) {
+            assert!(
+                (x - p.phi_rad).abs() <= 1.5 * px_x && (y - p.dphi_rad_per_s).abs() <= 1.5 * px_y,
+                "start {i}: drawn at ({x}, {y}), the section has ({}, {})",
+                p.phi_rad,
+                p.dphi_rad_per_s
+            );
+        }
+    }
+    // The added start: one □ (a closed polyline) around (0.3, 1.0); the separatrices drawn.
+    let squares: Vec<Vec<(f64, f64)>> = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("polyline"))
+        .map(|n| vertices(&n, k))
+        .filter(|v| v.len() == 5 && v[0] == v[4])
+        .collect();
+    let near = |v: &Vec<(f64, f64)>| {
+        let cx = v.iter().take(4).map(|p| p.0).sum::<f64>() / 4.0;
+        let cy = v.iter().take(4).map(|p| p.1).sum::<f64>() / 4.0;
+        let (x, y) = to_plot(&m, (cx, cy));
+        (x - 0.3).abs() <= 1.5 * px_x && (y - 1.0).abs() <= 1.5 * px_y
+    };
+    assert_eq!(squares.iter().filter(|v| near(v)).count(), 1);
+    let text = texts(&doc).join(" ");
+    assert!(text.contains("6 starts × 15 periods"), "{text}");
+    assert!(text.contains("ω2 (1 + 0.1 sin 10 t)"), "{text}");
 }

@@ -431,3 +431,89 @@ fn the_section_computes_only_while_shown_and_keeps_its_points_behind_a_tab() {
     h.run_steps(3);
     assert!(h.state().poincare_view().progress() > kept);
 }
+
+#[test]
+fn the_view_s_svg_is_its_section_with_the_added_starts_even_when_never_shown() {
+    use gyrorotor::plots::poincare::model;
+    use gyrorotor::plots::{Item, Role};
+    use gyrorotor::ui::export::ExportRequest;
+    let drive = modulated(0.05, 11.0);
+    let mut h = harness(drive);
+    h.run_steps(1);
+    h.state_mut().poincare_view_mut().set_counts(4, 20);
+    assert!(
+        h.state_mut()
+            .poincare_view_mut()
+            .add_start(State::new(0.4, 2.0))
+    );
+    run_until_complete(&mut h, 5000);
+    let export = |h: &mut Harness<'static, GyrorotorApp>| {
+        let request = ExportRequest::parse("poincare", "svg", &serde_json::Value::Null).unwrap();
+        let id = h.state_mut().export_for_script(request);
+        for _ in 0..50 {
+            h.run_steps(1);
+            if let Some((k, f)) = h.state_mut().take_script_exports().into_iter().next() {
+                assert_eq!(k, id);
+                return f.unwrap();
+            }
+        }
+        panic!("no export");
+    };
+    let file = export(&mut h);
+    assert!(file.name.ends_with(".svg"), "{}", file.name);
+    let text = String::from_utf8(file.bytes).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    // One filled circle per point of the view's section: the model the view draws.
+    let app = h.state();
+    let job = app.poincare_view().job().unwrap();
+    assert_eq!(job.starts().len(), 5);
+    let circles = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .count();
+    assert_eq!(circles, job.points_done());
+    let m = model(app.sim(), Some(job), 1);
+    let added: Vec<&Item> = m
+        .items
+        .iter()
+        .filter(|i| {
+            matches!(
+                i,
+                Item::Markers {
+                    role: Role::Current,
+                    ..
+                }
+            )
+        })
+        .collect();
+    assert_eq!(added.len(), 1, "the added start is marked");
+    let joined: String = doc
+        .descendants()
+        .filter_map(|n| n.text())
+        .collect::<Vec<_>>()
+        .join(" ");
+    assert!(
+        joined.contains("5 starts × 20 periods") && joined.contains("sin 11 t"),
+        "{joined}"
+    );
+    // The same export from an app whose Poincaré view was never shown: computed for it.
+    let settings = Settings {
+        drive,
+        ..Settings::default()
+    };
+    let mut hidden = Harness::builder()
+        .with_size([1000.0, 800.0])
+        .with_step_dt(1.0 / 60.0)
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings.clone(), None));
+    hidden.run_steps(1);
+    assert!(hidden.state().poincare_view().job().is_none());
+    let file = export(&mut hidden);
+    let text = String::from_utf8(file.bytes).unwrap();
+    let doc = roxmltree::Document::parse(&text).unwrap();
+    let (starts, periods) = hidden.state().poincare_view().counts();
+    let circles = doc
+        .descendants()
+        .filter(|n| n.has_tag_name("circle"))
+        .count();
+    assert_eq!(circles as u64, starts as u64 * periods);
+}

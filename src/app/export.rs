@@ -430,9 +430,6 @@ impl GyrorotorApp {
                 });
             }
             ExportFormat::Svg => {
-                let view = target
-                    .figure_view()
-                    .ok_or_else(|| format!("{} has no vector figure", target.name()))?;
                 let [width_px, height_px] = self.export_size_pt(target);
                 let options = FigureOptions {
                     width_px,
@@ -444,8 +441,17 @@ impl GyrorotorApp {
                     show_dphi: self.view.time_series.show_dphi,
                     show_contours: self.view.phase_plane.contours,
                 };
-                let svg = figure::svg(view, &self.sim, &options)
-                    .map_err(|e| format!("cannot make the figure: {e}"))?;
+                let svg = if target == ExportTarget::View(ViewKind::Poincare) {
+                    let section = &self.views.states.poincare;
+                    let job = section.section_for_export(&self.sim)?;
+                    figure::section_svg(&self.sim, &job, section.added().len(), &options)
+                } else {
+                    let view = target
+                        .figure_view()
+                        .ok_or_else(|| format!("{} has no vector figure", target.name()))?;
+                    figure::svg(view, &self.sim, &options)
+                }
+                .map_err(|e| format!("cannot make the figure: {e}"))?;
                 (stem(target).to_owned(), svg.svg)
             }
             ExportFormat::Csv {

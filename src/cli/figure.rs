@@ -37,7 +37,7 @@ pub const MAX_FIGURE_T_S: f64 = 1000.0;
 pub struct FigureArgs {
     /// The view: phase-plane, potential, time-series, bifurcation, period-energy (SVG, PNG
     /// or CSV); scene (the 3D view), atlas, lambda-psi or app (the whole window) (PNG only);
-    /// poincare (with --drive modulated: PNG, or its points as CSV).
+    /// poincare (with --drive modulated: PNG, SVG, or its points as CSV).
     #[arg(value_name = "VIEW", value_parser = parse_view)]
     pub view: CliView,
     /// PNG only: pixels per point, a whole number in [1, 8]: the picture has
@@ -192,11 +192,11 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
     let out = &args.out;
     let format = format_of(out)?;
     let cli_view = args.view;
-    if cli_view == CliView::AppOnly(ViewKind::Poincare) && format == Format::Csv {
+    if cli_view == CliView::AppOnly(ViewKind::Poincare) && format != Format::Png {
         if args.scale != 1 {
             return Err(scale_needs_png(args.scale));
         }
-        return section_csv(params, args);
+        return section_file(params, args, format);
     }
     let view = plot_view(cli_view, format, out)?;
     check_size(args, format)?;
@@ -283,15 +283,7 @@ fn plot_view(cli_view: CliView, format: Format, out: &Path) -> Result<FigureView
         (_, Format::Png) => Ok(FigureView::PhasePlane),
         (other, _) => Err(bad_out(
             out,
-            format!(
-                "the view {} is made as a PNG only (FILE.png){}",
-                other.name(),
-                if other == CliView::AppOnly(ViewKind::Poincare) {
-                    ", or its points as FILE.csv"
-                } else {
-                    ""
-                }
-            ),
+            format!("the view {} is made as a PNG only (FILE.png)", other.name()),
         )),
     }
 }
@@ -604,12 +596,19 @@ fn section_counts(
     Ok((starts as usize, periods))
 }
 
-/// `figure poincare --out FILE.csv`: the view's section (its starts along φ' = 0, its
-/// integrator and tolerance), computed to the end, as [`figure::section_csv`].
-fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError> {
+/// `figure poincare --out FILE.csv` or `FILE.svg`: the view's section (its starts along
+/// φ' = 0, its integrator and tolerance), computed to the end, as [`figure::section_csv`]
+/// or [`figure::section_svg`] draws it.
+fn section_file(params: &Params, args: &FigureArgs, format: Format) -> Result<String, UsageError> {
     let out = &args.out;
     match args.data {
-        None | Some(DataKind::Section) => {}
+        None => {}
+        Some(DataKind::Section) if format == Format::Csv => {}
+        Some(_) if format != Format::Csv => {
+            return Err(UsageError(
+                "error: unexpected argument '--data' for view poincare: it applies to a .csv --out only".into(),
+            ));
+        }
         Some(other) => {
             return Err(UsageError(format!(
                 "error: invalid value '{}' for '--data <KIND>': the view poincare's CSV is its section; allowed: section",
@@ -652,17 +651,34 @@ fn section_csv(params: &Params, args: &FigureArgs) -> Result<String, UsageError>
             "error: integration failed for start {i} ({e})"
         )));
     }
-    let text = figure::section_csv(&job);
+    let (text, size, data) = if format == Format::Svg {
+        let mut sim = Sim::new(*params, &[]);
+        sim.apply(Intent::SetDrive(drive));
+        let options = FigureOptions {
+            width_px: args.width,
+            height_px: args.height,
+            ..FigureOptions::default()
+        };
+        let svg = figure::section_svg(&sim, &job, 0, &options)
+            .map_err(|e| UsageError(format!("error: cannot make the figure: {e}")))?;
+        (svg.svg, Some((args.width, args.height)), None)
+    } else {
+        (
+            figure::section_csv(&job),
+            None,
+            Some(DataKind::Section.name()),
+        )
+    };
     file.write_all(text.as_bytes())
         .and_then(|()| file.commit())
         .map_err(|e| bad_out(out, format!("cannot write the file ({e})")))?;
     json_line(&FigureOut {
         out: out.to_string_lossy().into_owned(),
         view: "poincare",
-        format: "csv",
-        width_px: None,
-        height_px: None,
-        data: Some(DataKind::Section.name()),
+        format: if format == Format::Svg { "svg" } else { "csv" },
+        width_px: size.map(|s| s.0),
+        height_px: size.map(|s| s.1),
+        data,
         bytes: text.len(),
     })
 }

@@ -20,6 +20,7 @@ pub mod csv;
 mod model;
 mod period_energy;
 mod phase_plane;
+mod poincare;
 mod potential;
 mod time_series;
 
@@ -35,6 +36,7 @@ pub use csv::{
     PROGRAMME_EQUILIBRIA_HEADER, PROGRAMME_TRAJECTORIES_HEADER, SECTION_HEADER,
     TRAJECTORIES_HEADER, equilibria_csv, section_csv, shown_equilibria_csv, trajectories_csv,
 };
+pub use poincare::section_svg;
 
 /// Default figure width [SVG user units = px].
 pub const DEFAULT_WIDTH_PX: u32 = 800;
@@ -236,16 +238,23 @@ pub fn default_file_name(params: &Params, stem: &str, extension: &str) -> String
     format!("gyrorotor-{preset}-{stem}.{extension}")
 }
 
+/// The figure's size within [[`MIN_SIZE_PX`], [`MAX_SIZE_PX`]] a side, or the error.
+fn check_size(options: &FigureOptions) -> Result<(), FigureError> {
+    let size_ok = |n: u32| (MIN_SIZE_PX..=MAX_SIZE_PX).contains(&n);
+    if size_ok(options.width_px) && size_ok(options.height_px) {
+        Ok(())
+    } else {
+        Err(FigureError::Size {
+            width_px: options.width_px,
+            height_px: options.height_px,
+        })
+    }
+}
+
 /// The SVG figure of `view` for the simulation as it stands (its parameters, portrait,
 /// trajectories' kept histories and selection), as the app draws that view.
 pub fn svg(view: FigureView, sim: &Sim, options: &FigureOptions) -> Result<Figure, FigureError> {
-    let size_ok = |n: u32| (MIN_SIZE_PX..=MAX_SIZE_PX).contains(&n);
-    if !(size_ok(options.width_px) && size_ok(options.height_px)) {
-        return Err(FigureError::Size {
-            width_px: options.width_px,
-            height_px: options.height_px,
-        });
-    }
+    check_size(options)?;
     let driven_only = matches!(view, FigureView::Bifurcation | FigureView::PeriodEnergy);
     if driven_only && sim.free_mode().is_some() {
         return Err(FigureError::DrivenOnly(view));

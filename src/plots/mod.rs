@@ -3,7 +3,7 @@
 //! `figure` with plotters' SVG backend; neither recomputes what is in it.
 //!
 //! A [`PlotModel`] is a list of [`Item`]s on one pair of axes. The views' builders
-//! ([`phase_plane`], [`potential`], [`time_series`]) read the simulation (`sim`) and `physics`
+//! ([`phase_plane`], [`potential`], [`time_series`], [`poincare`]) read the simulation (`sim`) and `physics`
 //! and match on the support's motion there — constant ω2, a programme ω2(t), a free support —
 //! so that every front end shows the same thing in each.
 //!
@@ -13,6 +13,7 @@ pub mod bifurcation;
 pub mod palette;
 pub mod period_energy;
 pub mod phase_plane;
+pub mod poincare;
 pub mod potential;
 pub mod ranges;
 pub mod time_series;

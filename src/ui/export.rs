@@ -42,7 +42,13 @@ impl ExportTarget {
         }
     }
 
-    /// The vector figure of this target, where it has one.
+    /// Whether it is made as an SVG: the plot views' figures and the Poincaré section's.
+    pub fn has_svg(self) -> bool {
+        self.figure_view().is_some() || self == Self::View(ViewKind::Poincare)
+    }
+
+    /// The vector figure of this target drawn from the simulation alone, where it has one
+    /// (the Poincaré section's is drawn from its section, `figure::section_svg`).
     pub fn figure_view(self) -> Option<FigureView> {
         match self {
             Self::View(ViewKind::PhasePlane) => Some(FigureView::PhasePlane),
@@ -121,9 +127,9 @@ impl ExportRequest {
                 format!("scale {scale}: allowed range is [1, {MAX_PNG_SCALE}] (pixels per point)"),
             ),
             (_, ExportFormat::Png { .. }) => Ok(self),
-            (target, ExportFormat::Svg) if target.figure_view().is_none() => Err(format!(
+            (target, ExportFormat::Svg) if !target.has_svg() => Err(format!(
                 "{name} has no vector figure (svg is made of phase_plane, potential, \
-                 time_series, bifurcation and period_energy); export it as png"
+                 time_series, bifurcation, period_energy and poincare); export it as png"
             )),
             (
                 target,
@@ -232,7 +238,7 @@ fn view_entries_ui(
             }
         }
     });
-    if target.figure_view().is_some()
+    if target.has_svg()
         && ui
             .button("SVG")
             .on_hover_text("A vector figure: axes with units, a caption with the parameters")

@@ -59,6 +59,9 @@ pub enum Names {
     /// Curves (V(φ), φ(t)): lines named (the legend lists them) and hovered, markers
     /// unnamed.
     Curves,
+    /// A section's many points (the Poincaré view): nothing hovered (the view says what is
+    /// under the pointer itself; a search of 200 000 points a frame would not pay).
+    Section,
 }
 
 /// A line of the model as egui_plot's (`None` for the other items).
@@ -77,7 +80,7 @@ pub fn line(item: &Item, palette: &Palette, names: Names) -> Option<Line<'static
         .color(color(palette, *role))
         .width(line_width(palette, *role, *width_pt));
     Some(match names {
-        Names::Portrait => line.allow_hover(false),
+        Names::Portrait | Names::Section => line.allow_hover(false),
         Names::Curves => line,
     })
 }
@@ -100,7 +103,7 @@ pub fn draw(plot_ui: &mut PlotUi<'_>, items: &[Item], palette: &Palette, names: 
                 radius_pt,
             } => {
                 let name = match names {
-                    Names::Portrait => label.clone().unwrap_or_default(),
+                    Names::Portrait | Names::Section => label.clone().unwrap_or_default(),
                     Names::Curves => String::new(),
                 };
                 plot_ui.points(
@@ -108,7 +111,8 @@ pub fn draw(plot_ui: &mut PlotUi<'_>, items: &[Item], palette: &Palette, names: 
                         .shape(marker_shape(*shape))
                         .filled(*filled)
                         .radius(radius(palette, *radius_pt))
-                        .color(color(palette, *role)),
+                        .color(color(palette, *role))
+                        .allow_hover(names != Names::Section),
                 );
             }
             // Solid on screen (dashed on paper).

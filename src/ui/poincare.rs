@@ -15,11 +15,12 @@ use std::f64::consts::{PI, TAU};
 
 use std::borrow::Cow;
 
-use eframe::egui::{self, Color32};
-use egui_plot::{Line, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, Points};
+use eframe::egui;
+use egui_plot::{Plot, PlotBounds, PlotPoint, PlotTransform};
 
 use super::frame_budget::FrameBudget;
 use super::plot_background::ShowWithBackground as _;
+use super::plot_items::{self, Names};
 use super::theme::Palette;
 use crate::physics::integrators::{AdaptiveError, AdaptiveOptions};
 use crate::physics::poincare::section_starts;
@@ -300,14 +301,12 @@ impl PoincareView {
             .y_axis_label("φ' [rad/s]")
             .height((ui.available_height() - status_height).max(120.0))
             .show_crosshair(false);
-        let job = self.job.as_ref();
-        let added = self.added.len();
+        // The section's model (also the SVG's): the separatrices at ω2, the points, the
+        // added starts.
+        let model = crate::plots::poincare::model(sim, self.job.as_ref(), self.added.len());
         let response = plot.show_with_background(ui, |plot_ui| {
             plot_ui.set_plot_bounds(PlotBounds::from_min_max([-PI, -extent], [PI, extent]));
-            separatrices(plot_ui, sim, palette);
-            if let Some(job) = job {
-                section_points(plot_ui, job, added, palette);
-            }
+            plot_items::draw(plot_ui, &model.items, palette, Names::Section);
         });
         let transform = response.transform;
         self.transform = Some(transform);
@@ -473,61 +472,6 @@ pub fn suggested_modulation(params: &Params) -> Drive {
 fn two_digits(x: f64) -> f64 {
     let scale = 10f64.powf(x.log10().floor() - 1.0);
     (x / scale).round() * scale
-}
-
-/// The separatrices at the sample times (the parameters' portrait).
-fn separatrices(plot_ui: &mut egui_plot::PlotUi<'_>, sim: &Sim, palette: &Palette) {
-    for branch in &sim.constant_speed_curves().separatrices {
-        plot_ui.line(
-            Line::new("separatrix at ω2", branch.points.clone())
-                .color(palette.separatrix.gamma_multiply(0.7))
-                .width(1.0)
-                .allow_hover(false),
-        );
-    }
-}
-
-/// Each start's points in its colour, and the added starts' marks.
-fn section_points(
-    plot_ui: &mut egui_plot::PlotUi<'_>,
-    job: &PoincareJob,
-    added: usize,
-    palette: &Palette,
-) {
-    let radius = (palette.marker_radius * 0.3).max(1.0);
-    for i in 0..job.starts().len() {
-        let points: Vec<[f64; 2]> = job
-            .points(i)
-            .iter()
-            .map(|y| [y.phi_rad, y.dphi_rad_per_s])
-            .collect();
-        if points.is_empty() {
-            continue;
-        }
-        plot_ui.points(
-            Points::new("", points)
-                .shape(MarkerShape::Circle)
-                .filled(true)
-                .radius(radius)
-                .color(palette.trajectory(i))
-                .allow_hover(false),
-        );
-    }
-    let added: Vec<[f64; 2]> = job
-        .starts()
-        .iter()
-        .skip(job.starts().len().saturating_sub(added))
-        .map(|s| [crate::physics::wrap_angle(s.phi_rad), s.dphi_rad_per_s])
-        .collect();
-    if !added.is_empty() {
-        plot_ui.points(
-            Points::new("added start", added)
-                .shape(MarkerShape::Square)
-                .filled(false)
-                .radius(palette.marker_radius)
-                .color(Color32::WHITE),
-        );
-    }
 }
 
 /// The state under the pointer and the start whose point is nearest, with the spread of its
