@@ -634,3 +634,80 @@ fn the_read_out_shows_the_free_integrator_s_own_step() {
     );
     h.get_by_label_contains(&step);
 }
+
+/// The parameters of the case `each_field_of_set_applies_whole_or_not_at_all` found (CI seed
+/// 936072129205275611): a disc 836 m off its shaft on a support of J2 = 0.01 kg m² at
+/// ω2 = 2952 rad/s. The free support's step rule asks for 10⁵ Gauss–Legendre sub-steps a tick
+/// at rest and 2·10⁷ at φ1' = 7·10⁵ rad/s; a frame used to take at least one whole tick of
+/// every trajectory (52 of them there: the app hung).
+fn far_out_disc() -> Params {
+    Preset::FigureEight
+        .params()
+        .with(ParamField::E, 836.0120008223254)
+        .unwrap()
+        .with(ParamField::Omega2, 2951.8120142575503)
+        .unwrap()
+}
+
+#[test]
+fn a_tick_split_over_frames_gives_the_whole_tick_s_motion_bit_for_bit() {
+    let params = far_out_disc();
+    let support = FreeSupport::new(params, DEFAULT_J2_KG_M2).unwrap();
+    let start = FreeState::start(&params, 0.1, 0.0);
+    let mut whole = FreeTrajectory::new(support, start);
+    let mut split = FreeTrajectory::new(support, start);
+    let n = whole.substeps();
+    assert!(n > 10_000, "{n} sub-steps a tick");
+    whole.advance(12);
+    for _ in 0..12 {
+        // Pieces that straddle the reductions every 1024 sub-steps.
+        while split.substeps_left_in_tick() > 0 {
+            let taken = split.step_within_tick(7919);
+            assert!(taken <= 7919 && taken > 0);
+        }
+        assert!(split.in_tick());
+        split.finish_tick();
+        assert!(!split.in_tick());
+    }
+    assert_eq!(split.steps(), whole.steps());
+    let (a, b) = (whole.state(), split.state());
+    for (x, y) in [
+        (a.phi1_rad, b.phi1_rad),
+        (a.phi2_rad, b.phi2_rad),
+        (a.dphi1_rad_per_s, b.dphi1_rad_per_s),
+        (a.dphi2_rad_per_s, b.dphi2_rad_per_s),
+    ] {
+        assert_eq!(x.to_bits(), y.to_bits());
+    }
+    assert_eq!(whole.history(), split.history());
+    // Half a tick, then whole ticks: the tick in progress is finished first.
+    let mut resumed = FreeTrajectory::new(support, start);
+    resumed.step_within_tick(u64::from(n) / 2);
+    resumed.advance(12);
+    assert_eq!(resumed.steps(), whole.steps());
+    assert_eq!(resumed.state().phi1_rad.to_bits(), a.phi1_rad.to_bits());
+}
+
+#[test]
+fn a_free_support_too_stiff_for_a_tick_a_frame_slows_playback_and_never_hangs() {
+    let params = far_out_disc();
+    let starts = vec![
+        State::new(871651.552819472, 666669.9278985058),
+        State::new(-316253.5327484418, 990866.2816049628),
+        State::new(0.1, 0.0),
+    ];
+    let mut h = harness(Settings {
+        params,
+        initial_conditions: starts,
+        support: free(DEFAULT_J2_KG_M2),
+        ..Settings::default()
+    });
+    h.run_steps(5);
+    let sim = h.state().sim();
+    let slow = sim.slowdown().expect("playback slowed");
+    assert!(slow.substeps_per_tick > 10_000_000, "{slow:?}");
+    assert!(slow.effective_rate < 1e-3, "{slow:?}");
+    // Five frames of at most the frame's budget: not one whole tick yet, but the work goes on.
+    assert_eq!(sim.trajectories()[0].steps(), 0);
+    h.get_by_label_contains("Playback slowed to");
+}

@@ -1,7 +1,6 @@
 //! Each layer knows only the layers below it (ARCHITECTURE.md): no file of a layer names a
 //! crate or a module it must not know of; and no two modules of src/ import each other in a
-//! loop (a cycle of `use crate::…` / `super::…` paths between files), except the loops listed
-//! in [`KNOWN_CYCLES`], each named with why it is still there.
+//! loop (a cycle of `use crate::…` / `super::…` paths between files): none is left.
 
 #![allow(clippy::unwrap_used)] // tests may unwrap (DEVELOPERS.md: no unwrap outside tests)
 
@@ -144,44 +143,6 @@ fn ui_does_not_depend_on_the_app_or_the_command_line() {
     let files = assert_layer_avoids("ui", &["crate::app", "crate::cli"]);
     assert!(files >= 10, "expected the ui sources, found {files}");
 }
-
-/// The import loops between modules of src/ that are known and not yet broken, each as the
-/// set of modules it joins (a strongly connected component of the import graph). The test
-/// fails on any other loop, and on a listed one that is gone (then delete its line).
-const KNOWN_CYCLES: &[(&[&str], &str)] = &[
-    (
-        &[
-            "crate::cli::args",
-            "crate::cli::atlas",
-            "crate::cli::bifurcation",
-            "crate::cli::drive",
-            "crate::cli::figure",
-            "crate::cli::free_commands",
-            "crate::cli::output",
-            "crate::cli::period_energy",
-            "crate::cli::poincare",
-            "crate::cli::snapshot",
-        ],
-        "the command line: args.rs holds every subcommand's arguments and the subcommands' \
-         files read them back, output.rs names each subcommand's report and they call it \
-         (figure -> drive, poincare, free_commands besides)",
-    ),
-    (
-        &[
-            "crate::physics::drive",
-            "crate::physics::integrators::step_size",
-        ],
-        "physics::drive's step bound calls integrators::step_size::top_speed_bound, and \
-         step_size's driven rules take drive's DrivenCoefficients (issue 19, item 1: the step \
-         rule's driven copies)",
-    ),
-    (
-        &["crate::sim::free_trajectory", "crate::sim::trajectory"],
-        "a Trajectory steps its FreeTrajectory (Stepper::Free) and the free trajectory takes \
-         trajectory's history constants (HISTORY_CAPACITY, the kept sample spacing): one \
-         module for the history constants would break it",
-    ),
-];
 
 /// The module a file under `src/` is: `src/lib.rs` is `crate`, `src/a/mod.rs` and `src/a.rs`
 /// are `crate::a`, `src/a/b.rs` is `crate::a::b`. `None` for the binary's files.
@@ -661,7 +622,7 @@ fn describe(graph: &BTreeMap<String, BTreeSet<String>>, component: &BTreeSet<Str
 }
 
 #[test]
-fn no_new_import_cycles_between_modules() {
+fn no_import_cycles_between_modules() {
     let sources = library_sources();
     assert!(
         sources.len() > 100,
@@ -669,30 +630,11 @@ fn no_new_import_cycles_between_modules() {
         sources.len()
     );
     let graph = import_graph(&sources);
-    let found = cycles(&graph);
-    let known: Vec<BTreeSet<String>> = KNOWN_CYCLES
-        .iter()
-        .map(|(modules, _)| modules.iter().map(|m| (*m).to_owned()).collect())
-        .collect();
-    let new: Vec<String> = found
-        .iter()
-        .filter(|c| !known.contains(c))
-        .map(|c| describe(&graph, c))
-        .collect();
+    let found: Vec<String> = cycles(&graph).iter().map(|c| describe(&graph, c)).collect();
     assert!(
-        new.is_empty(),
+        found.is_empty(),
         "import cycles between modules of src/:\n{}",
-        new.join("\n")
-    );
-    let gone: Vec<String> = known
-        .iter()
-        .filter(|c| !found.contains(c))
-        .map(|c| c.iter().cloned().collect::<Vec<_>>().join(", "))
-        .collect();
-    assert!(
-        gone.is_empty(),
-        "these known cycles are broken now: delete them from KNOWN_CYCLES:\n{}",
-        gone.join("\n")
+        found.join("\n")
     );
 }
 

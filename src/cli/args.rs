@@ -3,6 +3,12 @@
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
 use crate::physics::fields::{self, Typed, ValueError};
+
+use super::UsageError;
+use super::parse::parse_whole;
+pub use super::parse::{DEFAULT_DRIVEN_TOL, DEFAULT_TOL, MAX_SAMPLES, MAX_T_END_S, flag_of};
+use super::state_flags::SupportArgs;
+use crate::physics::free_support::Support;
 use crate::physics::{ParamError, ParamField, Params, Preset, parse_finite, parse_in_range};
 
 /// gyrorotor: the nonlinear dynamics of a heavy gyrorotor.
@@ -21,11 +27,11 @@ pub struct Cli {
     /// The support, `--support` and `--j2`: global as the parameters are (before or after
     /// the subcommand), for the subcommands in [`super::state_flags::SUPPORT_APPLIES`].
     #[command(flatten)]
-    pub support: super::free_commands::SupportArgs,
+    pub support: super::state_flags::SupportArgs,
     /// The speed programme, `--drive` and its numbers: global likewise, for the subcommands
     /// in [`super::state_flags::DRIVE_APPLIES`].
     #[command(flatten)]
-    pub drive: super::drive::DriveArgs,
+    pub drive: super::state_flags::DriveArgs,
 }
 
 /// The subcommands.
@@ -35,7 +41,7 @@ pub enum Command {
     Presets,
     /// Coefficients, equilibria and separatrix energies (with --support free: the relative
     /// equilibria of the reduced system at the initial p2).
-    Equilibria(super::free_commands::EquilibriaArgs),
+    Equilibria(EquilibriaArgs),
     /// Integrate a trajectory and print samples evenly spaced over [0, t-end].
     Simulate(SimulateArgs),
     /// Orbit type and period of the orbit through an initial condition.
@@ -63,8 +69,8 @@ impl Command {
     /// subcommand, [`Cli`]) to the subcommand that uses them.
     pub fn take_state(
         &mut self,
-        support: &super::free_commands::SupportArgs,
-        drive: &super::drive::DriveArgs,
+        support: &super::state_flags::SupportArgs,
+        drive: &super::state_flags::DriveArgs,
     ) {
         match self {
             Self::Equilibria(a) => a.support = support.clone(),
@@ -135,7 +141,7 @@ pub struct SnapshotArgs {
     /// App view: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers),
     /// the app's trajectories run under it for --t seconds.
     #[arg(skip)]
-    pub drive: super::drive::DriveArgs,
+    pub drive: super::state_flags::DriveArgs,
 }
 
 /// Parameter flags; a preset first, explicit flags override it.
@@ -247,14 +253,14 @@ pub struct ReactionsArgs {
     /// A programmed support speed ω2(t): the reactions at --t of it, at ω2(t) and with its
     /// angular acceleration ω2'(t).
     #[arg(skip)]
-    pub drive: super::drive::DriveArgs,
+    pub drive: super::state_flags::DriveArgs,
     /// With --drive ramp|modulated: the programme's time t [s], in [0, 1e5] (default 0).
     #[arg(long, value_name = "S", allow_hyphen_values = true, value_parser = parse_time)]
     pub t: Option<f64>,
     /// The support: driven, or free (--support free --j2 KG_M2: the reactions with the
     /// support's angular acceleration φ2'' of physics.md §7).
     #[arg(skip)]
-    pub support: super::free_commands::SupportArgs,
+    pub support: super::state_flags::SupportArgs,
     /// With --support free: the support's rate φ2' [rad/s] (default --omega2).
     #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
     pub dphi2: Option<f64>,
@@ -280,17 +286,6 @@ pub enum Format {
     /// with a drive `t,phi,dphi,energy,omega2,dE_dt`), then one line per sample.
     Csv,
 }
-
-/// Most samples `simulate` prints.
-pub const MAX_SAMPLES: u64 = 1_000_000;
-/// The adaptive method's tolerance where `--tol` is not given (constant drive).
-pub const DEFAULT_TOL: f64 = 1e-10;
-/// The adaptive method's tolerance where `--tol` is not given, under a programmed drive.
-pub const DEFAULT_DRIVEN_TOL: f64 = 1e-12;
-/// Longest simulated time [s].
-pub const MAX_T_END_S: f64 = 1.0e5;
-/// Most fixed steps a symplectic run may take.
-pub const MAX_SYMPLECTIC_STEPS: f64 = 1.0e9;
 
 /// `simulate`'s arguments.
 #[derive(Debug, Args)]
@@ -322,10 +317,10 @@ pub struct SimulateArgs {
     /// The support: driven (constant ω2) or free (--support free --j2 KG_M2); the global
     /// flags' (filled in by [`Command::take_state`]).
     #[arg(skip)]
-    pub support: super::free_commands::SupportArgs,
+    pub support: super::state_flags::SupportArgs,
     /// The support speed's programme ω2(t).
     #[arg(skip)]
-    pub drive: super::drive::DriveArgs,
+    pub drive: super::state_flags::DriveArgs,
 }
 
 fn parse_in(s: &str, min: f64, max: f64, unit: &str) -> Result<f64, String> {
@@ -383,25 +378,6 @@ fn parse_px(s: &str) -> Result<u32, String> {
     u32::try_from(n)
         .map_err(|_| "out of range; allowed range is whole numbers in [16, 8192] px".into())
 }
-/// A whole number in [min, max], written as programs print numbers: `1000`, `1e3`, `1E+3`,
-/// `1000.0` (a float that is whole).
-fn parse_whole(s: &str, min: u64, max: u64, unit: &str) -> Result<u64, String> {
-    let unit = if unit.is_empty() {
-        String::new()
-    } else {
-        format!(" {unit}")
-    };
-    let what = format!("allowed range is whole numbers in [{min}, {max}]{unit}");
-    let v = parse_finite(s, &what).map_err(|_| format!("not a whole number; {what}"))?;
-    if v.fract() != 0.0 {
-        return Err(format!("not a whole number; {what}"));
-    }
-    if v < min as f64 || v > max as f64 {
-        return Err(format!("out of range; {what}"));
-    }
-    // Whole and within [min, max] ⊂ [0, 2^53]: exact.
-    Ok(v as u64)
-}
 fn parse_layout(s: &str) -> Result<crate::ui::layout::Layout, String> {
     crate::ui::layout::Layout::parse(s)
         .map_err(|why| format!("{why}; {}", crate::ui::layout::allowed_layouts()))
@@ -421,83 +397,39 @@ fn parse_tol(s: &str) -> Result<f64, String> {
 fn parse_samples(s: &str) -> Result<u64, String> {
     parse_whole(s, 2, MAX_SAMPLES, "")
 }
-/// A parameter that enters the motion, by its link name (`e`, `r`, `beta_deg`, `a`, `omega2`,
-/// `g`): what `bifurcation` and `atlas` sweep.
-pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
-    ParamField::from_name(s.trim())
-        .filter(|f| ParamField::MOTION.contains(f))
-        .ok_or_else(|| {
-            let names = ParamField::MOTION.map(ParamField::name).join(", ");
-            format!("unknown parameter; allowed: {names}")
-        })
-}
-
-/// A number of samples in [2, max] (counts as programs print them: `400`, `4e2`).
-pub(super) fn parse_count(s: &str, max: u64) -> Result<u64, String> {
-    parse_whole(s, 2, max, "")
-}
-
-/// Any finite number (a sweep's end, checked against its parameter's range afterwards).
-pub(super) fn parse_any_finite(s: &str) -> Result<Typed, String> {
-    parse_finite(s, "a finite number is allowed").map(|value| Typed {
-        value,
-        text: s.to_owned(),
-    })
-}
-
 fn parse_preset(s: &str) -> Result<Preset, String> {
     Preset::from_name(s.trim())
         .ok_or_else(|| format!("unknown preset; allowed: {}", Preset::names()))
 }
 
-/// The command-line flag that sets a parameter field.
-pub fn flag_of(field: ParamField, beta_in_degrees: bool) -> &'static str {
-    match field {
-        ParamField::E => "--e",
-        ParamField::R => "--r",
-        ParamField::Beta if beta_in_degrees => "--beta-deg",
-        ParamField::Beta => "--beta-rad",
-        ParamField::A => "--a",
-        ParamField::Omega2 => "--omega2",
-        ParamField::G => "--g",
-        ParamField::M => "--m",
-        ParamField::X0 => "--x0",
-    }
+/// `equilibria`'s arguments: the support, and for the free support the initial state that
+/// sets p2.
+#[derive(Debug, Default, Args)]
+pub struct EquilibriaArgs {
+    #[arg(skip)]
+    pub support: SupportArgs,
+    /// With --support free: the disc's initial angle φ1(0) [rad] that, with --dphi0 and
+    /// φ2'(0) = ω2, sets p2 (default 0).
+    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
+    pub phi0: Option<f64>,
+    /// With --support free: the disc's initial rate φ1'(0) [rad/s] (default 0).
+    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
+    pub dphi0: Option<f64>,
 }
 
-/// A sweep's ends, each in its parameter's range and in order, `from` < `to`, else the one
-/// wording every sweep (`bifurcation`'s `--from`/`--to`, `atlas`' `--x-from`/`--x-to` and
-/// `--y-from`/`--y-to`) refuses it with, quoting the ends as typed:
-/// "invalid value 'FROM' for 'FROM_FLAG': out of range for {what}; allowed range is …" or
-/// "invalid value 'TO' for 'TO_FLAG <V>': must be greater than FROM_FLAG (FROM)"
-/// (`range_flags` as the first names them, `[from_flag, to_flag]` as the second).
-pub(super) fn check_sweep(
-    field: ParamField,
-    what: &str,
-    range_flags: [&str; 2],
-    [from_flag, to_flag]: [&str; 2],
-    [from, to]: [&Typed; 2],
-) -> Result<(), super::UsageError> {
-    for (flag, v) in range_flags.into_iter().zip([from, to]) {
-        if field.validate(v.value).is_err() {
-            return Err(super::UsageError::invalid_value(
-                flag,
-                &v.text,
-                &format!("out of range for {what}; {}", field.allowed()),
-            ));
+impl EquilibriaArgs {
+    /// The support; `--phi0`/`--dphi0` without `--support free` are refused.
+    pub fn resolve(&self) -> Result<Support, UsageError> {
+        let support = self.support.resolve()?;
+        if support == Support::Driven {
+            for (flag, given) in [("--phi0", self.phi0), ("--dphi0", self.dphi0)] {
+                if given.is_some() {
+                    return Err(UsageError(format!(
+                        "error: '{flag}' is only allowed with 'equilibria --support free' (it sets the free support's p2)"
+                    )));
+                }
+            }
         }
+        Ok(support)
     }
-    if from.value < to.value {
-        return Ok(());
-    }
-    Err(super::UsageError::invalid_value(
-        to_flag,
-        &to.text,
-        &format!("must be greater than {from_flag} ({from})"),
-    ))
-}
-
-/// A whole number in [min, max] (as [`parse_count`] reads them, any lower bound).
-pub(super) fn parse_whole_in(s: &str, min: u64, max: u64) -> Result<u64, String> {
-    parse_whole(s, min, max, "")
 }

@@ -4,7 +4,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{flag_of, parse_any_finite, parse_count, parse_motion_param};
+use super::parse::{flag_of, parse_any_finite, parse_count, parse_motion_param};
 use super::progress::Progress;
 use crate::physics::fields::Typed;
 use crate::physics::regime::atlas_parallel;
@@ -81,7 +81,7 @@ fn axis(
     value_name: &str,
 ) -> Result<Vec<f64>, UsageError> {
     let to_flag = format!("{} <{value_name}>", flags[1]);
-    super::args::check_sweep(
+    super::parse::check_sweep(
         field,
         &field.to_string(),
         flags,
@@ -157,5 +157,5 @@ pub(super) fn atlas(params: &Params, args: &AtlasArgs) -> Result<String, UsageEr
             values: ys,
         },
     };
-    super::output::json(&out)
+    super::report::json(&out)
 }

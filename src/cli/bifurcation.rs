@@ -5,7 +5,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{parse_any_finite, parse_count, parse_motion_param};
+use super::parse::{parse_any_finite, parse_count, parse_motion_param};
 use crate::physics::fields::Typed;
 use crate::physics::{EquilibriumKind, ParamField, ParamSweep, Params, SweepError, TransitionKind};
 
@@ -60,7 +60,7 @@ struct BifurcationOut {
 pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<String, UsageError> {
     let field = args.param;
     let what = format!("--param {field}");
-    super::args::check_sweep(
+    super::parse::check_sweep(
         field,
         &what,
         ["--from <X>", "--to <Y>"],
@@ -84,7 +84,7 @@ pub(super) fn bifurcation(params: &Params, args: &BifurcationArgs) -> Result<Str
         .equilibria_into(&values, &mut equilibria)
         .map_err(|e| sweep_error(e.into()))?;
     let transitions = sweep.transitions(from, to).map_err(sweep_error)?;
-    super::output::json(&BifurcationOut {
+    super::report::json(&BifurcationOut {
         param: field.name(),
         values,
         equilibria: equilibria

@@ -13,7 +13,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::parse_motion_param;
+use super::parse::parse_motion_param;
 use super::progress::Progress;
 use crate::app::Settings;
 use crate::app::offscreen::{self, AppPicture};
@@ -85,12 +85,12 @@ pub struct FigureArgs {
     /// PNG only: the support, driven (constant ω2) or free (--support free --j2 KG_M2: the
     /// app's free mode, the phase plane showing the reduced system).
     #[arg(skip)]
-    pub support: super::free_commands::SupportArgs,
+    pub support: super::state_flags::SupportArgs,
     /// A programmed support speed ω2(t) (--drive ramp|modulated and its numbers): for a PNG
     /// (the app under the programme) and for the view poincare, which needs --drive
     /// modulated (PNG, or its points as CSV).
     #[arg(skip)]
-    pub drive: super::drive::DriveArgs,
+    pub drive: super::state_flags::DriveArgs,
     /// poincare: starts along φ' = 0 (default 24, as the app's view). Its points (FILE.csv)
     /// take `gyrorotor poincare`'s limits: [1, 1000]. The picture (FILE.png) is the app's
     /// view, which draws [2, 200] (its slider's range).
@@ -376,9 +376,9 @@ fn check_flags(
     let drive = args.drive.resolve()?;
     if !drive.is_constant() {
         if support != crate::physics::free_support::Support::Driven {
-            super::free_commands::refuse_programme(drive)?;
+            super::state_flags::refuse_programme(drive)?;
         }
-        super::drive::driven(params, drive)?;
+        super::state_flags::driven(params, drive)?;
     }
     let section = cli_view == CliView::AppOnly(ViewKind::Poincare);
     only("--starts", args.starts.is_some(), section, "poincare")?;
@@ -625,7 +625,7 @@ fn section_file(params: &Params, args: &FigureArgs, format: Format) -> Result<St
     if !matches!(drive, crate::physics::Drive::Modulated { .. }) {
         return Err(needs_modulation());
     }
-    let d = super::drive::driven(params, drive)?;
+    let d = super::state_flags::driven(params, drive)?;
     let (starts, periods) = section_counts(args, drive, false)?;
     let mut file =
         AtomicFile::create(out).map_err(|e| bad_out(out, format!("cannot write there ({e})")))?;

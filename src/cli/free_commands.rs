@@ -3,21 +3,19 @@
 
 use std::fmt::Write as _;
 
-use clap::{Args, ValueEnum};
 use serde::Serialize;
 
 use super::UsageError;
 use super::args::{Format, Method, SimulateArgs};
-use super::output::{StepChoice, json};
-use crate::physics::fields::{self, ValueError};
+use super::report::{StepChoice, json};
+use super::state_flags::refuse_programme;
 use crate::physics::free_support::{
-    DEFAULT_J2_KG_M2, FreeSample, FreeState, FreeSupport, Support, integrate_free_samples,
-    invariant_drift, j2_allowed, parse_j2,
+    FreeSample, FreeState, FreeSupport, integrate_free_samples, invariant_drift,
 };
 use crate::physics::integrators::{AdaptiveOptions, integrate_free_symplectic_samples};
 use crate::physics::motion::Motion;
 use crate::physics::reduced::ReducedSystem;
-use crate::physics::{Drive, EquilibriumKind, Params, State};
+use crate::physics::{EquilibriumKind, Params, State};
 
 /// The adaptive tolerance `simulate --support free` uses unless `--tol` is given: the free
 /// support's angle φ2 runs at ω2 for the whole run, and at 1e-10 its phase error over 20 s
@@ -25,61 +23,8 @@ use crate::physics::{Drive, EquilibriumKind, Params, State};
 /// over 20 s for the presets.
 pub const FREE_DEFAULT_TOL: f64 = 1e-13;
 
-/// How the support moves.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, ValueEnum)]
-pub enum SupportKind {
-    /// φ2 = ω2 t: the drive keeps ω2 constant (physics.md §2, one degree of freedom).
-    #[default]
-    Driven,
-    /// φ2 free with the support's moment of inertia --j2, φ2'(0) = ω2 (physics.md §7).
-    Free,
-}
-
-/// `--support` and `--j2`: global flags (before or after the subcommand).
-#[derive(Clone, Debug, Default, Args)]
-pub struct SupportArgs {
-    /// How the support moves: driven (constant ω2) or free (a second degree of freedom with
-    /// moment of inertia --j2 about the vertical axis, starting at φ2 = 0, φ2' = ω2).
-    #[arg(long, global = true, value_enum, default_value_t = SupportKind::Driven)]
-    pub support: SupportKind,
-    /// The support's moment of inertia J2 about the vertical axis [kg m²], in [0, 1e6]
-    /// (only with --support free; default 0.01).
-    #[arg(long, global = true, value_name = "KG_M2", allow_hyphen_values = true, value_parser = parse_j2)]
-    pub j2: Option<f64>,
-}
-
-impl SupportArgs {
-    /// The support asked for; `--j2` without `--support free` is refused.
-    pub fn resolve(&self) -> Result<Support, UsageError> {
-        match (self.support, self.j2) {
-            (SupportKind::Driven, Some(_)) => Err(UsageError(format!(
-                "error: '--j2' is only allowed with '--support free' (the driven support has no J2; with --support free, {})",
-                j2_allowed()
-            ))),
-            (SupportKind::Driven, None) => Ok(Support::Driven),
-            (SupportKind::Free, j2) => Ok(Support::Free {
-                j2_kg_m2: j2.unwrap_or(DEFAULT_J2_KG_M2),
-            }),
-        }
-    }
-}
-
 fn free_support(params: &Params, j2_kg_m2: f64) -> Result<FreeSupport, UsageError> {
     FreeSupport::new(*params, j2_kg_m2).map_err(|e| UsageError::invalid_for("--j2", e))
-}
-
-/// A programmed drive ω2(t) (`--drive`, physics.md §9) prescribes φ2 and cannot be combined
-/// with a free φ2: any drive other than `constant` with `--support free` is refused, naming
-/// both flags (`simulate`, `figure`, `reactions` alike).
-pub(super) fn refuse_programme(drive: Drive) -> Result<(), UsageError> {
-    if drive.is_constant() {
-        return Ok(());
-    }
-    Err(UsageError::invalid_value(
-        "--drive <DRIVE>",
-        drive.name(),
-        "a free support (--support free) turns as the disc lets it, so it has no programme; allowed with --support free is constant",
-    ))
 }
 
 #[derive(Serialize)]
@@ -135,14 +80,14 @@ pub(super) fn simulate_free(
         }
         Method::Symplectic => {
             let disc = State::new(args.initial.phi0, args.initial.dphi0);
-            let dt = super::output::fixed_step_s(&Motion::free(free), disc, args.dt.as_ref())?;
+            let dt = super::report::fixed_step_s(&Motion::free(free), disc, args.dt.as_ref())?;
             let choice = match args.dt {
                 Some(_) => StepChoice::Given,
                 None => StepChoice::Chosen(
                     "1 ms split into equal sub-steps for the stiffness and speed of this free motion",
                 ),
             };
-            super::output::check_symplectic_steps(args.t_end, dt, choice)?;
+            super::report::check_symplectic_steps(args.t_end, dt, choice)?;
             let converged =
                 integrate_free_symplectic_samples(free, y0, args.t_end, n, dt, &mut samples);
             if !converged {
@@ -211,45 +156,6 @@ pub(super) fn simulate_free(
     }
 }
 
-/// `equilibria`'s arguments: the support, and for the free support the initial state that
-/// sets p2.
-#[derive(Debug, Default, Args)]
-pub struct EquilibriaArgs {
-    #[arg(skip)]
-    pub support: SupportArgs,
-    /// With --support free: the disc's initial angle φ1(0) [rad] that, with --dphi0 and
-    /// φ2'(0) = ω2, sets p2 (default 0).
-    #[arg(long, value_name = "RAD", allow_hyphen_values = true, value_parser = parse_angle)]
-    pub phi0: Option<f64>,
-    /// With --support free: the disc's initial rate φ1'(0) [rad/s] (default 0).
-    #[arg(long, value_name = "RAD_PER_S", allow_hyphen_values = true, value_parser = parse_rate)]
-    pub dphi0: Option<f64>,
-}
-
-fn parse_angle(s: &str) -> Result<f64, ValueError> {
-    fields::PHI0.parse(s)
-}
-fn parse_rate(s: &str) -> Result<f64, ValueError> {
-    fields::DPHI0.parse(s)
-}
-
-impl EquilibriaArgs {
-    /// The support; `--phi0`/`--dphi0` without `--support free` are refused.
-    pub fn resolve(&self) -> Result<Support, UsageError> {
-        let support = self.support.resolve()?;
-        if support == Support::Driven {
-            for (flag, given) in [("--phi0", self.phi0), ("--dphi0", self.dphi0)] {
-                if given.is_some() {
-                    return Err(UsageError(format!(
-                        "error: '{flag}' is only allowed with 'equilibria --support free' (it sets the free support's p2)"
-                    )));
-                }
-            }
-        }
-        Ok(support)
-    }
-}
-
 #[derive(Serialize)]
 struct RelativeEquilibriumOut {
     phi: f64,
@@ -284,7 +190,7 @@ struct FreeEquilibriaOut {
 /// p2, their kinds and U_eff''.
 pub(super) fn equilibria_free(
     params: &Params,
-    args: &EquilibriaArgs,
+    args: &super::args::EquilibriaArgs,
     j2_kg_m2: f64,
 ) -> Result<String, UsageError> {
     let free = free_support(params, j2_kg_m2)?;

@@ -10,9 +10,11 @@ mod drive;
 mod figure;
 mod free_commands;
 mod output;
+mod parse;
 mod period_energy;
 mod poincare;
 mod progress;
+mod report;
 mod snapshot;
 mod state_flags;
 

@@ -5,7 +5,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::parse_count;
+use super::parse::parse_count;
 use super::progress::Progress;
 use crate::physics::period_energy::{DEFAULT_SAMPLES, MAX_SAMPLES};
 use crate::physics::{Coefficients, FamilyKind, PhasePortrait};
@@ -99,5 +99,5 @@ pub(super) fn period_energy(
             .collect(),
     };
     drop(progress);
-    super::output::json(&out)
+    super::report::json(&out)
 }

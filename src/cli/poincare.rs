@@ -6,9 +6,9 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::args::{MAX_T_END_S, parse_whole_in};
-use super::drive::driven;
+use super::parse::{MAX_T_END_S, parse_whole_in};
 use super::progress::Progress;
+use super::state_flags::driven;
 use crate::physics::integrators::{AdaptiveError, AdaptiveOptions};
 use crate::physics::poincare::{SectionRun, section_starts};
 use crate::physics::{Drive, Params, State};
@@ -170,7 +170,7 @@ pub(super) fn poincare(params: &Params, args: &PoincareArgs) -> Result<String, U
             dphi: y.dphi_rad_per_s,
         }));
     }
-    super::output::json(&PoincareOut {
+    super::report::json(&PoincareOut {
         period_s,
         starts: starts
             .iter()

@@ -55,7 +55,7 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
                 drive.name()
             )));
         }
-        super::drive::driven(params, drive)?;
+        super::state_flags::driven(params, drive)?;
     }
     let (w, h) = (args.width, args.height);
     let state = State::new(args.phi.unwrap_or(0.0), args.dphi.unwrap_or(0.0));

@@ -242,6 +242,13 @@ impl Coefficients {
         -self.k_g * c - self.k_a * s + 4.0 * self.k_c * (c - s) * (c + s)
     }
 
+    /// The top speed |φ'| [rad/s] on the orbit of energy `energy`: √(2 (E − min V)), from a
+    /// bound min V ≥ −(√(k_g² + k_a²) + |k_c|/2) (V = −k_g cos φ − k_a sin φ − (k_c/2) sin²φ).
+    pub fn top_speed_bound(&self, energy: f64) -> f64 {
+        let v_min_bound = -(self.k_g.hypot(self.k_a) + 0.5 * self.k_c.abs());
+        (2.0 * (energy - v_min_bound)).max(0.0).sqrt()
+    }
+
     /// Energy E = φ'²/2 + V(φ) [1/s²] (conserved; physics.md §3).
     pub fn energy(&self, y: State) -> f64 {
         0.5 * y.dphi_rad_per_s * y.dphi_rad_per_s + self.potential(y.phi_rad)

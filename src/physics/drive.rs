@@ -474,8 +474,8 @@ impl DrivenCoefficients {
         };
         let e0 = self.start.energy(y0);
         // The same energy above the stiffest potential's floor, and above the start's.
-        let a = super::integrators::step_size::top_speed_bound(&stiffest, e0);
-        let b = super::integrators::step_size::top_speed_bound(&self.start, e0);
+        let a = stiffest.top_speed_bound(e0);
+        let b = self.start.top_speed_bound(e0);
         a.max(b) + self.k_s.abs() * swing
     }
 }

@@ -140,18 +140,77 @@ impl super::Sim {
 
     /// Up to `ticks` ticks of every free trajectory within `budget` (in the driven
     /// sub-steps' units: [`super::MAX_SUBSTEPS_PER_FRAME`] stands for
-    /// [`MAX_FREE_STEPS_PER_FRAME`] Gauss–Legendre steps), at least one tick. Returns the
-    /// ticks taken and the work in Gauss–Legendre steps.
+    /// [`MAX_FREE_STEPS_PER_FRAME`] Gauss–Legendre steps): first the rest of a tick in
+    /// progress, then whole ticks, then, where not even one whole tick fits (a light support
+    /// under a heavy, far-out disc asks for millions of sub-steps a tick), part of the next,
+    /// so that no frame takes more than the budget. Returns the ticks completed and the work
+    /// in Gauss–Legendre steps.
     pub(super) fn run_free_ticks(&mut self, ticks: u64, budget: u64) -> (u64, u64) {
-        let per_tick = self.substeps_per_tick().max(1);
         let steps_budget =
             budget.saturating_mul(MAX_FREE_STEPS_PER_FRAME) / super::MAX_SUBSTEPS_PER_FRAME.max(1);
-        let n = ticks.min((steps_budget / per_tick).max(1));
-        for t in &mut self.trajectories {
-            t.advance_free(n);
+        let (mut done, mut work) = (0, 0);
+        if ticks == 0 {
+            return (0, 0);
         }
-        self.clock_steps += n;
+        if self
+            .trajectories
+            .iter()
+            .any(super::Trajectory::free_in_tick)
+        {
+            work += self.free_step_within_tick(steps_budget);
+            if self
+                .trajectories
+                .iter()
+                .any(super::Trajectory::free_in_tick)
+            {
+                self.follow_selected();
+                return (0, work);
+            }
+            done += 1;
+        }
+        let per_tick = self.substeps_per_tick().max(1);
+        let whole = (ticks - done).min(steps_budget.saturating_sub(work) / per_tick);
+        if whole > 0 {
+            for t in &mut self.trajectories {
+                t.advance_free(whole);
+            }
+            self.clock_steps += whole;
+        }
+        done += whole;
+        work += whole * per_tick;
+        if done < ticks && done == 0 && work < steps_budget {
+            work += self.free_step_within_tick(steps_budget - work);
+            if !self
+                .trajectories
+                .iter()
+                .any(super::Trajectory::free_in_tick)
+            {
+                done += 1;
+            }
+        }
         self.follow_selected();
-        (n, n * per_tick)
+        (done, work)
+    }
+
+    /// Sub-steps of the free tick in progress (or of a new one), trajectory by trajectory,
+    /// within `budget`; ends the tick for all when every trajectory is through.
+    fn free_step_within_tick(&mut self, mut budget: u64) -> u64 {
+        let mut work = 0;
+        for t in &mut self.trajectories {
+            let n = t.free_step_within_tick(budget);
+            work += n;
+            budget -= n;
+        }
+        if self
+            .trajectories
+            .iter()
+            .all(|t| t.free_substeps_left_in_tick() == 0)
+        {
+            for t in &mut self.trajectories {
+                t.finish_free_tick();
+            }
+            self.clock_steps += 1;
+        }
+        work
     }
 }

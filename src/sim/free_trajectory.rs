@@ -11,8 +11,8 @@ use crate::physics::integrators::{Gauss4, Gauss4State, free_substeps_per_tick};
 use crate::physics::reduced::ReducedSystem;
 
 use super::clock::DT_S;
+use super::history::{HISTORY_EVERY_STEPS, HISTORY_SPAN_S, REDUCE_EVERY_SUBSTEPS};
 use super::portrait::{CONTOUR_LEVELS, POINTS_PER_TURN, PortraitCurves};
-use super::trajectory::{HISTORY_EVERY_STEPS, HISTORY_SPAN_S, REDUCE_EVERY_SUBSTEPS};
 
 const HISTORY_CAPACITY: usize = (HISTORY_SPAN_S / (DT_S * HISTORY_EVERY_STEPS as f64)) as usize;
 
@@ -76,6 +76,9 @@ pub struct FreeTrajectory {
     pub initial: FreeState,
     support: FreeSupport,
     substeps: u32,
+    /// Sub-steps of the tick in progress taken so far (0 between ticks; `substeps` once
+    /// taken, until [`Self::finish_tick`]).
+    in_tick: u32,
     steps: u64,
     state: Gauss4State,
     /// Whole turns taken out of φ1 and φ2.
@@ -106,6 +109,7 @@ impl FreeTrajectory {
             initial,
             support,
             substeps,
+            in_tick: 0,
             steps: 0,
             state: integrator.prepare(&start),
             turns: k,
@@ -131,8 +135,14 @@ impl FreeTrajectory {
 
     /// Advances by `ticks` ticks of [`DT_S`], recording history every
     /// [`HISTORY_EVERY_STEPS`] ticks (and taking whole turns out of the angles there).
+    /// A tick in progress is finished first ([`Self::step_within_tick`]'s).
     pub fn advance(&mut self, ticks: u64) {
         let integrator = Gauss4::new(self.support, DT_S / f64::from(self.substeps));
+        if ticks > 0 && self.in_tick > 0 {
+            self.step_within_tick(u64::MAX);
+            self.finish_tick();
+            return self.advance(ticks - 1);
+        }
         for _ in 0..ticks {
             // φ1 and φ2 reduced inside a tick too, as for the fixed support
             // (`REDUCE_EVERY_SUBSTEPS`: a fast rotation's angle grows large between history
@@ -146,11 +156,54 @@ impl FreeTrajectory {
                     self.take_turns_out();
                 }
             }
-            self.steps += 1;
-            if self.steps.is_multiple_of(HISTORY_EVERY_STEPS) {
+            self.end_tick();
+        }
+    }
+
+    /// Sub-steps of the tick in progress not taken yet.
+    pub fn substeps_left_in_tick(&self) -> u64 {
+        u64::from(self.substeps - self.in_tick)
+    }
+
+    /// Whether a tick is in progress (some of its sub-steps taken, not finished).
+    pub fn in_tick(&self) -> bool {
+        self.in_tick > 0
+    }
+
+    /// Takes up to `budget` sub-steps of the tick in progress (or of a new one), reducing the
+    /// angles at the same sub-steps as [`Self::advance`] (so that the motion is the same
+    /// however frames split a tick); returns the sub-steps taken. The tick is ended by
+    /// [`Self::finish_tick`] once every trajectory of the sim has taken its sub-steps.
+    pub fn step_within_tick(&mut self, budget: u64) -> u64 {
+        let integrator = Gauss4::new(self.support, DT_S / f64::from(self.substeps));
+        let mut taken = 0;
+        while taken < budget && self.in_tick < self.substeps {
+            let to_reduction = REDUCE_EVERY_SUBSTEPS - self.in_tick % REDUCE_EVERY_SUBSTEPS;
+            let chunk = (self.substeps - self.in_tick).min(to_reduction);
+            // At most `chunk` (a u32).
+            let chunk = u64::from(chunk).min(budget - taken);
+            self.state = integrator.steps(self.state, chunk);
+            self.in_tick += u32::try_from(chunk).unwrap_or(u32::MAX);
+            taken += chunk;
+            if self.in_tick < self.substeps && self.in_tick.is_multiple_of(REDUCE_EVERY_SUBSTEPS) {
                 self.take_turns_out();
-                self.record();
             }
+        }
+        taken
+    }
+
+    /// Ends the tick whose sub-steps are all taken (its history point where one falls due).
+    pub fn finish_tick(&mut self) {
+        self.in_tick = 0;
+        self.end_tick();
+    }
+
+    /// Counts a whole tick, and records the history point where one falls due.
+    fn end_tick(&mut self) {
+        self.steps += 1;
+        if self.steps.is_multiple_of(HISTORY_EVERY_STEPS) {
+            self.take_turns_out();
+            self.record();
         }
     }
 

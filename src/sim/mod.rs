@@ -7,6 +7,7 @@ pub mod clock;
 pub mod driven_view;
 pub mod free_motion;
 pub mod free_trajectory;
+mod history;
 pub mod poincare_work;
 pub mod portrait;
 pub mod trajectory;

@@ -15,21 +15,8 @@ use crate::physics::{Coefficients, DrivenCoefficients, State};
 use super::clock::DT_S;
 use super::free_trajectory::FreeTrajectory;
 
-/// History is recorded every this many steps of the sim's clock (10 ms at 1 ms steps).
-pub const HISTORY_EVERY_STEPS: u64 = 10;
-/// Sub-steps within a tick between reductions of φ to within a turn of 0 (at the tick's
-/// sub-step indices 1024, 2048, …; the history points reduce it too). Where a tick takes
-/// more sub-steps than this (stiff parameters and a fast rotation), φ would otherwise grow by
-/// up to 0.1 rad a sub-step until the next history point, 10⁶ rad and more, and its rounding
-/// ulp(φ) would feed the energy a random error every step: at e = 1.33 µm, r = 1 µm,
-/// β = 90°, a = 1000 m, ω2 = 10⁴ rad/s, φ' = 6.95e8 rad/s the relative energy error over
-/// 10 ticks was 2.5e-6 unreduced against 5.8e-8 reduced. Reducing at fixed indices of the
-/// tick keeps the motion independent of how frames split the work; at 1024 sub-steps
-/// |φ| < π + 103 rad, whose rounding costs < 1e-10 of the scale over 10⁸ steps.
-pub const REDUCE_EVERY_SUBSTEPS: u32 = 1024;
-/// Longest history kept [s].
-pub const HISTORY_SPAN_S: f64 = 60.0;
-const HISTORY_CAPACITY: usize = (HISTORY_SPAN_S / (DT_S * HISTORY_EVERY_STEPS as f64)) as usize;
+use super::history::HISTORY_CAPACITY;
+pub use super::history::{HISTORY_EVERY_STEPS, HISTORY_SPAN_S, REDUCE_EVERY_SUBSTEPS};
 
 /// A recorded point of a trajectory.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -415,6 +402,47 @@ impl Trajectory {
         }
         self.stepper = stepper;
         true
+    }
+
+    /// Up to `budget` Gauss–Legendre sub-steps of the free support's tick in progress
+    /// ([`FreeTrajectory::step_within_tick`]), the disc shown where they left it; 0 with a
+    /// driven support.
+    pub(super) fn free_step_within_tick(&mut self, budget: u64) -> u64 {
+        self.with_free(|free| free.step_within_tick(budget))
+            .unwrap_or(0)
+    }
+
+    /// Ends the free support's tick whose sub-steps are all taken.
+    pub(super) fn finish_free_tick(&mut self) {
+        self.with_free(FreeTrajectory::finish_tick);
+    }
+
+    /// Whether the free support's tick is in progress (`false` with a driven support).
+    pub(super) fn free_in_tick(&self) -> bool {
+        self.free().is_some_and(FreeTrajectory::in_tick)
+    }
+
+    /// Sub-steps of the free support's tick in progress not taken yet (0 with a driven one).
+    pub(super) fn free_substeps_left_in_tick(&self) -> u64 {
+        self.free().map_or(0, FreeTrajectory::substeps_left_in_tick)
+    }
+
+    /// Runs `f` on the free trajectory (taken out while it runs, then its disc shown),
+    /// where the support is free.
+    fn with_free<R>(&mut self, f: impl FnOnce(&mut FreeTrajectory) -> R) -> Option<R> {
+        if !matches!(self.stepper, Stepper::Free(_)) {
+            return None;
+        }
+        let mut stepper = std::mem::replace(&mut self.stepper, Stepper::Constant);
+        let out = if let Stepper::Free(free) = &mut stepper {
+            let out = f(free);
+            self.show_free(free);
+            Some(out)
+        } else {
+            None
+        };
+        self.stepper = stepper;
+        out
     }
 
     /// Gauss–Legendre steps per tick with a free support (its own sub-steps), else `None`.

@@ -85,11 +85,10 @@ fn largest_accepted_step_at_rate_s(omega_rad_per_s: f64) -> Option<f64> {
     (omega_rad_per_s > 0.0).then(|| ACCEPTED_H_OMEGA / omega_rad_per_s)
 }
 
-/// The top speed |φ'| [rad/s] on the orbit of energy `energy`: √(2 (E − min V)), from a
-/// bound min V ≥ −(√(k_g² + k_a²) + |k_c|/2) (V = −k_g cos φ − k_a sin φ − (k_c/2) sin²φ).
+/// The top speed |φ'| [rad/s] on the orbit of energy `energy`
+/// ([`Coefficients::top_speed_bound`]).
 pub fn top_speed_bound(c: &Coefficients, energy: f64) -> f64 {
-    let v_min_bound = -(c.k_g.hypot(c.k_a) + 0.5 * c.k_c.abs());
-    (2.0 * (energy - v_min_bound)).max(0.0).sqrt()
+    c.top_speed_bound(energy)
 }
 
 /// The sub-steps per tick for the orbit through `y0`: [`substeps_per_tick`] with the orbit's
