@@ -422,13 +422,19 @@ proptest! {
             let c = sweep.coefficients_at(t.value).unwrap();
             prop_assert!(c.potential_d1(t.phi_rad).abs() < 1e-10 * c.scale(), "{t:?}: {c:?}");
             // Located to a few units in the last place: G (negative where there are four
-            // equilibria) has the sides' signs 64 ulp either way (G's own rounding, ~1e-16,
-            // spans a few ulp of the parameter). (V''(φ*) itself need not be
+            // equilibria) has the sides' signs 64 ulp either way, to G's own rounding (a sum
+            // of O(1) terms: a few ulp of 1, 4ε). Where G turns slowly (a fold in ω2 at
+            // ω2 = 52 of a disc 1000 m out with r = 1 µm, the case CI's seed
+            // 267225484469585638 drew: G = −1.1e-16 64 ulp below it) both sides are within
+            // that rounding, and no sign can place it closer. (V''(φ*) itself need not be
             // small: next to k_c = 0 with ω2 = 1e4 one ulp of β moves k_c by 1e-8 of itself.)
+            const G_ROUNDING: f64 = 4.0 * f64::EPSILON;
             let ulps = 64.0 * f64::EPSILON * t.value.abs();
             let side = |p: f64| astroid_excess(&sweep.coefficients_at(p.clamp(from, to)).unwrap());
             let (below, above) = (side(t.value - ulps), side(t.value + ulps));
-            let agrees = |g: f64, count: usize| if count == 4 { g <= 0.0 } else { g >= 0.0 };
+            let agrees = |g: f64, count: usize| {
+                if count == 4 { g <= G_ROUNDING } else { g >= -G_ROUNDING }
+            };
             prop_assert!(agrees(below, t.count_below) && agrees(above, t.count_above), "{t:?}: G = {below:e}, {above:e}");
         }
     }
