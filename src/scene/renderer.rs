@@ -653,7 +653,58 @@ impl SceneRenderer {
             .iter()
             .map(|(_, model, color)| (*model, *color))
             .chain(tubes.iter().map(|(_, color)| (Mat4::IDENTITY, *color)));
-        let mut bytes = vec![0u8; DRAW_STRIDE as usize * (draws.len() + tubes.len())];
+        self.write_draw_uniforms(queue, slots, draws.len() + tubes.len());
+        let tube_meshes: Vec<&Mesh> = tubes.iter().map(|(m, _)| m).collect();
+        let tube_ranges = self.upload_tubes(device, queue, &tube_meshes);
+        let Some(target) = &self.target else {
+            return;
+        };
+        let mut pass = begin_pass(encoder, target, frame.clear);
+        pass.set_bind_group(0, &self.globals_group, &[]);
+        // Opaque draws, then the tubes, then the blended draws over them.
+        let draw = |pass: &mut wgpu::RenderPass<'_>, i: usize, kind: &MeshKind| {
+            let Some(m) = self.meshes.get(kind) else {
+                return;
+            };
+            pass.set_bind_group(1, &self.draws_group, &[(i as u64 * DRAW_STRIDE) as u32]);
+            pass.set_vertex_buffer(0, m.vertices.slice(..));
+            pass.set_index_buffer(m.indices.slice(..), wgpu::IndexFormat::Uint32);
+            pass.draw_indexed(0..m.count, 0, 0..1);
+        };
+        pass.set_pipeline(&self.pipeline);
+        for (i, (kind, _, _)) in draws.iter().enumerate() {
+            if !kind.is_blended() {
+                draw(&mut pass, i, kind);
+            }
+        }
+        if let Some(t) = self.tubes.as_ref().filter(|_| !tube_ranges.is_empty()) {
+            pass.set_vertex_buffer(0, t.vertices.slice(..));
+            pass.set_index_buffer(t.indices.slice(..), wgpu::IndexFormat::Uint32);
+            for (k, range) in tube_ranges.into_iter().enumerate() {
+                let slot = (draws.len() + k) as u64 * DRAW_STRIDE;
+                pass.set_bind_group(1, &self.draws_group, &[slot as u32]);
+                pass.draw_indexed(range, 0, 0..1);
+            }
+        }
+        if draws.iter().any(|(kind, _, _)| kind.is_blended()) {
+            pass.set_pipeline(&self.shadow_pipeline);
+            for (i, (kind, _, _)) in draws.iter().enumerate() {
+                if kind.is_blended() {
+                    draw(&mut pass, i, kind);
+                }
+            }
+        }
+    }
+
+    /// Writes each draw's uniforms (its model and normal matrices and colour) into its slot
+    /// of the draws' buffer: `count` slots from `slots`.
+    fn write_draw_uniforms(
+        &self,
+        queue: &wgpu::Queue,
+        slots: impl Iterator<Item = (Mat4, [f32; 4])>,
+        count: usize,
+    ) {
+        let mut bytes = vec![0u8; DRAW_STRIDE as usize * count];
         for (i, (model, color)) in slots.enumerate() {
             let normal = model.inverse().transpose();
             let u = DrawUniform {
@@ -669,11 +720,21 @@ impl SceneRenderer {
         if !bytes.is_empty() {
             queue.write_buffer(&self.draws, 0, &bytes);
         }
+    }
+
+    /// Uploads the tubes' vertices and indices (each tube's indices offset to its vertices)
+    /// into buffers that grow as needed; returns each tube's index range.
+    fn upload_tubes(
+        &mut self,
+        device: &wgpu::Device,
+        queue: &wgpu::Queue,
+        tubes: &[&Mesh],
+    ) -> Vec<std::ops::Range<u32>> {
         // The tubes' vertices and indices, each tube's indices offset to its vertices.
         let mut tube_vertices: Vec<[f32; 6]> = Vec::new();
         let mut tube_indices: Vec<u32> = Vec::new();
         let mut tube_ranges = Vec::with_capacity(tubes.len());
-        for (m, _) in &tubes {
+        for m in tubes {
             let base = tube_vertices.len() as u32;
             let first = tube_indices.len() as u32;
             tube_vertices.extend(interleaved(m));
@@ -711,78 +772,7 @@ impl SceneRenderer {
                 queue.write_buffer(&t.indices, 0, index_bytes);
             }
         }
-        let Some(target) = &self.target else {
-            return;
-        };
-        let [r, g, b, a] = frame.clear;
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("scene"),
-            color_attachments: &[Some(match &target.msaa_view {
-                Some(msaa_view) => wgpu::RenderPassColorAttachment {
-                    view: msaa_view,
-                    depth_slice: None,
-                    resolve_target: Some(&target.color_view),
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                        store: wgpu::StoreOp::Discard,
-                    },
-                },
-                None => wgpu::RenderPassColorAttachment {
-                    view: &target.color_view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                },
-            })],
-            depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
-                view: &target.depth_view,
-                depth_ops: Some(wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(1.0),
-                    store: wgpu::StoreOp::Discard,
-                }),
-                stencil_ops: None,
-            }),
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        pass.set_bind_group(0, &self.globals_group, &[]);
-        // Opaque draws, then the tubes, then the blended draws over them.
-        let draw = |pass: &mut wgpu::RenderPass<'_>, i: usize, kind: &MeshKind| {
-            let Some(m) = self.meshes.get(kind) else {
-                return;
-            };
-            pass.set_bind_group(1, &self.draws_group, &[(i as u64 * DRAW_STRIDE) as u32]);
-            pass.set_vertex_buffer(0, m.vertices.slice(..));
-            pass.set_index_buffer(m.indices.slice(..), wgpu::IndexFormat::Uint32);
-            pass.draw_indexed(0..m.count, 0, 0..1);
-        };
-        pass.set_pipeline(&self.pipeline);
-        for (i, (kind, _, _)) in draws.iter().enumerate() {
-            if !kind.is_blended() {
-                draw(&mut pass, i, kind);
-            }
-        }
-        if let Some(t) = self.tubes.as_ref().filter(|_| !tube_ranges.is_empty()) {
-            pass.set_vertex_buffer(0, t.vertices.slice(..));
-            pass.set_index_buffer(t.indices.slice(..), wgpu::IndexFormat::Uint32);
-            for (k, range) in tube_ranges.into_iter().enumerate() {
-                let slot = (draws.len() + k) as u64 * DRAW_STRIDE;
-                pass.set_bind_group(1, &self.draws_group, &[slot as u32]);
-                pass.draw_indexed(range, 0, 0..1);
-            }
-        }
-        if draws.iter().any(|(kind, _, _)| kind.is_blended()) {
-            pass.set_pipeline(&self.shadow_pipeline);
-            for (i, (kind, _, _)) in draws.iter().enumerate() {
-                if kind.is_blended() {
-                    draw(&mut pass, i, kind);
-                }
-            }
-        }
+        tube_ranges
     }
 
     /// Changes whenever the colour target is recreated.
@@ -942,6 +932,50 @@ pub fn headless_adapter()
     }))
     .map_err(|e| format!("no graphics device: {e}"))?;
     Ok((instance, adapter, device, queue))
+}
+
+/// The scene's render pass into `target`, cleared to `clear` (multisampled and resolved
+/// where the target has a multisampled view).
+fn begin_pass<'e>(
+    encoder: &'e mut wgpu::CommandEncoder,
+    target: &'e Target,
+    clear: [f64; 4],
+) -> wgpu::RenderPass<'e> {
+    let [r, g, b, a] = clear;
+    encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+        label: Some("scene"),
+        color_attachments: &[Some(match &target.msaa_view {
+            Some(msaa_view) => wgpu::RenderPassColorAttachment {
+                view: msaa_view,
+                depth_slice: None,
+                resolve_target: Some(&target.color_view),
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Discard,
+                },
+            },
+            None => wgpu::RenderPassColorAttachment {
+                view: &target.color_view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
+            },
+        })],
+        depth_stencil_attachment: Some(wgpu::RenderPassDepthStencilAttachment {
+            view: &target.depth_view,
+            depth_ops: Some(wgpu::Operations {
+                load: wgpu::LoadOp::Clear(1.0),
+                store: wgpu::StoreOp::Discard,
+            }),
+            stencil_ops: None,
+        }),
+        timestamp_writes: None,
+        occlusion_query_set: None,
+        multiview_mask: None,
+    })
 }
 
 #[cfg(test)]
