@@ -134,29 +134,13 @@ impl FreeTrajectory {
     }
 
     /// Advances by `ticks` ticks of [`DT_S`], recording history every
-    /// [`HISTORY_EVERY_STEPS`] ticks (and taking whole turns out of the angles there).
-    /// A tick in progress is finished first ([`Self::step_within_tick`]'s).
+    /// [`HISTORY_EVERY_STEPS`] ticks (and taking whole turns out of the angles there). A tick
+    /// in progress ([`Self::step_within_tick`]'s) is the first of them.
     pub fn advance(&mut self, ticks: u64) {
         let integrator = Gauss4::new(self.support, DT_S / f64::from(self.substeps));
-        if ticks > 0 && self.in_tick > 0 {
-            self.step_within_tick(u64::MAX);
-            self.finish_tick();
-            return self.advance(ticks - 1);
-        }
         for _ in 0..ticks {
-            // φ1 and φ2 reduced inside a tick too, as for the fixed support
-            // (`REDUCE_EVERY_SUBSTEPS`: a fast rotation's angle grows large between history
-            // points otherwise, and its rounding feeds the energy error).
-            let mut in_tick = 0;
-            while in_tick < self.substeps {
-                let chunk = (self.substeps - in_tick).min(REDUCE_EVERY_SUBSTEPS);
-                self.state = integrator.steps(self.state, u64::from(chunk));
-                in_tick += chunk;
-                if in_tick < self.substeps {
-                    self.take_turns_out();
-                }
-            }
-            self.end_tick();
+            self.take_steps(&integrator, u64::MAX);
+            self.finish_tick();
         }
     }
 
@@ -170,12 +154,19 @@ impl FreeTrajectory {
         self.in_tick > 0
     }
 
-    /// Takes up to `budget` sub-steps of the tick in progress (or of a new one), reducing the
-    /// angles at the same sub-steps as [`Self::advance`] (so that the motion is the same
-    /// however frames split a tick); returns the sub-steps taken. The tick is ended by
-    /// [`Self::finish_tick`] once every trajectory of the sim has taken its sub-steps.
+    /// Takes up to `budget` sub-steps of the tick in progress (or of a new one); returns the
+    /// sub-steps taken. The tick is ended by [`Self::finish_tick`] once every trajectory of
+    /// the sim has taken its sub-steps.
     pub fn step_within_tick(&mut self, budget: u64) -> u64 {
         let integrator = Gauss4::new(self.support, DT_S / f64::from(self.substeps));
+        self.take_steps(&integrator, budget)
+    }
+
+    /// Up to `budget` sub-steps of the tick in progress with `integrator`, the angles reduced
+    /// at the tick's multiples of [`REDUCE_EVERY_SUBSTEPS`] short of its end (a fast
+    /// rotation's angle grows large between history points otherwise, and its rounding feeds
+    /// the energy error): the same sub-steps however frames split the tick.
+    fn take_steps(&mut self, integrator: &Gauss4, budget: u64) -> u64 {
         let mut taken = 0;
         while taken < budget && self.in_tick < self.substeps {
             let to_reduction = REDUCE_EVERY_SUBSTEPS - self.in_tick % REDUCE_EVERY_SUBSTEPS;
@@ -192,14 +183,10 @@ impl FreeTrajectory {
         taken
     }
 
-    /// Ends the tick whose sub-steps are all taken (its history point where one falls due).
+    /// Ends the tick whose sub-steps are all taken: counts it, and records the history point
+    /// where one falls due.
     pub fn finish_tick(&mut self) {
         self.in_tick = 0;
-        self.end_tick();
-    }
-
-    /// Counts a whole tick, and records the history point where one falls due.
-    fn end_tick(&mut self) {
         self.steps += 1;
         if self.steps.is_multiple_of(HISTORY_EVERY_STEPS) {
             self.take_turns_out();

@@ -346,16 +346,31 @@ impl Sim {
 
     /// Takes up to `ticks` ticks within `budget` sub-steps: first the rest of a tick in
     /// progress, then whole ticks in lockstep, then, where not even one whole tick fits, part
-    /// of the next. Returns the ticks completed and the sub-steps taken.
+    /// of the next. Returns the ticks completed and the sub-steps taken. With a free support
+    /// the sub-steps are Gauss–Legendre steps, [`MAX_SUBSTEPS_PER_FRAME`] standing for
+    /// [`MAX_FREE_STEPS_PER_FRAME`] of them (a light support under a heavy, far-out disc asks
+    /// for millions a tick: the tick is spread over frames).
     fn run_ticks(&mut self, ticks: u64, budget: u64) -> (u64, u64) {
-        let mut done = 0;
-        let mut work = 0;
         if ticks == 0 {
             return (0, 0);
         }
-        if self.motion.is_free() {
-            return self.run_free_ticks(ticks, budget);
+        let free = self.motion.is_free();
+        let budget = if free {
+            budget.saturating_mul(MAX_FREE_STEPS_PER_FRAME) / MAX_SUBSTEPS_PER_FRAME.max(1)
+        } else {
+            budget
+        };
+        let (done, work) = self.run_ticks_within(ticks, budget);
+        if free {
+            self.follow_selected();
         }
+        (done, work)
+    }
+
+    /// [`Self::run_ticks`] within `budget` of the motion's own sub-steps.
+    fn run_ticks_within(&mut self, ticks: u64, budget: u64) -> (u64, u64) {
+        let mut done = 0;
+        let mut work = 0;
         if self.trajectories.iter().any(Trajectory::in_tick) {
             work += self.step_within_tick(budget);
             if self.trajectories.iter().any(Trajectory::in_tick) {
@@ -364,7 +379,7 @@ impl Sim {
             done += 1;
         }
         let per_tick = self.substeps_per_tick().max(1);
-        let whole = (ticks - done).min((budget - work) / per_tick);
+        let whole = (ticks - done).min(budget.saturating_sub(work) / per_tick);
         self.step_all(whole);
         done += whole;
         work += whole * per_tick;
@@ -427,8 +442,7 @@ impl Sim {
             return self
                 .trajectories
                 .iter()
-                .filter_map(Trajectory::free_substeps)
-                .map(|n| DT_S / f64::from(n))
+                .map(Trajectory::live_step_s)
                 .fold(DT_S, f64::min);
         }
         self.trajectories
@@ -464,8 +478,9 @@ impl Sim {
         // Under a programmed speed each trajectory steps at its own place in the programme
         // (started at another tick): one by one.
         let mut remaining = self.trajectories.len();
+        // With a free support each steps its own (φ1, φ2) system.
         for t in &mut self.trajectories {
-            if t.step_ticks_driven(ticks) {
+            if t.step_ticks_driven(ticks) || t.advance_free(ticks) {
                 remaining -= 1;
             }
         }

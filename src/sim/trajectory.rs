@@ -222,7 +222,12 @@ impl Trajectory {
     /// Takes up to `budget` sub-steps of the tick in progress, one trajectory alone (bit-identical
     /// to the lockstep path); returns how many it took. The tick itself is counted by
     /// [`Self::finish_tick`] once every trajectory has taken all of its sub-steps.
+    /// With a free support, its own Gauss–Legendre sub-steps
+    /// ([`FreeTrajectory::step_within_tick`]), the disc shown where they left it.
     pub(super) fn step_within_tick(&mut self, coefficients: &Coefficients, budget: u64) -> u64 {
+        if let Some(n) = self.with_free(|free| free.step_within_tick(budget)) {
+            return n;
+        }
         let n = self.substeps_left_in_tick().min(budget);
         if let Some(&driven) = self.drive() {
             let integrator = DrivenForceGradient4::new(driven, self.step_s());
@@ -272,18 +277,25 @@ impl Trajectory {
         self.turns += take_turns_out(state);
     }
 
-    /// Sub-steps still to take in the tick in progress.
+    /// Sub-steps still to take in the tick in progress (a free support's own).
     pub(super) fn substeps_left_in_tick(&self) -> u64 {
-        u64::from(self.substeps - self.substeps_in_tick)
+        match self.free() {
+            Some(free) => free.substeps_left_in_tick(),
+            None => u64::from(self.substeps - self.substeps_in_tick),
+        }
     }
 
     /// Whether a tick is in progress (some sub-steps taken, not all).
     pub(super) fn in_tick(&self) -> bool {
-        self.substeps_in_tick > 0
+        self.substeps_in_tick > 0 || self.free().is_some_and(FreeTrajectory::in_tick)
     }
 
-    /// Ends the tick in progress (all sub-steps taken).
+    /// Ends the tick in progress (all sub-steps taken). A free support's ends its own
+    /// tick, its history point included.
     pub(super) fn finish_tick(&mut self) {
+        if self.with_free(FreeTrajectory::finish_tick).is_some() {
+            return;
+        }
         self.substeps_in_tick = 0;
         self.steps += 1;
     }
@@ -297,7 +309,11 @@ impl Trajectory {
     /// At a history point (every [`HISTORY_EVERY_STEPS`] steps of the sim's clock): takes
     /// whole turns out of φ and records the point. Doing both only at these global instants
     /// keeps the numbers independent of how frames split the steps.
+    /// A free support's trajectory keeps its own history points: nothing to do.
     pub(super) fn checkpoint(&mut self) {
+        if self.free().is_some() {
+            return;
+        }
         self.take_turns_out();
         self.record();
     }
@@ -391,40 +407,7 @@ impl Trajectory {
     /// With a free support, advances the trajectory of (φ1, φ2, φ1', φ2') by `ticks` ticks
     /// and shows its disc (returns false, doing nothing, for the other motions).
     pub(super) fn advance_free(&mut self, ticks: u64) -> bool {
-        if !matches!(self.stepper, Stepper::Free(_)) {
-            return false;
-        }
-        // Taken out while its disc is shown (no copy of its history).
-        let mut stepper = std::mem::replace(&mut self.stepper, Stepper::Constant);
-        if let Stepper::Free(free) = &mut stepper {
-            free.advance(ticks);
-            self.show_free(free);
-        }
-        self.stepper = stepper;
-        true
-    }
-
-    /// Up to `budget` Gauss–Legendre sub-steps of the free support's tick in progress
-    /// ([`FreeTrajectory::step_within_tick`]), the disc shown where they left it; 0 with a
-    /// driven support.
-    pub(super) fn free_step_within_tick(&mut self, budget: u64) -> u64 {
-        self.with_free(|free| free.step_within_tick(budget))
-            .unwrap_or(0)
-    }
-
-    /// Ends the free support's tick whose sub-steps are all taken.
-    pub(super) fn finish_free_tick(&mut self) {
-        self.with_free(FreeTrajectory::finish_tick);
-    }
-
-    /// Whether the free support's tick is in progress (`false` with a driven support).
-    pub(super) fn free_in_tick(&self) -> bool {
-        self.free().is_some_and(FreeTrajectory::in_tick)
-    }
-
-    /// Sub-steps of the free support's tick in progress not taken yet (0 with a driven one).
-    pub(super) fn free_substeps_left_in_tick(&self) -> u64 {
-        self.free().map_or(0, FreeTrajectory::substeps_left_in_tick)
+        self.with_free(|free| free.advance(ticks)).is_some()
     }
 
     /// Runs `f` on the free trajectory (taken out while it runs, then its disc shown),
