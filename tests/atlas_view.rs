@@ -23,16 +23,23 @@ use gyrorotor::ui::layout::ViewKind;
 /// Frames allowed for an atlas to complete (it takes some 50 at 4 ms a frame).
 const MAX_FRAMES: usize = 3000;
 
-fn harness(params: Params) -> Harness<'static, GyrorotorApp> {
+/// The app at `params` without trajectories, in the standard layout (the atlas in a tab
+/// behind V(φ)).
+fn standard(params: Params) -> Harness<'static, GyrorotorApp> {
     let settings = Settings {
         params,
         initial_conditions: vec![],
         ..Settings::default()
     };
-    let mut h = Harness::builder()
+    Harness::builder()
         .with_size([1600.0, 1000.0])
         .with_step_dt(1.0 / 60.0)
-        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
+        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None))
+}
+
+/// The same with the atlas shown.
+fn harness(params: Params) -> Harness<'static, GyrorotorApp> {
+    let mut h = standard(params);
     h.state_mut().show_view(ViewKind::Atlas);
     h
 }
@@ -381,15 +388,7 @@ fn shown(h: &Harness<'_, GyrorotorApp>, view: ViewKind) -> bool {
 #[test]
 fn the_atlas_computes_in_the_app_s_logic_only_while_shown_and_follows_what_changed_meanwhile() {
     let params = Preset::TiltedEight.params();
-    let settings = Settings {
-        params,
-        initial_conditions: vec![],
-        ..Settings::default()
-    };
-    let mut h = Harness::builder()
-        .with_size([1600.0, 1000.0])
-        .with_step_dt(1.0 / 60.0)
-        .build_eframe(move |_cc| GyrorotorApp::from_settings(settings, None));
+    let mut h = standard(params);
     // The standard layout holds the atlas in a tab behind V(φ): no atlas is computed.
     assert!(h.state().view().layout.contains(ViewKind::Atlas));
     h.run_steps(30);

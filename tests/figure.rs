@@ -1081,17 +1081,15 @@ fn figure_poincare_csv_is_the_section_gyrorotor_poincare_prints() {
     let dir = scratch_dir("figure-section");
     let out_path = dir.join("section.csv");
     let drive = ["--mod-depth", "0.1", "--mod-omega", "10"];
-    let mut args = vec!["figure", "poincare", "--drive", "modulated"];
-    args.extend(drive);
-    args.extend([
-        "--starts",
-        "6",
-        "--periods",
-        "12",
-        "--out",
-        out_path.to_str().unwrap(),
-    ]);
-    let out = json(&args);
+    // `figure poincare` of 6 starts × 12 periods into `out`: its JSON line.
+    let section = |out: &Path| {
+        let mut args = vec!["figure", "poincare", "--drive", "modulated"];
+        args.extend(drive);
+        args.extend(["--starts", "6", "--periods", "12", "--out"]);
+        args.push(out.to_str().unwrap());
+        json(&args)
+    };
+    let out = section(&out_path);
     assert_eq!(
         (out["view"].as_str(), out["data"].as_str()),
         (Some("poincare"), Some("section"))
@@ -1127,34 +1125,17 @@ fn figure_poincare_csv_is_the_section_gyrorotor_poincare_prints() {
     // The section as a figure: one filled circle per point of the CSV's, in its start's
     // colour, in the CSV's order.
     let svg = dir.join("s.svg");
-    let mut args = vec!["figure", "poincare", "--drive", "modulated"];
-    args.extend(drive);
-    args.extend([
-        "--starts",
-        "6",
-        "--periods",
-        "12",
-        "--out",
-        svg.to_str().unwrap(),
-    ]);
-    let out = json(&args);
+    let out = section(&svg);
     assert_eq!(out["format"].as_str(), Some("svg"));
     let svg_text = std::fs::read_to_string(&svg).unwrap();
     let doc = roxmltree::Document::parse(&svg_text).unwrap();
-    let k = drawing_scale(&doc);
-    let circles: Vec<(String, f64, f64)> = doc
+    let fills: Vec<String> = doc
         .descendants()
         .filter(|n| n.has_tag_name("circle"))
-        .map(|n| {
-            (
-                n.attribute("fill").unwrap_or("").to_ascii_uppercase(),
-                attr(&n, "cx") * k,
-                attr(&n, "cy") * k,
-            )
-        })
+        .map(|n| n.attribute("fill").unwrap_or("").to_ascii_uppercase())
         .collect();
-    assert_eq!(circles.len(), rows.len());
-    for (r, (fill, _, _)) in rows.iter().zip(&circles) {
+    assert_eq!(fills.len(), rows.len());
+    for (r, fill) in rows.iter().zip(&fills) {
         let start: usize = r[0].parse().unwrap();
         assert_eq!(*fill, hex(trajectory_color_rgb(start)).to_ascii_uppercase());
     }
