@@ -13,8 +13,7 @@ use std::path::Path;
 
 use common::cli::{dir_entries, json, keys, num, refused, run, scratch_dir};
 use gyrorotor::figure::{
-    self, EQUILIBRIA_HEADER, FigureOptions, FigureView, TRAJECTORIES_HEADER, caption_lines,
-    trajectory_color_rgb,
+    self, EQUILIBRIA_HEADER, FigureOptions, FigureView, TRAJECTORIES_HEADER, Theme, caption_lines,
 };
 use gyrorotor::physics::free_support::Support;
 use gyrorotor::physics::{
@@ -272,7 +271,8 @@ fn contours_can_be_left_out_and_files_have_default_names() {
             .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some(stroke))
             .count()
     };
-    let (contour, separatrix) = ("#AAAAAA", "#E67800");
+    let light = Theme::Light.colors();
+    let (contour, separatrix) = (&*hex(light.contour), &*hex(light.separatrix));
     let with = FigureOptions::default();
     let without = FigureOptions {
         show_contours: false,
@@ -293,14 +293,23 @@ fn contours_can_be_left_out_and_files_have_default_names() {
     );
 }
 
-/// The app and the figure draw trajectories in the same colours.
+/// The app and the figure draw trajectories in the same colours, theme by theme.
 #[test]
 fn trajectory_colours_are_the_app_s() {
-    let palette = gyrorotor::ui::theme::Palette::new(false);
-    for i in 0..25 {
-        let c = palette.trajectory(i);
-        assert_eq!(trajectory_color_rgb(i), (c.r(), c.g(), c.b()), "slot {i}");
+    for theme in Theme::ALL {
+        for presentation in [false, true] {
+            let palette = gyrorotor::ui::theme::Palette::new(theme, presentation);
+            for i in 0..25 {
+                let c = palette.trajectory(i);
+                assert_eq!(theme.trajectory_rgb(i), (c.r(), c.g(), c.b()), "slot {i}");
+            }
+        }
     }
+}
+
+/// The colour of trajectory slot `i` in the figures' default theme (light: print).
+fn trajectory_color_rgb(i: usize) -> (u8, u8, u8) {
+    Theme::Light.trajectory_rgb(i)
 }
 
 /// The trajectories' CSV: one row per kept sample of each trajectory, numbers that read back
@@ -1254,7 +1263,10 @@ fn a_free_support_s_phase_plane_is_the_reduced_system_s_at_p2() {
     let k = drawing_scale(&doc);
     let separatrix = doc
         .descendants()
-        .filter(|n| n.has_tag_name("polyline") && n.attribute("stroke") == Some("#E67800"))
+        .filter(|n| {
+            n.has_tag_name("polyline")
+                && n.attribute("stroke") == Some(&*hex(Theme::Light.colors().separatrix))
+        })
         .collect::<Vec<_>>();
     assert!(!separatrix.is_empty());
     let levels: Vec<f64> = reduced.equilibria().saddles().map(|e| e.energy_j).collect();
@@ -1288,7 +1300,7 @@ fn a_free_support_s_potential_is_u_eff_and_its_time_series_has_the_support_s_rat
         .descendants()
         .find(|n| {
             n.has_tag_name("polyline")
-                && n.attribute("stroke") == Some("#1F77B4")
+                && n.attribute("stroke") == Some(&*hex(Theme::Light.colors().potential))
                 && (attr(n, "stroke-width") * k - 2.0).abs() < 1e-9
         })
         .unwrap();

@@ -571,6 +571,8 @@ fn the_longest_link_fits_the_bound_and_reads_back() {
                     ..SceneOptions::default()
                 },
                 presentation: true,
+                // The longest theme name.
+                theme: gyrorotor::plots::Theme::Projector,
                 ..ViewOptions::default()
             },
             rate: 0.125,
@@ -615,6 +617,7 @@ proptest! {
         overlay in proptest::option::of(0usize..8),
         rate in 0usize..RATES.len(),
         layout in 0usize..6,
+        theme in 0usize..3,
         j2 in proptest::option::of(0.0f64..=1.0e6),
         drive in drive_strategy(),
     ) {
@@ -652,6 +655,7 @@ proptest! {
                 potential: PotentialOptions {
                     overlay: overlay.map(|k| ParamField::ALL[k]),
                 },
+                theme: gyrorotor::plots::Theme::ALL[theme],
                 layout,
             },
             rate: RATES[rate],

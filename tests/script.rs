@@ -351,6 +351,7 @@ fn every_key_of_state_is_settable_or_known_to_follow_from_them() {
         "trajectories",
         "selected",
         "running",
+        "theme",
         "support",
         "j2",
         "drive",
@@ -674,13 +675,14 @@ fn layout_json_names_the_views_in_their_order_then_tiles_layout_and_sliders() {
         tiles: vec![("phase_plane", rect)],
         arrangement: "standard".to_owned(),
         sliders: [("e", rect)].into_iter().collect(),
+        controls: [("parameters", rect)].into_iter().collect(),
     };
     let page = screen.to_page(2.0, 10.0, 20.0);
     let r = r#"{"x":12.0,"y":24.0,"width":6.0,"height":8.0}"#;
     assert_eq!(
         serde_json::to_string(&page).unwrap(),
         format!(
-            r#"{{"phase_plane":{r},"potential":null,"time_series":null,"scene":null,"lambda_psi":null,"period_energy":null,"bifurcation":null,"atlas":null,"poincare":{r},"tiles":{{"phase_plane":{r}}},"layout":"standard","sliders":{{"e":{r}}}}}"#
+            r#"{{"phase_plane":{r},"potential":null,"time_series":null,"scene":null,"lambda_psi":null,"period_energy":null,"bifurcation":null,"atlas":null,"poincare":{r},"tiles":{{"phase_plane":{r}}},"layout":"standard","sliders":{{"e":{r}}},"controls":{{"parameters":{r}}}}}"#
         )
     );
     assert_eq!(screen.view(ViewKind::Poincare), Some(rect));

@@ -85,6 +85,7 @@ impl GyrorotorApp {
                 .into_iter()
                 .filter_map(|f| self.param_editors.slider_rect(f).map(|r| (f.name(), r)))
                 .collect(),
+            controls: self.window.control_rects.iter().copied().collect(),
         }
     }
 

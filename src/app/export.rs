@@ -440,6 +440,7 @@ impl GyrorotorApp {
                     time_window_s: Some(self.view.time_series.time_window_s),
                     show_dphi: self.view.time_series.show_dphi,
                     show_contours: self.view.phase_plane.contours,
+                    theme: self.view.theme,
                 };
                 let svg = if target == ExportTarget::View(ViewKind::Poincare) {
                     let section = &self.views.states.poincare;

@@ -3,7 +3,7 @@
 //!
 //! `?preset=NAME&e=…&r=…&beta_deg=…&a=…&omega2=…&g=…&m=…&x0=…&ic=PHI0,DPHI0;PHI0,DPHI0`
 //! plus view options (`frame=rotating`, `unwrapped=1`, `field=1`, `contours=0`, `dphi=1`,
-//! `window=30`, `presentation=1`, `overlay=omega2`, `layout=lecture` or an arrangement such as
+//! `window=30`, `presentation=1`, `theme=light` (or `dark`, `projector`), `overlay=omega2`, `layout=lecture` or an arrangement such as
 //! `layout=h(scene,phase_plane)`) and playback (`rate=2`, `paused=1`). The support:
 //! `support=free&j2=0.01` (J2 [kg m²], default 0.01; as the command line's `--support`,
 //! `--j2`), driven where absent. The speed programme: `drive=ramp&omega2_end=50&ramp_s=10` or
@@ -23,6 +23,7 @@ use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support, parse_j2};
 use crate::physics::{
     Coefficients, NamedPreset, ParamField, Params, PhasePortrait, Preset, State, parse_finite,
 };
+use crate::plots::Theme;
 use crate::sim::{MAX_TRAJECTORIES, RATES, showcase_initial_conditions};
 use crate::ui::ViewOptions;
 use crate::ui::layout::{Layout, allowed_layouts};
@@ -61,7 +62,8 @@ fn is_physics_key(key: &str) -> bool {
 }
 
 /// The keys of the view options and playback a link carries.
-const VIEW_KEYS: [&str; 11] = [
+const VIEW_KEYS: [&str; 12] = [
+    "theme",
     "frame",
     "unwrapped",
     "field",
@@ -340,6 +342,10 @@ fn read_view_keys(
                 None => warn(warnings, key, text, &allowed_rates()),
             },
             "overlay" => read_overlay(&mut view.potential.overlay, text, warnings),
+            "theme" => match Theme::parse(text) {
+                Ok(theme) => set(&mut view.theme, theme),
+                Err(why) => warn(warnings, key, text, &why),
+            },
             "layout" => match Layout::parse(text) {
                 Ok(layout) => set(&mut view.layout, layout),
                 Err(why) => warnings.push_with(|| {
@@ -537,6 +543,9 @@ pub fn to_query(state: &LinkState) -> String {
             "overlay={}",
             v.potential.overlay.map_or("none", ParamField::name)
         ));
+    }
+    if v.theme != d.theme {
+        parts.push(format!("theme={}", v.theme.name()));
     }
     if v.layout != d.layout {
         // The text form has no `&`, `=`, `#`, `%` or space: it goes into the query as it is.

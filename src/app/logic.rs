@@ -90,6 +90,9 @@ impl GyrorotorApp {
         if let Some(layout) = &command.layout {
             self.view.layout = layout.clone();
         }
+        if let Some(theme) = command.theme {
+            self.view.theme = theme;
+        }
         refused
     }
 

@@ -8,6 +8,7 @@
 //! saved settings, [`script`] is the data of the page's scripting interface.
 
 mod access;
+pub mod compact;
 mod drive_keys;
 pub mod export;
 pub mod lecture;
@@ -110,12 +111,20 @@ struct Window {
     chrome: bool,
     /// Whether the help overlay is open.
     help_open: bool,
+    /// The compact form's view chosen by its tabs (`None`: the phase plane, or the layout's
+    /// first view).
+    compact_view: Option<crate::ui::layout::ViewKind>,
+    /// Whether the compact form's parameters are slid in.
+    parameters_open: bool,
+    /// The compact form's controls of the last frame (its menu, play, parameters, help and
+    /// each view's tab by the view's name), for `layout()`; empty in the standard form.
+    control_rects: Vec<(&'static str, egui::Rect)>,
     /// The window's size at the last frame [points].
     screen_size_pt: egui::Vec2,
     /// Whether the app's fonts are installed (by `attach`, else in the first `ui`).
     fonts_installed: bool,
-    /// The presentation mode the theme was last set for.
-    applied_presentation: Option<bool>,
+    /// The theme and presentation mode the visuals were last set for.
+    applied_look: Option<(crate::plots::Theme, bool)>,
 }
 
 impl Default for Window {
@@ -123,9 +132,12 @@ impl Default for Window {
         Self {
             chrome: true,
             help_open: false,
+            compact_view: None,
+            parameters_open: false,
+            control_rects: Vec::new(),
             screen_size_pt: egui::vec2(1280.0, 800.0),
             fonts_installed: false,
-            applied_presentation: None,
+            applied_look: None,
         }
     }
 }

@@ -122,7 +122,7 @@ impl Gpu {
     }
 }
 
-/// Renders the app in `layout` at `params`, with the first trajectory started at `start` (if
+/// Renders the app in `layout` and theme at `params`, with the first trajectory started at `start` (if
 /// given) and the simulation advanced by `t_s` seconds, then paused. Returns RGBA rows.
 #[cfg(not(target_arch = "wasm32"))]
 pub fn render_app(
@@ -130,11 +130,12 @@ pub fn render_app(
     drive: crate::physics::Drive,
     start: Option<State>,
     t_s: f64,
-    layout: &Layout,
+    (layout, theme): (&Layout, crate::plots::Theme),
     size_px: [u32; 2],
 ) -> Result<Vec<u8>, String> {
     let mut settings = Settings::showcase(*params);
     settings.view.layout = layout.clone();
+    settings.view.theme = theme;
     settings.drive = drive;
     if let Some(s) = start {
         settings.initial_conditions.insert(0, s);

@@ -6,6 +6,7 @@
 use eframe::egui;
 
 use super::GyrorotorApp;
+use super::compact::Form;
 use crate::sim::Intent;
 use crate::ui::bookmarks::{self, BookmarkAction};
 use crate::ui::export::ExportRequest;
@@ -19,22 +20,33 @@ impl GyrorotorApp {
     pub(super) fn panels_ui(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         self.prepare_window(&ctx);
-        let palette = Palette::new(self.view.presentation);
+        let palette = Palette::new(self.view.theme, self.view.presentation);
         let shown: Vec<ViewKind> = self.views.shown().iter().map(|(k, _)| *k).collect();
         let mut exports = Vec::new();
         let mut actions = Vec::new();
         self.views.begin_frame();
         let mut copy_link = false;
         let mut step = None;
-        if self.window.chrome {
-            self.notice_panel(ui);
-            copy_link = self.controls_panel(ui, &shown, &mut exports);
-            self.parameters_panel(ui);
-            if self.view.presentation && !self.presenter.lecture.bookmarks.is_empty() {
-                step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar());
+        // A figure (the views without the window's chrome) keeps its tiles at any size.
+        let form = if self.window.chrome {
+            Form::of(self.window.screen_size_pt)
+        } else {
+            Form::Standard
+        };
+        if form.is_compact() {
+            copy_link = self.compact_ui(ui, form, &palette, &mut exports, &mut actions);
+        } else {
+            self.window.control_rects.clear();
+            if self.window.chrome {
+                self.notice_panel(ui);
+                copy_link = self.controls_panel(ui, &shown, &mut exports);
+                self.parameters_panel(ui, &palette);
+                if self.view.presentation && !self.presenter.lecture.bookmarks.is_empty() {
+                    step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar());
+                }
             }
+            self.views_panel(ui, &palette, &mut exports, &mut actions);
         }
-        self.views_panel(ui, &palette, &mut exports, &mut actions);
         for action in actions {
             self.apply_bookmark_action(action);
         }
@@ -51,22 +63,23 @@ impl GyrorotorApp {
     }
 
     /// The fonts (where no creation context installed them: tests building the app
-    /// directly), the theme of the presentation mode, the window's size.
+    /// directly), the theme and the presentation mode, the window's size.
     fn prepare_window(&mut self, ctx: &egui::Context) {
         let window = &mut self.window;
         if !window.fonts_installed {
             ctx.set_fonts(theme::font_definitions());
             window.fonts_installed = true;
         }
-        if window.applied_presentation != Some(self.view.presentation) {
-            theme::apply(ctx, self.view.presentation);
-            window.applied_presentation = Some(self.view.presentation);
+        let look = (self.view.theme, self.view.presentation);
+        if window.applied_look != Some(look) {
+            theme::apply(ctx, look.0, look.1);
+            window.applied_look = Some(look);
         }
         window.screen_size_pt = ctx.content_rect().size();
     }
 
     /// The notice line on top, where there is a notice, with its "dismiss" button.
-    fn notice_panel(&mut self, ui: &mut egui::Ui) {
+    pub(super) fn notice_panel(&mut self, ui: &mut egui::Ui) {
         let Some(text) = self.notice().map(str::to_owned) else {
             return;
         };
@@ -112,7 +125,7 @@ impl GyrorotorApp {
     }
 
     /// The parameters on the left, with the (λ, ψ) map unless the layout gives it a tile.
-    fn parameters_panel(&mut self, ui: &mut egui::Ui) {
+    fn parameters_panel(&mut self, ui: &mut egui::Ui, palette: &Palette) {
         let width = ui.available_width();
         let (sim, view, intents) = (&self.sim, &self.view, &mut self.pending);
         let (editors, states) = (&mut self.param_editors, &mut self.views.states);
@@ -127,7 +140,7 @@ impl GyrorotorApp {
                     if sim.free_mode().is_some() {
                         ui.weak("(λ, ψ) map: driven support only.");
                     } else if !view.layout.contains(ViewKind::LambdaPsi) {
-                        states.lambda_psi.ui(ui, sim, intents, 170.0);
+                        states.lambda_psi.ui(ui, sim, palette, intents, 170.0);
                     }
                 });
             });

@@ -143,10 +143,11 @@ impl GyrorotorApp {
             ));
         }
         let target = state.settings;
-        // The presentation mode is the lecturer's display, not part of the state.
-        let presentation = self.view.presentation;
+        // The presentation mode and the theme are the lecturer's display, not the state.
+        let (presentation, theme) = (self.view.presentation, self.view.theme);
         self.view = ViewOptions {
             presentation,
+            theme,
             ..target.view
         };
         self.pending.push(Intent::SetRate(target.rate));

@@ -8,6 +8,7 @@ use serde_json::{Map, Value};
 use crate::physics::fields;
 use crate::physics::free_support::{DEFAULT_J2_KG_M2, Support};
 use crate::physics::{Drive, ParamField, Params, State};
+use crate::plots::Theme;
 use crate::sim::MAX_TRAJECTORIES;
 use crate::sim::trajectory::HISTORY_SPAN_S;
 use crate::ui::ViewOptions;
@@ -251,6 +252,25 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
             d.potential.overlay
         }),
     };
+    let theme = match view.get("theme") {
+        None => d.theme,
+        Some(v) => match v.as_str().map(Theme::parse) {
+            Some(Ok(theme)) => theme,
+            Some(Err(why)) => {
+                ignored(warnings, "view.theme", Some(v), &why);
+                d.theme
+            }
+            None => {
+                ignored(
+                    warnings,
+                    "view.theme",
+                    Some(v),
+                    "allowed: dark, light, projector",
+                );
+                d.theme
+            }
+        },
+    };
     let layout = match view.get("layout") {
         None => d.layout,
         Some(v) => match v.as_str().map(Layout::parse) {
@@ -282,6 +302,7 @@ fn read_view(view: &Map<String, Value>, warnings: &mut Warnings) -> ViewOptions 
             overlays: scene_overlays,
         },
         presentation,
+        theme,
         layout,
     }
 }
@@ -330,8 +351,9 @@ mod tests {
     use super::*;
 
     /// The keys of [`ViewOptions`]' JSON that [`read_view`] reads.
-    const VIEW_KEYS: [&str; 11] = [
+    const VIEW_KEYS: [&str; 12] = [
         "layout",
+        "theme",
         "unwrapped",
         "direction_field",
         "contours",

@@ -105,6 +105,8 @@ pub struct ScriptState {
     pub tilt_euler: Option<f64>,
     /// Whether the simulation runs.
     pub running: bool,
+    /// The theme: `dark`, `light` or `projector`.
+    pub theme: &'static str,
     /// Index of the selected trajectory.
     pub selected: Option<usize>,
     /// Simulated time of the selected trajectory [s].
@@ -216,6 +218,7 @@ impl ScriptState {
                 })
                 .collect(),
             running: sim.is_running(),
+            theme: app.view().theme.name(),
             selected: sim.selected(),
             t: sim.selected_trajectory().map_or(0.0, |t| t.t_s()),
             step_s: sim.step_s(),
@@ -268,6 +271,9 @@ pub struct ScreenRects {
     pub arrangement: String,
     /// The parameter sliders, by field name.
     pub sliders: BTreeMap<&'static str, egui::Rect>,
+    /// The compact form's controls (`menu`, `play`, `parameters`, `help`, and each view's
+    /// tab by the view's name); empty in the standard form.
+    pub controls: BTreeMap<&'static str, egui::Rect>,
 }
 
 impl ScreenRects {
@@ -313,6 +319,9 @@ pub struct PageRects {
     pub layout: String,
     /// The parameter sliders, by field name (`e`, `omega2`, …).
     pub sliders: BTreeMap<&'static str, RectEntry>,
+    /// On a narrow screen (the compact form): its controls, `menu`, `play`, `parameters`,
+    /// `help`, and each view's tab by the view's name (`phase_plane`, …).
+    pub controls: BTreeMap<&'static str, RectEntry>,
 }
 
 impl PageRects {
@@ -349,6 +358,11 @@ impl ScreenRects {
                 .iter()
                 .map(|(&k, &r)| (k, RectEntry::from_rect(r, scale, dx, dy)))
                 .collect(),
+            controls: self
+                .controls
+                .iter()
+                .map(|(&k, &r)| (k, RectEntry::from_rect(r, scale, dx, dy)))
+                .collect(),
         }
     }
 }
@@ -372,6 +386,8 @@ pub struct SetCommand {
     pub running: Option<bool>,
     /// The layout of the views (a named layout or an arrangement, as `layout=` in links).
     pub layout: Option<crate::ui::layout::Layout>,
+    /// The theme (`dark`, `light`, `projector`, as `theme=` in links).
+    pub theme: Option<crate::plots::Theme>,
     /// `support`: `"free"` (true) or `"driven"` (false).
     pub support_free: Option<bool>,
     /// `j2` [kg m²], checked against its range.
@@ -383,7 +399,7 @@ pub struct SetCommand {
 
 /// The keys `set` accepts.
 pub const SET_KEYS: &str = "preset, params, trajectories, add, selected, running, layout, \
-                            support, j2, drive, omega2_end, ramp_s, mod_depth, mod_omega";
+                            theme, support, j2, drive, omega2_end, ramp_s, mod_depth, mod_omega";
 
 /// The keys of `state()` that describe what follows from the settable ones (or the page's
 /// progress): `set` passes over them in silence, so that `set(state())` restores a state.
@@ -567,6 +583,16 @@ impl SetCommand {
                 }),
             },
             "layout" => self.read_layout(v, warnings),
+            "theme" => match v.as_str().map(crate::plots::Theme::parse) {
+                Some(Ok(theme)) => self.theme = Some(theme),
+                Some(Err(why)) => {
+                    warnings.push_with(|| format!("set: theme {} ignored: {why}", quote_json(v)))
+                }
+                None => warnings.push_with(|| {
+                    "set: theme ignored: expected a string; allowed: dark, light, projector"
+                        .to_owned()
+                }),
+            },
             "support" => match v.as_str() {
                 Some("free") => self.support_free = Some(true),
                 Some("driven") => self.support_free = Some(false),

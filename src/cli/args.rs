@@ -5,8 +5,8 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use crate::physics::fields::{self, Typed, ValueError};
 
 use super::UsageError;
-use super::parse::parse_whole;
 pub use super::parse::{DEFAULT_DRIVEN_TOL, DEFAULT_TOL, MAX_SAMPLES, MAX_T_END_S, flag_of};
+use super::parse::{parse_theme, parse_whole};
 use super::state_flags::SupportArgs;
 use crate::physics::free_support::Support;
 use crate::physics::{ParamError, ParamField, Params, Preset, parse_finite, parse_in_range};
@@ -138,6 +138,9 @@ pub struct SnapshotArgs {
     /// or an arrangement as in links (`h(scene,v(phase_plane,bifurcation))`).
     #[arg(long, value_name = "LAYOUT", default_value = "standard", value_parser = parse_layout)]
     pub layout: crate::ui::layout::Layout,
+    /// The theme: dark (the app's default), light (printing, bright rooms) or projector.
+    #[arg(long, value_name = "NAME", default_value = "dark", value_parser = parse_theme)]
+    pub theme: crate::plots::Theme,
     /// App view: a programmed support speed ω2(t) (--drive ramp|modulated and its numbers),
     /// the app's trajectories run under it for --t seconds.
     #[arg(skip)]

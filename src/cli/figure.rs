@@ -13,7 +13,7 @@ use clap::Args;
 use serde::Serialize;
 
 use super::UsageError;
-use super::parse::parse_motion_param;
+use super::parse::{parse_motion_param, parse_theme};
 use super::progress::Progress;
 use crate::app::Settings;
 use crate::app::offscreen::{self, AppPicture};
@@ -77,6 +77,10 @@ pub struct FigureArgs {
     /// time-series: φ'(t) too.
     #[arg(long)]
     pub dphi: bool,
+    /// The theme: dark, light or projector (default: light for an SVG, the print look; dark
+    /// for a PNG, the app's look).
+    #[arg(long, value_name = "NAME", value_parser = parse_theme)]
+    pub theme: Option<crate::plots::Theme>,
     /// CSV only: `trajectories` (index,t_s,phi_rad,dphi_rad_per_s,energy per kept sample) or
     /// `equilibria` (phi_rad,kind,v2,energy). Default: trajectories for phase-plane and
     /// time-series, equilibria for the other views.
@@ -224,6 +228,7 @@ pub(super) fn figure(params: &Params, args: &FigureArgs) -> Result<String, Usage
                         ..TimeSeriesOptions::default()
                     },
                     layout: cli_view.layout(),
+                    theme: args.theme.unwrap_or(crate::plots::Theme::Dark),
                     ..ViewOptions::default()
                 },
                 rate: 1.0,
@@ -509,6 +514,7 @@ fn svg_or_csv(
                 overlay: args.overlay,
                 bifurcation_field: args.param.unwrap_or(ParamField::Omega2),
                 show_dphi: args.dphi,
+                theme: args.theme.unwrap_or(crate::plots::Theme::Light),
                 ..FigureOptions::default()
             };
             figure::svg(view, &sim, &options)
@@ -657,6 +663,7 @@ fn section_file(params: &Params, args: &FigureArgs, format: Format) -> Result<St
         let options = FigureOptions {
             width_px: args.width,
             height_px: args.height,
+            theme: args.theme.unwrap_or(crate::plots::Theme::Light),
             ..FigureOptions::default()
         };
         let svg = figure::section_svg(&sim, &job, 0, &options)

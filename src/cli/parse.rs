@@ -38,6 +38,11 @@ pub(super) fn parse_whole(s: &str, min: u64, max: u64, unit: &str) -> Result<u64
 }
 /// A parameter that enters the motion, by its link name (`e`, `r`, `beta_deg`, `a`, `omega2`,
 /// `g`): what `bifurcation` and `atlas` sweep.
+/// A theme's name (dark, light, projector).
+pub(super) fn parse_theme(s: &str) -> Result<crate::plots::Theme, String> {
+    crate::plots::Theme::parse(s)
+}
+
 pub(super) fn parse_motion_param(s: &str) -> Result<ParamField, String> {
     ParamField::from_name(s.trim())
         .filter(|f| ParamField::MOTION.contains(f))

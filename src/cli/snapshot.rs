@@ -62,10 +62,17 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
     let pixels = match args.view {
         View::App => {
             let start = (args.phi.is_some() || args.dphi.is_some()).then_some(state);
-            crate::app::offscreen::render_app(params, drive, start, args.t, &args.layout, [w, h])
-                .map_err(no_gpu)?
+            crate::app::offscreen::render_app(
+                params,
+                drive,
+                start,
+                args.t,
+                (&args.layout, args.theme),
+                [w, h],
+            )
+            .map_err(no_gpu)?
         }
-        View::Scene => render_scene(params, state, args.t, [w, h]).map_err(no_gpu)?,
+        View::Scene => render_scene(params, state, args.t, args.theme, [w, h]).map_err(no_gpu)?,
     };
     let image = image::RgbaImage::from_raw(w, h, pixels)
         .ok_or_else(|| UsageError("error: the rendered image has the wrong size".into()))?;
@@ -85,10 +92,17 @@ pub(super) fn snapshot(params: &Params, args: &SnapshotArgs) -> Result<String, U
 }
 
 /// The 3D view alone at state `y` and time `t_s` (the support turned by ω2 t).
-fn render_scene(params: &Params, y: State, t_s: f64, size_px: [u32; 2]) -> Result<Vec<u8>, String> {
+fn render_scene(
+    params: &Params,
+    y: State,
+    t_s: f64,
+    theme: crate::plots::Theme,
+    size_px: [u32; 2],
+) -> Result<Vec<u8>, String> {
     let (device, queue) = headless_device()?;
     let pose = scene_pose(params, y, params.omega2_rad_per_s() * t_s);
-    let frame = frame_from_pose(&pose, params.r_m(), Camera::for_scene(params, &pose));
+    let frame =
+        frame_from_pose(&pose, params.r_m(), Camera::for_scene(params, &pose)).in_theme(theme);
     // Every GPU error of the render ends as one line (not wgpu's default panic).
     capture(&device, || {
         let mut renderer = SceneRenderer::new(&device);

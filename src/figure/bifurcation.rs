@@ -7,14 +7,12 @@ use std::f64::consts::PI;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
-use super::chart::{
-    Axes, CURRENT, EQUILIBRIUM, SEPARATRIX, label_style, legend_line, len, render, width,
-};
+use super::chart::{Axes, colored, label_style, legend_line, len, render, rgb, themed_width};
 use super::{Figure, FigureError, FigureOptions};
 use crate::physics::{EquilibriumKind, ParamField};
 use crate::plots::bifurcation::diagram;
 use crate::plots::ranges::{field_label, slider_range};
-use crate::plots::significant;
+use crate::plots::{Role, significant};
 use crate::sim::Sim;
 
 /// Half the size of a transition's ◆ [px].
@@ -46,6 +44,13 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         y_range: (-PI, PI),
     };
     let current = params.get(field);
+    let theme = options.theme;
+    let (separatrix, equilibrium, current_color) = (
+        rgb(theme, Role::Separatrix),
+        rgb(theme, Role::Equilibrium),
+        rgb(theme, Role::Current),
+    );
+    let w2 = themed_width(theme, 2.0);
     render(&crate::plots::caption_lines(sim), options, &axes, |chart| {
         let mut named = [false; 3];
         for b in &d.branches {
@@ -56,22 +61,22 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
                 EquilibriumKind::Degenerate => (2, "degenerate"),
             };
             let anno = match b.kind {
-                EquilibriumKind::Center => chart
-                    .draw_series(LineSeries::new(points, SEPARATRIX.stroke_width(width(2.0))))?,
+                EquilibriumKind::Center => {
+                    chart.draw_series(LineSeries::new(points, separatrix.stroke_width(w2)))?
+                }
                 EquilibriumKind::Saddle => chart.draw_series(DashedLineSeries::new(
                     points,
                     len(7.0),
                     len(5.0),
-                    SEPARATRIX.stroke_width(width(2.0)),
+                    separatrix.stroke_width(w2),
                 ))?,
-                EquilibriumKind::Degenerate => chart.draw_series(LineSeries::new(
-                    points,
-                    EQUILIBRIUM.stroke_width(width(2.0)),
-                ))?,
+                EquilibriumKind::Degenerate => {
+                    chart.draw_series(LineSeries::new(points, equilibrium.stroke_width(w2)))?
+                }
             };
             if !named[slot] {
                 named[slot] = true;
-                let color = if slot == 2 { EQUILIBRIUM } else { SEPARATRIX };
+                let color = if slot == 2 { equilibrium } else { separatrix };
                 anno.label(name).legend(legend_line(color, 2.0));
             }
         }
@@ -83,13 +88,12 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
             } else {
                 HPos::Right
             };
-            let text_style = label_style()
-                .color(&EQUILIBRIUM)
-                .pos(Pos::new(h_pos, VPos::Bottom));
+            let text_style =
+                colored(label_style(theme), equilibrium).pos(Pos::new(h_pos, VPos::Bottom));
             let at = (t.value, t.phi_rad);
             let diamond = vec![(0, -r), (r, 0), (0, r), (-r, 0)];
             chart.draw_series(std::iter::once(
-                EmptyElement::at(at) + Polygon::new(diamond, EQUILIBRIUM.filled()),
+                EmptyElement::at(at) + Polygon::new(diamond, equilibrium.filled()),
             ))?;
             chart.draw_series(std::iter::once(Text::new(
                 format!("{} {}", t.kind.name(), significant(t.value, 7)),
@@ -101,10 +105,10 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
             chart
                 .draw_series(LineSeries::new(
                     [(current, -PI), (current, PI)],
-                    CURRENT.stroke_width(width(2.0)),
+                    current_color.stroke_width(w2),
                 ))?
                 .label(format!("current {label} = {current}"))
-                .legend(legend_line(CURRENT, 2.0));
+                .legend(legend_line(current_color, 2.0));
         }
         Ok(Some(SeriesLabelPosition::LowerRight))
     })

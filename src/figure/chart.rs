@@ -1,4 +1,4 @@
-//! What every figure shares: the SVG document with a white background, the title, the chart
+//! What every figure shares: the SVG document on its theme's background, the title, the chart
 //! with its axes and labels, the caption under it, the colours and the plot mapping.
 
 use plotters::coord::Shift;
@@ -7,7 +7,7 @@ use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 use super::{Figure, FigureError, FigureOptions};
-use crate::plots::{Role, trajectory_color_rgb};
+use crate::plots::{Rgb, Role, Theme};
 
 /// The chart every view draws on: linear axes in f64, SVG backend.
 pub(super) type Chart<'a, 'b> =
@@ -60,40 +60,48 @@ fn caption_height_px(lines: usize) -> f64 {
     lines as f64 * CAPTION_LINE_PX + 16.0
 }
 
-/// The style of the in-plot labels (transition values), in drawing units.
-pub(super) fn label_style() -> TextStyle<'static> {
-    TextStyle::from((FONT, font(LABEL_FONT_PX)).into_font())
+/// The style of the in-plot labels (transition values), in drawing units, in the theme's
+/// text colour.
+pub(super) fn label_style(theme: Theme) -> TextStyle<'static> {
+    colored(
+        TextStyle::from((FONT, font(LABEL_FONT_PX * theme.colors().text_scale)).into_font()),
+        plotters_rgb(theme.colors().text),
+    )
 }
 
-/// The print colour of a role (on white): the app's hues, the equilibria near-black.
-pub(super) fn color(role: Role) -> RGBAColor {
-    let rgb = |(r, g, b): (u8, u8, u8)| RGBColor(r, g, b);
+/// `style` in `color` (plotters' own `color` ties the style to the colour's borrow).
+pub(super) fn colored(mut style: TextStyle<'_>, color: impl Color) -> TextStyle<'_> {
+    style.color = color.to_backend_color();
+    style
+}
+
+/// A colour of the plots' table, for plotters.
+pub(super) fn plotters_rgb((r, g, b): Rgb) -> RGBColor {
+    RGBColor(r, g, b)
+}
+
+/// The colour of a role in `theme` (a faint trajectory's at 55 %).
+pub(super) fn color(theme: Theme, role: Role) -> RGBAColor {
+    let c = rgb(theme, role);
     match role {
-        Role::Contour => CONTOUR.to_rgba(),
-        Role::Separatrix => SEPARATRIX.to_rgba(),
-        Role::Equilibrium => EQUILIBRIUM.to_rgba(),
-        Role::Potential => POTENTIAL.to_rgba(),
-        Role::Current => CURRENT.to_rgba(),
-        Role::Trajectory(i) | Role::Overlay(i) => rgb(trajectory_color_rgb(i)).to_rgba(),
-        Role::TrajectoryFaint(i) => rgb(trajectory_color_rgb(i)).mix(0.55),
+        Role::TrajectoryFaint(_) => c.mix(0.55),
+        _ => c.to_rgba(),
     }
 }
 
-/// Contours: light grey.
-pub(super) const CONTOUR: RGBColor = RGBColor(170, 170, 170);
-/// Separatrices and the bifurcation diagram's branches: the app's orange.
-pub(super) const SEPARATRIX: RGBColor = RGBColor(230, 120, 0);
-/// Equilibrium markers and transitions: near-black (the app's light grey, on white).
-pub(super) const EQUILIBRIUM: RGBColor = RGBColor(20, 20, 20);
-/// V(φ): the app's blue.
-pub(super) const POTENTIAL: RGBColor = RGBColor(31, 119, 180);
-/// The current parameter value and the selected energy: the app's amber.
-pub(super) const CURRENT: RGBColor = RGBColor(255, 170, 0);
+/// The opaque colour of a role in `theme`.
+pub(super) fn rgb(theme: Theme, role: Role) -> RGBColor {
+    plotters_rgb(theme.role_rgb(role))
+}
 
-/// The colour of trajectory colour slot `i`, for plotters.
-pub(super) fn trajectory_color(i: usize) -> RGBColor {
-    let (r, g, b) = trajectory_color_rgb(i);
-    RGBColor(r, g, b)
+/// The colour of trajectory colour slot `i` in `theme`, for plotters.
+pub(super) fn trajectory_color(theme: Theme, i: usize) -> RGBColor {
+    plotters_rgb(theme.trajectory_rgb(i))
+}
+
+/// A stroke of `px` px in the normal palette as `theme` draws it (thicker for the projector).
+pub(super) fn themed_width(theme: Theme, px: f64) -> u32 {
+    width(px * theme.colors().line_scale)
 }
 
 /// Linear map from plot coordinates to SVG user units over the plot area, as plotters maps
@@ -141,17 +149,18 @@ pub(super) fn render(
     axes: &Axes<'_>,
     draw: impl FnOnce(&mut Chart<'_, '_>) -> ViewResult,
 ) -> Result<Figure, FigureError> {
+    let theme = options.theme;
     on_canvas(options, |root| {
-        let top = with_caption(root, caption)?;
-        let mut chart = chart_on(&top, axes)?;
+        let top = with_caption(root, caption, theme)?;
+        let mut chart = chart_on(&top, axes, theme)?;
         if let Some(position) = draw(&mut chart)? {
-            legend(&mut chart, position)?;
+            legend(&mut chart, position, theme)?;
         }
         Ok(mapping_of(&chart, axes))
     })
 }
 
-/// A figure of `options`' size drawn by `draw` on a white canvas; the SVG in px.
+/// A figure of `options`' size drawn by `draw` on its theme's background; the SVG in px.
 pub(super) fn on_canvas(
     options: &FigureOptions,
     draw: impl FnOnce(
@@ -163,7 +172,8 @@ pub(super) fn on_canvas(
     let mapping = {
         let size = (w * SCALE, h * SCALE);
         let root = SVGBackend::with_string(&mut canvas, size).into_drawing_area();
-        root.fill(&WHITE).map_err(draw_error)?;
+        let background = plotters_rgb(options.theme.colors().background);
+        root.fill(&background).map_err(draw_error)?;
         let mapping = draw(&root).map_err(draw_error)?;
         root.present().map_err(draw_error)?;
         mapping
@@ -195,14 +205,17 @@ fn in_px(canvas: &str, (w, h): (u32, u32)) -> Result<String, FigureError> {
 pub(super) fn with_caption<'a>(
     root: &DrawingArea<SVGBackend<'a>, Shift>,
     caption: &[String],
+    theme: Theme,
 ) -> Result<DrawingArea<SVGBackend<'a>, Shift>, DrawingAreaErrorKind<std::io::Error>> {
     let (_, height) = root.dim_in_pixel();
     let caption_height = u32::try_from(len(caption_height_px(caption.len()))).unwrap_or(0);
     let top_height = height.saturating_sub(caption_height).max(height / 3);
     let (top, bottom) = root.split_vertically(top_height);
-    let style = TextStyle::from((FONT, font(CAPTION_FONT_PX)).into_font())
-        .color(&BLACK)
-        .pos(Pos::new(HPos::Left, VPos::Top));
+    let style = colored(
+        TextStyle::from((FONT, font(CAPTION_FONT_PX)).into_font()),
+        plotters_rgb(theme.colors().text),
+    )
+    .pos(Pos::new(HPos::Left, VPos::Top));
     for (k, line) in caption.iter().enumerate() {
         let y = len(6.0 + CAPTION_LINE_PX * k as f64);
         bottom.draw_text(line, &style, (len(16.0), y))?;
@@ -214,11 +227,16 @@ pub(super) fn with_caption<'a>(
 pub(super) fn chart_on<'a, 'b>(
     area: &'a DrawingArea<SVGBackend<'b>, Shift>,
     axes: &Axes<'_>,
+    theme: Theme,
 ) -> Result<Chart<'a, 'b>, DrawingAreaErrorKind<std::io::Error>> {
     let (x0, x1) = axes.x_range;
     let (y0, y1) = axes.y_range;
+    let c = theme.colors();
+    let text = plotters_rgb(c.text);
+    let scale = c.text_scale;
+    let title = TextStyle::from((FONT, font(TITLE_FONT_PX * scale)).into_font()).color(&text);
     let mut chart = ChartBuilder::on(area)
-        .caption(axes.title, (FONT, font(TITLE_FONT_PX)))
+        .caption(axes.title, title)
         .margin(len(14.0))
         .x_label_area_size(len(44.0))
         .y_label_area_size(len(66.0))
@@ -227,12 +245,14 @@ pub(super) fn chart_on<'a, 'b>(
         .configure_mesh()
         .x_desc(axes.x_desc)
         .y_desc(axes.y_desc)
-        .axis_desc_style((FONT, font(AXIS_DESC_FONT_PX)))
-        .label_style((FONT, font(TICK_FONT_PX)))
+        .axis_desc_style(
+            TextStyle::from((FONT, font(AXIS_DESC_FONT_PX * scale)).into_font()).color(&text),
+        )
+        .label_style(TextStyle::from((FONT, font(TICK_FONT_PX * scale)).into_font()).color(&text))
         .set_all_tick_mark_size(len(5.0))
-        .bold_line_style(RGBColor(225, 225, 225).stroke_width(width(0.8)))
-        .light_line_style(RGBColor(245, 245, 245).stroke_width(width(0.8)))
-        .axis_style(BLACK.stroke_width(width(1.0)))
+        .bold_line_style(plotters_rgb(c.grid_major).stroke_width(width(0.8)))
+        .light_line_style(plotters_rgb(c.grid_minor).stroke_width(width(0.8)))
+        .axis_style(text.stroke_width(width(1.0)))
         .draw()?;
     Ok(chart)
 }
@@ -241,16 +261,21 @@ pub(super) fn chart_on<'a, 'b>(
 pub(super) fn legend<'a, 'b: 'a>(
     chart: &mut Chart<'a, 'b>,
     position: SeriesLabelPosition,
+    theme: Theme,
 ) -> DrawResult {
+    let c = theme.colors();
     chart
         .configure_series_labels()
         .position(position)
         .margin(len(8.0))
         .legend_area_size(len(28.0))
-        .background_style(WHITE.mix(0.85))
+        .background_style(plotters_rgb(c.background).mix(0.85))
         // No border: plotters writes no stroke width for it (it would be 1/SCALE px).
         .border_style(TRANSPARENT)
-        .label_font((FONT, font(LABEL_FONT_PX)))
+        .label_font(
+            TextStyle::from((FONT, font(LABEL_FONT_PX * c.text_scale)).into_font())
+                .color(&plotters_rgb(c.text)),
+        )
         .draw()
 }
 

@@ -29,7 +29,7 @@ use std::fmt;
 use crate::physics::{ParamField, Params, Preset};
 use crate::sim::Sim;
 
-pub use crate::plots::{params_caption as caption_lines, trajectory_color_rgb};
+pub use crate::plots::{Theme, params_caption as caption_lines};
 pub use chart::PlotMapping;
 pub use csv::{
     DataKind, EQUILIBRIA_HEADER, FREE_EQUILIBRIA_HEADER, FREE_TRAJECTORIES_HEADER,
@@ -136,6 +136,8 @@ pub struct FigureOptions {
     pub show_dphi: bool,
     /// Phase plane: the energy contours (the separatrices are always drawn).
     pub show_contours: bool,
+    /// The colours: light (print) by default; the app's exports take its theme.
+    pub theme: Theme,
 }
 
 impl Default for FigureOptions {
@@ -149,6 +151,7 @@ impl Default for FigureOptions {
             time_window_s: None,
             show_dphi: false,
             show_contours: true,
+            theme: Theme::Light,
         }
     }
 }

@@ -4,11 +4,13 @@
 use plotters::prelude::*;
 
 use super::chart::{
-    Axes, Chart, DrawResult, PlotMapping, chart_on, color, legend, legend_line, len, mapping_of,
-    on_canvas, width, with_caption,
+    Axes, Chart, DrawResult, PlotMapping, chart_on, color, colored, label_style, legend,
+    legend_line, len, mapping_of, on_canvas, width, with_caption,
 };
 use super::{Figure, FigureError, FigureOptions};
+use crate::plots::Theme;
 use crate::plots::{Corner, Item, PlotModel, Shape};
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 /// The stroke of an unfilled marker (○, ×, ◇) [px].
 const MARKER_STROKE_PX: f64 = 1.5;
@@ -24,8 +26,9 @@ pub(super) fn render(
     options: &FigureOptions,
     plots: &[PlotModel],
 ) -> Result<Figure, FigureError> {
+    let theme = options.theme;
     on_canvas(options, |root| {
-        let top = with_caption(root, caption)?;
+        let top = with_caption(root, caption, theme)?;
         let areas = top.split_evenly((plots.len().max(1), 1));
         let mut first = None;
         for (plot, area) in plots.iter().zip(&areas) {
@@ -36,10 +39,10 @@ pub(super) fn render(
                 x_range: plot.x_range,
                 y_range: plot.y_range,
             };
-            let mut chart = chart_on(area, &axes)?;
-            draw_items(&mut chart, plot)?;
+            let mut chart = chart_on(area, &axes, theme)?;
+            draw_items(&mut chart, plot, theme)?;
             if let Some(corner) = plot.legend.filter(|_| plot.has_labels()) {
-                legend(&mut chart, position_of(corner))?;
+                legend(&mut chart, position_of(corner), theme)?;
             }
             first.get_or_insert_with(|| mapping_of(&chart, &axes));
         }
@@ -59,8 +62,10 @@ fn position_of(corner: Corner) -> SeriesLabelPosition {
     }
 }
 
-/// Draws every item of `plot` on its chart.
-pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawResult {
+/// Draws every item of `plot` on its chart, in `theme`'s colours and line widths.
+pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel, theme: Theme) -> DrawResult {
+    let scale = theme.colors().line_scale;
+    let color = |role| color(theme, role);
     // Labels go to the legend only where the plot has one (the phase plane names its
     // separatrices for the app's hover, not for a legend).
     let legend = plot.legend.is_some();
@@ -74,7 +79,7 @@ pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawRes
                 dashed,
             } => {
                 let points = points.iter().map(|p| (p[0], p[1])).collect();
-                let style = (color(*role), *width_pt, *dashed);
+                let style = (color(*role), *width_pt * scale, *dashed);
                 line(chart, points, style, label_if(legend, label))?;
             }
             Item::HLine {
@@ -85,7 +90,7 @@ pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawRes
                 dashed,
             } => {
                 let (x0, x1) = plot.x_range;
-                let style = (color(*role), *width_pt, *dashed);
+                let style = (color(*role), *width_pt * scale, *dashed);
                 line(
                     chart,
                     vec![(x0, *y), (x1, *y)],
@@ -93,9 +98,17 @@ pub(super) fn draw_items(chart: &mut Chart<'_, '_>, plot: &PlotModel) -> DrawRes
                     label_if(legend, label),
                 )?;
             }
+            Item::Text { at, text, role } => {
+                let style = colored(label_style(theme), color(*role))
+                    .pos(Pos::new(HPos::Left, VPos::Bottom));
+                chart.draw_series(std::iter::once(
+                    EmptyElement::at((at[0], at[1]))
+                        + plotters::element::Text::new(text.clone(), (len(4.0), -len(3.0)), style),
+                ))?;
+            }
             Item::VLine { x, role, width_pt } => {
                 let (y0, y1) = plot.y_range;
-                let style = (color(*role), *width_pt, false);
+                let style = (color(*role), *width_pt * scale, false);
                 line(chart, vec![(*x, y0), (*x, y1)], style, None)?;
             }
             Item::Markers {

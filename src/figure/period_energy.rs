@@ -5,12 +5,10 @@
 
 use plotters::prelude::*;
 
-use super::chart::{
-    Axes, EQUILIBRIUM, SEPARATRIX, legend_line, len, render, trajectory_color, width,
-};
+use super::chart::{Axes, legend_line, len, render, rgb, themed_width, trajectory_color};
 use super::{Figure, FigureError, FigureOptions};
 use crate::plots::period_energy::{SAMPLES_PER_FAMILY, family_curves, family_name};
-use crate::plots::{bounds, padded};
+use crate::plots::{Role, bounds, padded};
 use crate::sim::Sim;
 
 /// The figure.
@@ -34,26 +32,29 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
         y_range: (0.0, 1.08 * t_hi),
     };
     let y_top = axes.y_range.1;
+    let theme = options.theme;
+    let (separatrix, equilibrium) = (rgb(theme, Role::Separatrix), rgb(theme, Role::Equilibrium));
+    let (w1, w2) = (themed_width(theme, 1.0), themed_width(theme, 2.0));
     render(&crate::plots::caption_lines(sim), options, &axes, |chart| {
         for (k, &e) in separatrices.iter().enumerate() {
             let anno = chart.draw_series(DashedLineSeries::new(
                 [(e, 0.0), (e, y_top)],
                 len(7.0),
                 len(5.0),
-                SEPARATRIX.stroke_width(width(1.0)),
+                separatrix.stroke_width(w1),
             ))?;
             if k == 0 {
                 anno.label("separatrix energies")
-                    .legend(legend_line(SEPARATRIX, 1.0));
+                    .legend(legend_line(separatrix, 1.0));
             }
         }
         let mut small_named = false;
         for (k, (family, pts)) in families.iter().enumerate() {
-            let color = trajectory_color(k);
+            let color = trajectory_color(theme, k);
             chart
                 .draw_series(LineSeries::new(
                     pts.iter().map(|p| (p[0], p[1])),
-                    color.stroke_width(width(2.0)),
+                    color.stroke_width(w2),
                 ))?
                 .label(family_name(family))
                 .legend(legend_line(color, 2.0));
@@ -61,16 +62,12 @@ pub(super) fn figure(sim: &Sim, options: &FigureOptions) -> Result<Figure, Figur
                 let anno = chart.draw_series(std::iter::once(Circle::new(
                     (family.energy_min, t0),
                     len(6.0),
-                    EQUILIBRIUM.stroke_width(width(2.0)),
+                    equilibrium.stroke_width(w2),
                 )))?;
                 if !small_named {
                     small_named = true;
-                    anno.label("2π/√V''").legend(|(x, y)| {
-                        Circle::new(
-                            (x + len(10.0), y),
-                            len(5.0),
-                            EQUILIBRIUM.stroke_width(width(2.0)),
-                        )
+                    anno.label("2π/√V''").legend(move |(x, y)| {
+                        Circle::new((x + len(10.0), y), len(5.0), equilibrium.stroke_width(w2))
                     });
                 }
             }

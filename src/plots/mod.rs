@@ -18,7 +18,7 @@ pub mod potential;
 pub mod ranges;
 pub mod time_series;
 
-pub use palette::{Rgb, Role, trajectory_color_rgb};
+pub use palette::{Rgb, Role, Theme};
 
 use crate::physics::free_support::Support;
 use crate::physics::{Coefficients, EquilibriumKind, Params};
@@ -105,6 +105,16 @@ pub enum Item {
         /// Its width [pt].
         width_pt: f64,
     },
+    /// A short text up and to the right of a point (a trajectory's number at its state
+    /// now, so that no trajectory is told by its colour alone).
+    Text {
+        /// The point (x, y).
+        at: [f64; 2],
+        /// What.
+        text: String,
+        /// Its colour.
+        role: Role,
+    },
 }
 
 impl Item {
@@ -126,7 +136,7 @@ impl Item {
             Self::Line { label, .. } | Self::Markers { label, .. } | Self::HLine { label, .. } => {
                 *label = text;
             }
-            Self::VLine { .. } => {}
+            Self::VLine { .. } | Self::Text { .. } => {}
         }
         self
     }
@@ -137,7 +147,7 @@ impl Item {
             Self::Line { label, .. } | Self::Markers { label, .. } | Self::HLine { label, .. } => {
                 label.as_deref()
             }
-            Self::VLine { .. } => None,
+            Self::VLine { .. } | Self::Text { .. } => None,
         }
     }
 
@@ -149,7 +159,7 @@ impl Item {
                 Box::new(points.iter().map(|p| p[1]))
             }
             Self::HLine { y, .. } => Box::new(std::iter::once(*y)),
-            Self::VLine { .. } => Box::new(std::iter::empty()),
+            Self::VLine { .. } | Self::Text { .. } => Box::new(std::iter::empty()),
         }
     }
 }

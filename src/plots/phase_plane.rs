@@ -209,7 +209,8 @@ pub fn equilibria_items(sim: &Sim, shifts: &[f64]) -> Vec<Item> {
 }
 
 /// Each trajectory's line (its kept history, or its last `trail_s` seconds), its state now
-/// and its start, in its colour; the selected one's line thicker.
+/// with its number (its index, as `state()` and `--trajectory` count) and its start, in its
+/// colour; the selected one's line thicker.
 pub fn trajectory_items(sim: &Sim, options: &Options) -> Vec<Item> {
     let mut items = Vec::new();
     for (i, t) in sim.trajectories().iter().enumerate() {
@@ -224,6 +225,11 @@ pub fn trajectory_items(sim: &Sim, options: &Options) -> Vec<Item> {
             items.push(Item::line(segment, role, width_pt));
         }
         let at = |s: State| [shown_phi(s.phi_rad, options.unwrapped), s.dphi_rad_per_s];
+        items.push(Item::Text {
+            at: at(t.state()),
+            text: format!(" {i}"),
+            role,
+        });
         items.push(Item::Markers {
             label: None,
             points: vec![at(t.state())],

@@ -78,7 +78,7 @@ fn phi_panel(
             role,
             PHI_WIDTH_PT,
         )
-        .labelled(format!("{phi_name} [rad]")),
+        .labelled(format!("{index}: {phi_name} [rad]")),
     ];
     if options.show_dphi {
         items.push(
@@ -87,7 +87,7 @@ fn phi_panel(
                 Role::TrajectoryFaint(t.color_index),
                 FAINT_WIDTH_PT,
             )
-            .labelled(format!("{dphi_name} [rad/s]")),
+            .labelled(format!("{index}: {dphi_name} [rad/s]")),
         );
     }
     let (lo, hi) = bounds(items_y(&items));

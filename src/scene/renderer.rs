@@ -125,6 +125,44 @@ pub mod colors {
     pub const GROUND: [f32; 4] = [0.05, 0.05, 0.055, 1.0];
     /// The ground's grid.
     pub const GRID: [f32; 4] = [0.3, 0.3, 0.32, 1.0];
+
+    /// Each colour above (the dark theme's) with its light themes' counterpart: darker
+    /// shades that hold 3:1 against the light background (the ground lighter).
+    pub const LIGHT: [([f32; 4], [f32; 4]); 17] = [
+        (DISC_EVEN, [0.45, 0.12, 0.005, 1.0]),
+        (DISC_ODD, [0.05, 0.06, 0.12, 1.0]),
+        (RIM, [0.0, 0.20, 0.19, 1.0]),
+        (SUPPORT, [0.12, 0.12, 0.13, 1.0]),
+        (SHAFT, [0.20, 0.20, 0.22, 1.0]),
+        (BEARING, [0.16, 0.12, 0.75, 1.0]),
+        (CENTRE, [0.60, 0.0, 0.0, 1.0]),
+        (RIM_MARKER, [0.30, 0.18, 0.0, 1.0]),
+        (REACTION, [0.02, 0.25, 0.02, 1.0]),
+        (AXES, [0.05, 0.05, 0.06, 1.0]),
+        (OMEGA1, [0.50, 0.0, 0.35, 1.0]),
+        (OMEGA2, [0.30, 0.18, 0.0, 1.0]),
+        (PHI, [0.0, 0.15, 0.45, 1.0]),
+        (PHI_REFERENCE, [0.05, 0.20, 0.35, 1.0]),
+        (GROUND, [0.62, 0.63, 0.66, 1.0]),
+        (GRID, [0.38, 0.38, 0.40, 1.0]),
+        // The shadow stays black.
+        (
+            [0.0, 0.0, 0.0, super::SHADOW_ALPHA],
+            [0.0, 0.0, 0.0, super::SHADOW_ALPHA],
+        ),
+    ];
+
+    /// A part's colour in `theme` (a colour not in the table, such as a trajectory's trail
+    /// in the palette's colour, as it is).
+    pub fn in_theme(color: [f32; 4], theme: crate::plots::Theme) -> [f32; 4] {
+        if !theme.is_light() {
+            return color;
+        }
+        LIGHT
+            .iter()
+            .find(|(dark, _)| *dark == color)
+            .map_or(color, |&(_, light)| light)
+    }
 }
 
 /// One frame's worth of plain data: what to draw and from where.
@@ -142,6 +180,31 @@ pub struct SceneFrame {
     pub disc_radius_m: f32,
     /// Background colour (sRGB-encoded, as written).
     pub clear: [f64; 4],
+}
+
+impl SceneFrame {
+    /// The frame in `theme`'s colours: each part's ([`colors::in_theme`]) and the
+    /// background's.
+    pub fn in_theme(mut self, theme: crate::plots::Theme) -> Self {
+        if !theme.is_light() {
+            // The frame's own colours and background are the dark theme's.
+            return self;
+        }
+        for (_, _, color) in &mut self.draws {
+            *color = colors::in_theme(*color, theme);
+        }
+        for (_, color) in &mut self.tubes {
+            *color = colors::in_theme(*color, theme);
+        }
+        let (r, g, b) = theme.colors().scene_background;
+        self.clear = [
+            f64::from(r) / 255.0,
+            f64::from(g) / 255.0,
+            f64::from(b) / 255.0,
+            1.0,
+        ];
+        self
+    }
 }
 
 /// The meshes a part is drawn with, and their colours (linear RGB): the disc as its two sets

@@ -169,13 +169,14 @@ impl BifurcationView {
             .default_x_bounds(lo, hi)
             .default_y_bounds(-std::f64::consts::PI, std::f64::consts::PI)
             .show(ui, |plot_ui| {
+                super::plot_items::two_finger_pan(plot_ui);
                 if let Some(d) = diagram {
                     branches_plot(plot_ui, d, palette);
                     transitions_plot(plot_ui, d, palette, weak);
                 }
-                plot_ui.vline(current_value_line(current));
+                plot_ui.vline(current_value_line(current, palette));
                 if drive_marker {
-                    drive_marker_plot(plot_ui, sim);
+                    drive_marker_plot(plot_ui, sim, palette);
                 }
             });
         self.drive_marker_rad_per_s = drive_marker.then(|| sim.omega2_now_rad_per_s());
@@ -227,10 +228,10 @@ impl BifurcationView {
                             .shape(MarkerShape::Circle)
                             .radius(4.0)
                             .filled(true)
-                            .color(CURRENT_COLOR),
+                            .color(palette.current),
                     );
                 }
-                plot_ui.vline(current_value_line(current));
+                plot_ui.vline(current_value_line(current, palette));
             });
         self.energies_transform = Some(energies.transform);
         self.interact(&energies.response, energies.transform, &params, intents);
@@ -283,9 +284,6 @@ fn kind_name(kind: EquilibriumKind) -> &'static str {
     }
 }
 
-/// The colour of the current value's cursor and markers.
-const CURRENT_COLOR: Color32 = Color32::from_rgb(255, 170, 0);
-
 /// How the diagram and the separatrix energies under it share the p axis.
 struct DiagramPlots {
     /// The id linking their p axes and cursors.
@@ -295,9 +293,9 @@ struct DiagramPlots {
 }
 
 /// The cursor at the current value of the swept parameter.
-fn current_value_line(current: f64) -> VLine {
+fn current_value_line(current: f64, palette: &Palette) -> VLine {
     VLine::new("current value", current)
-        .color(CURRENT_COLOR)
+        .color(palette.current)
         .width(1.5)
 }
 
@@ -343,9 +341,9 @@ fn transitions_plot(
 
 /// Under a speed programme: where ω2(t) has got to (the selected trajectory's time), with the
 /// equilibria of the instantaneous potential on it.
-fn drive_marker_plot(plot_ui: &mut egui_plot::PlotUi<'_>, sim: &Sim) {
+fn drive_marker_plot(plot_ui: &mut egui_plot::PlotUi<'_>, sim: &Sim, palette: &Palette) {
     let now = sim.omega2_now_rad_per_s();
-    let marker = Color32::from_rgb(120, 220, 255);
+    let marker = palette.foreground;
     plot_ui.vline(
         VLine::new("ω2(t)", now)
             .color(marker)

@@ -9,6 +9,7 @@ use super::ViewOptions;
 use super::export::{ExportRequest, export_menu_ui};
 use super::help::{Action, key_label};
 use super::layout::{NamedLayout, ViewKind};
+use crate::plots::Theme;
 use crate::sim::{DT_S, Intent, RATES, Sim, Trajectory};
 
 /// The integrator's step: "1 ms", or "21.3 µs (47 per ms)" where a tick is split.
@@ -145,6 +146,31 @@ fn toggles_ui(ui: &mut egui::Ui, view: &mut ViewOptions) {
     ui.checkbox(&mut phase_plane.direction_field, "direction field");
     let presentation = format!("presentation ({})", key_label(Action::TogglePresentation));
     ui.checkbox(&mut view.presentation, presentation);
+    theme_ui(ui, &mut view.theme);
+}
+
+/// The theme's combo box: dark, light (printing, bright rooms), projector.
+fn theme_ui(ui: &mut egui::Ui, theme: &mut Theme) {
+    let response = egui::ComboBox::from_id_salt("theme")
+        .selected_text(format!("theme: {}", theme.name()))
+        .show_ui(ui, |ui| {
+            for t in Theme::ALL {
+                ui.selectable_value(theme, t, t.name())
+                    .on_hover_text(theme_description(t));
+            }
+        })
+        .response;
+    response.widget_info(|| super::combo_info("theme"));
+    response.on_hover_text("The colours of the app and of its exported figures");
+}
+
+/// What a theme is for.
+fn theme_description(theme: Theme) -> &'static str {
+    match theme {
+        Theme::Dark => "light curves on near-black",
+        Theme::Light => "dark curves on white: printing and bright rooms",
+        Theme::Projector => "a hall's projector: white, black text, thick curves, large text",
+    }
 }
 
 /// The named layouts and the views menu.

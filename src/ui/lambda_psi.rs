@@ -9,6 +9,7 @@ use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
 
 use super::plot_background::ShowWithBackground as _;
+use super::theme::Palette;
 use crate::physics::{Coefficients, ParamField, Params, Regime, astroid_point, omega2_and_a_for};
 use crate::sim::{Intent, Sim};
 
@@ -76,11 +77,18 @@ impl LambdaPsiView {
 
     /// The map, `height_pt` high, with the point draggable; pushes `SetParams` while it is
     /// dragged or clicked.
-    pub fn ui(&mut self, ui: &mut egui::Ui, sim: &Sim, intents: &mut Vec<Intent>, height_pt: f32) {
+    pub fn ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        sim: &Sim,
+        palette: &Palette,
+        intents: &mut Vec<Intent>,
+        height_pt: f32,
+    ) {
         let c = sim.portrait().coefficients;
         let point = lambda_psi(&c);
         self.follow(point);
-        let response = self.map_plot_ui(ui, point, height_pt);
+        let response = self.map_plot_ui(ui, point, palette, height_pt);
         let transform = response.transform;
         self.transform = Some(transform);
         let r = &response.response;
@@ -104,9 +112,11 @@ impl LambdaPsiView {
         &self,
         ui: &mut egui::Ui,
         point: Option<[f64; 2]>,
+        palette: &Palette,
         height_pt: f32,
     ) -> egui_plot::PlotResponse<()> {
         let weak = ui.visuals().weak_text_color();
+        let ui_colors = (ui.visuals().text_color(), weak);
         Plot::new("lambda_psi")
             .height(height_pt.max(120.0))
             .data_aspect(1.0)
@@ -119,7 +129,7 @@ impl LambdaPsiView {
             .default_x_bounds(-LAMBDA_EXTENT, LAMBDA_EXTENT)
             .default_y_bounds(-PSI_EXTENT, PSI_EXTENT)
             .show_with_background(ui, |plot_ui| {
-                for item in astroid_items() {
+                for item in astroid_items(ui_colors) {
                     plot_ui.line(item);
                 }
                 for text in region_labels(weak) {
@@ -128,8 +138,7 @@ impl LambdaPsiView {
                 if self.trace.len() > 1 {
                     let trace: PlotPoints<'_> = self.trace.iter().map(|&p| shown(p)).collect();
                     plot_ui.line(
-                        Line::new("trace", trace)
-                            .color(egui::Color32::from_rgba_unmultiplied(255, 170, 0, 110)),
+                        Line::new("trace", trace).color(palette.current.gamma_multiply(0.45)),
                     );
                 }
                 match point {
@@ -138,7 +147,7 @@ impl LambdaPsiView {
                             .shape(MarkerShape::Circle)
                             .filled(true)
                             .radius(6.0)
-                            .color(egui::Color32::from_rgb(255, 170, 0)),
+                            .color(palette.current),
                     ),
                     None => plot_ui.text(Text::new(
                         "undefined",
@@ -229,7 +238,7 @@ fn shown([l, s]: [f64; 2]) -> [f64; 2] {
 }
 
 /// The astroid and the line ψ = 0 of the perfect pitchfork (dashed).
-fn astroid_items() -> [Line<'static>; 2] {
+fn astroid_items((strong, weak): (egui::Color32, egui::Color32)) -> [Line<'static>; 2] {
     let curve: PlotPoints<'_> = (0..=256)
         .map(|k| {
             let (l, s) = astroid_point(std::f64::consts::TAU * k as f64 / 256.0);
@@ -238,9 +247,9 @@ fn astroid_items() -> [Line<'static>; 2] {
         .collect();
     let axis: PlotPoints<'_> = vec![[-LAMBDA_EXTENT, 0.0], [LAMBDA_EXTENT, 0.0]].into();
     [
-        Line::new("astroid", curve).color(egui::Color32::GRAY),
+        Line::new("astroid", curve).color(strong),
         Line::new("ψ = 0: perfect pitchfork", axis)
-            .color(egui::Color32::DARK_GRAY)
+            .color(weak)
             .style(LineStyle::dashed_dense()),
     ]
 }
@@ -268,7 +277,7 @@ impl super::view::View for LambdaPsiView {
 
     fn ui(&mut self, ui: &mut egui::Ui, ctx: &mut super::view::ViewContext<'_>) {
         let height = ui.available_height();
-        LambdaPsiView::ui(self, ui, ctx.sim, ctx.intents, height);
+        LambdaPsiView::ui(self, ui, ctx.sim, ctx.palette, ctx.intents, height);
     }
 
     fn hidden(&mut self) {

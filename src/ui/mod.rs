@@ -51,8 +51,10 @@ pub struct ViewOptions {
     /// The 3D view's options.
     #[serde(flatten)]
     pub scene: scene_view::SceneOptions,
-    /// Presentation mode: larger text, thicker lines, high contrast.
+    /// Presentation mode: larger text, thicker lines (in the dark theme: black, white text).
     pub presentation: bool,
+    /// The theme: dark, light (printing, bright rooms) or projector.
+    pub theme: crate::plots::Theme,
     /// The arrangement of the views.
     pub layout: layout::Layout,
 }

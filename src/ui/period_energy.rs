@@ -5,7 +5,7 @@
 //! in the family under the cursor (from its upper turning point, or from the top for a
 //! rotation).
 
-use eframe::egui::{self, Color32, Pos2};
+use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, VLine};
 
 use crate::physics::{Coefficients, OrbitFamily, PhasePortrait};
@@ -98,6 +98,7 @@ impl PeriodEnergyView {
             .x_axis_label("E [1/s²]")
             .y_axis_label("T [s]")
             .show(ui, |plot_ui| {
+                super::plot_items::two_finger_pan(plot_ui);
                 for &e in separatrices {
                     plot_ui.vline(
                         VLine::new("separatrix energy", e)
@@ -124,7 +125,7 @@ impl PeriodEnergyView {
                 if let Some(e) = selected_energy {
                     plot_ui.vline(
                         VLine::new("selected trajectory", e)
-                            .color(Color32::from_rgb(255, 170, 0))
+                            .color(palette.current)
                             .width(1.5),
                     );
                 }

@@ -6,7 +6,7 @@
 //! turns the pointer into intents (the drag state machine lives there), and the status line
 //! names the state under the cursor.
 
-use eframe::egui::{self, Color32, Pos2};
+use eframe::egui::{self, Pos2};
 use egui_plot::{Arrows, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, PlotUi, Points};
 
 use super::plot_background::ShowWithBackground as _;
@@ -92,6 +92,7 @@ impl PhasePlaneView {
             .show_crosshair(false);
         let fitted = (!self.manual_bounds).then(|| fitted_bounds(sim, view.unwrapped));
         let response = plot.show_with_background(ui, |plot_ui| {
+            super::plot_items::two_finger_pan(plot_ui);
             if let Some(bounds) = fitted {
                 plot_ui.set_plot_bounds(bounds);
             }
@@ -300,7 +301,7 @@ fn draw<'a>(
             Points::new("cursor", vec![[x, h.dphi_rad_per_s]])
                 .shape(MarkerShape::Diamond)
                 .radius(palette.marker_radius + 2.0)
-                .color(Color32::WHITE),
+                .color(palette.foreground),
         );
     }
 }

@@ -2,8 +2,8 @@
 //! mode: each role's colour, the widths and radii of the normal palette scaled for the
 //! presentation mode (see [`crate::plots::Item`]).
 
-use eframe::egui::Color32;
-use egui_plot::{HLine, Line, MarkerShape, PlotUi, Points, VLine};
+use eframe::egui::{Align2, Color32, RichText};
+use egui_plot::{HLine, Line, MarkerShape, PlotPoint, PlotUi, Points, Text, VLine};
 
 use super::theme::Palette;
 use crate::plots::{BASE_LINE_WIDTH_PT, BASE_MARKER_RADIUS_PT, Item, Role, Shape};
@@ -15,7 +15,7 @@ pub fn color(palette: &Palette, role: Role) -> Color32 {
         Role::Separatrix => palette.separatrix,
         Role::Equilibrium => palette.equilibrium,
         Role::Potential => palette.potential,
-        Role::Current => Color32::from_rgb(255, 170, 0),
+        Role::Current => palette.current,
         Role::Trajectory(i) => palette.trajectory(i),
         Role::TrajectoryFaint(i) => palette.trajectory(i).gamma_multiply(0.6),
         Role::Overlay(k) => palette.trajectory(k).gamma_multiply(0.8),
@@ -136,6 +136,34 @@ pub fn draw(plot_ui: &mut PlotUi<'_>, items: &[Item], palette: &Palette, names: 
                         .width(*width_pt as f32),
                 );
             }
+            Item::Text { at, text, role } => {
+                let label = RichText::new(text.as_str())
+                    .color(color(palette, *role))
+                    .size(palette.label_size)
+                    .strong();
+                plot_ui.text(
+                    Text::new("", PlotPoint::new(at[0], at[1]), label)
+                        .anchor(Align2::LEFT_BOTTOM)
+                        .allow_hover(false),
+                );
+            }
         }
     }
+}
+
+/// Two fingers dragged over a plot pan it (a pinch zooms it: egui_plot's own); a plot calls
+/// this inside its `show` where it allows zooming.
+pub fn two_finger_pan(plot_ui: &mut PlotUi<'_>) {
+    let Some(touch) = plot_ui.ctx().input(|i| i.multi_touch()) else {
+        return;
+    };
+    let d = touch.translation_delta;
+    if d == eframe::egui::Vec2::ZERO || !plot_ui.response().rect.contains(touch.center_pos) {
+        return;
+    }
+    let [dx_per_pt, dy_per_pt] = plot_ui.transform().dvalue_dpos();
+    plot_ui.translate_bounds(eframe::egui::vec2(
+        (-f64::from(d.x) * dx_per_pt) as f32,
+        (-f64::from(d.y) * dy_per_pt) as f32,
+    ));
 }

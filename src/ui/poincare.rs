@@ -305,6 +305,7 @@ impl PoincareView {
         // added starts.
         let model = crate::plots::poincare::model(sim, self.job.as_ref(), self.added.len());
         let response = plot.show_with_background(ui, |plot_ui| {
+            super::plot_items::two_finger_pan(plot_ui);
             plot_ui.set_plot_bounds(PlotBounds::from_min_max([-PI, -extent], [PI, extent]));
             plot_items::draw(plot_ui, &model.items, palette, Names::Section);
         });

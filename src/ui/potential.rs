@@ -5,7 +5,7 @@
 
 use std::f64::consts::PI;
 
-use eframe::egui::{self, Color32};
+use eframe::egui;
 use egui_plot::{Legend, MarkerShape, Plot, Points};
 
 use super::field_label;
@@ -65,6 +65,7 @@ pub fn potential_ui(
     }
     let curve = potential::Curve::of(sim);
     let response = plot.show_with_background(ui, |plot_ui| {
+        super::plot_items::two_finger_pan(plot_ui);
         plot_items::draw(plot_ui, &model.items, palette, Names::Curves);
         if let (Some(t_hover), Some(t)) = (hover_t_s, sim.selected_trajectory()) {
             cursor(plot_ui, palette, t, t_hover, |x| curve.at(x));
@@ -109,7 +110,7 @@ fn cursor(
             Points::new("cursor", vec![[x, curve(x)]])
                 .shape(MarkerShape::Diamond)
                 .radius(palette.marker_radius + 2.0)
-                .color(Color32::WHITE),
+                .color(palette.foreground),
         );
     }
 }

@@ -244,6 +244,7 @@ fn scene_ui(ui: &mut egui::Ui, rect: egui::Rect, input: SceneInput<'_>, orbit: &
     let mut frame = frame_from_pose(&pose, p.r_m(), camera);
     let overlays = scene_overlays(sim, view, trail_s, &p, state, palette);
     overlays.add_to(&mut frame);
+    let frame = frame.in_theme(palette.theme);
     ui.painter().add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback { frame, size_px },

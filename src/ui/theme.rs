@@ -1,8 +1,10 @@
-//! Fonts, colours, line widths and the presentation mode.
+//! Fonts, colours, line widths: the theme (dark, light, projector) and the presentation mode.
 
 use std::sync::Arc;
 
 use eframe::egui::{self, Color32};
+
+use crate::plots::{Rgb, Theme};
 
 /// The proportional font: a subset of egui's Ubuntu Light (`assets/fonts/subset.py`).
 pub const PROPORTIONAL_FONT: &[u8] =
@@ -56,7 +58,7 @@ fn fill_left_to_the_clear(frame: egui::Frame) -> egui::Frame {
     }
 }
 
-/// Colours and widths for the plots, normal or presentation (high contrast, thick).
+/// Colours and widths for the plots in a theme, normal or presentation (larger, thicker).
 #[derive(Clone, Copy, Debug)]
 pub struct Palette {
     /// Width of trajectory lines [points].
@@ -71,94 +73,135 @@ pub struct Palette {
     pub equilibrium: Color32,
     /// Potential curve colour.
     pub potential: Color32,
+    /// The current parameter value, the selected energy, the programme ω2(t).
+    pub current: Color32,
+    /// Markers of the state now and cursors: the text's colour (white on dark, black on
+    /// light).
+    pub foreground: Color32,
     /// Marker radius [points].
     pub marker_radius: f32,
-    presentation: bool,
+    /// The size of in-plot labels (a trajectory's number) [points].
+    pub label_size: f32,
+    /// The theme the colours are of.
+    pub theme: Theme,
 }
 
-/// The trajectories' colours: the plots' one table ([`crate::plots::palette`]), the same on
-/// paper.
-const TRAJECTORY_COLORS: [Color32; 10] = {
-    let table = crate::plots::palette::TRAJECTORY_COLORS;
-    let mut out = [Color32::BLACK; 10];
-    let mut i = 0;
-    while i < out.len() {
-        let (r, g, b) = table[i];
-        out[i] = Color32::from_rgb(r, g, b);
-        i += 1;
-    }
-    out
-};
-
-const HIGH_CONTRAST_COLORS: [Color32; 6] = [
-    Color32::from_rgb(0, 200, 255),
-    Color32::from_rgb(255, 60, 60),
-    Color32::from_rgb(80, 255, 80),
-    Color32::from_rgb(255, 230, 0),
-    Color32::from_rgb(255, 120, 255),
-    Color32::from_rgb(255, 255, 255),
-];
+/// An sRGB colour of the plots' table as egui's.
+pub fn color32((r, g, b): Rgb) -> Color32 {
+    Color32::from_rgb(r, g, b)
+}
 
 impl Palette {
-    /// The palette for the current mode.
-    pub fn new(presentation: bool) -> Self {
-        if presentation {
-            Self {
-                line_width: 3.0,
-                separatrix_width: 3.5,
-                separatrix: Color32::from_rgb(255, 170, 0),
-                contour: Color32::from_gray(110),
-                equilibrium: Color32::WHITE,
-                potential: Color32::from_rgb(0, 200, 255),
-                marker_radius: 7.0,
-                presentation,
-            }
+    /// The palette of `theme`, in presentation mode or not.
+    pub fn new(theme: Theme, presentation: bool) -> Self {
+        let c = theme.colors();
+        let scale = c.line_scale as f32 * if presentation { 2.0 } else { 1.0 };
+        let marker_radius = if presentation || theme == Theme::Projector {
+            7.0
         } else {
-            Self {
-                line_width: 1.5,
-                separatrix_width: 2.0,
-                separatrix: Color32::from_rgb(230, 120, 0),
-                contour: Color32::from_gray(120).gamma_multiply(0.6),
-                equilibrium: Color32::from_gray(220),
-                potential: Color32::from_rgb(31, 119, 180),
-                marker_radius: 4.5,
-                presentation,
-            }
+            4.5
+        };
+        let foreground = if theme == Theme::Dark && presentation {
+            Color32::WHITE
+        } else {
+            color32(c.text)
+        };
+        Self {
+            line_width: 1.5 * scale,
+            separatrix_width: 2.0 + 1.5 * (scale - 1.0),
+            separatrix: color32(c.separatrix),
+            contour: color32(c.contour),
+            equilibrium: color32(c.equilibrium),
+            potential: color32(c.potential),
+            current: color32(c.current),
+            foreground,
+            marker_radius,
+            label_size: 15.0 * text_scale(theme, presentation),
+            theme,
         }
     }
 
     /// The colour of trajectory slot `i`.
     pub fn trajectory(&self, i: usize) -> Color32 {
-        if self.presentation {
-            HIGH_CONTRAST_COLORS[i % HIGH_CONTRAST_COLORS.len()]
-        } else {
-            TRAJECTORY_COLORS[i % TRAJECTORY_COLORS.len()]
-        }
+        color32(self.theme.trajectory_rgb(i))
+    }
+
+    /// The plots' background.
+    pub fn background(&self) -> Color32 {
+        color32(self.theme.colors().background)
     }
 }
 
-/// Applies the visuals of the mode: dark theme always (set explicitly, not left to the
-/// system), larger text and pure black background in presentation mode.
-pub fn apply(ctx: &egui::Context, presentation: bool) {
-    ctx.set_theme(egui::Theme::Dark);
-    let mut style = (*ctx.style_of(egui::Theme::Dark)).clone();
+/// Text sizes of a theme, in presentation mode or not, over egui's.
+pub fn text_scale(theme: Theme, presentation: bool) -> f32 {
+    theme.colors().text_scale as f32 * if presentation { 1.35 } else { 1.0 }
+}
+
+/// The visuals of a theme: egui's dark or light ones with the plots' background, and for
+/// the projector (and the dark presentation mode) the text at full contrast.
+pub fn visuals(theme: Theme, presentation: bool) -> egui::Visuals {
+    let c = theme.colors();
+    let mut v = if theme.is_light() {
+        egui::Visuals::light()
+    } else {
+        egui::Visuals::dark()
+    };
+    v.extreme_bg_color = color32(c.background);
+    match theme {
+        Theme::Dark if presentation => {
+            v.panel_fill = Color32::BLACK;
+            v.window_fill = Color32::BLACK;
+            v.extreme_bg_color = Color32::BLACK;
+            v.override_text_color = Some(Color32::WHITE);
+        }
+        Theme::Dark => {
+            // egui's weak text (its text at 60 %) falls under 4.5:1 on its panels: its text
+            // a shade brighter, the weak text at 4.8:1.
+            v.widgets.noninteractive.fg_stroke.color = Color32::from_gray(170);
+            v.weak_text_color = Some(Color32::from_gray(135));
+        }
+        Theme::Light => {
+            // egui's light weak text, warning orange and link blue fall under 4.5:1 on its
+            // panels: darker ones.
+            v.weak_text_color = Some(Color32::from_gray(96));
+            v.widgets.noninteractive.fg_stroke.color = Color32::from_gray(50);
+            v.warn_fg_color = Color32::from_rgb(160, 70, 0);
+            v.hyperlink_color = Color32::from_rgb(0, 90, 170);
+        }
+        Theme::Projector => {
+            v.panel_fill = Color32::WHITE;
+            v.window_fill = Color32::WHITE;
+            v.override_text_color = Some(Color32::BLACK);
+            v.weak_text_color = Some(Color32::from_gray(70));
+            v.warn_fg_color = Color32::from_rgb(140, 60, 0);
+            v.hyperlink_color = Color32::from_rgb(0, 70, 150);
+            v.widgets.noninteractive.bg_stroke = egui::Stroke::new(1.5, Color32::from_gray(120));
+            v.widgets.inactive.bg_stroke = egui::Stroke::new(1.5, Color32::from_gray(90));
+            v.selection.stroke = egui::Stroke::new(2.0, Color32::BLACK);
+        }
+    }
+    v
+}
+
+/// Applies the visuals of the theme and mode: set explicitly (not left to the system),
+/// text larger in the projector theme and in presentation mode.
+pub fn apply(ctx: &egui::Context, theme: Theme, presentation: bool) {
+    let egui_theme = if theme.is_light() {
+        egui::Theme::Light
+    } else {
+        egui::Theme::Dark
+    };
+    ctx.set_theme(egui_theme);
+    let mut style = (*ctx.style_of(egui_theme)).clone();
     let base = egui::Style::default();
+    let scale = text_scale(theme, presentation);
     for (text_style, font) in style.text_styles.iter_mut() {
         let size = base
             .text_styles
             .get(text_style)
             .map_or(font.size, |f| f.size);
-        font.size = if presentation { size * 1.35 } else { size };
+        font.size = size * scale;
     }
-    style.visuals = if presentation {
-        let mut v = egui::Visuals::dark();
-        v.panel_fill = Color32::BLACK;
-        v.window_fill = Color32::BLACK;
-        v.extreme_bg_color = Color32::BLACK;
-        v.override_text_color = Some(Color32::WHITE);
-        v
-    } else {
-        egui::Visuals::dark()
-    };
-    ctx.set_style_of(egui::Theme::Dark, style);
+    style.visuals = visuals(theme, presentation);
+    ctx.set_style_of(egui_theme, style);
 }

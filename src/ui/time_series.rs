@@ -140,7 +140,7 @@ fn panel_ui(
             }
         }
         if let Some(t) = hover_t_s {
-            plot_ui.vline(VLine::new("", t).color(egui::Color32::WHITE).width(1.0));
+            plot_ui.vline(VLine::new("", t).color(palette.foreground).width(1.0));
         }
     })
 }

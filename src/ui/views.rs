@@ -247,6 +247,63 @@ impl Views {
         }
     }
 
+    /// The views `kinds` without tiles (the compact form of a narrow screen), filling `ui`:
+    /// side by side, or one above the other where `stacked`; each drawn as its tile draws it.
+    /// The layout (`input.view.layout`) is left as it is.
+    pub fn untiled_ui(
+        &mut self,
+        ui: &mut egui::Ui,
+        input: ViewsInput<'_>,
+        kinds: &[ViewKind],
+        stacked: bool,
+    ) {
+        self.shown.clear();
+        let ViewsInput {
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+            closable,
+            exports,
+            bookmarks,
+        } = input;
+        let mut behavior = Behavior {
+            states: &mut self.states,
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+            closable,
+            exports,
+            bookmarks,
+            shown: &mut self.shown,
+        };
+        let rect = ui.available_rect_before_wrap();
+        for (i, (kind, cell)) in kinds
+            .iter()
+            .zip(cells(rect, kinds.len(), stacked))
+            .enumerate()
+        {
+            let mut child = ui.new_child(
+                egui::UiBuilder::new()
+                    .max_rect(cell)
+                    .id_salt(("untiled", i))
+                    .layout(egui::Layout::top_down(egui::Align::Min)),
+            );
+            child.set_clip_rect(cell.intersect(ui.clip_rect()));
+            let mut kind = *kind;
+            let _ = egui_tiles::Behavior::pane_ui(
+                &mut behavior,
+                &mut child,
+                TileId::from_u64(i as u64),
+                &mut kind,
+            );
+        }
+        ui.allocate_rect(rect, egui::Sense::hover());
+    }
+
     /// Where each view shown in the last frame was, in drawing order.
     pub fn shown(&self) -> &[(ViewKind, egui::Rect)] {
         &self.shown
@@ -382,6 +439,30 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
     fn min_size(&self) -> f32 {
         60.0
     }
+}
+
+/// `n` equal cells of `rect` with a gap of 3 points: side by side, or one above the other.
+fn cells(rect: egui::Rect, n: usize, stacked: bool) -> Vec<egui::Rect> {
+    let gap = 3.0;
+    let count = n.max(1) as f32;
+    (0..n)
+        .map(|i| {
+            let k = i as f32;
+            if stacked {
+                let h = (rect.height() - gap * (count - 1.0)) / count;
+                egui::Rect::from_min_size(
+                    rect.min + egui::vec2(0.0, k * (h + gap)),
+                    egui::vec2(rect.width(), h),
+                )
+            } else {
+                let w = (rect.width() - gap * (count - 1.0)) / count;
+                egui::Rect::from_min_size(
+                    rect.min + egui::vec2(k * (w + gap), 0.0),
+                    egui::vec2(w, rect.height()),
+                )
+            }
+        })
+        .collect()
 }
 
 /// What a view about the driven support shows with a free support.

@@ -269,6 +269,58 @@ test('a finger tap on the phase plane adds one trajectory; a finger drags a slid
 });
 
 /** Every rectangle of `layout()`, by name ("phase_plane", "tiles.scene", "sliders.omega2", …). */
+test('a phone (390 × 844, touch): one view across the width, a tap adds a trajectory, the parameters slide in and a finger moves a slider', async () => {
+  const { context, page, errors } = await newPage({
+    viewport: { width: 390, height: 844 },
+    deviceScaleFactor: 3,
+    isMobile: true,
+    hasTouch: true,
+  });
+  await open(page, '?omega2=5', 5);
+  let l = await layout(page);
+  const tiles = Object.entries(l.tiles);
+  assert.equal(tiles.length, 1, JSON.stringify(l.tiles));
+  const pp = l.phase_plane;
+  assert.ok(pp.width >= 0.85 * 390 && pp.height >= 300, `the phase plane: ${JSON.stringify(pp)}`);
+  for (const name of ['menu', 'play', 'parameters', 'help', 'scene', 'phase_plane']) {
+    const r = l.controls[name];
+    assert.ok(r && r.width >= 24 && r.height >= 24, `${name}: ${JSON.stringify(r)}`);
+  }
+  const before = (await state(page)).trajectories.length;
+  await page.touchscreen.tap(pp.x + 0.3 * pp.width, pp.y + 0.7 * pp.height);
+  await waitForTrajectories(page, before + 1);
+
+  // The parameters: one tap opens them, the ω2 slider across the panel.
+  const p = l.controls.parameters;
+  await page.touchscreen.tap(p.x + p.width / 2, p.y + p.height / 2);
+  await page.waitForFunction(() => window.gyrorotor.layout().sliders.omega2 !== undefined, null, {
+    timeout: 10_000,
+  });
+  await page.waitForTimeout(500);
+  l = await layout(page);
+  const rail = l.sliders.omega2;
+  assert.ok(rail.width >= 120 && rail.x + rail.width <= 390, `the rail: ${JSON.stringify(rail)}`);
+  const y = rail.y + rail.height / 2;
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+  await touch('touchStart', rail.x + 0.1 * rail.width);
+  for (let k = 1; k <= 12; k += 1) {
+    await touch('touchMove', rail.x + (0.1 + 0.05 * k) * rail.width);
+    await page.waitForTimeout(20);
+  }
+  await touch('touchEnd');
+  await page.waitForFunction(() => window.gyrorotor.state().params.omega2 > 30, null, { timeout: 10_000 });
+
+  // On its side: two views side by side.
+  await page.setViewportSize({ width: 844, height: 390 });
+  await page.waitForFunction(() => Object.keys(window.gyrorotor.layout().tiles).length === 2, null, {
+    timeout: 10_000,
+  });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 function rectangles(l) {
   const out = {};
   for (const [name, r] of Object.entries(l)) {
@@ -569,6 +621,44 @@ test('?preset=double-figure-eight gives two centres and two saddles', async () =
   assert.equal(count('center'), 2, JSON.stringify(s.equilibria));
   assert.equal(count('saddle'), 2, JSON.stringify(s.equilibria));
   assert.deepEqual(s.warnings, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** The share of a page region's pixels brighter than mid-grey. */
+async function brightShare(page, rect) {
+  const png = await page.screenshot({ clip: rect });
+  return page.evaluate(async (b64) => {
+    const image = await createImageBitmap(await (await fetch(`data:image/png;base64,${b64}`)).blob());
+    const canvas = new OffscreenCanvas(image.width, image.height);
+    const ctx = canvas.getContext('2d');
+    ctx.drawImage(image, 0, 0);
+    const { data } = ctx.getImageData(0, 0, image.width, image.height);
+    let bright = 0;
+    for (let i = 0; i < data.length; i += 4) bright += data[i] + data[i + 1] + data[i + 2] > 480 ? 1 : 0;
+    return bright / (data.length / 4);
+  }, png.toString('base64'));
+}
+
+test('?theme=projector draws the app light, the 3D disc still shown; set() turns it dark again', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?theme=projector', 5);
+  assert.equal((await state(page)).theme, 'projector');
+  assert.match((await state(page)).link, /theme=projector/);
+  const rects = rectangles(await layout(page));
+  const plane = rects.phase_plane;
+  const scene = rects.scene;
+  const light = await brightShare(page, plane);
+  assert.ok(light > 0.6, `the phase plane is light: ${light}`);
+  const sceneStats = await regionStats(page, scene);
+  assert.ok(sceneStats.orange > 200, `the disc is drawn on the light scene: ${JSON.stringify(sceneStats)}`);
+  assert.ok((await brightShare(page, scene)) > 0.5, 'the scene is light');
+  await page.evaluate(() => window.gyrorotor.set({ theme: 'dark' }));
+  await page.waitForFunction(() => window.gyrorotor.state().theme === 'dark');
+  await page.waitForTimeout(300);
+  const dark = await brightShare(page, plane);
+  assert.ok(dark < 0.2, `the phase plane is dark again: ${dark}`);
+  assert.deepEqual((await state(page)).warnings, []);
   assert.deepEqual(errors, []);
   await context.close();
 });
