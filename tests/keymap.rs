@@ -1,7 +1,10 @@
 //! One keymap drives the shortcuts and the help: every key of the table does what the help
-//! says, and the help lists every key (PageUp/PageDown and the arrows among them).
+//! says, and the help lists every key (PageUp/PageDown, the arrows, Shift, Enter, Escape and
+//! Tab among them).
 
 #![allow(clippy::unwrap_used)] // tests may unwrap
+
+mod common;
 
 use eframe::egui;
 use egui_kittest::Harness;
@@ -9,7 +12,9 @@ use egui_kittest::kittest::Queryable;
 use gyrorotor::app::{GyrorotorApp, Settings};
 use gyrorotor::physics::Preset;
 use gyrorotor::sim::Intent;
-use gyrorotor::ui::help::{Action, KEYMAP, binding_text};
+use gyrorotor::ui::help::{Action, KEYMAP, Scope, binding_text};
+use gyrorotor::ui::keyboard::Step;
+use gyrorotor::ui::layout::ViewKind;
 
 fn harness() -> Harness<'static, GyrorotorApp> {
     let mut app = GyrorotorApp::from_settings(Settings::default(), None);
@@ -34,6 +39,19 @@ fn the_help_lists_every_binding_of_the_keymap() {
     for key in ["PageDown, Right or Down arrow", "PageUp, Left or Up arrow"] {
         h.get_by_label(key);
     }
+    // The keys of the keyboard's focus and of a focused view, modifiers included.
+    let labels: Vec<&str> = KEYMAP.iter().map(|b| b.label).collect();
+    for key in [
+        "Tab / Shift + Tab",
+        "Left, Right, Up or Down arrow (a view focused)",
+        "Shift + Left, Right, Up or Down arrow",
+        "Enter",
+        "Escape",
+        "Delete",
+    ] {
+        assert!(labels.contains(&key), "{key} is not in the keymap");
+        h.get_by_label(key);
+    }
     // Every preset has its key.
     let presets = KEYMAP
         .iter()
@@ -49,6 +67,10 @@ fn the_help_lists_every_binding_of_the_keymap() {
 fn each_key_of_the_keymap_does_what_the_help_says() {
     for b in KEYMAP {
         for &key in b.keys {
+            if b.action.scope() == Scope::FocusedView {
+                focused_view_key_does_what_the_help_says(b.action, key);
+                continue;
+            }
             let mut h = harness();
             let before_running = h.state().sim().is_running();
             let before_rate = h.state().sim().rate();
@@ -94,9 +116,55 @@ fn each_key_of_the_keymap_does_what_the_help_says() {
                     h.get_by_label(KEYMAP[0].what);
                 }
                 Action::Preset(i) => assert_eq!(*sim.params(), Preset::ALL[i].params()),
+                Action::Cursor | Action::CursorFar | Action::CursorStart => {
+                    unreachable!("a focused view's keys are tried with the view focused")
+                }
                 Action::Egui => unreachable!("egui's own keys have no binding"),
             }
         }
+    }
+}
+
+/// A key of a focused view, tried in the phase plane (Tab to it): an arrow moves the
+/// crosshair one step (Shift: ten), Enter starts a trajectory at it.
+fn focused_view_key_does_what_the_help_says(action: Action, key: egui::Key) {
+    let mut h = harness();
+    common::keys::tab_to(&mut h, ViewKind::PhasePlane);
+    let before = h.state().phase_plane_cursor().unwrap();
+    let n = h.state().sim().trajectories().len();
+    let modifiers = match action {
+        Action::CursorFar => egui::Modifiers::SHIFT,
+        _ => egui::Modifiers::NONE,
+    };
+    common::keys::press(&mut h, modifiers, key);
+    let after = h.state().phase_plane_cursor().unwrap();
+    let bounds = *h.state().phase_plane_transform().unwrap().bounds();
+    let steps = match action {
+        Action::CursorFar => 10.0,
+        _ => 1.0,
+    };
+    let (sx, sy) = (Step::across(bounds.width()), Step::across(bounds.height()));
+    let (x, y) = (before.phi_rad, before.dphi_rad_per_s);
+    let moved = match key {
+        egui::Key::ArrowRight => [sx.moved(x, steps), y],
+        egui::Key::ArrowLeft => [sx.moved(x, -steps), y],
+        egui::Key::ArrowUp => [x, sy.moved(y, steps)],
+        egui::Key::ArrowDown => [x, sy.moved(y, -steps)],
+        _ => [x, y],
+    };
+    match action {
+        Action::Cursor | Action::CursorFar => {
+            assert_eq!([after.phi_rad, after.dphi_rad_per_s], moved, "{key:?}");
+            assert_ne!(after, before, "{key:?} moved it");
+            assert_eq!(h.state().sim().trajectories().len(), n);
+        }
+        Action::CursorStart => {
+            assert_eq!(after, before);
+            let sim = h.state().sim();
+            assert_eq!(sim.trajectories().len(), n + 1, "{key:?}");
+            assert_eq!(sim.trajectories()[n].initial, after);
+        }
+        other => unreachable!("{other:?} is the app's"),
     }
 }
 

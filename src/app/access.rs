@@ -125,6 +125,11 @@ impl GyrorotorApp {
         self.views.states.phase_plane.transform()
     }
 
+    /// The phase plane's keyboard crosshair (φ as drawn, φ'), where the plot has the focus.
+    pub fn phase_plane_cursor(&self) -> Option<crate::physics::State> {
+        self.views.states.phase_plane.cursor()
+    }
+
     /// The (λ, ψ) map's transform of the last frame (plot ↔ screen).
     pub fn lambda_psi_transform(&self) -> Option<egui_plot::PlotTransform> {
         self.views.states.lambda_psi.transform()

@@ -22,6 +22,57 @@ fn shortened(text: &str, max_chars: usize) -> String {
     }
 }
 
+/// What has the keyboard this frame: the one input of the rule [`reaches_app`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum KeyboardFocus {
+    /// Nothing: every key is the app's.
+    Nothing,
+    /// A plot view (Tab or a click gave it the focus): the arrows move its cursor.
+    View,
+    /// A text field: it takes the keys typed.
+    TextField,
+    /// Another control (a button, a slider, a tab): Space and Enter press it, the arrows
+    /// are its own (a slider's value) or move the focus.
+    Control,
+}
+
+impl KeyboardFocus {
+    fn of(ctx: &egui::Context) -> Self {
+        if ctx.memory(|m| m.focused()).is_none() {
+            Self::Nothing
+        } else if ctx.text_edit_focused() {
+            Self::TextField
+        } else if crate::ui::keyboard::focused_view(ctx).is_some() {
+            Self::View
+        } else {
+            Self::Control
+        }
+    }
+}
+
+/// Whether a key pressed reaches the app's shortcuts: the one rule of who gets a key. The
+/// arrows go to what has the focus first (a view's cursor, a slider) and step the lecture
+/// only while nothing has it; Space and Enter press a focused control (a focused view lets
+/// Space play and pause); a text field keeps every key but F1 and Escape (no single-letter
+/// shortcut fires while typing). The focused view's own keys ([`help::Scope::FocusedView`])
+/// never reach the app: the view reads them.
+fn reaches_app(press: &help::Press, focus: KeyboardFocus) -> bool {
+    use egui::Key;
+    if press.action.scope() != help::Scope::App {
+        return false;
+    }
+    let arrow = matches!(
+        press.key,
+        Key::ArrowLeft | Key::ArrowRight | Key::ArrowUp | Key::ArrowDown
+    );
+    match focus {
+        KeyboardFocus::Nothing => true,
+        KeyboardFocus::View => !arrow,
+        KeyboardFocus::Control => !arrow && !matches!(press.key, Key::Space | Key::Enter),
+        KeyboardFocus::TextField => matches!(press.key, Key::F1 | Key::Escape),
+    }
+}
+
 impl GyrorotorApp {
     /// The frame's logic: exports, keys, the morph, the intents, then time.
     pub(super) fn frame_logic(&mut self, ctx: &egui::Context, frame: &mut eframe::Frame) {
@@ -93,13 +144,14 @@ impl GyrorotorApp {
         refused
     }
 
-    /// The keys pressed this frame, as the keymap ([`help::KEYMAP`]) binds them.
+    /// The keys pressed this frame, as the keymap ([`help::KEYMAP`]) binds them, each where
+    /// [`reaches_app`] lets it (a focused view reads its own keys in its `ui`).
     fn shortcuts(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
-            return;
-        }
-        for action in help::pressed_actions(ctx) {
-            self.perform(action);
+        let focus = KeyboardFocus::of(ctx);
+        for press in help::presses(ctx) {
+            if reaches_app(&press, focus) {
+                self.perform(press.action);
+            }
         }
     }
 
@@ -140,7 +192,8 @@ impl GyrorotorApp {
                     params::apply_preset(preset, &mut self.pending);
                 }
             }
-            Action::Egui => {}
+            // A focused view's keys, read by the view (`reaches_app` keeps them away).
+            Action::Cursor | Action::CursorFar | Action::CursorStart | Action::Egui => {}
         }
     }
 

@@ -1,7 +1,8 @@
 //! The window's layout (eframe's `ui`): the notice line and the controls on top, the
 //! parameters on the left, the lecture bar at the bottom in presentation mode, the views'
-//! tiles in the middle, the help over them. Each panel is drawn by `crate::ui`; what they
-//! ask for is queued as intents or carried out after the frame's drawing.
+//! tiles in the middle, the help over them, the ring round what has the keyboard focus.
+//! Each panel is drawn by `crate::ui`; what they ask for is queued as intents or carried
+//! out after the frame's drawing.
 
 use eframe::egui;
 
@@ -12,7 +13,7 @@ use crate::ui::export::ExportRequest;
 use crate::ui::layout::ViewKind;
 use crate::ui::theme::{self, Palette};
 use crate::ui::views::{BookmarksInput, ViewsInput};
-use crate::ui::{controls, help, params};
+use crate::ui::{controls, help, keyboard, params};
 
 impl GyrorotorApp {
     /// The window, panel by panel, then what the panels asked for.
@@ -45,6 +46,7 @@ impl GyrorotorApp {
             self.step_bookmark(forward);
         }
         help::help_ui(&ctx, &mut self.window.help_open);
+        keyboard::focus_ring(&ctx);
         if copy_link {
             self.copy_link(&ctx);
         }

@@ -3,7 +3,8 @@
 //! sign of Ω², the symmetric cases), with the transition curves on top (folds solid,
 //! pitchforks dashed, located exactly: `sim::transition_curves`), a legend naming the
 //! colours, and the current point: a click or a drag sets both parameters, as their sliders
-//! do; ctrl + scroll (or a box drawn with the right button) zooms into the slider ranges and
+//! do, and so do the arrow keys while the map has the focus (Tab to it, or click it; Shift
+//! for ten steps); ctrl + scroll (or a box drawn with the right button) zooms into the slider ranges and
 //! the atlas is computed again over the part shown, a double click goes back. It never blocks
 //! a frame: the cells and the curves are computed coarse to fine within a
 //! time budget per frame (`sim::AtlasJob`), the old picture kept until the new one is coarse
@@ -19,6 +20,7 @@ use crate::sim::{AtlasAxis, Intent, Sim, TransitionCurve};
 
 use super::field_label;
 use super::frame_budget::FrameBudget;
+use super::keyboard::{self, Step};
 use super::params::{MOTION_FIELDS, slider_range};
 use super::theme::Palette;
 
@@ -424,7 +426,7 @@ impl AtlasView {
             {
                 ui.weak(format!("computing {:.0} %", 100.0 * self.progress()));
             } else {
-                ui.weak("click or drag: set both; ctrl + scroll zooms");
+                ui.weak("click, drag or arrow keys (focused): set both; ctrl + scroll zooms");
             }
         });
         // One axis set to the other's parameter: they swap.
@@ -539,6 +541,11 @@ impl AtlasView {
                 intents.push(Intent::SetParams(p));
             }
         }
+        if let Some(keys) = keyboard::plot_keys(r, super::layout::ViewKind::Atlas)
+            && let Some(p) = keyed_params(params, [x_field, y_field], keys, transform.bounds())
+        {
+            intents.push(Intent::SetParams(p));
+        }
         if r.hovered()
             && let Some(pos) = r.hover_pos()
             && let Some((x, y)) = self.axes()
@@ -563,6 +570,33 @@ impl AtlasView {
             ui.ctx().request_repaint();
         }
     }
+}
+
+/// Where the arrow keys put the point: each parameter moved by a step of the range shown
+/// (a power of ten, [`Step::across`]; Left/Right along x, Up/Down along y), within its
+/// slider range as a click is; `None` where nothing moves.
+fn keyed_params(
+    params: &Params,
+    [x_field, y_field]: [ParamField; 2],
+    keys: super::help::CursorKeys,
+    bounds: &egui_plot::PlotBounds,
+) -> Option<Params> {
+    let along = |field: ParamField, steps: f64, span: f64| {
+        let (lo, hi) = slider_range(field);
+        let value = params.get(field);
+        if steps == 0.0 {
+            value
+        } else {
+            Step::across(span).moved(value, steps).clamp(lo, hi)
+        }
+    };
+    let x = along(x_field, keys.steps_x, bounds.width());
+    let y = along(y_field, keys.steps_y, bounds.height());
+    let p = params
+        .with(x_field, x)
+        .and_then(|p| p.with(y_field, y))
+        .ok()?;
+    (p != *params).then_some(p)
 }
 
 impl super::view::View for AtlasView {

@@ -1,7 +1,8 @@
 //! The bifurcation diagram φ*(p): the equilibria against one parameter over its slider range,
 //! centres solid and saddles dashed, every transition (fold, pitchfork) marked with its value,
 //! and the current value as a cursor: a click or a drag sets the parameter exactly as its
-//! slider does. It follows the other sliders (recomputed when they move).
+//! slider does, and so do the arrow keys while the plot has the focus (Tab to it, or click
+//! it; Shift for ten steps). It follows the other sliders (recomputed when they move).
 
 use eframe::egui::{self, Color32};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text, VLine};
@@ -11,6 +12,7 @@ use crate::physics::{EquilibriumKind, ParamField, Params};
 use crate::sim::{Intent, Sim};
 
 use super::field_label;
+use super::keyboard::{self, Step};
 use super::params::{MOTION_FIELDS, slider_range};
 use super::theme::Palette;
 
@@ -137,7 +139,7 @@ impl BifurcationView {
                 .widget_info(|| super::combo_info("bifurcation parameter"));
             ui.checkbox(&mut self.show_separatrix_energies, "E_sep(p)")
                 .on_hover_text("The separatrix energies against the parameter, under the diagram");
-            ui.weak("click or drag: set it");
+            ui.weak("click, drag or arrow keys (focused): set it");
         });
     }
 
@@ -236,7 +238,9 @@ impl BifurcationView {
         self.interact(&energies.response, energies.transform, &params, intents);
     }
 
-    /// A click or drag sets the parameter at the pointer; hovering names the portrait there.
+    /// A click or drag sets the parameter at the pointer, and the arrow keys (the plot
+    /// focused) move it by a step of the visible range (Left and Down lower it; Shift for
+    /// ten steps) within the diagram's span; hovering names the portrait there.
     fn interact(
         &self,
         r: &egui::Response,
@@ -254,6 +258,19 @@ impl BifurcationView {
                 .x
                 .clamp(range.min, range.max);
             if let Ok(p) = params.with(field, value) {
+                intents.push(Intent::SetParams(p));
+            }
+        }
+        if let Some(keys) = keyboard::plot_keys(r, super::layout::ViewKind::Bifurcation) {
+            let steps = keys.steps_x + keys.steps_y;
+            // Within the diagram's span (the slider's), where a click can set it.
+            let (lo, hi) = slider_range(field);
+            let step = Step::across(transform.bounds().width());
+            let value = step.moved(params.get(field), steps).clamp(lo, hi);
+            if steps != 0.0
+                && let Ok(p) = params.with(field, value)
+                && p != *params
+            {
                 intents.push(Intent::SetParams(p));
             }
         }

@@ -37,8 +37,43 @@ pub enum Action {
     CloseHelp,
     /// The preset of this index (in the order of the preset buttons).
     Preset(usize),
+    /// In a focused view: move its cursor one step (the arrow keys; [`Scope::FocusedView`]).
+    Cursor,
+    /// In a focused view: move its cursor ten steps (Shift and the arrow keys).
+    CursorFar,
+    /// In the focused phase plane: start a trajectory at the crosshair (Enter).
+    CursorStart,
     /// Done by egui itself (listed for the user).
     Egui,
+}
+
+/// Who a key's action is for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Scope {
+    /// The app's shortcuts ([`crate::app`]'s `shortcuts`, read with [`presses`]).
+    App,
+    /// The view that has the keyboard focus (it reads them with [`view_presses`]).
+    FocusedView,
+}
+
+impl Action {
+    /// Who the action is for.
+    pub fn scope(self) -> Scope {
+        match self {
+            Self::Cursor | Self::CursorFar | Self::CursorStart => Scope::FocusedView,
+            _ => Scope::App,
+        }
+    }
+
+    /// Whether the action's keys act only with Shift held (`Some(true)`), only without it
+    /// (`Some(false)`), or either way (`None`).
+    fn shift(self) -> Option<bool> {
+        match self {
+            Self::Cursor => Some(false),
+            Self::CursorFar => Some(true),
+            _ => None,
+        }
+    }
 }
 
 /// One line of the keymap: the keys, as the help writes them, and what they do.
@@ -72,7 +107,7 @@ use egui::Key;
 
 /// Every key of the app, in the order the help lists them: the one table the shortcuts and
 /// the help overlay are made from.
-pub const KEYMAP: [Binding; 21] = [
+pub const KEYMAP: [Binding; 25] = [
     bind(&[Key::Space], "Space", "play / pause", Action::PlayPause),
     bind(
         &[Key::Period],
@@ -144,7 +179,7 @@ pub const KEYMAP: [Binding; 21] = [
     bind(
         &[Key::Escape],
         "Escape",
-        "close this help",
+        "close this help; leave the focused view or control",
         Action::CloseHelp,
     ),
     bind(&[Key::Num1], "1", "preset", Action::Preset(0)),
@@ -153,6 +188,44 @@ pub const KEYMAP: [Binding; 21] = [
     bind(&[Key::Num4], "4", "preset", Action::Preset(3)),
     bind(&[Key::Num5], "5", "preset", Action::Preset(4)),
     bind(&[Key::Num6], "6", "preset", Action::Preset(5)),
+    bind(
+        &[],
+        "Tab / Shift + Tab",
+        "move the keyboard focus to the next / previous control or view (a ring shows it); \
+         Space or Enter presses a focused button",
+        Action::Egui,
+    ),
+    bind(
+        &[
+            Key::ArrowLeft,
+            Key::ArrowRight,
+            Key::ArrowUp,
+            Key::ArrowDown,
+        ],
+        "Left, Right, Up or Down arrow (a view focused)",
+        "move the focused view's cursor one step: the phase plane's crosshair, the \
+         bifurcation diagram's value, the (λ, ψ) point, the atlas' point (as a click there; \
+         the arrows step the lecture only while nothing has focus)",
+        Action::Cursor,
+    ),
+    bind(
+        &[
+            Key::ArrowLeft,
+            Key::ArrowRight,
+            Key::ArrowUp,
+            Key::ArrowDown,
+        ],
+        "Shift + Left, Right, Up or Down arrow",
+        "move the focused view's cursor ten steps",
+        Action::CursorFar,
+    ),
+    bind(
+        &[Key::Enter],
+        "Enter",
+        "the phase plane focused: start a trajectory at the crosshair; in a typed field: take \
+         the value (in \"Start a trajectory at\": start it)",
+        Action::CursorStart,
+    ),
     bind(
         &[],
         "Ctrl + / Ctrl − / Ctrl 0",
@@ -190,15 +263,106 @@ pub fn key_name(action: Action) -> &'static str {
         .map_or("", |k| k.name())
 }
 
-/// The actions of the keys pressed this frame, in the keymap's order.
-pub fn pressed_actions(ctx: &egui::Context) -> Vec<Action> {
+/// One key pressed this frame, as the keymap binds it: what it does and which key it was.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Press {
+    /// What it does.
+    pub action: Action,
+    /// The key (the rule of who gets a key looks at it: an arrow goes to a focused view
+    /// before the lecture).
+    pub key: egui::Key,
+}
+
+/// Every key pressed this frame with what the keymap binds it to, in the order pressed (a
+/// key bound twice, as the arrows are, gives both; Shift picks between [`Action::Cursor`] and
+/// [`Action::CursorFar`]). Who gets each is the app's rule (`app::logic`).
+pub fn presses(ctx: &egui::Context) -> Vec<Press> {
     ctx.input(|i| {
-        KEYMAP
-            .iter()
-            .filter(|b| b.keys.iter().any(|&k| i.key_pressed(k)))
-            .map(|b| b.action)
-            .collect()
+        let mut presses = Vec::new();
+        for event in &i.events {
+            let egui::Event::Key {
+                key,
+                pressed: true,
+                modifiers,
+                ..
+            } = event
+            else {
+                continue;
+            };
+            for b in KEYMAP.iter().filter(|b| b.keys.contains(key)) {
+                if b.action
+                    .shift()
+                    .is_none_or(|shift| shift == modifiers.shift)
+                {
+                    presses.push(Press {
+                        action: b.action,
+                        key: *key,
+                    });
+                }
+            }
+        }
+        presses
     })
+}
+
+/// The actions of the keys pressed this frame, in the order pressed (every scope).
+pub fn pressed_actions(ctx: &egui::Context) -> Vec<Action> {
+    presses(ctx).into_iter().map(|p| p.action).collect()
+}
+
+/// What the keys pressed this frame ask of the focused view: its cursor's moves and
+/// whether Enter was pressed. Only the view that has the focus calls it.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CursorKeys {
+    /// Steps along x (Right positive, Left negative; ten for each with Shift).
+    pub steps_x: f64,
+    /// Steps along y (Up positive, Down negative; ten for each with Shift).
+    pub steps_y: f64,
+    /// Whether Enter asks for a trajectory at the cursor.
+    pub start: bool,
+}
+
+impl CursorKeys {
+    /// Whether the keys ask for anything.
+    pub fn any(&self) -> bool {
+        self.steps_x != 0.0 || self.steps_y != 0.0 || self.start
+    }
+}
+
+/// The focused view's keys pressed this frame ([`Scope::FocusedView`] of the keymap).
+pub fn view_presses(ctx: &egui::Context) -> CursorKeys {
+    let mut keys = CursorKeys::default();
+    for p in presses(ctx) {
+        let steps = match p.action {
+            Action::Cursor => 1.0,
+            Action::CursorFar => 10.0,
+            Action::CursorStart => {
+                keys.start = true;
+                continue;
+            }
+            _ => continue,
+        };
+        match p.key {
+            egui::Key::ArrowRight => keys.steps_x += steps,
+            egui::Key::ArrowLeft => keys.steps_x -= steps,
+            egui::Key::ArrowUp => keys.steps_y += steps,
+            egui::Key::ArrowDown => keys.steps_y -= steps,
+            _ => {}
+        }
+    }
+    keys
+}
+
+/// Whether a typed field of `response` was left with Enter this frame (the value is taken:
+/// egui leaves a one-line field on Enter; Tab or a click elsewhere leave it too). The
+/// keymap's Enter ([`Action::CursorStart`]) says so in the help.
+pub fn text_field_submitted(response: &egui::Response) -> bool {
+    response.lost_focus()
+        && binding(Action::CursorStart).is_some_and(|b| {
+            response
+                .ctx
+                .input(|i| b.keys.iter().any(|&k| i.key_pressed(k)))
+        })
 }
 
 /// The overlay window.
@@ -217,6 +381,7 @@ pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
                 }
             });
             ui.separator();
+            ui.label("Keyboard: Tab to a view (or click it), then the arrows move its cursor; in the phase plane Enter starts a trajectory at the crosshair and Delete removes the selected one. The parameters panel's \"Start a trajectory at\" row starts one at a typed (φ0, φ'0).");
             ui.label("Phase plane: click starts a trajectory there; drag a square (a start) to move it; right-click removes the nearest trajectory; scroll zooms, double-click fits.");
             ui.label("Potential: click releases a new trajectory from rest at that φ.");
             ui.label("Parameters: drag a slider, or type a value and press Enter.");

@@ -1,13 +1,16 @@
 //! The (λ, ψ) map: the astroid |λ|^{2/3} + |ψ|^{2/3} = 1 with its regions named, the line
 //! ψ = 0 of the perfect pitchfork, and the current parameter point, draggable: dragging it
-//! sets ω2 and a (λ ∝ 1/ω2², ψ = λ a ω2²/g), the other parameters held. While another slider
-//! moves, the point leaves a short trace.
+//! sets ω2 and a (λ ∝ 1/ω2², ψ = λ a ω2²/g), the other parameters held; so do the arrow
+//! keys while the map has the focus (Tab to it, or click it): Left/Right move λ, Up/Down ψ,
+//! by a step of the range shown (Shift for ten). While another slider moves, the point
+//! leaves a short trace.
 
 use std::collections::VecDeque;
 
 use eframe::egui::{self, Pos2};
 use egui_plot::{Line, LineStyle, MarkerShape, Plot, PlotPoint, PlotPoints, Points, Text};
 
+use super::keyboard::{self, Step};
 use super::plot_background::ShowWithBackground as _;
 use crate::physics::{Coefficients, ParamField, Params, Regime, astroid_point, omega2_and_a_for};
 use crate::sim::{Intent, Sim};
@@ -84,12 +87,18 @@ impl LambdaPsiView {
         let transform = response.transform;
         self.transform = Some(transform);
         let r = &response.response;
+        let base = *sim.params();
         if let Some(pos) = self.drag_target(ui, r, transform, point) {
             let p = transform.value_from_position(pos);
-            let base = *sim.params();
             if let Some(params) = params_at(&base, p) {
                 intents.push(Intent::SetParams(params));
             }
+        }
+        if let Some(keys) = keyboard::plot_keys(r, super::layout::ViewKind::LambdaPsi)
+            && let Some(target) = keyed_point(point, keys, transform.bounds())
+            && let Some(params) = params_at(&base, target)
+        {
+            intents.push(Intent::SetParams(params));
         }
         if r.hovered()
             && let Some(pos) = r.hover_pos()
@@ -184,6 +193,33 @@ impl LambdaPsiView {
         }
         target
     }
+}
+
+/// Where the arrow keys put the point (λ, ψ): a step of the range shown along each (a power
+/// of ten, [`Step::across`]) within the plotted window, `None` where they ask for no move
+/// or the point is undefined.
+fn keyed_point(
+    point: Option<[f64; 2]>,
+    keys: super::help::CursorKeys,
+    bounds: &egui_plot::PlotBounds,
+) -> Option<PlotPoint> {
+    let [l, s] = point?;
+    if keys.steps_x == 0.0 && keys.steps_y == 0.0 {
+        return None;
+    }
+    let along = |value: f64, steps: f64, span: f64| {
+        if steps == 0.0 {
+            value
+        } else {
+            Step::across(span).moved(value, steps)
+        }
+    };
+    // Within the plotted window, where a click can put it.
+    let [l, s] = shown([
+        along(l, keys.steps_x, bounds.width()),
+        along(s, keys.steps_y, bounds.height()),
+    ]);
+    Some(PlotPoint::new(l, s))
 }
 
 /// The parameters that put the point at `p` = (λ, ψ): `base` with the ω2 and a that reach it

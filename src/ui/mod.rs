@@ -10,6 +10,7 @@ pub mod drive;
 pub mod export;
 pub mod frame_budget;
 pub mod help;
+pub mod keyboard;
 pub mod lambda_psi;
 pub mod layout;
 pub mod params;
@@ -24,6 +25,7 @@ pub mod scene_view;
 pub mod support_editor;
 pub mod theme;
 pub mod time_series;
+pub mod typed_start;
 pub mod view;
 pub mod views;
 

@@ -1,7 +1,8 @@
 //! The parameter panel on the left: a slider per parameter with its unit (each also typed,
 //! out-of-range values clamped and unreadable ones refused with the reason), the support's
 //! row and the speed programme's row under ω2 ([`super::support_editor`], [`super::drive`]),
-//! the presets of both, and the read-out under them: k_g, k_c, k_a, Ω², λ, ψ, the astroid
+//! the presets of both, a trajectory started at a typed state ([`super::typed_start`]),
+//! and the read-out under them: k_g, k_c, k_a, Ω², λ, ψ, the astroid
 //! and the equilibria (with a free support, the reduced system's). Also the sliders' ranges
 //! ([`slider_range`], [`MOTION_FIELDS`]) that the other views sweep.
 
@@ -26,6 +27,8 @@ pub struct ParamEditors {
     support: super::support_editor::SupportEditor,
     /// The speed programme's row.
     drive: super::drive::DriveEditor,
+    /// "Start a trajectory at" (a typed state).
+    start: super::typed_start::StartEditor,
 }
 
 impl ParamEditors {
@@ -120,6 +123,8 @@ pub fn params_ui(
             }
         }
     });
+    ui.add_space(4.0);
+    super::typed_start::start_row_ui(ui, sim, &mut editor.start, intents);
     ui.separator();
     match sim.free_mode() {
         Some(free) => super::support_editor::reduced_readout_ui(ui, free),

@@ -1,14 +1,19 @@
 //! The phase plane (φ, φ'): exact energy contours, separatrices, equilibria, an optional
 //! direction field, and the user's trajectories. Click starts a trajectory, drag moves an
-//! initial condition, right-click removes the nearest trajectory.
+//! initial condition, right-click removes the nearest trajectory. From the keyboard (Tab to
+//! the plot, or click it): the arrow keys move a crosshair, Enter starts a trajectory there
+//! (Delete, the app's key, removes the selected one; Escape leaves).
 //!
 //! [`PhasePlaneView::ui`] sets up the plot, [`draw`] fills it, [`PhasePlaneView::interact`]
-//! turns the pointer into intents (the drag state machine lives there), and the status line
-//! names the state under the cursor.
+//! turns the pointer into intents (the drag state machine lives there),
+//! [`PhasePlaneView::keyboard`] the keys, and the status line names the state under the
+//! cursor (or the crosshair).
 
 use eframe::egui::{self, Color32, Pos2};
 use egui_plot::{Arrows, MarkerShape, Plot, PlotBounds, PlotPoint, PlotTransform, PlotUi, Points};
 
+use super::help::CursorKeys;
+use super::keyboard::{self, Step};
 use super::plot_background::ShowWithBackground as _;
 use super::plot_cache::StaticLines;
 use super::plot_items::{self, Names};
@@ -57,6 +62,10 @@ pub struct PhasePlaneView {
     manual_bounds: bool,
     /// The last frame's transform (screen ↔ plot); `None` where not shown.
     transform: Option<PlotTransform>,
+    /// The keyboard's crosshair (φ as drawn, φ'), shown while the plot has the focus.
+    cursor: Option<[f64; 2]>,
+    /// Whether the plot had the keyboard focus in the last frame.
+    focused: bool,
 }
 
 impl PhasePlaneView {
@@ -68,6 +77,14 @@ impl PhasePlaneView {
     /// Marks the view as not shown this frame.
     pub fn hidden(&mut self) {
         self.transform = None;
+        self.focused = false;
+    }
+
+    /// The keyboard's crosshair (φ as drawn, φ'), where the plot has the focus.
+    pub fn cursor(&self) -> Option<State> {
+        self.cursor
+            .filter(|_| self.focused)
+            .map(|[x, y]| State::new(x, y))
     }
 
     /// The plot with its status line; pushes what a click or drag asks for.
@@ -91,11 +108,16 @@ impl PhasePlaneView {
             .height((ui.available_height() - status_height).max(120.0))
             .show_crosshair(false);
         let fitted = (!self.manual_bounds).then(|| fitted_bounds(sim, view.unwrapped));
+        let crosshair = self.cursor.filter(|_| self.focused);
+        let crosshair_color = ui.visuals().strong_text_color();
         let response = plot.show_with_background(ui, |plot_ui| {
             if let Some(bounds) = fitted {
                 plot_ui.set_plot_bounds(bounds);
             }
             draw(plot_ui, sim, view, hover_t_s, palette);
+            if let Some(c) = crosshair {
+                crosshair_plot(plot_ui, c, crosshair_color);
+            }
         });
         let transform = response.transform;
         self.transform = Some(transform);
@@ -104,9 +126,17 @@ impl PhasePlaneView {
             unwrapped: view.unwrapped,
         };
         self.interact(ui, &response.response, &mapping, sim, intents);
-        let mut text = match response.response.hover_pos() {
-            Some(pos) => hover_text(sim, mapping.to_state(pos)),
-            None => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit".to_owned(),
+        let keys = keyboard::plot_keys(&response.response, super::layout::ViewKind::PhasePlane);
+        self.focused = keys.is_some();
+        if let Some(keys) = keys
+            && self.keyboard(keys, transform.bounds(), intents)
+        {
+            ui.ctx().request_repaint();
+        }
+        let mut text = match (self.cursor(), response.response.hover_pos()) {
+            (Some(c), _) => cursor_text(sim, c, transform.bounds()),
+            (None, Some(pos)) => hover_text(sim, mapping.to_state(pos)),
+            (None, None) => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit · Tab: keyboard crosshair".to_owned(),
         };
         // Under a programme, which portrait it is (the model's note; a free support's is in
         // the reduced read-out instead).
@@ -171,9 +201,12 @@ impl PhasePlaneView {
         if r.clicked()
             && let Some(pos) = r.interact_pointer_pos()
         {
+            let at = mapping.to_state(pos);
+            // The keyboard's crosshair goes on from the click.
+            self.cursor = Some([at.phi_rad, at.dphi_rad_per_s]);
             match nearest_initial(pos) {
                 Some(i) => intents.push(Intent::Select(i)),
-                None => intents.push(Intent::AddTrajectory(mapping.to_state(pos))),
+                None => intents.push(Intent::AddTrajectory(at)),
             }
         }
         // Right-click, or a long press on a touch screen, removes the nearest trajectory.
@@ -198,6 +231,72 @@ impl PhasePlaneView {
             }
         }
     }
+}
+
+impl PhasePlaneView {
+    /// The keys of the focused plot: the arrows move the crosshair by a step of the visible
+    /// range (a power of ten, [`Step::across`]; Shift ten steps), kept inside it; Enter
+    /// starts a trajectory at the crosshair. A crosshair not yet placed, or outside the range
+    /// shown, starts in its middle. Returns whether the crosshair moved.
+    fn keyboard(
+        &mut self,
+        keys: CursorKeys,
+        bounds: &PlotBounds,
+        intents: &mut Vec<Intent>,
+    ) -> bool {
+        let (min, max) = (bounds.min(), bounds.max());
+        let steps = [Step::across(max[0] - min[0]), Step::across(max[1] - min[1])];
+        let inside = |c: &[f64; 2]| (0..2).all(|k| (min[k]..=max[k]).contains(&c[k]));
+        let before = self.cursor.filter(inside);
+        let mut c =
+            before.unwrap_or_else(|| [0, 1].map(|k| steps[k].moved(0.5 * (min[k] + max[k]), 0.0)));
+        for (k, n) in [(0, keys.steps_x), (1, keys.steps_y)] {
+            if n != 0.0 {
+                c[k] = steps[k].moved(c[k], n).clamp(min[k], max[k]);
+            }
+        }
+        if keys.start {
+            intents.push(Intent::AddTrajectory(State::new(c[0], c[1])));
+        }
+        self.cursor = Some(c);
+        before != Some(c)
+    }
+}
+
+/// The crosshair: a vertical and a horizontal line through it and a ring at it.
+fn crosshair_plot(plot_ui: &mut PlotUi<'_>, [x, y]: [f64; 2], color: Color32) {
+    plot_ui.vline(
+        egui_plot::VLine::new("crosshair", x)
+            .color(color)
+            .width(1.0),
+    );
+    plot_ui.hline(
+        egui_plot::HLine::new("crosshair", y)
+            .color(color)
+            .width(1.0),
+    );
+    plot_ui.points(
+        Points::new("crosshair", vec![[x, y]])
+            .shape(MarkerShape::Circle)
+            .filled(false)
+            .radius(6.0)
+            .color(color),
+    );
+}
+
+/// The status line while the plot has the focus: the crosshair's coordinates (to its step's
+/// decimals), the state there, and the keys.
+fn cursor_text(sim: &Sim, c: State, bounds: &PlotBounds) -> String {
+    let (phi, dphi) = phase_plane::angle_names(sim);
+    let dx = Step::across(bounds.width()).decimals();
+    let dy = Step::across(bounds.height()).decimals();
+    format!(
+        "Crosshair {phi} = {:.dx$} rad, {dphi} = {:.dy$} rad/s ({}) · arrows move it, Shift ×10 · \
+         Enter: start a trajectory here · Delete: remove the selected · Escape: leave",
+        c.phi_rad,
+        c.dphi_rad_per_s,
+        hover_text(sim, c)
+    )
 }
 
 /// Screen ↔ state for the plot as drawn (φ wrapped into one turn unless unwrapped).

@@ -3,6 +3,7 @@
 #![allow(dead_code)] // each test binary uses a part of it
 
 pub mod cli;
+pub mod keys;
 pub mod orbits;
 pub mod params;
 
