@@ -97,26 +97,32 @@ fn a_typed_start_begins_at_the_typed_state_to_the_last_bit_in_every_motion() {
             "{motion}: one start, one trajectory"
         );
         let t = &sim.trajectories()[0];
-        for (got, want) in [
-            (t.initial.phi_rad, expected.phi_rad),
-            (t.initial.dphi_rad_per_s, expected.dphi_rad_per_s),
-            // Paused, it stands where it starts (φ0 within one turn: no turn counted off).
-            (t.state().phi_rad, expected.phi_rad),
-            (t.state().dphi_rad_per_s, expected.dphi_rad_per_s),
-        ] {
+        let bits = |got: f64, want: f64| {
             assert_eq!(got.to_bits(), want.to_bits(), "{motion}: {got} vs {want}");
-        }
+        };
+        bits(t.initial.phi_rad, expected.phi_rad);
+        bits(t.initial.dphi_rad_per_s, expected.dphi_rad_per_s);
         match motion {
-            "programmed ω2(t)" => assert!(t.drive().is_some(), "it runs the programme"),
             "free support" => {
+                // The two-degree-of-freedom trajectory starts there, exactly, at φ2 = 0.
                 let free = t.free().unwrap();
-                assert_eq!(free.initial.phi1_rad.to_bits(), expected.phi_rad.to_bits());
-                assert_eq!(
-                    free.initial.dphi1_rad_per_s.to_bits(),
-                    expected.dphi_rad_per_s.to_bits()
-                );
+                bits(free.initial.phi1_rad, expected.phi_rad);
+                bits(free.initial.dphi1_rad_per_s, expected.dphi_rad_per_s);
+                // The disc's state it shows at t = 0 is read back from the momenta it steps
+                // (a few units in the last place off φ1').
+                let shown = t.state();
+                bits(shown.phi_rad, expected.phi_rad);
+                let off = shown.dphi_rad_per_s - expected.dphi_rad_per_s;
+                assert!(off.abs() <= 1e-14 * expected.dphi_rad_per_s.abs(), "{off}");
             }
-            _ => assert!(t.drive().is_none() && t.free().is_none()),
+            _ => {
+                // Paused, it stands where it starts (φ0 within one turn: no turn counted).
+                bits(t.state().phi_rad, expected.phi_rad);
+                bits(t.state().dphi_rad_per_s, expected.dphi_rad_per_s);
+                let programmed = motion == "programmed ω2(t)";
+                assert_eq!(t.drive().is_some(), programmed, "{motion}");
+                assert!(t.free().is_none());
+            }
         }
         // The panel says where it started, every digit of the f64 (it reads back the same).
         let said = format!(
