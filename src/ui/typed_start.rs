@@ -58,31 +58,40 @@ pub fn start_row_ui(
     let labels = field_labels(sim);
     ui.label("Start a trajectory at");
     let mut submitted = false;
-    ui.horizontal_wrapped(|ui| {
-        for (label, field, text, hint) in [
-            (&labels[0], PHI0, &mut editor.phi, "0.5"),
-            (&labels[1], DPHI0, &mut editor.dphi, "0"),
-        ] {
-            let name = ui.label(label.as_str());
-            let edit = ui
-                .add(
-                    egui::TextEdit::singleline(text)
-                        .hint_text(hint)
-                        .desired_width(70.0)
-                        .id_salt(("start_field", label.as_str())),
-                )
-                .labelled_by(name.id)
-                .on_hover_text(format!(
-                    "Type a number ({}); Enter starts the trajectory",
-                    field.allowed()
-                ));
-            submitted |= help::text_field_submitted(&edit);
-        }
-        submitted |= ui
-            .button("start")
-            .on_hover_text("Start a trajectory at the typed state")
-            .clicked();
-    });
+    // A grid: each label beside its field (not wrapped apart in a narrow panel).
+    egui::Grid::new("typed_start")
+        .num_columns(3)
+        .show(ui, |ui| {
+            for (row, (label, field, text, hint)) in [
+                (&labels[0], PHI0, &mut editor.phi, "0.5"),
+                (&labels[1], DPHI0, &mut editor.dphi, "0"),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let name = ui.label(label.as_str());
+                let edit = ui
+                    .add(
+                        egui::TextEdit::singleline(text)
+                            .hint_text(hint)
+                            .desired_width(70.0)
+                            .id_salt(("start_field", row)),
+                    )
+                    .labelled_by(name.id)
+                    .on_hover_text(format!(
+                        "Type a number ({}); Enter starts the trajectory",
+                        field.allowed()
+                    ));
+                submitted |= help::text_field_submitted(&edit);
+                if row == 1 {
+                    submitted |= ui
+                        .button("start")
+                        .on_hover_text("Start a trajectory at the typed state")
+                        .clicked();
+                }
+                ui.end_row();
+            }
+        });
     if submitted {
         editor.message = Some(parse_start(&labels, &editor.phi, &editor.dphi).map(|s| {
             intents.push(Intent::AddTrajectory(s));
