@@ -488,3 +488,48 @@ fn tab_reaches_every_plot_and_every_stop_is_drawn_where_its_ring_goes() {
     h.run_steps(2);
     assert_eq!(h.ctx.memory(|m| m.focused()), Some(stops[0]));
 }
+
+/// Whether the last frame drew a vertical line across the phase plane at φ = `phi_rad`
+/// (a path of two points, both at its x on screen) in `color`.
+fn vertical_line_drawn(h: &Harness<'_, GyrorotorApp>, phi_rad: f64, color: egui::Color32) -> bool {
+    let transform = h.state().phase_plane_transform().unwrap();
+    let x = transform
+        .position_from_point(&egui_plot::PlotPoint::new(phi_rad, 0.0))
+        .x;
+    fn any(shape: &egui::Shape, f: &dyn Fn(&egui::epaint::PathShape) -> bool) -> bool {
+        match shape {
+            egui::Shape::Vec(shapes) => shapes.iter().any(|s| any(s, f)),
+            egui::Shape::Path(p) => f(p),
+            _ => false,
+        }
+    }
+    let frame = *transform.frame();
+    let is_it = |p: &egui::epaint::PathShape| {
+        p.points.len() == 2
+            && p.points.iter().all(|q| (q.x - x).abs() < 0.5)
+            && (p.points[0].y - p.points[1].y).abs() >= 0.9 * frame.height()
+            && p.stroke.color == egui::epaint::ColorMode::Solid(color)
+    };
+    h.output().shapes.iter().any(|c| any(&c.shape, &is_it))
+}
+
+#[test]
+fn the_crosshair_is_drawn_while_the_plot_has_the_focus() {
+    let mut h = harness(empty());
+    let color = h.ctx.global_style().visuals.strong_text_color();
+    tab_to(&mut h, ViewKind::PhasePlane);
+    press(&mut h, Modifiers::NONE, Key::ArrowRight);
+    let c = h.state().phase_plane_cursor().unwrap();
+    assert!(
+        vertical_line_drawn(&h, c.phi_rad, color),
+        "the crosshair at {c:?}"
+    );
+    // The check itself: no such line a step away.
+    assert!(!vertical_line_drawn(&h, c.phi_rad + 0.5, color));
+    press(&mut h, Modifiers::NONE, Key::Escape);
+    h.run_steps(1);
+    assert!(
+        !vertical_line_drawn(&h, c.phi_rad, color),
+        "gone with the focus"
+    );
+}

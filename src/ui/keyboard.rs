@@ -54,11 +54,6 @@ impl Step {
             ((value / scale).round() + steps) * scale
         }
     }
-
-    /// The decimals that show a value on the step's grid (0 for steps of 1 and more).
-    pub fn decimals(self) -> usize {
-        usize::try_from(-self.exponent).unwrap_or(0)
-    }
 }
 
 /// The focused view: its plot's widget id and its kind, kept in egui's memory.
@@ -178,7 +173,5 @@ mod tests {
         assert_eq!(tenth.moved(-0.3, -10.0), -1.3);
         assert_eq!(Step { exponent: 0 }.moved(40.0, 1.0), 41.0);
         assert_eq!(Step { exponent: 1 }.moved(40.0, -10.0), -60.0);
-        assert_eq!(tenth.decimals(), 1);
-        assert_eq!(Step { exponent: 2 }.decimals(), 0);
     }
 }

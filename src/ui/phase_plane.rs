@@ -64,7 +64,7 @@ pub struct PhasePlaneView {
     transform: Option<PlotTransform>,
     /// The keyboard's crosshair (φ as drawn, φ'), shown while the plot has the focus.
     cursor: Option<[f64; 2]>,
-    /// Whether the plot had the keyboard focus in the last frame.
+    /// Whether the plot had the keyboard focus when last drawn.
     focused: bool,
 }
 
@@ -76,14 +76,14 @@ impl PhasePlaneView {
 
     /// Marks the view as not shown this frame.
     pub fn hidden(&mut self) {
+        // (`focused` stays: the next `ui` draws the crosshair by the last frame's focus.)
         self.transform = None;
-        self.focused = false;
     }
 
-    /// The keyboard's crosshair (φ as drawn, φ'), where the plot has the focus.
+    /// The keyboard's crosshair (φ as drawn, φ'), where the plot is shown and has the focus.
     pub fn cursor(&self) -> Option<State> {
         self.cursor
-            .filter(|_| self.focused)
+            .filter(|_| self.focused && self.transform.is_some())
             .map(|[x, y]| State::new(x, y))
     }
 
@@ -134,7 +134,10 @@ impl PhasePlaneView {
             ui.ctx().request_repaint();
         }
         let mut text = match (self.cursor(), response.response.hover_pos()) {
-            (Some(c), _) => cursor_text(sim, c, transform.bounds()),
+            (Some(c), _) => format!(
+                "Crosshair {} · Enter: start a trajectory here",
+                hover_text(sim, c)
+            ),
             (None, Some(pos)) => hover_text(sim, mapping.to_state(pos)),
             (None, None) => "Click: start a trajectory · drag its start: move it · right-click: remove · double-click: fit · Tab: keyboard crosshair".to_owned(),
         };
@@ -263,7 +266,8 @@ impl PhasePlaneView {
     }
 }
 
-/// The crosshair: a vertical and a horizontal line through it and a ring at it.
+/// The crosshair: a vertical and a horizontal line through it (no marker of its own: the
+/// circles and crosses are the centres and saddles).
 fn crosshair_plot(plot_ui: &mut PlotUi<'_>, [x, y]: [f64; 2], color: Color32) {
     plot_ui.vline(
         egui_plot::VLine::new("crosshair", x)
@@ -275,28 +279,6 @@ fn crosshair_plot(plot_ui: &mut PlotUi<'_>, [x, y]: [f64; 2], color: Color32) {
             .color(color)
             .width(1.0),
     );
-    plot_ui.points(
-        Points::new("crosshair", vec![[x, y]])
-            .shape(MarkerShape::Circle)
-            .filled(false)
-            .radius(6.0)
-            .color(color),
-    );
-}
-
-/// The status line while the plot has the focus: the crosshair's coordinates (to its step's
-/// decimals), the state there, and the keys.
-fn cursor_text(sim: &Sim, c: State, bounds: &PlotBounds) -> String {
-    let (phi, dphi) = phase_plane::angle_names(sim);
-    let dx = Step::across(bounds.width()).decimals();
-    let dy = Step::across(bounds.height()).decimals();
-    format!(
-        "Crosshair {phi} = {:.dx$} rad, {dphi} = {:.dy$} rad/s ({}) · arrows move it, Shift ×10 · \
-         Enter: start a trajectory here · Delete: remove the selected · Escape: leave",
-        c.phi_rad,
-        c.dphi_rad_per_s,
-        hover_text(sim, c)
-    )
 }
 
 /// Screen ↔ state for the plot as drawn (φ wrapped into one turn unless unwrapped).
