@@ -446,6 +446,13 @@ fn tab_reaches_every_plot_and_every_stop_is_drawn_where_its_ring_goes() {
     });
     let mut stops: Vec<egui::Id> = Vec::new();
     let mut views = Vec::new();
+    // The typed start's fields and button among the stops.
+    let start_row = [
+        (Some(egui::accesskit::Role::TextInput), "φ(0) [rad]"),
+        (Some(egui::accesskit::Role::TextInput), "φ'(0) [rad/s]"),
+        (None, "start"),
+    ];
+    let mut start_reached = [false; 3];
     for _ in 0..MAX_TABS {
         h.key_press(Key::Tab);
         h.run_steps(1);
@@ -466,7 +473,15 @@ fn tab_reaches_every_plot_and_every_stop_is_drawn_where_its_ring_goes() {
         if let Some(v) = focused_view(&h.ctx) {
             views.push(v);
         }
+        for (reached, (role, label)) in start_reached.iter_mut().zip(start_row) {
+            let node = match role {
+                Some(role) => h.query_by_role_and_label(role, label),
+                None => h.query_by_label(label),
+            };
+            *reached |= node.is_some_and(|n| n.is_focused());
+        }
     }
+    assert_eq!(start_reached, [true; 3], "{start_row:?}");
     assert!(
         stops.len() > 30,
         "the controls, the parameters, the views: {}",
