@@ -548,3 +548,23 @@ fn the_crosshair_is_drawn_while_the_plot_has_the_focus() {
         "gone with the focus"
     );
 }
+
+#[test]
+fn space_on_a_focused_control_is_the_control_s_and_letters_still_act() {
+    let mut h = harness(Settings::default());
+    assert!(!h.state().sim().is_running());
+    assert!(!h.state().view().phase_plane.direction_field);
+    h.get_by_label("direction field").focus();
+    h.run_steps(1);
+    // Space ticks the focused checkbox (egui's) and does not play as well.
+    press(&mut h, Modifiers::NONE, Key::Space);
+    assert!(h.state().view().phase_plane.direction_field, "ticked");
+    assert!(!h.state().sim().is_running(), "Space was the checkbox's");
+    assert!(
+        h.ctx.memory(|m| m.focused()).is_some(),
+        "it keeps the focus"
+    );
+    // A letter is the app's even so.
+    press(&mut h, Modifiers::NONE, Key::U);
+    assert!(h.state().view().phase_plane.unwrapped);
+}

@@ -322,13 +322,6 @@ pub struct CursorKeys {
     pub start: bool,
 }
 
-impl CursorKeys {
-    /// Whether the keys ask for anything.
-    pub fn any(&self) -> bool {
-        self.steps_x != 0.0 || self.steps_y != 0.0 || self.start
-    }
-}
-
 /// The focused view's keys pressed this frame ([`Scope::FocusedView`] of the keymap).
 pub fn view_presses(ctx: &egui::Context) -> CursorKeys {
     let mut keys = CursorKeys::default();
