@@ -1,5 +1,7 @@
 //! The WebAssembly front end: starts the same app on the page's canvas, restores the state
-//! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
+//! from the address (`?preset=…&e=…&ic=…`, a lecture in `#lecture=…` or `?lecture=…`) and
+//! keeps the address in step with the state (the lecture in the fragment, which no server
+//! receives),
 //! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`, `export()`; see the
 //! README), saves exports as downloads and opens lecture files (picked or dropped), draws the
 //! canvas at the device's pixels with the layout in CSS pixels ([`fit_canvas`]), and replaces
@@ -81,8 +83,11 @@ struct WebApp {
     /// [`SOFTWARE_RATIO_ATTRIBUTE`]).
     software: bool,
     frames: u64,
-    /// The query string last written to the address bar, and when [egui time, s].
+    /// The address (`?query#fragment`) last written to the address bar, and when [egui
+    /// time, s].
     written_query: Option<String>,
+    /// Whether the page may rewrite its address (not in a sandboxed iframe).
+    address_writable: bool,
     written_at_s: f64,
     /// When this frame's `logic` began [ms, `performance.now()`].
     frame_start_ms: Option<f64>,
@@ -96,9 +101,17 @@ fn now_ms() -> Option<f64> {
 }
 
 impl WebApp {
-    /// Keeps the address bar in step with the state, without reloading or adding history.
-    fn sync_address(&mut self, ctx: &egui::Context, query: &str) {
-        if self.written_query.as_deref() == Some(query) {
+    /// Keeps the address bar in step with the state (`?query`) and the lecture being given
+    /// (`#fragment`), without reloading or adding history. An embedded page's address is
+    /// nobody's to read and stays as it was opened (with its `embed=1`); where the browser
+    /// refuses the rewrite for good (a sandboxed iframe's opaque origin: `SecurityError`),
+    /// it is not tried again.
+    fn sync_address(&mut self, ctx: &egui::Context, query: &str, fragment: &str) {
+        if self.app.embedded() || !self.address_writable {
+            return;
+        }
+        let address = crate::app::address_url("", query, fragment);
+        if self.written_query.as_deref() == Some(address.as_str()) {
             return;
         }
         let now_s = ctx.input(|i| i.time);
@@ -111,22 +124,29 @@ impl WebApp {
             return;
         };
         let path = window.location().pathname().unwrap_or_default();
-        let url = if query.is_empty() {
-            path
-        } else {
-            format!("{path}?{query}")
-        };
+        let url = format!("{path}{address}");
         if let Ok(history) = window.history() {
-            // Failure (a browser's rate limit) leaves the old address; the next change retries.
-            if history
-                .replace_state_with_url(&JsValue::NULL, "", Some(&url))
-                .is_ok()
-            {
-                self.written_query = Some(query.to_owned());
-                self.written_at_s = now_s;
+            match history.replace_state_with_url(&JsValue::NULL, "", Some(&url)) {
+                Ok(()) => {
+                    self.written_query = Some(address);
+                    self.written_at_s = now_s;
+                }
+                // For good: the document may not change its address.
+                Err(e) if is_security_error(&e) => self.address_writable = false,
+                // A browser's rate limit leaves the old address; the next change retries.
+                Err(_) => {}
             }
         }
     }
+}
+
+/// Whether `e` is a `DOMException` named `SecurityError` (what a sandboxed iframe's opaque
+/// origin gets from `history.replaceState` and `localStorage`).
+fn is_security_error(e: &JsValue) -> bool {
+    js_sys::Reflect::get(e, &"name".into())
+        .ok()
+        .and_then(|name| name.as_string())
+        .is_some_and(|name| name == "SecurityError")
 }
 
 impl eframe::App for WebApp {
@@ -207,7 +227,7 @@ impl eframe::App for WebApp {
             let shared = self.shared.borrow();
             ScriptState::of(&mut self.app, self.frames, &shared.warnings)
         };
-        self.sync_address(&ctx, &state.link);
+        self.sync_address(&ctx, &state.link, &state.fragment);
         let mut shared = self.shared.borrow_mut();
         shared.state = Some(state);
         shared.layout = self.app.layout();
@@ -577,11 +597,11 @@ pub fn start() {
         };
         let location = window.location();
         let query = location.search().unwrap_or_default();
-        let base = format!(
-            "{}{}",
-            location.origin().unwrap_or_default(),
-            location.pathname().unwrap_or_default()
-        );
+        let fragment = location.hash().unwrap_or_default();
+        // From the whole address, not `origin` + `pathname`: a sandboxed iframe's origin is
+        // opaque ("null"), its address is still where it was loaded from.
+        let href = location.href().unwrap_or_default();
+        let base = href.split(['?', '#']).next().unwrap_or_default().to_owned();
         let shared: SharedRef = Rc::default();
         if let Err(e) = install_api(&window, &shared) {
             show_failure(&format!(
@@ -602,8 +622,11 @@ pub fn start() {
                 web_options(),
                 Box::new(move |cc| {
                     let stored = cc.storage.and_then(|s| s.get_string(SETTINGS_KEY));
-                    let (mut app, warnings) =
-                        GyrorotorApp::from_storage_and_query(stored.as_deref(), &query);
+                    let (mut app, warnings) = GyrorotorApp::from_storage_and_address(
+                        stored.as_deref(),
+                        &query,
+                        &fragment,
+                    );
                     let lecture = cc.storage.and_then(|s| s.get_string(LECTURE_KEY));
                     app.restore_lecture(lecture.as_deref());
                     app.attach(cc);
@@ -626,6 +649,7 @@ pub fn start() {
                         software,
                         frames: 0,
                         written_query: None,
+                        address_writable: true,
                         written_at_s: f64::NEG_INFINITY,
                         frame_start_ms: None,
                         exports: Vec::new(),

@@ -125,7 +125,7 @@ fn pause_and_step_are_deterministic() {
         "paused: time stands still"
     );
     for _ in 0..3 {
-        h.key_press(egui::Key::Period);
+        h.key_press(egui::Key::S);
         h.run_steps(1);
     }
     let app_states: Vec<State> = h

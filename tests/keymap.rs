@@ -6,7 +6,7 @@
 use eframe::egui;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
-use gyrorotor::app::{GyrorotorApp, Settings};
+use gyrorotor::app::{Blank, GyrorotorApp, Settings};
 use gyrorotor::physics::Preset;
 use gyrorotor::sim::Intent;
 use gyrorotor::ui::help::{Action, KEYMAP, binding_text};
@@ -31,9 +31,16 @@ fn the_help_lists_every_binding_of_the_keymap() {
         h.get_by_label(b.label);
         h.get_by_label(&binding_text(&b));
     }
-    for key in ["PageDown, Right or Down arrow", "PageUp, Left or Up arrow"] {
+    for key in [
+        "PageDown, Right or Down arrow",
+        "PageUp, Left or Up arrow",
+        "B or .",
+        "S",
+    ] {
         h.get_by_label(key);
     }
+    // The rule for the arrows is said.
+    h.get_by_label_contains("the arrow keys only while no view or control has keyboard focus");
     // Every preset has its key.
     let presets = KEYMAP
         .iter()
@@ -90,6 +97,19 @@ fn each_key_of_the_keymap_does_what_the_help_says() {
                     assert_eq!(sim.is_running(), before_running, "{label}");
                     assert_eq!(*view, before_view, "{label}");
                 }
+                Action::Blank => {
+                    assert_eq!(h.state().blank(), Some(Blank::Theme), "{label}");
+                    // The same key brings the views back.
+                    h.key_press(key);
+                    h.run_steps(2);
+                    assert_eq!(h.state().blank(), None, "{label}");
+                }
+                Action::BlankWhite => {
+                    assert_eq!(h.state().blank(), Some(Blank::White), "{label}");
+                    h.key_press(key);
+                    h.run_steps(2);
+                    assert_eq!(h.state().blank(), None, "{label}");
+                }
                 Action::ToggleHelp => {
                     h.get_by_label(KEYMAP[0].what);
                 }
@@ -100,12 +120,14 @@ fn each_key_of_the_keymap_does_what_the_help_says() {
     }
 }
 
-/// Whether the help's `label` names `key`: one of its words is the key's name ("PageDown",
-/// "Right" for the right arrow) or its symbol (".", "?").
+/// Whether the help's `label` names `key`: one of its words (a list's comma aside) is the
+/// key's name ("PageDown", "Right" for the right arrow) or its symbol (".", "?", ",").
 fn names_key(label: &str, key: egui::Key) -> bool {
-    label
-        .split([' ', ','])
-        .any(|word| word == key.name() || word == key.symbol_or_name())
+    label.split(' ').any(|word| {
+        [word, word.strip_suffix(',').unwrap_or(word)]
+            .iter()
+            .any(|&w| w == key.name() || w == key.symbol_or_name())
+    })
 }
 
 #[test]
@@ -114,6 +136,8 @@ fn every_key_the_keymap_handles_is_named_in_the_help() {
     assert!(names_key("PageUp, Left or Up arrow", egui::Key::ArrowLeft));
     assert!(!names_key("PageUp, Left or Up arrow", egui::Key::ArrowDown));
     assert!(!names_key("PageUp", egui::Key::Home));
+    assert!(names_key("W or ,", egui::Key::Comma));
+    assert!(!names_key("PageUp, Left", egui::Key::Comma));
     let mut h = harness();
     h.key_press(egui::Key::F1);
     h.run_steps(2);

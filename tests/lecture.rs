@@ -102,9 +102,20 @@ fn a_lecture_reads_back_identically_from_its_file_and_from_its_link() {
             );
         }
     }
+    // The built-in lecture is written by its name; a copy of it in full.
+    assert_eq!(Lecture::paper().to_link_value(), "paper");
+    let copy = Lecture {
+        title: "The paper, a copy".to_owned(),
+        ..Lecture::paper()
+    };
     println!(
-        "the built-in lecture's link value: {} bytes",
-        Lecture::paper().to_link_value().len()
+        "a copy of the built-in lecture's link value: {} bytes",
+        copy.to_link_value().len()
+    );
+    assert!(copy.to_link_value().len() > 500);
+    assert_eq!(
+        Lecture::from_link_value(&copy.to_link_value()).unwrap(),
+        copy
     );
     assert_eq!(Lecture::from_link_value("paper").unwrap(), Lecture::paper());
 }
@@ -297,4 +308,283 @@ fn a_lecture_link_with_state_keys_says_the_lecture_won() {
     let (_, warnings) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper&fbclid=x");
     assert_eq!(warnings.len(), 1, "{}", warnings.joined());
     assert!(warnings.joined().contains("unknown key"));
+}
+
+// Issue 20, item 6: lectures as lectures.
+
+/// The rectangle of the button labelled `label` [points].
+fn button_rect(h: &Harness<'_, GyrorotorApp>, label: &str) -> egui::Rect {
+    h.get_by_label(label).rect()
+}
+
+#[test]
+fn a_lecture_link_shows_its_bar_without_presentation_mode() {
+    let (app, warnings) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper");
+    assert!(warnings.is_empty(), "{}", warnings.joined());
+    let mut h = harness(app);
+    settle(&mut h);
+    assert!(!h.state().view().presentation, "not in presentation mode");
+    assert!(h.state().lecture_active());
+    // The title, the current caption, the position and the two steps.
+    h.get_by_label("The paper in ten states");
+    h.get_by_label_contains("Heavy pendulum: Slow support");
+    h.get_by_label("1 / 10");
+    for label in ["< previous", "next >"] {
+        let r = button_rect(&h, label);
+        assert!(
+            r.width() >= 24.0 && r.height() >= 24.0,
+            "{label}: a touch target of at least 24 × 24 points, got {:?}",
+            r.size()
+        );
+    }
+    h.get_by_label("next >").click();
+    settle(&mut h);
+    assert_eq!(h.state().current_bookmark(), Some(1));
+    h.get_by_label("2 / 10");
+    h.get_by_label_contains("The potential family");
+
+    // Larger in presentation mode.
+    let small = button_rect(&h, "next >");
+    h.key_press(egui::Key::P);
+    h.run_steps(3);
+    let large = button_rect(&h, "next >");
+    assert!(
+        large.height() > small.height() + 8.0,
+        "presentation: {large:?}, plain: {small:?}"
+    );
+
+    // A lecture only restored from the saved settings is not being given: no bar.
+    let (mut plain, _) = GyrorotorApp::from_storage_and_query(None, "");
+    plain.restore_lecture(Some(&Lecture::paper().to_json()));
+    let mut h = harness(plain);
+    h.run_steps(3);
+    assert!(!h.state().lecture_active());
+    assert!(h.query_by_label("next >").is_none(), "no bar");
+}
+
+#[test]
+fn the_clicker_keys_step_and_the_arrows_yield_to_a_focused_widget() {
+    let (app, _) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper");
+    let mut h = harness(app);
+    settle(&mut h);
+    fn press(h: &mut Harness<'_, GyrorotorApp>, key: egui::Key) -> Option<usize> {
+        h.key_press(key);
+        settle(h);
+        h.state().current_bookmark()
+    }
+    assert_eq!(press(&mut h, egui::Key::PageDown), Some(1));
+    assert_eq!(press(&mut h, egui::Key::ArrowRight), Some(2));
+    assert_eq!(press(&mut h, egui::Key::ArrowDown), Some(3));
+    assert_eq!(press(&mut h, egui::Key::ArrowUp), Some(2));
+    // A control with keyboard focus keeps the arrows (egui moves the focus with them).
+    h.get_by_label("next >").focus();
+    h.run_steps(2);
+    assert!(
+        h.ctx.memory(|m| m.focused()).is_some(),
+        "a widget has focus"
+    );
+    assert_eq!(
+        press(&mut h, egui::Key::ArrowRight),
+        Some(2),
+        "the arrow is the widget's"
+    );
+    assert_eq!(press(&mut h, egui::Key::ArrowLeft), Some(2));
+    // PageDown / PageUp step whatever has focus, and B blanks.
+    assert_eq!(press(&mut h, egui::Key::PageDown), Some(3));
+    assert_eq!(press(&mut h, egui::Key::PageUp), Some(2));
+    h.key_press(egui::Key::B);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), Some(gyrorotor::app::Blank::Theme));
+    h.key_press(egui::Key::B);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), None);
+    // Escape gives the focus up; the arrows step again.
+    h.key_press(egui::Key::Escape);
+    h.run_steps(2);
+    assert!(h.ctx.memory(|m| m.focused()).is_none());
+    assert_eq!(press(&mut h, egui::Key::ArrowRight), Some(3));
+}
+
+/// A harness with the real renderer (the blank screen's pixels are read back).
+fn rendered_harness(app: GyrorotorApp) -> Harness<'static, GyrorotorApp> {
+    Harness::builder()
+        .with_size([640.0, 400.0])
+        .with_step_dt(1.0 / 60.0)
+        .wgpu()
+        .build_eframe(move |cc| {
+            let mut app = app;
+            app.attach(cc);
+            app
+        })
+}
+
+/// How many pixels of the picture are not `rgb`.
+fn pixels_unlike(h: &mut Harness<'_, GyrorotorApp>, rgb: [u8; 3]) -> (usize, usize) {
+    let image = h.render().unwrap();
+    let total = (image.width() * image.height()) as usize;
+    let unlike = image.pixels().filter(|p| p.0[..3] != rgb).count();
+    (unlike, total)
+}
+
+#[test]
+fn b_or_period_blanks_the_views_and_the_same_key_brings_them_back() {
+    let (app, _) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper");
+    let mut h = rendered_harness(app);
+    settle(&mut h);
+    let (unlike, total) = pixels_unlike(&mut h, [0, 0, 0]);
+    assert!(
+        unlike > total / 2,
+        "the app shows: {unlike} of {total} not black"
+    );
+    for key in [egui::Key::B, egui::Key::Period] {
+        h.key_press(key);
+        h.run_steps(2);
+        assert_eq!(
+            h.state().blank(),
+            Some(gyrorotor::app::Blank::Theme),
+            "{key:?}"
+        );
+        // Black (the dark theme's), and nothing of the app to read or click.
+        assert_eq!(pixels_unlike(&mut h, [0, 0, 0]).0, 0, "{key:?}: all black");
+        assert!(h.query_by_label("next >").is_none());
+        assert!(h.query_by_label("Pause").is_none());
+        // The clicker still steps behind the blank screen.
+        h.key_press(key);
+        h.run_steps(2);
+        assert_eq!(h.state().blank(), None, "{key:?} brings the views back");
+        h.get_by_label("next >");
+    }
+    // W (or ,) blanks white, as slide software does; B over it turns it black.
+    h.key_press(egui::Key::W);
+    h.run_steps(2);
+    assert_eq!(pixels_unlike(&mut h, [255, 255, 255]).0, 0, "all white");
+    h.key_press(egui::Key::B);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), Some(gyrorotor::app::Blank::Theme));
+    h.key_press(egui::Key::Period);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), None);
+    // A click on the blank screen brings the views back too (a tap on a tablet).
+    h.key_press(egui::Key::Comma);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), Some(gyrorotor::app::Blank::White));
+    let at = egui::pos2(320.0, 200.0);
+    h.hover_at(at);
+    h.run_steps(1);
+    h.drag_at(at);
+    h.run_steps(1);
+    h.drop_at(at);
+    h.run_steps(2);
+    assert_eq!(h.state().blank(), None);
+}
+
+#[test]
+fn present_1_opens_the_link_in_presentation_mode() {
+    for query in ["?lecture=paper&present=1", "?present=1"] {
+        let (app, warnings) = GyrorotorApp::from_storage_and_query(None, query);
+        assert!(warnings.is_empty(), "{query}: {}", warnings.joined());
+        let mut h = harness(app);
+        settle(&mut h);
+        assert!(h.state().view().presentation, "{query}");
+    }
+    // The lecture's bar, larger, in presentation mode.
+    let (app, _) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper&present=1");
+    let mut h = harness(app);
+    settle(&mut h);
+    let r = button_rect(&h, "next >");
+    assert!(r.height() >= 40.0, "{r:?}");
+    h.get_by_label_contains("Heavy pendulum: Slow support");
+    let (_, warnings) = GyrorotorApp::from_storage_and_query(None, "?present=maybe");
+    assert!(
+        warnings.joined().contains("present=maybe ignored"),
+        "{}",
+        warnings.joined()
+    );
+}
+
+/// A lecture of `n` bookmarks whose states do not compress (many trajectories at full
+/// precision each): its link value is long.
+fn long_lecture(n: usize) -> Lecture {
+    let mut state = link::parse_query("", &Settings::default()).0;
+    let mut bookmarks = Vec::new();
+    for k in 0..n {
+        state.settings.initial_conditions = (0..20)
+            .map(|j| {
+                let x = ((k * 20 + j) as f64 * 0.618_033_988_749_895).fract();
+                State::new(3.0 * x - 1.5 + 1e-9 * k as f64, 7.0 * x.sqrt() - 3.3)
+            })
+            .collect();
+        bookmarks.push(Bookmark::of(
+            &format!("state {}", k + 1),
+            &format!("caption {k}: twenty trajectories at full precision"),
+            &state,
+        ));
+    }
+    Lecture {
+        title: "A long lecture".to_owned(),
+        bookmarks,
+    }
+}
+
+#[test]
+fn a_lecture_rides_in_the_fragment_and_the_address_reads_back_to_the_same_place() {
+    let lecture = long_lecture(20);
+    let value = lecture.to_link_value();
+    assert!(
+        value.len() > 8 * 1024,
+        "a lecture too long for nginx's request line: {} bytes",
+        value.len()
+    );
+    let (app, warnings) =
+        GyrorotorApp::from_storage_and_address(None, "", &format!("#lecture={value}"));
+    assert!(warnings.is_empty(), "{}", warnings.joined());
+    let mut h = harness(app);
+    settle(&mut h);
+    assert_eq!(h.state().lecture(), &lecture);
+    h.key_press(egui::Key::PageDown);
+    h.key_press(egui::Key::PageDown);
+    settle(&mut h);
+    assert_eq!(h.state().current_bookmark(), Some(2));
+    let (query, fragment) = h.state_mut().address();
+    // What a server receives stays short; the lecture is in the fragment.
+    assert!(query.len() < 8 * 1024, "query of {} bytes", query.len());
+    assert!(!query.contains("lecture="), "{query}");
+    assert_eq!(fragment, format!("lecture={value}&bookmark=3"));
+    // Reloaded: the same lecture, at the same bookmark, in the same state.
+    let before = h.state().link_state();
+    let (back, warnings) = GyrorotorApp::from_storage_and_address(None, &query, &fragment);
+    assert!(warnings.is_empty(), "{}", warnings.joined());
+    assert_eq!(back.lecture(), &lecture);
+    assert_eq!(back.current_bookmark(), Some(2));
+    assert!(back.lecture_active());
+    assert_eq!(back.link_state(), before);
+    // A state changed within a bookmark is kept on reload (the link's state wins there).
+    h.state_mut()
+        .push_intent(gyrorotor::sim::Intent::SetRunning(false));
+    h.run_steps(2);
+    let (query, fragment) = h.state_mut().address();
+    assert!(query.contains("paused=1"), "{query}");
+    let (back, _) = GyrorotorApp::from_storage_and_address(None, &query, &fragment);
+    assert!(!back.sim().is_running());
+    assert_eq!(back.current_bookmark(), Some(2));
+    // The built-in lecture is written by its name.
+    let (mut paper, _) = GyrorotorApp::from_storage_and_query(None, "?lecture=paper");
+    assert_eq!(paper.address().1, "lecture=paper&bookmark=1");
+    // `bookmark=N` alone opens bookmark N; beyond the lecture it is ignored with a warning.
+    let (third, warnings) =
+        GyrorotorApp::from_storage_and_address(None, "", "#lecture=paper&bookmark=3");
+    assert!(warnings.is_empty(), "{}", warnings.joined());
+    assert_eq!(third.current_bookmark(), Some(2));
+    let (_, warnings) =
+        GyrorotorApp::from_storage_and_address(None, "", "#lecture=paper&bookmark=11");
+    assert!(
+        warnings
+            .joined()
+            .contains("bookmark=11 ignored: allowed: 1 to 10"),
+        "{}",
+        warnings.joined()
+    );
+    // Without a lecture the address has no fragment.
+    let (mut none, _) = GyrorotorApp::from_storage_and_query(None, "?omega2=30");
+    assert_eq!(none.address(), ("omega2=30".to_owned(), String::new()));
 }

@@ -705,3 +705,46 @@ fn a_warning_quotes_the_number_as_typed() {
     let text = warnings.joined();
     assert!(text.contains("only with support"), "{text}");
 }
+
+/// Issue 20: an address' query and fragment read as one list; what the app writes keeps the
+/// server's part short.
+#[test]
+fn the_query_and_the_fragment_read_as_one_address_and_a_long_state_goes_in_the_fragment() {
+    use gyrorotor::app::link::{
+        MAX_SERVER_QUERY_BYTES, address_flag, address_value, join_address, split_address,
+        without_key,
+    };
+    assert_eq!(
+        join_address("?omega2=30", "#lecture=paper"),
+        "omega2=30&lecture=paper"
+    );
+    assert_eq!(join_address("", "#lecture=paper"), "lecture=paper");
+    assert_eq!(join_address("?a=1", ""), "a=1");
+    // The fragment's copy of a key counts (it is read last).
+    let both = join_address("?lecture=old&embed=0", "#lecture=new&embed=1");
+    assert_eq!(address_value(&both, "lecture").as_deref(), Some("new"));
+    assert!(address_flag(&both, "embed"));
+    assert!(!address_flag("embed=0", "embed"));
+    assert_eq!(
+        without_key("omega2=30&lecture=x&ic=0,1", "lecture"),
+        "omega2=30&ic=0,1"
+    );
+    // A state within the bound stays in the query; a longer one joins the lecture.
+    let pairs = ["lecture=paper".to_owned(), "bookmark=2".to_owned()];
+    let (query, fragment) = split_address("omega2=30", &pairs);
+    assert_eq!(
+        (query.as_str(), fragment.as_str()),
+        ("omega2=30", "lecture=paper&bookmark=2")
+    );
+    let long = format!("ic={}", vec!["0.1234567890123,0.5"; 400].join(";"));
+    assert!(long.len() > MAX_SERVER_QUERY_BYTES);
+    let (query, fragment) = split_address(&long, &pairs);
+    assert_eq!(query, "");
+    assert_eq!(fragment, format!("{long}&lecture=paper&bookmark=2"));
+    // …and reads back to the same state.
+    let (state, _) = parse_query(
+        &without_key(&join_address(&query, &fragment), "lecture"),
+        &Settings::default(),
+    );
+    assert_eq!(state.settings.initial_conditions.len(), MAX_TRAJECTORIES);
+}

@@ -59,15 +59,38 @@ impl GyrorotorApp {
         self.sharing.query.computations()
     }
 
-    /// The link to the current state, where the front end gave an address.
+    /// The address of the current state as (query string, fragment), each without its `?`
+    /// or `#`: the state in the query (what a server receives, kept short), the lecture
+    /// being given in the fragment (`lecture=…&bookmark=N`, never sent to a server;
+    /// [`link::split_address`]).
+    pub fn address(&mut self) -> (String, String) {
+        let pairs = self.presenter.address_pairs();
+        let query = self.query().to_owned();
+        link::split_address(&query, &pairs)
+    }
+
+    /// The link to the current state, where the front end gave an address: the base, then
+    /// `?query` and `#fragment` where not empty ([`Self::address`]).
     pub fn link(&mut self) -> Option<String> {
         let base = self.sharing.base.clone()?;
-        let query = self.query();
-        Some(if query.is_empty() {
-            base
-        } else {
-            format!("{base}?{query}")
-        })
+        let (query, fragment) = self.address();
+        Some(address_url(&base, &query, &fragment))
+    }
+
+    /// Whether the page is embedded (`embed=1`): the views alone.
+    pub fn embedded(&self) -> bool {
+        self.window.embed
+    }
+
+    /// Shows the views alone, with play/pause and "open in full" (`true`; `embed=1`), or
+    /// the whole window (`false`).
+    pub fn set_embedded(&mut self, embed: bool) {
+        self.window.embed = embed;
+    }
+
+    /// The colour the views are blanked in (B, W), where they are.
+    pub fn blank(&self) -> Option<super::Blank> {
+        self.window.blank
     }
 
     /// The views' rectangles of the last frame, in egui points, and the layout.
@@ -169,4 +192,16 @@ impl GyrorotorApp {
     pub fn period_energy_view(&self) -> &crate::ui::period_energy::PeriodEnergyView {
         &self.views.states.period_energy
     }
+}
+
+/// `base`, then `?query` and `#fragment` where not empty.
+pub fn address_url(base: &str, query: &str, fragment: &str) -> String {
+    let mut url = base.to_owned();
+    for (mark, part) in [('?', query), ('#', fragment)] {
+        if !part.is_empty() {
+            url.push(mark);
+            url.push_str(part);
+        }
+    }
+    url
 }

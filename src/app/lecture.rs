@@ -3,8 +3,9 @@
 //! A bookmark keeps its state as the query string of a link ([`super::link`]): exact (every
 //! digit of every parameter and initial condition), readable, and checked on the way back in
 //! as a link is. A lecture is JSON (`{"format": "gyrorotor-lecture", "version": 1, "title",
-//! "bookmarks": [{"name", "caption", "state"}]}`), and travels in a link as `?lecture=` with
-//! that JSON deflated and base64url-encoded, or `?lecture=paper` for the built-in one.
+//! "bookmarks": [{"name", "caption", "state"}]}`), and travels in a link as `lecture=` (in
+//! the address' fragment, `#lecture=…`, which no server receives; `?lecture=` is read too)
+//! with that JSON deflated and base64url-encoded, or `lecture=paper` for the built-in one.
 
 use base64::Engine as _;
 use base64::engine::general_purpose::URL_SAFE_NO_PAD;
@@ -116,8 +117,12 @@ impl Lecture {
         })
     }
 
-    /// The lecture as the value of `?lecture=`: its JSON, deflated, in base64url.
+    /// The lecture as the value of `lecture=`: its JSON, deflated, in base64url; the
+    /// built-in lecture as its name ([`BUILT_IN_NAME`]).
     pub fn to_link_value(&self) -> String {
+        if *self == Self::paper() {
+            return BUILT_IN_NAME.to_owned();
+        }
         let json = self.to_json();
         let deflated = miniz_oxide::deflate::compress_to_vec(json.as_bytes(), 9);
         URL_SAFE_NO_PAD.encode(deflated)

@@ -95,13 +95,73 @@ pub fn state_pairs(query: &str) -> Vec<(String, String)> {
 /// The value of `lecture=` in a query string (the last one), percent-decoded: a lecture
 /// travels beside the state and is read by [`super::lecture::Lecture::from_link_value`].
 pub fn lecture_value(query: &str) -> Option<String> {
+    address_value(query, "lecture")
+}
+
+/// The value of the last `key=` in a query string, percent-decoded: the keys an address
+/// carries beside the state (`lecture`, `bookmark`, `embed`).
+pub fn address_value(query: &str, key: &str) -> Option<String> {
     let query = query.strip_prefix('?').unwrap_or(query);
     query
         .split('&')
         .filter_map(|part| part.split_once('='))
-        .filter(|(key, _)| percent_decode(key) == "lecture")
+        .filter(|(k, _)| percent_decode(k) == key)
         .map(|(_, value)| percent_decode(value))
         .next_back()
+}
+
+/// Whether `key=1` (or `true`, `on`, `yes`) is the last `key=` of a query string.
+pub fn address_flag(query: &str, key: &str) -> bool {
+    address_value(query, key).is_some_and(|v| matches!(v.as_str(), "1" | "true" | "on" | "yes"))
+}
+
+/// The query string without its `key=…` pairs (the rest as given).
+pub fn without_key(query: &str, key: &str) -> String {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    query
+        .split('&')
+        .filter(|part| {
+            !part.is_empty() && percent_decode(part.split_once('=').map_or(part, |(k, _)| k)) != key
+        })
+        .collect::<Vec<_>>()
+        .join("&")
+}
+
+/// An address' query string (`?…`, what the server receives) and fragment (`#…`, what it
+/// never receives) as one list of pairs to read: the query's first, then the fragment's (a
+/// key in both: the fragment's counts). Old links (`?lecture=…`) and new ones
+/// (`#lecture=…`) read the same.
+pub fn join_address(query: &str, fragment: &str) -> String {
+    let query = query.strip_prefix('?').unwrap_or(query);
+    let fragment = fragment.strip_prefix('#').unwrap_or(fragment);
+    match (query.is_empty(), fragment.is_empty()) {
+        (_, true) => query.to_owned(),
+        (true, false) => fragment.to_owned(),
+        (false, false) => format!("{query}&{fragment}"),
+    }
+}
+
+/// Longest query string an address written by the app gives the server [bytes]: a state
+/// whose query is longer goes in the fragment with the lecture. Servers refuse long request
+/// lines with 414 (nginx over 8 KiB by default, Python's `http.server` over 64 KiB); the
+/// longest state the app writes is about 4 KiB (`the_longest_link_fits_the_bound`), so in
+/// practice only a lecture rides in the fragment.
+pub const MAX_SERVER_QUERY_BYTES: usize = 6 * 1024;
+
+/// Where the parts of an address go: the state's query string in the query (`?…`) unless it
+/// is longer than [`MAX_SERVER_QUERY_BYTES`], the other pairs (`lecture=…&bookmark=…`) in
+/// the fragment (`#…`), never sent to a server. Returns (query, fragment), each without its
+/// `?` or `#`, either possibly empty.
+pub fn split_address(state_query: &str, fragment_pairs: &[String]) -> (String, String) {
+    let mut fragment: Vec<&str> = Vec::new();
+    let query = if state_query.len() > MAX_SERVER_QUERY_BYTES {
+        fragment.push(state_query);
+        ""
+    } else {
+        state_query
+    };
+    fragment.extend(fragment_pairs.iter().map(String::as_str));
+    (query.to_owned(), fragment.join("&"))
 }
 
 /// Reads a query string (with or without the leading `?`) over `base` (the saved session).
@@ -314,8 +374,12 @@ fn read_view_keys(
     for (key, text) in query.latest() {
         match key {
             k if is_physics_key(k) => {}
-            // Read by `lecture_value`, beside the state.
-            "lecture" => {}
+            // Read beside the state (`address_value`): the lecture and its current bookmark
+            // (checked there), the embedded page (its value checked here).
+            "lecture" | "bookmark" => {}
+            "embed" => flag(&mut false, key, text, warnings),
+            // The lecturer's display (as `presentation=1`, but not part of the state).
+            "present" => flag(&mut view.presentation, key, text, warnings),
             "frame" => match text {
                 "rotating" => set(&mut view.scene.rotating_frame, true),
                 "inertial" => set(&mut view.scene.rotating_frame, false),

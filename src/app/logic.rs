@@ -93,11 +93,9 @@ impl GyrorotorApp {
         refused
     }
 
-    /// The keys pressed this frame, as the keymap ([`help::KEYMAP`]) binds them.
+    /// The keys pressed this frame, as the keymap ([`help::KEYMAP`]) binds them (while a
+    /// widget has keyboard focus, only a clicker's: [`help::pressed_actions`]).
     fn shortcuts(&mut self, ctx: &egui::Context) {
-        if ctx.egui_wants_keyboard_input() {
-            return;
-        }
         for action in help::pressed_actions(ctx) {
             self.perform(action);
         }
@@ -133,6 +131,8 @@ impl GyrorotorApp {
             Action::TogglePresentation => self.view.presentation = !self.view.presentation,
             Action::NextBookmark => self.step_bookmark(true),
             Action::PreviousBookmark => self.step_bookmark(false),
+            Action::Blank => self.toggle_blank(super::Blank::Theme),
+            Action::BlankWhite => self.toggle_blank(super::Blank::White),
             Action::ToggleHelp => self.window.help_open = !self.window.help_open,
             Action::CloseHelp => self.window.help_open = false,
             Action::Preset(i) => {

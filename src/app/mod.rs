@@ -21,6 +21,7 @@ pub mod script;
 mod start;
 pub mod warnings;
 
+pub use access::address_url;
 pub use presenter::MORPH_S;
 pub use saved::settings_from_storage;
 
@@ -116,6 +117,20 @@ struct Window {
     fonts_installed: bool,
     /// The presentation mode the theme was last set for.
     applied_presentation: Option<bool>,
+    /// Whether the page is embedded (`embed=1`): the views alone, play/pause and "open in
+    /// full"; nothing saved.
+    embed: bool,
+    /// The views blanked (B, W), as slide software blanks the screen.
+    blank: Option<Blank>,
+}
+
+/// A blanked screen's colour.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Blank {
+    /// The theme's: black in a dark theme, white in a light one (B or `.`).
+    Theme,
+    /// White (W or `,`).
+    White,
 }
 
 impl Default for Window {
@@ -126,6 +141,8 @@ impl Default for Window {
             screen_size_pt: egui::vec2(1280.0, 800.0),
             fonts_installed: false,
             applied_presentation: None,
+            embed: false,
+            blank: None,
         }
     }
 }
@@ -199,6 +216,10 @@ impl eframe::App for GyrorotorApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
+        // An embedded page shows someone else's state: the reader's own session stays.
+        if self.window.embed {
+            return;
+        }
         match serde_json::to_string(&self.settings()) {
             Ok(json) => storage.set_string(SETTINGS_KEY, json),
             Err(e) => self.post_notice(format!("Could not save the settings: {e}")),

@@ -1,7 +1,9 @@
 //! The window's layout (eframe's `ui`): the notice line and the controls on top, the
-//! parameters on the left, the lecture bar at the bottom in presentation mode, the views'
-//! tiles in the middle, the help over them. Each panel is drawn by `crate::ui`; what they
-//! ask for is queued as intents or carried out after the frame's drawing.
+//! parameters on the left, the lecture bar at the bottom while a lecture is given (or in
+//! presentation mode), the views' tiles in the middle, the help over them; embedded
+//! (`embed=1`) the views alone under one row (play/pause, "open in full"); blanked (B, W) one
+//! colour. Each panel is drawn by `crate::ui`; what they ask for is queued as intents or
+//! carried out after the frame's drawing.
 
 use eframe::egui;
 
@@ -19,6 +21,11 @@ impl GyrorotorApp {
     pub(super) fn panels_ui(&mut self, ui: &mut egui::Ui) {
         let ctx = ui.ctx().clone();
         self.prepare_window(&ctx);
+        if let Some(colour) = self.window.blank {
+            self.views.begin_frame();
+            self.blank_ui(ui, colour);
+            return;
+        }
         let palette = Palette::new(self.view.presentation);
         let shown: Vec<ViewKind> = self.views.shown().iter().map(|(k, _)| *k).collect();
         let mut exports = Vec::new();
@@ -26,12 +33,15 @@ impl GyrorotorApp {
         self.views.begin_frame();
         let mut copy_link = false;
         let mut step = None;
-        if self.window.chrome {
+        if self.window.chrome && self.window.embed {
+            self.embed_panel(ui);
+        } else if self.window.chrome {
             self.notice_panel(ui);
             copy_link = self.controls_panel(ui, &shown, &mut exports);
             self.parameters_panel(ui);
-            if self.view.presentation && !self.presenter.lecture.bookmarks.is_empty() {
-                step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar());
+            let presentation = self.view.presentation;
+            if self.presenter.bar_shown(presentation) {
+                step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar(), presentation);
             }
         }
         self.views_panel(ui, &palette, &mut exports, &mut actions);
@@ -63,6 +73,59 @@ impl GyrorotorApp {
             window.applied_presentation = Some(self.view.presentation);
         }
         window.screen_size_pt = ctx.content_rect().size();
+    }
+
+    /// The blanked screen (B, W): one colour over the whole window, as slide software
+    /// blanks it; a click or tap brings the views back, as the same key does.
+    fn blank_ui(&mut self, ui: &mut egui::Ui, colour: super::Blank) {
+        let fill = match colour {
+            super::Blank::Theme if ui.visuals().dark_mode => egui::Color32::BLACK,
+            super::Blank::Theme | super::Blank::White => egui::Color32::WHITE,
+        };
+        let clicked = egui::CentralPanel::default()
+            .frame(egui::Frame::NONE.fill(fill))
+            .show(ui, |ui| {
+                let rect = ui.max_rect();
+                ui.interact(rect, ui.scope_id().with("blank"), egui::Sense::click())
+                    .clicked()
+            })
+            .inner;
+        if clicked {
+            self.window.blank = None;
+        }
+    }
+
+    /// The embedded page's one row (`embed=1`): play/pause and, where the front end has an
+    /// address (the web page), "open in full", the same state in a new tab without
+    /// `embed=1`.
+    fn embed_panel(&mut self, ui: &mut egui::Ui) {
+        let running = self.sim.is_running();
+        let full = self.link();
+        egui::Panel::top("embed")
+            .frame(theme::panel_frame(ui.style()))
+            .show(ui, |ui| {
+                ui.horizontal(|ui| {
+                    let side = bookmarks::BAR_BUTTON_MIN_PT;
+                    let play = egui::Button::new(if running { "Pause" } else { "Play" })
+                        .min_size(egui::vec2(side, side));
+                    if ui
+                        .add(play)
+                        .on_hover_text(help::key_label(help::Action::PlayPause))
+                        .clicked()
+                    {
+                        self.pending.push(Intent::SetRunning(!running));
+                    }
+                    if let Some(url) = full {
+                        ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
+                            ui.add(
+                                egui::Hyperlink::from_label_and_url("open in full ↗", url)
+                                    .open_in_new_tab(true),
+                            )
+                            .on_hover_text("The same state in a new tab, with every control");
+                        });
+                    }
+                });
+            });
     }
 
     /// The notice line on top, where there is a notice, with its "dismiss" button.
@@ -148,7 +211,7 @@ impl GyrorotorApp {
             palette,
             intents: &mut self.pending,
             gpu: self.gpu.scene,
-            closable: self.window.chrome,
+            closable: self.window.chrome && !self.window.embed,
             exports,
             bookmarks: BookmarksInput {
                 title: &self.presenter.lecture.title,

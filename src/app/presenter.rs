@@ -22,6 +22,11 @@ pub(super) struct Presenter {
     pub(super) bookmark: Option<usize>,
     /// The parameters on their way to a bookmark's.
     pub(super) morph: Option<Morph>,
+    /// Whether the lecture is being given: opened from a link or stepped through. Its bar
+    /// then shows in every mode, and the address carries it (`#lecture=…&bookmark=N`).
+    pub(super) active: bool,
+    /// The lecture's link value, made again only when the lecture changes.
+    link_value: Option<(Lecture, String)>,
 }
 
 impl Presenter {
@@ -50,10 +55,39 @@ impl Presenter {
                 }
             });
         LectureBar {
+            title: self.lecture.title.clone(),
             count: self.lecture.bookmarks.len(),
             current: self.bookmark,
             caption,
         }
+    }
+
+    /// Whether the lecture bar shows: while the lecture is given, or in presentation mode
+    /// where there are bookmarks.
+    pub(super) fn bar_shown(&self, presentation: bool) -> bool {
+        !self.lecture.bookmarks.is_empty() && (self.active || presentation)
+    }
+
+    /// The pairs the address carries for the lecture being given (`lecture=…`, the current
+    /// `bookmark=N`, 1-based), in its fragment; none where no lecture is given.
+    pub(super) fn address_pairs(&mut self) -> Vec<String> {
+        if !self.active || self.lecture.bookmarks.is_empty() {
+            return Vec::new();
+        }
+        if self
+            .link_value
+            .as_ref()
+            .is_none_or(|(l, _)| *l != self.lecture)
+        {
+            let value = self.lecture.to_link_value();
+            self.link_value = Some((self.lecture.clone(), value));
+        }
+        let value = self.link_value.as_ref().map_or("", |(_, v)| v.as_str());
+        let mut pairs = vec![format!("lecture={value}")];
+        if let Some(i) = self.bookmark {
+            pairs.push(format!("bookmark={}", i + 1));
+        }
+        pairs
     }
 }
 
@@ -113,6 +147,7 @@ impl GyrorotorApp {
     pub fn set_lecture(&mut self, lecture: Lecture, open_first: bool) {
         self.presenter.lecture = lecture;
         self.presenter.bookmark = None;
+        self.presenter.active = false;
         if open_first && !self.presenter.lecture.bookmarks.is_empty() {
             self.go_to_bookmark(0);
         }
@@ -171,6 +206,34 @@ impl GyrorotorApp {
             start_s: None,
         });
         self.presenter.bookmark = Some(index);
+        self.presenter.active = true;
+    }
+
+    /// Blanks the views in `colour`, or brings them back where they are blanked (the same
+    /// key, as slide software does; the other blank key changes the colour).
+    pub fn toggle_blank(&mut self, colour: super::Blank) {
+        self.window.blank = match self.window.blank {
+            Some(c) if c == colour => None,
+            _ => Some(colour),
+        };
+    }
+
+    /// Whether the lecture is being given (opened from a link, or a bookmark gone to): its
+    /// bar shows in every mode.
+    pub fn lecture_active(&self) -> bool {
+        self.presenter.active
+    }
+
+    /// Makes bookmark `index` the current one without going to its state (a link that
+    /// gives the lecture, the bookmark and the state it was at); `false` where there is no
+    /// such bookmark.
+    pub(super) fn resume_at_bookmark(&mut self, index: usize) -> bool {
+        if index >= self.presenter.lecture.bookmarks.len() {
+            return false;
+        }
+        self.presenter.bookmark = Some(index);
+        self.presenter.active = true;
+        true
     }
 
     /// Goes to the next (or previous) bookmark, if there is one.

@@ -118,13 +118,35 @@ pub struct ScriptState {
     pub notice: Option<String>,
     /// Frames rendered since the start.
     pub frame: u64,
-    /// The query string of the current state (what the address bar shows).
+    /// The query string of the current state (what the address bar shows after `?`).
     pub link: String,
+    /// The address' fragment (after `#`): the lecture being given (`lecture=…&bookmark=N`),
+    /// empty where none is.
+    pub fragment: String,
+    /// The lecture being given, or prepared (null where it has no bookmarks).
+    pub lecture: Option<LectureEntry>,
+    /// Whether the page is embedded (`embed=1`).
+    pub embedded: bool,
+    /// The views blanked: `"theme"` (B), `"white"` (W), or null.
+    pub blank: Option<&'static str>,
     /// How much of the regime atlas is computed, in [0, 1], where the atlas is shown (else
     /// null).
     pub atlas_progress: Option<f64>,
     /// The Poincaré section, where its view is shown with the modulated drive (else null).
     pub poincare: Option<PoincareEntry>,
+}
+
+/// The lecture as `state()` reports it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct LectureEntry {
+    /// Its title.
+    pub title: String,
+    /// How many bookmarks it has.
+    pub bookmarks: usize,
+    /// The bookmark last gone to (0-based), null before the first.
+    pub current: Option<usize>,
+    /// Whether it is being given (its bar shows in every mode).
+    pub active: bool,
 }
 
 /// The Poincaré section's progress as `state()` reports it.
@@ -143,7 +165,18 @@ pub struct PoincareEntry {
 impl ScriptState {
     /// The app's state now (the link is made again only where the state changed).
     pub fn of(app: &mut GyrorotorApp, frame: u64, warnings: &[String]) -> Self {
-        let link = app.query().to_owned();
+        let (link, fragment) = app.address();
+        let lecture = (!app.lecture().bookmarks.is_empty()).then(|| LectureEntry {
+            title: app.lecture().title.clone(),
+            bookmarks: app.lecture().bookmarks.len(),
+            current: app.current_bookmark(),
+            active: app.lecture_active(),
+        });
+        let blank = app.blank().map(|b| match b {
+            super::Blank::Theme => "theme",
+            super::Blank::White => "white",
+        });
+        let embedded = app.embedded();
         let notice = app.notice().map(str::to_owned);
         let atlas = app.atlas_view();
         let atlas_progress = atlas.transform().map(|_| atlas.progress());
@@ -223,6 +256,10 @@ impl ScriptState {
             notice,
             frame,
             link,
+            fragment,
+            lecture,
+            embedded,
+            blank,
             atlas_progress,
             poincare,
         }
@@ -387,7 +424,7 @@ pub const SET_KEYS: &str = "preset, params, trajectories, add, selected, running
 
 /// The keys of `state()` that describe what follows from the settable ones (or the page's
 /// progress): `set` passes over them in silence, so that `set(state())` restores a state.
-pub const STATE_ONLY_KEYS: [&str; 17] = [
+pub const STATE_ONLY_KEYS: [&str; 21] = [
     "equilibria",
     "reduced_p2",
     "relative_equilibria",
@@ -403,6 +440,10 @@ pub const STATE_ONLY_KEYS: [&str; 17] = [
     "notice",
     "frame",
     "link",
+    "fragment",
+    "lecture",
+    "embedded",
+    "blank",
     "atlas_progress",
     "poincare",
 ];

@@ -67,20 +67,51 @@ impl GyrorotorApp {
     /// trajectories, such as `?fbclid=…`, keeps the saved ones). Returns the link's warnings
     /// too (also shown in the notice line).
     pub fn from_storage_and_query(stored: Option<&str>, query: &str) -> (Self, warnings::Warnings) {
+        Self::from_storage_and_address(stored, query, "")
+    }
+
+    /// As [`Self::from_storage_and_query`], from an address' query string and its fragment
+    /// (`#lecture=…`, [`link::join_address`]: the keys of both read as one list).
+    ///
+    /// A lecture (`lecture=`) opens at its first bookmark, whose state replaces the link's
+    /// (with a warning naming what was ignored), or at `bookmark=N` (1-based): there the
+    /// link's state, where it gives one, is the state the lecture was left at (the address
+    /// the app writes while a lecture is given); without one, bookmark N's. `embed=1`
+    /// shows the views alone ([`Self::set_embedded`]); `present=1` the presentation mode.
+    pub fn from_storage_and_address(
+        stored: Option<&str>,
+        query: &str,
+        fragment: &str,
+    ) -> (Self, warnings::Warnings) {
+        let address = link::join_address(query, fragment);
+        let state_query = link::without_key(&address, "lecture");
         let (saved, notice) = settings_from_storage(stored);
-        let (state, mut warnings) = link::parse_query(query, &saved);
-        let lecture = link::lecture_value(query).map(|v| lecture::Lecture::from_link_value(&v));
-        match &lecture {
-            Some(Err(why)) => warnings.push(format!("lecture ignored: {why}")),
+        let (state, mut warnings) = link::parse_query(&state_query, &saved);
+        let lecture = link::lecture_value(&address).map(|v| lecture::Lecture::from_link_value(&v));
+        let bookmark = bookmark_index(&address, lecture.as_ref(), &mut warnings);
+        let state_given = !link::state_pairs(&state_query).is_empty();
+        match (&lecture, bookmark) {
+            (Some(Err(why)), _) => warnings.push(format!("lecture ignored: {why}")),
             // The lecture opens at its first bookmark, whose state replaces the link's.
-            Some(Ok(l)) if !l.bookmarks.is_empty() => {
-                warn_of_state_beside_lecture(query, l, &mut warnings);
+            (Some(Ok(l)), None) if !l.bookmarks.is_empty() => {
+                warn_of_state_beside_lecture(&state_query, l, &mut warnings);
             }
             _ => {}
         }
         let mut app = Self::from_link(state, &warnings, notice);
+        app.window.embed = link::address_flag(&address, "embed");
         if let Some(Ok(lecture)) = lecture {
-            app.set_lecture(lecture, true);
+            match bookmark {
+                Some(i) => {
+                    app.set_lecture(lecture, false);
+                    if state_given {
+                        app.resume_at_bookmark(i);
+                    } else {
+                        app.go_to_bookmark(i);
+                    }
+                }
+                None => app.set_lecture(lecture, true),
+            }
         }
         (app, warnings)
     }
@@ -174,4 +205,32 @@ fn warn_of_state_beside_lecture(
         pairs.join(", "),
         warnings::quote(&lecture.bookmarks[0].name)
     ));
+}
+
+/// The bookmark `bookmark=N` (1-based) names, as an index into the lecture; a value that
+/// names none is ignored with a warning (the lecture then opens at its first).
+fn bookmark_index(
+    address: &str,
+    lecture: Option<&Result<lecture::Lecture, String>>,
+    warnings: &mut warnings::Warnings,
+) -> Option<usize> {
+    let text = link::address_value(address, "bookmark")?;
+    let Some(Ok(lecture)) = lecture else {
+        warnings.push(format!(
+            "bookmark={} ignored: only with a lecture",
+            warnings::quote(&text)
+        ));
+        return None;
+    };
+    let n = lecture.bookmarks.len();
+    match text.trim().parse::<usize>() {
+        Ok(k) if (1..=n).contains(&k) => Some(k - 1),
+        _ => {
+            warnings.push(format!(
+                "bookmark={} ignored: allowed: 1 to {n} (the lecture's bookmarks)",
+                warnings::quote(&text)
+            ));
+            None
+        }
+    }
 }

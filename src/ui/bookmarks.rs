@@ -1,6 +1,6 @@
 //! The lecture's two pieces of UI: the bookmarks view (the lecture's states in order, to
 //! open, rename, reorder or delete, and the current state saved under a name) and the lecture
-//! bar under the views in presentation mode (previous, next, the caption). Both show what the
+//! bar under the views while a lecture is given or in presentation mode (its title, previous, next, the caption). Both show what the
 //! app gives them and return what the user asked for; the app owns the lecture.
 
 use eframe::egui;
@@ -162,6 +162,8 @@ fn files_row_ui(ui: &mut egui::Ui, entries: &[BookmarkEntry], actions: &mut Vec<
 /// What the lecture bar shows.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LectureBar {
+    /// The lecture's title.
+    pub title: String,
     /// How many bookmarks the lecture has.
     pub count: usize,
     /// The bookmark last gone to.
@@ -170,40 +172,55 @@ pub struct LectureBar {
     pub caption: String,
 }
 
-/// The lecture bar under the views: "< previous", the position, "next >", the caption.
-/// Returns `Some(forward)` where a step was clicked.
-pub fn lecture_bar_ui(ui: &mut egui::Ui, bar: &LectureBar) -> Option<bool> {
+/// Smallest side of the lecture bar's buttons [points]: above WCAG 2.5.8's 24 × 24 CSS px
+/// (a point is a CSS pixel at zoom 1), and larger in presentation mode, where the bar is
+/// read and tapped from further away.
+pub const BAR_BUTTON_MIN_PT: f32 = 32.0;
+/// The same in presentation mode [points].
+pub const BAR_BUTTON_MIN_PRESENTATION_PT: f32 = 44.0;
+
+/// The lecture bar under the views: the title, "< previous", the position, "next >", the
+/// caption; larger in presentation mode. Returns `Some(forward)` where a step was clicked.
+pub fn lecture_bar_ui(ui: &mut egui::Ui, bar: &LectureBar, presentation: bool) -> Option<bool> {
     let mut step = None;
     let (n, current) = (bar.count, bar.current);
+    let side = if presentation {
+        BAR_BUTTON_MIN_PRESENTATION_PT
+    } else {
+        BAR_BUTTON_MIN_PT
+    };
+    let text = |t: &str| {
+        let t = egui::RichText::new(t);
+        if presentation { t.size(24.0) } else { t }
+    };
+    let button = |t: &str| egui::Button::new(text(t)).min_size(egui::vec2(side, side));
     egui::Panel::bottom("lecture")
         .frame(super::theme::panel_frame(ui.style()))
         .show(ui, |ui| {
-            ui.horizontal(|ui| {
+            ui.horizontal_wrapped(|ui| {
+                if !bar.title.is_empty() {
+                    ui.label(text(&bar.title).weak());
+                    ui.separator();
+                }
                 if ui
-                    .add_enabled(
-                        current.is_some_and(|i| i > 0),
-                        egui::Button::new("< previous"),
-                    )
+                    .add_enabled(current.is_some_and(|i| i > 0), button("< previous"))
                     .on_hover_text(help::key_name(Action::PreviousBookmark))
                     .clicked()
                 {
                     step = Some(false);
                 }
-                ui.label(format!(
+                ui.label(text(&format!(
                     "{} / {n}",
                     current.map_or("–".to_owned(), |i| (i + 1).to_string())
-                ));
+                )));
                 if ui
-                    .add_enabled(
-                        current.is_none_or(|i| i + 1 < n),
-                        egui::Button::new("next >"),
-                    )
+                    .add_enabled(current.is_none_or(|i| i + 1 < n), button("next >"))
                     .on_hover_text(help::key_name(Action::NextBookmark))
                     .clicked()
                 {
                     step = Some(true);
                 }
-                ui.label(egui::RichText::new(bar.caption.as_str()).strong());
+                ui.label(text(bar.caption.as_str()).strong());
             });
         });
     step

@@ -31,6 +31,11 @@ pub enum Action {
     NextBookmark,
     /// The previous bookmark of the lecture.
     PreviousBookmark,
+    /// Blank the views in the theme's background (black in a dark theme), or bring them
+    /// back.
+    Blank,
+    /// Blank the views white, or bring them back.
+    BlankWhite,
     /// Open or close the help.
     ToggleHelp,
     /// Close the help.
@@ -72,11 +77,11 @@ use egui::Key;
 
 /// Every key of the app, in the order the help lists them: the one table the shortcuts and
 /// the help overlay are made from.
-pub const KEYMAP: [Binding; 21] = [
+pub const KEYMAP: [Binding; 23] = [
     bind(&[Key::Space], "Space", "play / pause", Action::PlayPause),
     bind(
-        &[Key::Period],
-        ".",
+        &[Key::S],
+        "S",
         "single step (10 ms) while paused",
         Action::Step,
     ),
@@ -126,14 +131,26 @@ pub const KEYMAP: [Binding; 21] = [
     bind(
         &[Key::PageDown, Key::ArrowRight, Key::ArrowDown],
         "PageDown, Right or Down arrow",
-        "next bookmark of the lecture (a presenter's clicker sends these)",
+        "next bookmark of the lecture (a presenter's clicker sends these; the arrows while nothing has keyboard focus)",
         Action::NextBookmark,
     ),
     bind(
         &[Key::PageUp, Key::ArrowLeft, Key::ArrowUp],
         "PageUp, Left or Up arrow",
-        "previous bookmark of the lecture",
+        "previous bookmark of the lecture (the arrows as for the next)",
         Action::PreviousBookmark,
+    ),
+    bind(
+        &[Key::B, Key::Period],
+        "B or .",
+        "blank the views (black in a dark theme, white in a light one) or bring them back",
+        Action::Blank,
+    ),
+    bind(
+        &[Key::W, Key::Comma],
+        "W or ,",
+        "blank the views white or bring them back",
+        Action::BlankWhite,
     ),
     bind(
         &[Key::F1, Key::Questionmark],
@@ -190,12 +207,24 @@ pub fn key_name(action: Action) -> &'static str {
         .map_or("", |k| k.name())
 }
 
-/// The actions of the keys pressed this frame, in the keymap's order.
+/// The keys of a presenter's clicker (next, previous, blank): they act while a view or a
+/// control has keyboard focus too (not while a text field has it). Every other key of the
+/// keymap acts only while nothing has keyboard focus (`ctx.memory(|m| m.focused())` is
+/// `None`; Escape clears it): the arrows are then the focused widget's (a view's cursor,
+/// egui's moves of the focus).
+pub const CLICKER_KEYS: [Key; 4] = [Key::PageDown, Key::PageUp, Key::B, Key::Period];
+
+/// The actions of the keys pressed this frame, in the keymap's order: every key while
+/// nothing has keyboard focus, only [`CLICKER_KEYS`] while a view or control has it, none
+/// while a text field has it.
 pub fn pressed_actions(ctx: &egui::Context) -> Vec<Action> {
+    let focused = ctx.memory(|m| m.focused()).is_some();
+    let typing = ctx.text_edit_focused();
+    let acts = |k: Key| !focused || (!typing && CLICKER_KEYS.contains(&k));
     ctx.input(|i| {
         KEYMAP
             .iter()
-            .filter(|b| b.keys.iter().any(|&k| i.key_pressed(k)))
+            .filter(|b| b.keys.iter().any(|&k| i.key_pressed(k) && acts(k)))
             .map(|b| b.action)
             .collect()
     })
@@ -218,6 +247,7 @@ pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
             });
             ui.separator();
             ui.label("Phase plane: click starts a trajectory there; drag a square (a start) to move it; right-click removes the nearest trajectory; scroll zooms, double-click fits.");
+            ui.label("Lecture: PageDown/PageUp step and B or . blanks whatever has keyboard focus (a text field aside); the arrow keys only while no view or control has keyboard focus, as every other key (Tab gives focus, Escape takes it away).");
             ui.label("Potential: click releases a new trajectory from rest at that φ.");
             ui.label("Parameters: drag a slider, or type a value and press Enter.");
             ui.label("Touch: tap starts a trajectory, long-press removes one, a finger drags sliders and turns the 3D view, two fingers zoom.");
