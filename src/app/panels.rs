@@ -118,7 +118,7 @@ impl GyrorotorApp {
                     if let Some(url) = full {
                         ui.with_layout(egui::Layout::right_to_left(egui::Align::Center), |ui| {
                             ui.add(
-                                egui::Hyperlink::from_label_and_url("open in full ↗", url)
+                                egui::Hyperlink::from_label_and_url("open in full", url)
                                     .open_in_new_tab(true),
                             )
                             .on_hover_text("The same state in a new tab, with every control");

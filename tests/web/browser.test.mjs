@@ -10,10 +10,12 @@ import http from 'node:http';
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import zlib from 'node:zlib';
 import { chromium } from 'playwright-core';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const dist = path.resolve(process.env.GYROROTOR_DIST ?? path.join(here, '..', '..', 'dist'));
+const repoRoot = path.resolve(here, '..', '..');
 const executablePath = process.env.CHROMIUM ?? '/usr/bin/chromium';
 // Without the background-networking flags Chromium tries to reach Google on a closed network.
 const chromiumArgs = [
@@ -816,6 +818,211 @@ test('set() changes nothing it ignores, returns every refusal, takes state() bac
     window.gyrorotor.set({ drive: 'modulated', mod_depth: 0.1, mod_omega: 5 }),
   ]);
   assert.deepEqual(pair, [[], ['set: drive=modulated ignored: a free support has no programme']]);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+// Issue 20, items 6 and 7: lectures in the fragment, embedding, the reveal.js slides.
+
+/** Servers started by a test, closed after all. */
+const extraServers = [];
+after(async () => {
+  await Promise.all(extraServers.map((s) => new Promise((resolve) => s.close(resolve))));
+});
+
+/**
+ * A static server of the files under `root` (only below the `allowed` folders of it, where
+ * given), on its own origin. `maxUrlBytes`: request URLs longer than this get 414, as nginx
+ * does for request lines over 8 KiB (its large_client_header_buffers default). `cors`: every
+ * answer carries Access-Control-Allow-Origin: * (what a page in a sandboxed iframe, whose
+ * origin is opaque, needs to load its module script and wasm from its own server).
+ */
+async function staticServer({ root, allowed = [''], maxUrlBytes = Infinity, cors = false }) {
+  const requests = [];
+  const s = http.createServer({ maxHeaderSize: 2 ** 21 }, (req, res) => {
+    requests.push(req.url);
+    if (req.url.length > maxUrlBytes) {
+      res.writeHead(414).end('URI Too Long');
+      return;
+    }
+    const url = new URL(req.url, 'http://127.0.0.1');
+    let rel = decodeURIComponent(url.pathname).replace(/^\/+/, '');
+    if (rel === '' || rel.endsWith('/')) rel += 'index.html';
+    const file = path.resolve(root, rel);
+    const inside = allowed.some((a) => file.startsWith(path.resolve(root, a) + path.sep));
+    if (!inside || !fs.existsSync(file) || !fs.statSync(file).isFile()) {
+      res.writeHead(404).end('not found');
+      return;
+    }
+    const headers = { 'Content-Type': types[path.extname(file)] ?? 'application/octet-stream' };
+    if (cors) headers['Access-Control-Allow-Origin'] = '*';
+    res.writeHead(200, headers);
+    fs.createReadStream(file).pipe(res);
+  });
+  await new Promise((resolve) => s.listen(0, '127.0.0.1', resolve));
+  extraServers.push(s);
+  return { origin: `http://127.0.0.1:${s.address().port}`, requests };
+}
+
+/** A lecture's link value as the app writes it: its JSON, raw-deflated, in base64url. */
+function lectureValue(lecture) {
+  const json = JSON.stringify({ format: 'gyrorotor-lecture', version: 1, ...lecture });
+  return zlib.deflateRawSync(Buffer.from(json), { level: 9 }).toString('base64url');
+}
+
+/** A lecture of `n` bookmarks whose states do not compress: 20 trajectories each at full precision. */
+function longLecture(n) {
+  let seed = 12345;
+  const random = () => {
+    seed = (seed * 1103515245 + 12345) % 2 ** 31;
+    return seed / 2 ** 31;
+  };
+  const bookmarks = [];
+  for (let k = 0; k < n; k += 1) {
+    const ics = Array.from({ length: 20 }, () => `${(6 * random() - 3).toPrecision(17)},${(20 * random() - 10).toPrecision(17)}`);
+    bookmarks.push({
+      name: `state ${k + 1}`,
+      caption: `caption of state ${k + 1}`,
+      state: `omega2=${(20 + k).toString()}&ic=${ics.join(';')}`,
+    });
+  }
+  return { title: 'Twenty states', bookmarks };
+}
+
+test('a lecture of 20 bookmarks opens through a server that refuses request lines over 8 KiB', async () => {
+  const server8k = await staticServer({ root: dist, maxUrlBytes: 8192 });
+  const value = lectureValue(longLecture(20));
+  console.log(`lecture of 20 bookmarks: ${value.length} bytes of link value`);
+  assert.ok(value.length > 8192, `long enough to be refused in a query: ${value.length} bytes`);
+  // The old form, in the query: the server refuses it.
+  const refused = await fetch(`${server8k.origin}/index.html?lecture=${value}`);
+  assert.equal(refused.status, 414, 'the query form is refused');
+
+  const { context, page, errors } = await newPage();
+  await page.goto(`${server8k.origin}/index.html#lecture=${value}`);
+  await page.waitForFunction(() => (window.gyrorotor?.state()?.frame ?? 0) >= 3, null, { timeout: START_TIMEOUT_MS });
+  let s = await state(page);
+  assert.deepEqual(s.lecture, { title: 'Twenty states', bookmarks: 20, current: 0, active: true });
+  assert.deepEqual(s.warnings, []);
+  assert.equal(s.params.omega2, 20, 'the first bookmark');
+  // The address keeps the lecture in the fragment; the state in the query, short.
+  await page.waitForFunction(() => location.hash.endsWith('&bookmark=1') && location.search.length > 1, null, { timeout: 10_000 });
+  const address = await page.evaluate(() => ({ search: location.search, hash: location.hash }));
+  assert.equal(address.hash, `#lecture=${value}&bookmark=1`);
+  assert.ok(address.search.length < 8192, `query of ${address.search.length} bytes`);
+  assert.equal(address.search, `?${s.link}`);
+  assert.equal(address.hash, `#${s.fragment}`);
+  // A clicker's PageDown: the next bookmark, and the address follows.
+  await page.focus('#gyrorotor_canvas');
+  await page.keyboard.press('PageDown');
+  await page.waitForFunction(() => window.gyrorotor.state().lecture.current === 1, null, { timeout: 10_000 });
+  await page.waitForFunction(() => location.hash.endsWith('&bookmark=2') && location.search.includes('omega2=21'), null, { timeout: 10_000 });
+  // Reloaded through the same server: the same lecture, at the same bookmark.
+  await page.reload();
+  await page.waitForFunction(() => (window.gyrorotor?.state()?.frame ?? 0) >= 3, null, { timeout: START_TIMEOUT_MS });
+  s = await state(page);
+  assert.equal(s.lecture.current, 1);
+  assert.equal(s.params.omega2, 21);
+  assert.deepEqual(s.warnings, []);
+  assert.ok(server8k.requests.every((u) => u.length <= 8192 || u.includes('?lecture=')), 'only the refused fetch was long');
+  // Old links keep working where the server takes them: ?lecture=paper.
+  await open(page, '?lecture=paper');
+  s = await state(page);
+  assert.equal(s.lecture.title, 'The paper in ten states');
+  await page.waitForFunction(() => location.hash === '#lecture=paper&bookmark=1', null, { timeout: 10_000 });
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+/** The frame of the page whose address starts with `prefix`, once its app has drawn `frames` frames. */
+async function appFrame(page, prefix, frames = 5) {
+  let frame;
+  const deadline = Date.now() + START_TIMEOUT_MS;
+  while (!(frame = page.frames().find((f) => f.url().startsWith(prefix)))) {
+    assert.ok(Date.now() < deadline, `no frame at ${prefix}: ${page.frames().map((f) => f.url())}`);
+    await page.waitForTimeout(200);
+  }
+  await frame.waitForFunction((n) => (window.gyrorotor?.state()?.frame ?? 0) >= n, frames, { timeout: START_TIMEOUT_MS });
+  return frame;
+}
+
+/** Whether a region of the page shows a drawn picture, not one flat colour. */
+async function drawn(page, rect, what) {
+  const stats = await regionStats(page, rect);
+  console.log(`${what}: ${stats.colours} colours, ${stats.orange} disc-coloured of ${stats.pixels} pixels`);
+  assert.ok(stats.colours > 40, `${what} is drawn: ${stats.colours} colours`);
+  return stats;
+}
+
+test('embed=1 in a sandboxed cross-origin iframe: the views alone, no page errors, open in full in a new tab', async () => {
+  // The host page on one origin, the app on another; the strictest sandbox (scripts, popups):
+  // an opaque origin, where localStorage and history.replaceState throw.
+  const app = await staticServer({ root: dist, cors: true });
+  const host = http.createServer((req, res) => {
+    const src = `${app.origin}/index.html?preset=tilted-eight&layout=h(scene*0.5,phase_plane*0.5)&embed=1`;
+    res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
+    res.end(`<!DOCTYPE html><body style="margin:0;background:#fff"><iframe id="app" src="${src}" sandbox="allow-scripts allow-popups" style="width:900px;height:500px;border:0"></iframe></body>`);
+  });
+  await new Promise((resolve) => host.listen(0, '127.0.0.1', resolve));
+  extraServers.push(host);
+  const { context, page, errors } = await newPage();
+  await page.goto(`http://127.0.0.1:${host.address().port}/`);
+  const frame = await appFrame(page, app.origin);
+  const s = await frame.evaluate(() => window.gyrorotor.state());
+  assert.equal(s.embedded, true);
+  assert.match(s.link, /preset=tilted-eight/);
+  const inner = await frame.evaluate(() => window.gyrorotor.layout());
+  assert.equal(inner.arrangement, 'h(scene*0.5,phase_plane*0.5)');
+  assert.equal(inner.sliders && Object.keys(inner.sliders).length, 0, 'no parameters panel');
+  // The views fill the frame's width: no parameters panel beside them.
+  assert.ok(inner.tiles.scene.x < 10 && inner.tiles.phase_plane.x + inner.tiles.phase_plane.width > 890, JSON.stringify(inner.tiles));
+  const box = await page.locator('#app').boundingBox();
+  const scene = await drawn(page, { x: box.x + inner.scene.x, y: box.y + inner.scene.y, width: inner.scene.width, height: inner.scene.height }, 'the embedded 3D view');
+  assert.ok(scene.orange > 0.01 * scene.pixels, 'the disc shows');
+  // The frame's address stays as it was opened (with embed=1).
+  assert.match(frame.url(), /embed=1/);
+  // "open in full" (top right of the frame): the same state in a new tab, not embedded.
+  const popup = context.waitForEvent('page', { timeout: 15_000 });
+  await page.mouse.click(box.x + box.width - 45, box.y + 20);
+  const full = await popup;
+  await full.waitForFunction(() => (window.gyrorotor?.state()?.frame ?? 0) >= 3, null, { timeout: START_TIMEOUT_MS });
+  const fullState = await full.evaluate(() => window.gyrorotor.state());
+  assert.equal(fullState.embedded, false);
+  assert.equal(fullState.link, s.link, 'the same state');
+  assert.ok(!full.url().includes('embed'), full.url());
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test('the reveal.js slides page (docs/slides) embeds two states and both render', async () => {
+  // reveal.js from tests/web/node_modules (pinned, offline), the slides from docs/, the app
+  // from its own origin, as a lecturer's hosted copy would be.
+  const slides = await staticServer({ root: repoRoot, allowed: ['docs/slides', 'tests/web/node_modules/reveal.js/dist'] });
+  const app = await staticServer({ root: dist });
+  const { context, page, errors } = await newPage();
+  await page.goto(`${slides.origin}/docs/slides/index.html?app=${encodeURIComponent(`${app.origin}/index.html`)}`);
+  await page.waitForFunction(() => window.Reveal?.isReady(), null, { timeout: 30_000 });
+  const srcs = await page.evaluate(() => [...document.querySelectorAll('iframe.gyrorotor')].map((f) => f.src));
+  assert.equal(srcs.length, 2, 'two embedded states');
+  for (const [k, src] of srcs.entries()) {
+    assert.ok(src.startsWith(`${app.origin}/index.html?`) && src.endsWith('&embed=1'), src);
+    await page.evaluate((h) => window.Reveal.slide(h), k + 1);
+    await page.waitForTimeout(500);
+    // Each iframe is its own app, at its own state (an embedded page keeps its address).
+    const frame = await appFrame(page, src);
+    const st = await frame.evaluate(() => window.gyrorotor.state());
+    assert.equal(st.embedded, true);
+    assert.equal(frame.url(), src);
+    assert.ok(src.includes(st.link.split('&')[0]), `slide ${k + 1} at its own state: ${st.link}`);
+    const box = await page.locator('iframe.gyrorotor').nth(k).boundingBox();
+    assert.ok(box && box.width > 300 && box.height > 200, `slide ${k + 1}'s iframe on screen: ${JSON.stringify(box)}`);
+    const inner = await frame.evaluate(() => window.gyrorotor.layout());
+    const pp = inner.phase_plane;
+    // The slide is scaled to the window: the frame's CSS pixels map onto its box.
+    const scale = box.width / (await frame.evaluate(() => innerWidth));
+    await drawn(page, { x: box.x + pp.x * scale, y: box.y + pp.y * scale, width: pp.width * scale, height: pp.height * scale }, `slide ${k + 1}'s phase plane`);
+  }
+  assert.ok(slides.requests.some((u) => u.includes('reveal.js/dist/reveal.js')), 'reveal.js served locally');
   assert.deepEqual(errors, []);
   await context.close();
 });
