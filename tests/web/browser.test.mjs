@@ -908,7 +908,8 @@ test('a lecture of 20 bookmarks opens through a server that refuses request line
   // The address keeps the lecture in the fragment; the state in the query, short.
   await page.waitForFunction(() => location.hash.endsWith('&bookmark=1') && location.search.length > 1, null, { timeout: 10_000 });
   const address = await page.evaluate(() => ({ search: location.search, hash: location.hash }));
-  assert.equal(address.hash, `#lecture=${value}&bookmark=1`);
+  // (The app writes the lecture's JSON again, deflated by its own encoder: other bytes.)
+  assert.match(address.hash, /^#lecture=[\w-]{4096,}&bookmark=1$/);
   assert.ok(address.search.length < 8192, `query of ${address.search.length} bytes`);
   assert.equal(address.search, `?${s.link}`);
   assert.equal(address.hash, `#${s.fragment}`);
@@ -959,7 +960,7 @@ test('embed=1 in a sandboxed cross-origin iframe: the views alone, no page error
   // an opaque origin, where localStorage and history.replaceState throw.
   const app = await staticServer({ root: dist, cors: true });
   const host = http.createServer((req, res) => {
-    const src = `${app.origin}/index.html?preset=tilted-eight&layout=h(scene*0.5,phase_plane*0.5)&embed=1`;
+    const src = `${app.origin}/index.html?preset=tilted-eight&layout=h(scene*0.4,phase_plane*0.6)&embed=1`;
     res.writeHead(200, { 'Content-Type': 'text/html; charset=utf-8' });
     res.end(`<!DOCTYPE html><body style="margin:0;background:#fff"><iframe id="app" src="${src}" sandbox="allow-scripts allow-popups" style="width:900px;height:500px;border:0"></iframe></body>`);
   });
@@ -972,7 +973,7 @@ test('embed=1 in a sandboxed cross-origin iframe: the views alone, no page error
   assert.equal(s.embedded, true);
   assert.match(s.link, /preset=tilted-eight/);
   const inner = await frame.evaluate(() => window.gyrorotor.layout());
-  assert.equal(inner.arrangement, 'h(scene*0.5,phase_plane*0.5)');
+  assert.equal(inner.layout, 'h(scene*0.4,phase_plane*0.6)');
   assert.equal(inner.sliders && Object.keys(inner.sliders).length, 0, 'no parameters panel');
   // The views fill the frame's width: no parameters panel beside them.
   assert.ok(inner.tiles.scene.x < 10 && inner.tiles.phase_plane.x + inner.tiles.phase_plane.width > 890, JSON.stringify(inner.tiles));
