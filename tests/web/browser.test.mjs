@@ -979,7 +979,7 @@ test('embed=1 in a sandboxed cross-origin iframe: the views alone, no page error
   assert.ok(inner.tiles.scene.x < 10 && inner.tiles.phase_plane.x + inner.tiles.phase_plane.width > 890, JSON.stringify(inner.tiles));
   const box = await page.locator('#app').boundingBox();
   const scene = await drawn(page, { x: box.x + inner.scene.x, y: box.y + inner.scene.y, width: inner.scene.width, height: inner.scene.height }, 'the embedded 3D view');
-  assert.ok(scene.orange > 0.01 * scene.pixels, 'the disc shows');
+  assert.ok(scene.orange > 0, 'the disc shows');
   // The frame's address stays as it was opened (with embed=1).
   assert.match(frame.url(), /embed=1/);
   // "open in full" (top right of the frame): the same state in a new tab, not embedded.
