@@ -10,6 +10,7 @@ use eframe::egui;
 
 use super::GyrorotorApp;
 use crate::sim::Intent;
+use crate::ui::bookmarks;
 use crate::ui::export::ExportRequest;
 use crate::ui::layout::ViewKind;
 use crate::ui::theme::{self, Palette};
@@ -105,8 +106,9 @@ fn touch_spacing(style: &mut egui::Style) {
 }
 
 impl GyrorotorApp {
-    /// The compact form's window: the controls' bar, the view tabs, the sliding parameters
-    /// and the views.
+    /// The compact form's window: the controls' bar, the view tabs, the lecture's bar while
+    /// a lecture is given, the sliding parameters and the views. Returns whether "copy link"
+    /// was tapped and the lecture's step asked for (forward or back).
     pub(super) fn compact_ui(
         &mut self,
         ui: &mut egui::Ui,
@@ -114,19 +116,24 @@ impl GyrorotorApp {
         palette: &Palette,
         exports: &mut Vec<ExportRequest>,
         actions: &mut Vec<crate::ui::bookmarks::BookmarkAction>,
-    ) -> bool {
+    ) -> (bool, Option<bool>) {
         let Form::Compact { views, stacked } = form else {
-            return false;
+            return (false, None);
         };
         touch_spacing(ui.style_mut());
         self.window.control_rects.clear();
         let layout = self.view.layout.views();
         let shown = compact_views(&layout, self.window.compact_view, views);
         let mut copy_link = false;
+        let mut step = None;
         if self.window.chrome {
             self.notice_panel(ui);
             copy_link = self.compact_bar(ui, &shown, exports);
             self.compact_tabs(ui, &layout, &shown);
+            let presentation = self.view.presentation;
+            if self.presenter.bar_shown(presentation) {
+                step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar(), presentation);
+            }
             self.compact_parameters(ui, palette);
         }
         let entries = self.presenter.entries();
@@ -157,7 +164,7 @@ impl GyrorotorApp {
                     views.untiled_ui(ui, input, &shown, stacked);
                 }
             });
-        copy_link
+        (copy_link, step)
     }
 
     /// The bar on top: the menu with every control, play/pause, the parameters' toggle and

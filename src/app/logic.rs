@@ -188,6 +188,8 @@ impl GyrorotorApp {
             Action::TogglePresentation => self.view.presentation = !self.view.presentation,
             Action::NextBookmark => self.step_bookmark(true),
             Action::PreviousBookmark => self.step_bookmark(false),
+            Action::Blank => self.toggle_blank(super::Blank::Theme),
+            Action::BlankWhite => self.toggle_blank(super::Blank::White),
             Action::ToggleHelp => self.window.help_open = !self.window.help_open,
             Action::CloseHelp => self.window.help_open = false,
             Action::Preset(i) => {

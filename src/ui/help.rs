@@ -31,6 +31,11 @@ pub enum Action {
     NextBookmark,
     /// The previous bookmark of the lecture.
     PreviousBookmark,
+    /// Blank the views in the theme's background (black in a dark theme), or bring them
+    /// back.
+    Blank,
+    /// Blank the views white, or bring them back.
+    BlankWhite,
     /// Open or close the help.
     ToggleHelp,
     /// Close the help.
@@ -107,11 +112,11 @@ use egui::Key;
 
 /// Every key of the app, in the order the help lists them: the one table the shortcuts and
 /// the help overlay are made from.
-pub const KEYMAP: [Binding; 25] = [
+pub const KEYMAP: [Binding; 27] = [
     bind(&[Key::Space], "Space", "play / pause", Action::PlayPause),
     bind(
-        &[Key::Period],
-        ".",
+        &[Key::S],
+        "S",
         "single step (10 ms) while paused",
         Action::Step,
     ),
@@ -161,14 +166,26 @@ pub const KEYMAP: [Binding; 25] = [
     bind(
         &[Key::PageDown, Key::ArrowRight, Key::ArrowDown],
         "PageDown, Right or Down arrow",
-        "next bookmark of the lecture (a presenter's clicker sends these)",
+        "next bookmark of the lecture (a presenter's clicker sends these; the arrows while nothing has keyboard focus)",
         Action::NextBookmark,
     ),
     bind(
         &[Key::PageUp, Key::ArrowLeft, Key::ArrowUp],
         "PageUp, Left or Up arrow",
-        "previous bookmark of the lecture",
+        "previous bookmark of the lecture (the arrows as for the next)",
         Action::PreviousBookmark,
+    ),
+    bind(
+        &[Key::B, Key::Period],
+        "B or .",
+        "blank the views (black in a dark theme, white in a light one) or bring them back",
+        Action::Blank,
+    ),
+    bind(
+        &[Key::W, Key::Comma],
+        "W or ,",
+        "blank the views white or bring them back",
+        Action::BlankWhite,
     ),
     bind(
         &[Key::F1, Key::Questionmark],
@@ -376,6 +393,7 @@ pub fn help_ui(ctx: &egui::Context, open: &mut bool) {
             ui.separator();
             ui.label("Keyboard: Tab to a view (or click it), then the arrows move its cursor; in the phase plane Enter starts a trajectory at the crosshair and Delete removes the selected one. The parameters panel's \"Start a trajectory at\" row starts one at a typed (φ0, φ'0).");
             ui.label("Phase plane: click starts a trajectory there; drag a square (a start) to move it; right-click removes the nearest trajectory; scroll zooms, double-click fits.");
+            ui.label("Lecture: PageDown/PageUp step it and B or . blanks the views (W or , white) whatever has the keyboard focus but a text field; the arrow keys step it only while nothing has the focus (Tab gives focus, Escape takes it away).");
             ui.label("Potential: click releases a new trajectory from rest at that φ.");
             ui.label("Parameters: drag a slider, or type a value and press Enter.");
             ui.label("Touch: tap starts a trajectory, long-press removes one, a finger drags sliders and turns the 3D view, two fingers zoom.");
