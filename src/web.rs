@@ -24,6 +24,11 @@ use crate::frame_timing::FrameTimings;
 pub const CANVAS_ID: &str = "gyrorotor_canvas";
 /// Id of the loading / error message element in `index.html`.
 pub const STATUS_ID: &str = "gyrorotor_status";
+/// Id of the text description of the views in `index.html` (visually hidden, read by screen
+/// readers; one paragraph per section, [`crate::plots::describe`]).
+pub const DESCRIPTION_ID: &str = "gyrorotor_description";
+/// Id of the `aria-live="polite"` region in `index.html` that announces transitions.
+pub const LIVE_ID: &str = "gyrorotor_live";
 /// The address bar is rewritten at most this often while the state changes (browsers
 /// throttle `history.replaceState`; a dragged slider changes the state every frame).
 const ADDRESS_EVERY_S: f64 = 0.25;
@@ -88,6 +93,8 @@ struct WebApp {
     frame_start_ms: Option<f64>,
     /// The scripts' exports under way: the app's number, the promise's resolve and reject.
     exports: Vec<(u64, js_sys::Function, js_sys::Function)>,
+    /// What the page's description and live region say, and when they change.
+    announcer: crate::app::describe::Announcer,
 }
 
 /// `performance.now()` [ms], where the page has it.
@@ -208,6 +215,11 @@ impl eframe::App for WebApp {
             ScriptState::of(&mut self.app, self.frames, &shared.warnings)
         };
         self.sync_address(&ctx, &state.link);
+        let update = self.announcer.update(self.app.sim(), ctx.input(|i| i.time));
+        write_description(&update);
+        if let Some(again_s) = update.again_in_s {
+            ctx.request_repaint_after(std::time::Duration::from_secs_f64(again_s.max(0.0)));
+        }
         let mut shared = self.shared.borrow_mut();
         shared.state = Some(state);
         shared.layout = self.app.layout();
@@ -334,6 +346,37 @@ fn pick_file(shared: &SharedRef) -> Result<(), JsValue> {
     on_change.forget();
     input.click();
     Ok(())
+}
+
+/// Writes the description's paragraphs (made on the first write, one per section, with ids
+/// `gyrorotor_description_<section>`) and the live region's announcement, where the update
+/// has them; a page without the elements is left as it is.
+fn write_description(update: &crate::app::describe::Update) {
+    let Some(document) = web_sys::window().and_then(|w| w.document()) else {
+        return;
+    };
+    if let (Some(paragraphs), Some(region)) = (
+        &update.description,
+        document.get_element_by_id(DESCRIPTION_ID),
+    ) {
+        for (name, text) in paragraphs {
+            let id = format!("{DESCRIPTION_ID}_{name}");
+            let paragraph = document.get_element_by_id(&id).or_else(|| {
+                let p = document.create_element("p").ok()?;
+                p.set_id(&id);
+                region.append_child(&p).ok()?;
+                Some(p)
+            });
+            if let Some(p) = paragraph
+                && p.text_content().as_deref() != Some(text.as_str())
+            {
+                p.set_text_content(Some(text));
+            }
+        }
+    }
+    if let (Some(text), Some(live)) = (&update.announcement, document.get_element_by_id(LIVE_ID)) {
+        live.set_text_content(Some(text));
+    }
 }
 
 fn status_element() -> Option<web_sys::Element> {
@@ -629,6 +672,7 @@ pub fn start() {
                         written_at_s: f64::NEG_INFINITY,
                         frame_start_ms: None,
                         exports: Vec::new(),
+                        announcer: crate::app::describe::Announcer::default(),
                     }))
                 }),
             )

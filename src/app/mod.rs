@@ -8,6 +8,7 @@
 //! saved settings, [`script`] is the data of the page's scripting interface.
 
 mod access;
+pub mod describe;
 mod drive_keys;
 pub mod export;
 pub mod lecture;

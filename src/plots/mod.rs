@@ -10,6 +10,7 @@
 //! Layering: reads `physics` and `sim`; never `ui`, `figure`, `app`, egui or plotters.
 
 pub mod bifurcation;
+pub mod describe;
 pub mod palette;
 pub mod period_energy;
 pub mod phase_plane;

@@ -171,7 +171,7 @@ pub fn drive_row(
     if !fields.is_empty() {
         ui.horizontal(|ui| {
             for &field in fields {
-                ui.label(drive_field_label(field));
+                let label = ui.label(drive_field_label(field));
                 let i = slot(field);
                 let mut text = editor.text[i]
                     .clone()
@@ -182,7 +182,8 @@ pub fn drive_row(
                             .desired_width(60.0)
                             .id_salt(("drive_text", field.name())),
                     )
-                    .on_hover_text(format!("Type a value: {}", field.allowed()));
+                    .on_hover_text(format!("Type a value: {}", field.allowed()))
+                    .labelled_by(label.id);
                 if response.changed() {
                     editor.text[i] = Some(text.clone());
                 }

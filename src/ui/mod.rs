@@ -1,6 +1,7 @@
 //! The panels of the app, one file each (`*_ui` functions). They read the sim and the physics
 //! and emit [`Intent`](crate::sim::Intent)s; they never change the simulation themselves.
 
+pub mod a11y;
 pub mod atlas;
 pub mod axes;
 pub mod bifurcation;

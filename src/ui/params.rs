@@ -158,6 +158,10 @@ fn field_row(
             .clamping(egui::SliderClamping::Never)
             .max_decimals(5);
         let slider_response = ui.add(slider);
+        super::a11y::set_value_text(
+            &slider_response,
+            super::a11y::value_text(value, field.unit()),
+        );
         // The rail is the first `slider_width` points (then the value box and the label).
         let rail = egui::Rect::from_min_size(
             slider_response.rect.min,
@@ -177,6 +181,8 @@ fn field_row(
                 .desired_width(70.0)
                 .id_salt(("param_text", field.name())),
         );
+        // Named apart from the slider: a screen reader (and a query) tells the two apart.
+        let response = response.accessible_name(super::a11y::typed_label(field_label(field)));
         let response = response.on_hover_text(format!(
             "Type a value: {} to {} {}",
             field.range().min,

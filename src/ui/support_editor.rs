@@ -91,7 +91,9 @@ pub fn support_row(
             .smallest_positive(1e-6)
             .text(J2_LABEL)
             .max_decimals(6);
-        if ui.add(slider).changed() {
+        let slider = ui.add(slider);
+        super::a11y::set_value_text(&slider, super::a11y::value_text(value, "kg m²"));
+        if slider.changed() {
             let j2 = value.clamp(J2_RANGE_KG_M2.min, J2_RANGE_KG_M2.max);
             intents.push(Intent::SetSupport(Support::Free { j2_kg_m2: j2 }));
             editor.text = None;
@@ -103,7 +105,8 @@ pub fn support_row(
                     .desired_width(70.0)
                     .id_salt("j2_text"),
             )
-            .on_hover_text(format!("Type a value: {}", j2_allowed()));
+            .on_hover_text(format!("Type a value: {}", j2_allowed()))
+            .accessible_name(super::a11y::typed_label(J2_LABEL));
         if response.changed() {
             editor.text = Some(text.clone());
         }

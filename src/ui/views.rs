@@ -9,6 +9,7 @@ use eframe::egui;
 use egui_tiles::{SimplificationOptions, TileId, Tiles, Tree, UiResponse};
 
 use super::ViewOptions;
+use super::a11y;
 use super::atlas::AtlasView;
 use super::bifurcation::BifurcationView;
 use super::bookmarks::BookmarksView;
@@ -24,6 +25,7 @@ use super::theme::Palette;
 use super::time_series::TimeSeriesView;
 pub use super::view::BookmarksInput;
 use super::view::{JobContext, View, ViewContext};
+use crate::plots::describe::Description;
 use crate::sim::{Intent, Sim};
 
 /// Registers the views: the typed fields of [`ViewStates`] listed once, in the order
@@ -227,6 +229,7 @@ impl Views {
             exports,
             bookmarks,
         } = input;
+        let mut description = None;
         let mut behavior = Behavior {
             states: &mut self.states,
             sim,
@@ -238,6 +241,7 @@ impl Views {
             exports,
             bookmarks,
             shown: &mut self.shown,
+            description: &mut description,
         };
         self.tree.ui(&mut behavior, ui);
         let now = Layout::from_tree(&self.tree);
@@ -269,6 +273,8 @@ struct Behavior<'a, 'f> {
     exports: &'f mut Vec<ExportRequest>,
     bookmarks: BookmarksInput<'f>,
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
+    /// What the views show in words, made once a frame where AccessKit asks for it.
+    description: &'a mut Option<Description>,
 }
 
 impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
@@ -292,16 +298,34 @@ impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {
             },
         };
         if let Some(view) = s.get_mut(*kind) {
-            // A margin inside the tile, as the panels had.
-            egui::Frame::new()
-                .inner_margin(egui::Margin::same(4))
-                .show(ui, |ui| {
-                    if view.driven_only() && sim.free_mode().is_some() {
-                        driven_only_ui(ui, view.title());
-                    } else {
-                        view.ui(ui, &mut ctx);
-                    }
-                });
+            // The view is one node for a screen reader: named, with roles, described in words.
+            let title = kind.tab_title(sim.free_mode().is_some());
+            let role = if view.reports_rect() {
+                egui::accesskit::Role::Figure
+            } else {
+                egui::accesskit::Role::Group
+            };
+            let scope = egui::UiBuilder::new()
+                .accessibility_label(a11y::view_label(*kind, title))
+                .accessibility_role(role);
+            let view_ui_id = ui
+                .scope_builder(scope, |ui| {
+                    // A margin inside the tile, as the panels had.
+                    egui::Frame::new()
+                        .inner_margin(egui::Margin::same(4))
+                        .show(ui, |ui| {
+                            if view.driven_only() && sim.free_mode().is_some() {
+                                driven_only_ui(ui, view.title());
+                            } else {
+                                view.ui(ui, &mut ctx);
+                            }
+                        });
+                    ui.unique_id()
+                })
+                .inner;
+            a11y::describe_view(ui.ctx(), view_ui_id, *kind, self.description, || {
+                Description::of(sim)
+            });
         }
         s.hover_t_s = ctx.hover_t_s;
         UiResponse::None
