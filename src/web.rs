@@ -2,7 +2,9 @@
 //! from the address (`?preset=…&e=…&ic=…`) and keeps the address in step with the state,
 //! exposes `window.gyrorotor` (`state()`, `layout()`, `set()`, `timing()`, `export()`; see the
 //! README), saves exports as downloads and opens lecture files (picked or dropped), draws the
-//! canvas at the device's pixels with the layout in CSS pixels ([`fit_canvas`]), and replaces
+//! canvas at the device's pixels with the layout in CSS pixels ([`fit_canvas`]), keeps the
+//! page's text description and `aria-live` region for screen readers ([`write_description`];
+//! when: [`crate::app::describe`]), and replaces
 //! the loading message with a readable one when the app cannot start or stops on a panic.
 
 use std::cell::RefCell;

@@ -5,7 +5,8 @@
 //! bar), `presenter` gives the lecture (bookmarks, the morph between them), `access` is what
 //! tests, the page and the command line read of it. [`export`] makes its files, [`link`]
 //! and [`saved`](settings_from_storage) read and write its state as a query string and as
-//! saved settings, [`script`] is the data of the page's scripting interface.
+//! saved settings, [`script`] is the data of the page's scripting interface, [`describe`]
+//! decides when the page's text description and live region change (screen readers).
 
 mod access;
 pub mod describe;

@@ -819,3 +819,66 @@ test('set() changes nothing it ignores, returns every refusal, takes state() bac
   assert.deepEqual(errors, []);
   await context.close();
 });
+
+test('screen readers: the aria-live region announces a pitchfork crossed while ω2 moves once, the description follows', async () => {
+  const { context, page, errors } = await newPage();
+  await open(page, '?preset=figure-eight');
+  const text = (id) => page.evaluate((i) => document.getElementById(i).textContent, id);
+  const live = page.locator('#gyrorotor_live');
+  assert.equal(await live.getAttribute('aria-live'), 'polite');
+  // Visually hidden, in the DOM outside the canvas.
+  const box = await live.boundingBox();
+  assert.ok(box === null || (box.width <= 1 && box.height <= 1), JSON.stringify(box));
+  // No trajectories (their kinds would be announced as they change too), below the pitchfork.
+  assert.deepEqual(await setAndWait(page, { trajectories: [], params: { omega2: 30 } }), []);
+  await page.waitForFunction(
+    () => document.getElementById('gyrorotor_live').textContent.includes('Portrait: two equilibria'),
+    null,
+    { timeout: 10_000 },
+  );
+  const before = await text('gyrorotor_live');
+  assert.match(before, /^Portrait: two equilibria \(pendulum\): centre at 0, saddle at π; outside the astroid/);
+  // Every text the region takes from now on.
+  await page.evaluate(() => {
+    const region = document.getElementById('gyrorotor_live');
+    window.liveTexts = [];
+    new MutationObserver(() => window.liveTexts.push(region.textContent)).observe(region, {
+      childList: true,
+      characterData: true,
+      subtree: true,
+    });
+  });
+  // ω2 dragged from 30 to 38 rad/s, one step a frame: across the pitchfork at 33.66 rad/s.
+  for (let omega2 = 30.5; omega2 <= 38; omega2 += 0.5) {
+    assert.deepEqual(await setAndWait(page, { params: { omega2 } }), []);
+  }
+  await page.waitForFunction(
+    () => document.getElementById('gyrorotor_description').textContent.includes('ω2 = 38 rad/s'),
+    null,
+    { timeout: 10_000 },
+  );
+  const after = await text('gyrorotor_live');
+  const centre = (await state(page)).equilibria.find((e) => e.kind === 'center' && e.phi > 0).phi;
+  // Announced when crossed (the centres then close to 0, not yet at ω2 = 38's ±arccos λ).
+  const announced = after.match(
+    /^Portrait: four equilibria \(figure eight\): centres at ±(\d\.\d{3}) rad, saddles at 0 and π; inside the astroid; /,
+  );
+  assert.ok(announced, after);
+  assert.ok(Number(announced[1]) > 0 && Number(announced[1]) < centre, `${announced[1]} vs ${centre}`);
+  assert.deepEqual(await page.evaluate(() => window.liveTexts), [after], 'announced once');
+  // The description: every part, the parameters with their units, the portrait now.
+  const description = await text('gyrorotor_description');
+  const parts = [
+    'Parameters: e = 0.04 m',
+    'ω2 = 38 rad/s',
+    'β = 60°',
+    `four equilibria (figure eight): centres at ±${centre.toFixed(3)} rad`,
+    'No trajectories.',
+    'Support: driven at a constant ω2 = 38 rad/s.',
+  ];
+  for (const part of parts) {
+    assert.ok(description.includes(part), `${part} not in ${description}`);
+  }
+  assert.deepEqual(errors, []);
+  await context.close();
+});
