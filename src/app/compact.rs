@@ -14,7 +14,6 @@ use crate::ui::bookmarks;
 use crate::ui::export::ExportRequest;
 use crate::ui::layout::ViewKind;
 use crate::ui::theme::{self, Palette};
-use crate::ui::views::{BookmarksInput, ViewsInput};
 use crate::ui::{controls, params};
 
 /// Narrower than this [points], the window takes the compact form: the standard form's
@@ -136,34 +135,7 @@ impl GyrorotorApp {
             }
             self.compact_parameters(ui, palette);
         }
-        let entries = self.presenter.entries();
-        let input = ViewsInput {
-            sim: &self.sim,
-            view: &mut self.view,
-            palette,
-            intents: &mut self.pending,
-            gpu: self.gpu.scene,
-            closable: false,
-            exports,
-            bookmarks: BookmarksInput {
-                title: &self.presenter.lecture.title,
-                entries: &entries,
-                current: self.presenter.bookmark,
-                actions,
-            },
-        };
-        let views = &mut self.views;
-        egui::CentralPanel::default()
-            .frame(theme::central_frame(ui.style()).inner_margin(2))
-            .show(ui, |ui| {
-                if shown.is_empty() {
-                    ui.centered_and_justified(|ui| {
-                        ui.weak("No views: open one from the menu's views list.");
-                    });
-                } else {
-                    views.untiled_ui(ui, input, &shown, stacked);
-                }
-            });
+        self.views_panel(ui, palette, (exports, actions), Some((&shown, stacked)));
         (copy_link, step)
     }
 

@@ -57,7 +57,7 @@ impl GyrorotorApp {
                     step = bookmarks::lecture_bar_ui(ui, &self.presenter.bar(), presentation);
                 }
             }
-            self.views_panel(ui, &palette, &mut exports, &mut actions);
+            self.views_panel(ui, &palette, (&mut exports, &mut actions), None);
         }
         for action in actions {
             self.apply_bookmark_action(action);
@@ -212,13 +212,14 @@ impl GyrorotorApp {
             });
     }
 
-    /// The views' tiles, filling the rest of the window.
-    fn views_panel(
+    /// The views, filling the rest of the window: in their tiles, or (`untiled`: the compact
+    /// form's views, stacked or not) without.
+    pub(super) fn views_panel(
         &mut self,
         ui: &mut egui::Ui,
         palette: &Palette,
-        exports: &mut Vec<ExportRequest>,
-        actions: &mut Vec<BookmarkAction>,
+        (exports, actions): (&mut Vec<ExportRequest>, &mut Vec<BookmarkAction>),
+        untiled: Option<(&[ViewKind], bool)>,
     ) {
         let entries = self.presenter.entries();
         let input = ViewsInput {
@@ -227,7 +228,7 @@ impl GyrorotorApp {
             palette,
             intents: &mut self.pending,
             gpu: self.gpu.scene,
-            closable: self.window.chrome && !self.window.embed,
+            closable: self.window.chrome && !self.window.embed && untiled.is_none(),
             exports,
             bookmarks: BookmarksInput {
                 title: &self.presenter.lecture.title,
@@ -239,7 +240,10 @@ impl GyrorotorApp {
         let views = &mut self.views;
         egui::CentralPanel::default()
             .frame(theme::central_frame(ui.style()).inner_margin(2))
-            .show(ui, |ui| views.ui(ui, input));
+            .show(ui, |ui| match untiled {
+                Some((kinds, stacked)) => views.untiled_ui(ui, input, kinds, stacked),
+                None => views.ui(ui, input),
+            });
     }
 
     /// Copies the link to the state, and shows "copied" for two seconds.

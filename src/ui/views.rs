@@ -219,30 +219,9 @@ impl Views {
             });
             return;
         }
-        let ViewsInput {
-            sim,
-            view,
-            palette,
-            intents,
-            gpu,
-            closable,
-            exports,
-            bookmarks,
-        } = input;
         let mut description = None;
-        let mut behavior = Behavior {
-            states: &mut self.states,
-            sim,
-            view,
-            palette,
-            intents,
-            gpu,
-            closable,
-            exports,
-            bookmarks,
-            shown: &mut self.shown,
-            description: &mut description,
-        };
+        let mut behavior =
+            Behavior::new(&mut self.states, &mut self.shown, &mut description, input);
         self.tree.ui(&mut behavior, ui);
         let now = Layout::from_tree(&self.tree);
         if now != self.tree_layout {
@@ -262,30 +241,15 @@ impl Views {
         stacked: bool,
     ) {
         self.shown.clear();
-        let ViewsInput {
-            sim,
-            view,
-            palette,
-            intents,
-            gpu,
-            closable,
-            exports,
-            bookmarks,
-        } = input;
+        if kinds.is_empty() {
+            ui.centered_and_justified(|ui| {
+                ui.weak("No views: open one from the menu's views list.");
+            });
+            return;
+        }
         let mut description = None;
-        let mut behavior = Behavior {
-            states: &mut self.states,
-            sim,
-            view,
-            palette,
-            intents,
-            gpu,
-            closable,
-            exports,
-            bookmarks,
-            shown: &mut self.shown,
-            description: &mut description,
-        };
+        let mut behavior =
+            Behavior::new(&mut self.states, &mut self.shown, &mut description, input);
         let rect = ui.available_rect_before_wrap();
         for (i, (kind, cell)) in kinds
             .iter()
@@ -334,6 +298,41 @@ struct Behavior<'a, 'f> {
     shown: &'a mut Vec<(ViewKind, egui::Rect)>,
     /// What the views show in words, made once a frame where AccessKit asks for it.
     description: &'a mut Option<Description>,
+}
+
+impl<'a, 'f> Behavior<'a, 'f> {
+    /// The behaviour that draws the views of `input` with their states, noting where each is
+    /// shown.
+    fn new(
+        states: &'a mut ViewStates,
+        shown: &'a mut Vec<(ViewKind, egui::Rect)>,
+        description: &'a mut Option<Description>,
+        input: ViewsInput<'f>,
+    ) -> Self {
+        let ViewsInput {
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+            closable,
+            exports,
+            bookmarks,
+        } = input;
+        Self {
+            states,
+            sim,
+            view,
+            palette,
+            intents,
+            gpu,
+            closable,
+            exports,
+            bookmarks,
+            shown,
+            description,
+        }
+    }
 }
 
 impl egui_tiles::Behavior<ViewKind> for Behavior<'_, '_> {

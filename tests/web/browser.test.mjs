@@ -239,6 +239,20 @@ test('a click on the phase plane adds one trajectory there', async () => {
   await context.close();
 });
 
+/** One finger along a slider's rail, from 10 % to 70 % of it, through the DevTools protocol. */
+async function fingerAlongRail(context, page, rail) {
+  const y = rail.y + rail.height / 2;
+  const cdp = await context.newCDPSession(page);
+  const touch = (type, x) =>
+    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
+  await touch('touchStart', rail.x + 0.1 * rail.width);
+  for (let k = 1; k <= 12; k += 1) {
+    await touch('touchMove', rail.x + (0.1 + 0.05 * k) * rail.width);
+    await page.waitForTimeout(20);
+  }
+  await touch('touchEnd');
+}
+
 test('a finger tap on the phase plane adds one trajectory; a finger drags a slider', async () => {
   const { context, page, errors } = await newPage({ hasTouch: true });
   await open(page, '?omega2=5');
@@ -253,16 +267,7 @@ test('a finger tap on the phase plane adds one trajectory; a finger drags a slid
   // Drag the ω2 slider (0 to 80 rad/s) with one finger from 10 % to 70 % of its rail.
   const rail = l.sliders.omega2;
   assert.ok(rail, `layout().sliders: ${JSON.stringify(l.sliders)}`);
-  const y = rail.y + rail.height / 2;
-  const cdp = await context.newCDPSession(page);
-  const touch = (type, x) =>
-    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
-  await touch('touchStart', rail.x + 0.1 * rail.width);
-  for (let k = 1; k <= 12; k += 1) {
-    await touch('touchMove', rail.x + (0.1 + 0.05 * k) * rail.width);
-    await page.waitForTimeout(20);
-  }
-  await touch('touchEnd');
+  await fingerAlongRail(context, page, rail);
   await page.waitForFunction(() => window.gyrorotor.state().params.omega2 > 30, null, { timeout: 10_000 });
   const omega2 = (await state(page)).params.omega2;
   assert.ok(omega2 > 30 && omega2 < 80, `ω2 after the drag: ${omega2}`);
@@ -302,16 +307,7 @@ test('a phone (390 × 844, touch): one view across the width, a tap adds a traje
   l = await layout(page);
   const rail = l.sliders.omega2;
   assert.ok(rail.width >= 120 && rail.x + rail.width <= 390, `the rail: ${JSON.stringify(rail)}`);
-  const y = rail.y + rail.height / 2;
-  const cdp = await context.newCDPSession(page);
-  const touch = (type, x) =>
-    cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x, y }] });
-  await touch('touchStart', rail.x + 0.1 * rail.width);
-  for (let k = 1; k <= 12; k += 1) {
-    await touch('touchMove', rail.x + (0.1 + 0.05 * k) * rail.width);
-    await page.waitForTimeout(20);
-  }
-  await touch('touchEnd');
+  await fingerAlongRail(context, page, rail);
   await page.waitForFunction(() => window.gyrorotor.state().params.omega2 > 30, null, { timeout: 10_000 });
 
   // On its side: two views side by side.
